@@ -1,0 +1,383 @@
+//! PLY: an ASCII header (`format`, `element`, `property`, `end_header`) followed by an
+//! ASCII or binary (little or big endian) body. Reads `vertex` (`x y z`, optional
+//! `red green blue`) and `face` (a list property `vertex_indices` or `vertex_index`);
+//! other elements and properties are skipped.
+
+use super::{numbered_lines, push_fan, ParseError};
+use crate::mesh::Mesh;
+use nalgebra::Point3;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Encoding {
+    Ascii,
+    LittleEndian,
+    BigEndian,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Scalar {
+    I8,
+    U8,
+    I16,
+    U16,
+    I32,
+    U32,
+    F32,
+    F64,
+}
+
+impl Scalar {
+    fn from_name(name: &str) -> Option<Self> {
+        Some(match name {
+            "char" | "int8" => Self::I8,
+            "uchar" | "uint8" => Self::U8,
+            "short" | "int16" => Self::I16,
+            "ushort" | "uint16" => Self::U16,
+            "int" | "int32" => Self::I32,
+            "uint" | "uint32" => Self::U32,
+            "float" | "float32" => Self::F32,
+            "double" | "float64" => Self::F64,
+            _ => return None,
+        })
+    }
+
+    /// The factor that maps a color channel of this type to [0, 1].
+    fn color_scale(self) -> f64 {
+        match self {
+            Self::U8 | Self::I8 => 1.0 / 255.0,
+            Self::U16 | Self::I16 => 1.0 / 65535.0,
+            Self::I32 | Self::U32 | Self::F32 | Self::F64 => 1.0,
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+enum PropertyKind {
+    Scalar(Scalar),
+    List { count: Scalar, item: Scalar },
+}
+
+#[derive(Debug, Clone)]
+struct Property {
+    name: String,
+    kind: PropertyKind,
+}
+
+#[derive(Debug, Clone)]
+struct Element {
+    name: String,
+    count: usize,
+    properties: Vec<Property>,
+}
+
+/// What a vertex property is used for.
+#[derive(Debug, Clone, Copy)]
+enum VertexSlot {
+    Coord(usize),
+    Color(usize, f64),
+    Ignored,
+}
+
+struct Header {
+    encoding: Encoding,
+    elements: Vec<Element>,
+    /// Byte offset of the body (just after the `end_header` line).
+    body_start: usize,
+    /// Line number of the first body line (for ASCII errors).
+    body_line: usize,
+}
+
+fn parse_header(bytes: &[u8]) -> Result<Header, ParseError> {
+    let mut encoding = None;
+    let mut elements: Vec<Element> = Vec::new();
+    let mut offset = 0;
+    for (line_no, line) in numbered_lines(bytes) {
+        // Keep `offset` at the start of the next line: the body begins right after `end_header`.
+        let rest = bytes.get(offset..).unwrap_or_default();
+        offset += rest.iter().position(|&b| b == b'\n').map_or(rest.len(), |p| p + 1);
+        let mut tokens = line.split_whitespace();
+        let keyword = tokens.next();
+        if line_no == 1 {
+            if keyword != Some("ply") {
+                return Err(ParseError::line(1, "a PLY file starts with the line 'ply'"));
+            }
+            continue;
+        }
+        match keyword {
+            Some("format") => {
+                encoding = Some(match tokens.next() {
+                    Some("ascii") => Encoding::Ascii,
+                    Some("binary_little_endian") => Encoding::LittleEndian,
+                    Some("binary_big_endian") => Encoding::BigEndian,
+                    other => {
+                        return Err(ParseError::line(
+                            line_no,
+                            format!("unknown PLY format '{}'", other.unwrap_or_default()),
+                        ))
+                    }
+                });
+            }
+            Some("element") => {
+                let name = tokens.next().ok_or_else(|| ParseError::line(line_no, "'element' needs a name"))?;
+                let count = tokens
+                    .next()
+                    .and_then(|c| c.parse::<usize>().ok())
+                    .ok_or_else(|| ParseError::line(line_no, "'element' needs a non-negative count"))?;
+                elements.push(Element { name: name.to_owned(), count, properties: Vec::new() });
+            }
+            Some("property") => {
+                let element = elements
+                    .last_mut()
+                    .ok_or_else(|| ParseError::line(line_no, "'property' before any 'element'"))?;
+                let words: Vec<&str> = tokens.collect();
+                let scalar = |name: &str| {
+                    Scalar::from_name(name)
+                        .ok_or_else(|| ParseError::line(line_no, format!("unknown property type '{name}'")))
+                };
+                let property = match words.as_slice() {
+                    ["list", count, item, name] => {
+                        Property { name: (*name).to_owned(), kind: PropertyKind::List { count: scalar(count)?, item: scalar(item)? } }
+                    }
+                    [ty, name] => Property { name: (*name).to_owned(), kind: PropertyKind::Scalar(scalar(ty)?) },
+                    _ => return Err(ParseError::line(line_no, "malformed 'property' line")),
+                };
+                element.properties.push(property);
+            }
+            Some("end_header") => {
+                let encoding =
+                    encoding.ok_or_else(|| ParseError::line(line_no, "no 'format' line before 'end_header'"))?;
+                return Ok(Header { encoding, elements, body_start: offset.min(bytes.len()), body_line: line_no + 1 });
+            }
+            Some("comment" | "obj_info") | None => {}
+            Some(other) => return Err(ParseError::line(line_no, format!("unknown header keyword '{other}'"))),
+        }
+    }
+    Err(ParseError::line(1, "the header has no 'end_header' line"))
+}
+
+/// A source of property values: ASCII tokens or binary scalars.
+trait ValueReader {
+    fn scalar(&mut self, ty: Scalar) -> Result<f64, ParseError>;
+    /// An error at the current position.
+    fn error(&self, message: String) -> ParseError;
+}
+
+struct AsciiReader<'a> {
+    lines: Box<dyn Iterator<Item = (usize, std::borrow::Cow<'a, str>)> + 'a>,
+    tokens: Vec<String>,
+    next_token: usize,
+    line: usize,
+}
+
+impl ValueReader for AsciiReader<'_> {
+    fn scalar(&mut self, _ty: Scalar) -> Result<f64, ParseError> {
+        while self.next_token >= self.tokens.len() {
+            let (line_no, line) = self.lines.next().ok_or_else(|| self.error("unexpected end of file".to_owned()))?;
+            self.line = line_no;
+            self.tokens = line.split_whitespace().map(str::to_owned).collect();
+            self.next_token = 0;
+        }
+        let token = self.tokens.get(self.next_token).map(String::as_str).unwrap_or_default();
+        self.next_token += 1;
+        match token.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            _ => Err(self.error(format!("'{token}' is not a finite number"))),
+        }
+    }
+
+    fn error(&self, message: String) -> ParseError {
+        ParseError::line(self.line, message)
+    }
+}
+
+struct BinaryReader<'a> {
+    bytes: &'a [u8],
+    offset: usize,
+    big_endian: bool,
+}
+
+impl BinaryReader<'_> {
+    fn take<const N: usize>(&mut self) -> Result<[u8; N], ParseError> {
+        let raw = self
+            .bytes
+            .get(self.offset..self.offset + N)
+            .and_then(|b| <[u8; N]>::try_from(b).ok())
+            .ok_or_else(|| self.error("unexpected end of file".to_owned()))?;
+        self.offset += N;
+        Ok(if self.big_endian {
+            let mut r = raw;
+            r.reverse();
+            r
+        } else {
+            raw
+        })
+    }
+}
+
+impl ValueReader for BinaryReader<'_> {
+    fn scalar(&mut self, ty: Scalar) -> Result<f64, ParseError> {
+        let start = self.offset;
+        let value = match ty {
+            Scalar::I8 => f64::from(i8::from_le_bytes(self.take::<1>()?)),
+            Scalar::U8 => f64::from(u8::from_le_bytes(self.take::<1>()?)),
+            Scalar::I16 => f64::from(i16::from_le_bytes(self.take::<2>()?)),
+            Scalar::U16 => f64::from(u16::from_le_bytes(self.take::<2>()?)),
+            Scalar::I32 => f64::from(i32::from_le_bytes(self.take::<4>()?)),
+            Scalar::U32 => f64::from(u32::from_le_bytes(self.take::<4>()?)),
+            Scalar::F32 => f64::from(f32::from_le_bytes(self.take::<4>()?)),
+            Scalar::F64 => f64::from_le_bytes(self.take::<8>()?),
+        };
+        if value.is_finite() {
+            Ok(value)
+        } else {
+            Err(ParseError::byte(start, format!("value {value} is not finite")))
+        }
+    }
+
+    fn error(&self, message: String) -> ParseError {
+        ParseError::byte(self.offset, message)
+    }
+}
+
+pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, ParseError> {
+    let header = parse_header(bytes)?;
+    let body = bytes.get(header.body_start..).unwrap_or_default();
+    match header.encoding {
+        Encoding::Ascii => {
+            let mut reader = AsciiReader {
+                lines: Box::new(numbered_lines(body).map(move |(i, l)| (i + header.body_line - 1, l))),
+                tokens: Vec::new(),
+                next_token: 0,
+                line: header.body_line,
+            };
+            read_body(&header.elements, &mut reader)
+        }
+        Encoding::LittleEndian | Encoding::BigEndian => {
+            let mut reader = BinaryReader {
+                bytes,
+                offset: header.body_start,
+                big_endian: header.encoding == Encoding::BigEndian,
+            };
+            read_body(&header.elements, &mut reader)
+        }
+    }
+}
+
+fn read_body(elements: &[Element], reader: &mut dyn ValueReader) -> Result<Mesh, ParseError> {
+    let mut vertices: Vec<Point3<f64>> = Vec::new();
+    let mut colors: Vec<[f32; 3]> = Vec::new();
+    let mut has_colors = false;
+    let mut triangles = Vec::new();
+    let mut polygon: Vec<u32> = Vec::new();
+    for element in elements {
+        match element.name.as_str() {
+            "vertex" => {
+                let slots = vertex_slots(element);
+                has_colors = (0..3).all(|c| slots.iter().any(|s| matches!(s, VertexSlot::Color(k, _) if *k == c)));
+                vertices.reserve(element.count);
+                for _ in 0..element.count {
+                    let mut p = [0.0f64; 3];
+                    let mut rgb = [0.0f32; 3];
+                    for (property, slot) in element.properties.iter().zip(&slots) {
+                        match (&property.kind, slot) {
+                            (PropertyKind::Scalar(ty), VertexSlot::Coord(k)) => {
+                                if let Some(c) = p.get_mut(*k) {
+                                    *c = reader.scalar(*ty)?;
+                                }
+                            }
+                            (PropertyKind::Scalar(ty), VertexSlot::Color(k, scale)) => {
+                                let v = reader.scalar(*ty)? * scale;
+                                if let Some(c) = rgb.get_mut(*k) {
+                                    *c = v as f32;
+                                }
+                            }
+                            _ => skip_property(&property.kind, reader)?,
+                        }
+                    }
+                    vertices.push(Point3::new(p[0], p[1], p[2]));
+                    colors.push(rgb);
+                }
+            }
+            "face" => {
+                let index_property = element
+                    .properties
+                    .iter()
+                    .position(|p| matches!(p.kind, PropertyKind::List { .. }) && (p.name == "vertex_indices" || p.name == "vertex_index"));
+                for _ in 0..element.count {
+                    for (i, property) in element.properties.iter().enumerate() {
+                        match (&property.kind, Some(i) == index_property) {
+                            (PropertyKind::List { count, item }, true) => {
+                                let n = list_len(*count, reader)?;
+                                polygon.clear();
+                                for _ in 0..n {
+                                    let v = reader.scalar(*item)?;
+                                    let id = index_of(v, vertices.len())
+                                        .ok_or_else(|| reader.error(format!("face index {v} out of range for {} vertices", vertices.len())))?;
+                                    polygon.push(id);
+                                }
+                                // Faces with fewer than 3 corners (points, edges) carry no surface.
+                                if polygon.len() >= 3 {
+                                    push_fan(&mut triangles, &polygon);
+                                }
+                            }
+                            (kind, _) => skip_property(kind, reader)?,
+                        }
+                    }
+                }
+            }
+            _ => {
+                for _ in 0..element.count {
+                    for property in &element.properties {
+                        skip_property(&property.kind, reader)?;
+                    }
+                }
+            }
+        }
+    }
+    let colors = (has_colors && !vertices.is_empty()).then_some(colors);
+    Ok(Mesh { vertices, triangles, colors })
+}
+
+fn vertex_slots(element: &Element) -> Vec<VertexSlot> {
+    element
+        .properties
+        .iter()
+        .map(|p| match (&p.kind, p.name.as_str()) {
+            (PropertyKind::Scalar(_), "x") => VertexSlot::Coord(0),
+            (PropertyKind::Scalar(_), "y") => VertexSlot::Coord(1),
+            (PropertyKind::Scalar(_), "z") => VertexSlot::Coord(2),
+            (PropertyKind::Scalar(ty), "red" | "diffuse_red" | "r") => VertexSlot::Color(0, ty.color_scale()),
+            (PropertyKind::Scalar(ty), "green" | "diffuse_green" | "g") => VertexSlot::Color(1, ty.color_scale()),
+            (PropertyKind::Scalar(ty), "blue" | "diffuse_blue" | "b") => VertexSlot::Color(2, ty.color_scale()),
+            _ => VertexSlot::Ignored,
+        })
+        .collect()
+}
+
+fn list_len(count: Scalar, reader: &mut dyn ValueReader) -> Result<usize, ParseError> {
+    let n = reader.scalar(count)?;
+    if n < 0.0 || n.fract() != 0.0 || n > f64::from(u32::MAX) {
+        return Err(reader.error(format!("list length {n} is not a valid count")));
+    }
+    Ok(n as usize)
+}
+
+fn skip_property(kind: &PropertyKind, reader: &mut dyn ValueReader) -> Result<(), ParseError> {
+    match kind {
+        PropertyKind::Scalar(ty) => reader.scalar(*ty).map(|_| ()),
+        PropertyKind::List { count, item } => {
+            let n = list_len(*count, reader)?;
+            for _ in 0..n {
+                reader.scalar(*item)?;
+            }
+            Ok(())
+        }
+    }
+}
+
+fn index_of(v: f64, n_vertices: usize) -> Option<u32> {
+    if v < 0.0 || v.fract() != 0.0 || v >= n_vertices as f64 {
+        return None;
+    }
+    Some(v as u32)
+}

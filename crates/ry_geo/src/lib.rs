@@ -1,0 +1,36 @@
+//! `ry_geo`: collision geometry of RAI shapes: meshes, convex cores, signed distances and a
+//! broadphase. It knows nothing of frames; poses are `nalgebra::Isometry3<f64>`. It is the
+//! only crate of the workspace that uses parry (`parry3d-f64` 0.25), and no parry type
+//! appears in its API.
+//!
+//! Map of the crate:
+//! - [`ShapeKind`], [`check_size`]: RAI's shape types (`ry.ST`) and their `size` rules.
+//! - [`Mesh`], [`load_mesh`], [`parse_mesh`], [`MeshFormat`]: triangle meshes and the
+//!   STL / OBJ / PLY readers (written here, no extra dependency; see [`io`](crate::load_mesh)).
+//! - [`Collider`]: a shape's convex core ⊕ radius, built once per shape.
+//! - [`pair_distance`] → [`PairDistance`]: signed distance, witness points and normal of
+//!   two colliders at given poses (RAI's `pairCollision` semantics).
+//! - [`Broadphase`]: candidate pairs from bounding boxes, refitted as poses change.
+//! - [`GeoError`], [`MeshLocation`]: every failure.
+//!
+//! Conventions: every shape is a convex core ⊕ a ball of radius r ("swept sphere"); the
+//! distance of two shapes is the distance of their cores minus both radii, negative when
+//! they penetrate; the normal points from B towards A.
+
+#![warn(missing_docs)]
+
+mod broadphase;
+mod collider;
+mod distance;
+mod error;
+mod io;
+mod mesh;
+mod shape;
+
+pub use broadphase::Broadphase;
+pub use collider::Collider;
+pub use distance::{pair_distance, PairDistance};
+pub use error::{GeoError, MeshLocation};
+pub use io::{load_mesh, parse_mesh, MeshFormat};
+pub use mesh::Mesh;
+pub use shape::{check_size, ShapeKind};

@@ -1,0 +1,826 @@
+//! The configuration: frames in an arena, the joint layout, and forward kinematics.
+//!
+//! Topology (frames with their parents, joints, shapes) is kept apart from [`State`] (the
+//! relative poses, the joint coordinates and the cached world poses), so that an optimizer
+//! can hold many states of one tree. The joint vector q of RAI is the concatenation of the
+//! coordinates of the *active, non-mimic* joint frames in frame-ID order ([`Layout`]).
+//!
+//! Prerequisites: world poses are computed lazily; every method that reads them through
+//! `&mut self` computes them first. Methods taking `&self` that read world poses
+//! (`*_cached`) require [`Config::ensure_kinematics`] to have been called after the last
+//! change.
+
+use crate::joint::{Joint, JointType};
+use crate::shape::{Inertia, Shape};
+use crate::transform::{canonical_sign, pose_to_7, Pose};
+use crate::{KinError, Result};
+use nalgebra::{DMatrix, Vector3};
+use ry_graph::Graph;
+use std::collections::HashMap;
+
+/// Index of a frame in its configuration (its RAI `ID`). Indices shift when a frame is
+/// deleted; a [`Frame::uid`] never does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct FrameId(pub usize);
+
+/// One frame: name, parent, and what is attached to it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    /// The name (not necessarily unique; lookups return the first).
+    pub name: String,
+    /// A handle that stays valid across deletions of other frames.
+    pub uid: u64,
+    /// The parent, `None` for a root.
+    pub parent: Option<FrameId>,
+    /// The joint that makes the relative pose variable.
+    pub joint: Option<Joint>,
+    /// The shape.
+    pub shape: Option<Shape>,
+    /// Mass properties.
+    pub inertia: Option<Inertia>,
+    /// The attributes as read or set, verbatim (also the ones not interpreted).
+    pub attributes: Graph,
+}
+
+/// The variable part of a configuration.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct State {
+    /// Relative pose of every frame in its parent (`parent_from_frame`); identity for roots
+    /// is not required: a root's relative pose is its world pose.
+    pub rel: Vec<Pose>,
+    /// Coordinates of every frame's joint (empty without a joint; a mimic's copy of its
+    /// source's coordinates).
+    pub q: Vec<Vec<f64>>,
+    /// Cached world poses (`world_from_frame`).
+    world: Vec<Pose>,
+    world_valid: bool,
+}
+
+impl State {
+    /// Marks the cached world poses stale.
+    pub fn invalidate(&mut self) {
+        self.world_valid = false;
+    }
+}
+
+/// Derived structure: evaluation order, the joint vector layout, name lookup.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Layout {
+    /// Parents before children.
+    pub fk_order: Vec<usize>,
+    /// Children of each frame, in ID order.
+    pub children: Vec<Vec<usize>>,
+    /// For each frame: the first column of its joint in q (mimics: their source's column).
+    pub q_index: Vec<Option<usize>>,
+    /// Active non-mimic joint frames, in ID order.
+    pub active: Vec<usize>,
+    /// Active joint frames including mimics, in ID order (RAI's `getJoints`).
+    pub active_with_mimics: Vec<usize>,
+    /// Joint frames that are not active (and not mimics of active ones).
+    pub inactive: Vec<usize>,
+    /// Index into the inactive vector for inactive joints.
+    pub inactive_index: Vec<Option<usize>>,
+    /// The joint dimension n.
+    pub n: usize,
+    /// First frame of each name.
+    pub by_name: HashMap<String, usize>,
+    /// Frame index of each uid.
+    pub by_uid: HashMap<u64, usize>,
+}
+
+/// A kinematic configuration (RAI's `Configuration`).
+#[derive(Debug, Clone, Default)]
+pub struct Config {
+    pub(crate) frames: Vec<Frame>,
+    pub(crate) state: State,
+    pub(crate) layout: Layout,
+    next_uid: u64,
+    /// Diagnostics of loading (unknown parents, ignored edits), oldest first.
+    pub warnings: Vec<String>,
+}
+
+impl Config {
+    /// An empty configuration.
+    #[must_use]
+    pub fn new() -> Config {
+        Config::default()
+    }
+
+    // ------------------------------------------------------------------ structure
+
+    /// Number of frames.
+    #[must_use]
+    pub fn frame_count(&self) -> usize {
+        self.frames.len()
+    }
+
+    /// The frame at an index.
+    ///
+    /// # Errors
+    /// An index past the end.
+    pub fn frame(&self, id: FrameId) -> Result<&Frame> {
+        self.frames.get(id.0).ok_or_else(|| KinError::Unsupported(format!("frame index {} out of range (have {})", id.0, self.frames.len())))
+    }
+
+    /// Mutable access to topology fields. Call [`Config::structure_changed`] after changing
+    /// `parent` or `joint`.
+    ///
+    /// # Errors
+    /// An index past the end.
+    pub fn frame_mut(&mut self, id: FrameId) -> Result<&mut Frame> {
+        let n = self.frames.len();
+        self.frames.get_mut(id.0).ok_or_else(|| KinError::Unsupported(format!("frame index {} out of range (have {n})", id.0)))
+    }
+
+    /// All frames in ID order.
+    #[must_use]
+    pub fn frames(&self) -> &[Frame] {
+        &self.frames
+    }
+
+    /// The derived layout.
+    #[must_use]
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    /// The first frame with this name.
+    #[must_use]
+    pub fn find(&self, name: &str) -> Option<FrameId> {
+        self.layout.by_name.get(name).copied().map(FrameId)
+    }
+
+    /// The first frame with this name, or an error naming it.
+    ///
+    /// # Errors
+    /// [`KinError::FrameNotFound`].
+    pub fn get(&self, name: &str) -> Result<FrameId> {
+        self.find(name).ok_or_else(|| KinError::FrameNotFound { name: name.to_string() })
+    }
+
+    /// The frame with this uid.
+    ///
+    /// # Errors
+    /// [`KinError::FrameDeleted`] when the frame is gone.
+    pub fn by_uid(&self, uid: u64) -> Result<FrameId> {
+        self.layout.by_uid.get(&uid).copied().map(FrameId).ok_or(KinError::FrameDeleted { id: uid })
+    }
+
+    /// Frame names in ID order.
+    #[must_use]
+    pub fn frame_names(&self) -> Vec<String> {
+        self.frames.iter().map(|f| f.name.clone()).collect()
+    }
+
+    /// Appends a frame with identity relative pose (so it sits at its parent).
+    pub fn add_frame(&mut self, name: &str, parent: Option<FrameId>) -> FrameId {
+        let id = self.push_frame_raw(name, parent);
+        self.structure_changed();
+        id
+    }
+
+    /// Appends without rebuilding the layout (callers batch and call `structure_changed`).
+    pub(crate) fn push_frame_raw(&mut self, name: &str, parent: Option<FrameId>) -> FrameId {
+        let uid = self.next_uid;
+        self.next_uid += 1;
+        self.frames.push(Frame {
+            name: name.to_string(),
+            uid,
+            parent,
+            joint: None,
+            shape: None,
+            inertia: None,
+            attributes: Graph::default(),
+        });
+        self.state.rel.push(Pose::identity());
+        self.state.q.push(Vec::new());
+        self.state.world.push(Pose::identity());
+        self.state.world_valid = false;
+        FrameId(self.frames.len() - 1)
+    }
+
+    /// Rebuilds the derived layout; call after changing parents, joints or activity.
+    pub fn structure_changed(&mut self) {
+        let n_frames = self.frames.len();
+        let mut layout = Layout { children: vec![Vec::new(); n_frames], ..Layout::default() };
+        for (i, f) in self.frames.iter().enumerate() {
+            if let Some(p) = f.parent {
+                if let Some(c) = layout.children.get_mut(p.0) {
+                    c.push(i);
+                }
+            }
+            layout.by_name.entry(f.name.clone()).or_insert(i);
+            layout.by_uid.insert(f.uid, i);
+        }
+        // Depth-first from the roots; a frame whose parent chain loops is never reached and
+        // is then treated as a root, so a corrupt tree cannot hang FK.
+        let mut visited = vec![false; n_frames];
+        let mut stack: Vec<usize> = Vec::new();
+        for root in (0..n_frames).rev() {
+            if self.frames[root].parent.is_none() {
+                stack.push(root);
+            }
+        }
+        let mut order = Vec::with_capacity(n_frames);
+        while let Some(i) = stack.pop() {
+            if std::mem::replace(&mut visited[i], true) {
+                continue;
+            }
+            order.push(i);
+            for &c in layout.children[i].iter().rev() {
+                stack.push(c);
+            }
+        }
+        for (i, v) in visited.iter_mut().enumerate() {
+            if !*v {
+                self.frames[i].parent = None;
+                order.push(i);
+                *v = true;
+            }
+        }
+        layout.fk_order = order;
+        // Joint vector layout.
+        layout.q_index = vec![None; n_frames];
+        layout.inactive_index = vec![None; n_frames];
+        let mut n = 0;
+        let mut n_inactive = 0;
+        for (i, f) in self.frames.iter().enumerate() {
+            let Some(j) = &f.joint else { continue };
+            if j.dim() == 0 || j.mimic.is_some() || f.parent.is_none() {
+                continue;
+            }
+            if j.active {
+                layout.q_index[i] = Some(n);
+                layout.active.push(i);
+                n += j.dim();
+            } else {
+                layout.inactive_index[i] = Some(n_inactive);
+                layout.inactive.push(i);
+                n_inactive += j.dim();
+            }
+        }
+        for (i, f) in self.frames.iter().enumerate() {
+            let Some(j) = &f.joint else { continue };
+            if j.dim() == 0 || f.parent.is_none() {
+                continue;
+            }
+            match j.mimic {
+                Some(src) => {
+                    layout.q_index[i] = layout.q_index.get(src.0).copied().flatten();
+                    layout.inactive_index[i] = layout.inactive_index.get(src.0).copied().flatten();
+                    if layout.q_index[i].is_some() {
+                        layout.active_with_mimics.push(i);
+                    }
+                }
+                None if j.active => layout.active_with_mimics.push(i),
+                None => {}
+            }
+        }
+        layout.n = n;
+        self.layout = layout;
+        self.state.world_valid = false;
+    }
+
+    /// Removes every frame.
+    pub fn clear(&mut self) {
+        self.frames.clear();
+        self.state = State::default();
+        self.structure_changed();
+    }
+
+    /// Deletes one frame; its children become children of its parent, keeping their world
+    /// poses. Later frames shift down by one index.
+    pub fn delete_frame(&mut self, id: FrameId) -> Result<()> {
+        self.frame(id)?;
+        self.ensure_kinematics();
+        let parent = self.frames[id.0].parent;
+        let world = self.state.world.clone();
+        for i in 0..self.frames.len() {
+            if self.frames[i].parent == Some(id) {
+                self.frames[i].parent = parent;
+                self.state.rel[i] = match parent {
+                    Some(p) => world[p.0].inv_mul(&world[i]),
+                    None => world[i],
+                };
+                self.sync_joint_from_rel(i);
+            }
+        }
+        self.frames.remove(id.0);
+        self.state.rel.remove(id.0);
+        self.state.q.remove(id.0);
+        self.state.world.remove(id.0);
+        let fix = |f: Option<FrameId>| match f {
+            Some(FrameId(k)) if k > id.0 => Some(FrameId(k - 1)),
+            Some(FrameId(k)) if k == id.0 => None,
+            other => other,
+        };
+        for f in &mut self.frames {
+            f.parent = fix(f.parent);
+            if let Some(j) = &mut f.joint {
+                if j.mimic.is_some() {
+                    j.mimic = fix(j.mimic);
+                }
+            }
+        }
+        self.structure_changed();
+        Ok(())
+    }
+
+    /// Re-parents a frame. With `keep_world` the world pose is kept and the relative pose
+    /// recomputed; without, the relative pose is kept (a former root jumps onto the parent).
+    ///
+    /// # Errors
+    /// A parent that is the frame itself or one of its descendants.
+    pub fn set_parent(&mut self, id: FrameId, parent: Option<FrameId>, keep_world: bool) -> Result<()> {
+        self.frame(id)?;
+        if let Some(p) = parent {
+            self.frame(p)?;
+            let mut a = Some(p);
+            while let Some(x) = a {
+                if x == id {
+                    return Err(KinError::Invalid {
+                        frame: self.frames[id.0].name.clone(),
+                        message: format!("cannot make '{}' its parent: that would close a loop", self.frames[p.0].name),
+                    });
+                }
+                a = self.frames[x.0].parent;
+            }
+        }
+        self.ensure_kinematics();
+        let world = self.state.world[id.0];
+        let parent_world = parent.map(|p| self.state.world[p.0]);
+        self.frames[id.0].parent = parent;
+        if keep_world {
+            self.state.rel[id.0] = match parent_world {
+                Some(pw) => pw.inv_mul(&world),
+                None => world,
+            };
+            self.sync_joint_from_rel(id.0);
+        } else if parent.is_none() {
+            self.state.rel[id.0] = world;
+        }
+        self.structure_changed();
+        Ok(())
+    }
+
+    /// Makes `b`'s link (the topmost ancestor of `b` below any joint... in RAI: the frame
+    /// `b` itself after `unLink`) a rigid child of `a`, keeping its world pose.
+    ///
+    /// # Errors
+    /// Unknown frames or a loop.
+    pub fn attach(&mut self, a: FrameId, b: FrameId) -> Result<()> {
+        self.set_parent(b, Some(a), true)?;
+        if let Some(j) = &self.frames[b.0].joint {
+            if j.dim() > 0 {
+                self.frames[b.0].joint = Some(Joint::new(JointType::Rigid));
+                self.state.q[b.0].clear();
+                self.structure_changed();
+            }
+        }
+        Ok(())
+    }
+
+    // ------------------------------------------------------------------ joints
+
+    /// Sets (or removes, with `None`) the joint of a frame. The coordinates start at the
+    /// joint's `q0` unless `keep_pose` asks to derive them from the current relative pose.
+    ///
+    /// # Errors
+    /// A joint on a root frame.
+    pub fn set_joint(&mut self, id: FrameId, joint: Option<Joint>, keep_pose: bool) -> Result<()> {
+        self.frame(id)?;
+        if let Some(j) = &joint {
+            if self.frames[id.0].parent.is_none() && j.dim() > 0 {
+                return Err(KinError::Invalid {
+                    frame: self.frames[id.0].name.clone(),
+                    message: "a joint needs a parent frame".into(),
+                });
+            }
+        }
+        let rel = self.state.rel[id.0];
+        self.state.q[id.0] = match &joint {
+            Some(j) if keep_pose => j.coordinates_from_pose(&rel, &j.q0),
+            Some(j) => j.q0.clone(),
+            None => Vec::new(),
+        };
+        self.frames[id.0].joint = joint;
+        self.update_joint_rel(id.0);
+        self.structure_changed();
+        Ok(())
+    }
+
+    /// Recomputes the relative pose of a joint frame from its coordinates (mimics copy).
+    pub(crate) fn update_joint_rel(&mut self, i: usize) {
+        let Some(j) = &self.frames[i].joint else { return };
+        if j.dim() == 0 {
+            return;
+        }
+        if let Some(src) = j.mimic {
+            if let Some(qs) = self.state.q.get(src.0) {
+                let qs = qs.clone();
+                let src_scale = self.frames.get(src.0).and_then(|f| f.joint.as_ref()).map_or(1.0, |s| s.scale);
+                let mut jj = j.clone();
+                jj.scale = j.scale * src_scale;
+                self.state.rel[i] = jj.transform(&qs);
+                self.state.q[i] = qs;
+            }
+        } else {
+            self.state.rel[i] = j.transform(&self.state.q[i]);
+        }
+        self.state.world_valid = false;
+    }
+
+    /// After the relative pose of a frame was set directly: re-derive its joint
+    /// coordinates (RAI keeps the pose as set until the next joint-state change).
+    pub(crate) fn sync_joint_from_rel(&mut self, i: usize) {
+        if let Some(j) = &self.frames[i].joint {
+            if j.dim() > 0 && j.mimic.is_none() {
+                self.state.q[i] = j.coordinates_from_pose(&self.state.rel[i], &self.state.q[i]);
+            }
+        }
+    }
+
+    fn update_mimics(&mut self) {
+        for i in 0..self.frames.len() {
+            if self.frames[i].joint.as_ref().is_some_and(|j| j.mimic.is_some()) {
+                self.update_joint_rel(i);
+            }
+        }
+    }
+
+    /// The joint dimension n.
+    #[must_use]
+    pub fn joint_dim(&self) -> usize {
+        self.layout.n
+    }
+
+    /// The joint vector q.
+    #[must_use]
+    pub fn joint_state(&self) -> Vec<f64> {
+        let mut q = Vec::with_capacity(self.layout.n);
+        for &i in &self.layout.active {
+            q.extend_from_slice(&self.state.q[i]);
+        }
+        q
+    }
+
+    /// Sets the joint vector q.
+    ///
+    /// # Errors
+    /// Wrong length, or a non-finite entry.
+    pub fn set_joint_state(&mut self, q: &[f64]) -> Result<()> {
+        check_vector("joint state", q, self.layout.n)?;
+        let mut k = 0;
+        for a in 0..self.layout.active.len() {
+            let i = self.layout.active[a];
+            let d = self.state.q[i].len();
+            self.state.q[i].copy_from_slice(&q[k..k + d]);
+            k += d;
+            self.update_joint_rel(i);
+        }
+        self.update_mimics();
+        self.state.world_valid = false;
+        Ok(())
+    }
+
+    /// Sets the coordinates of the listed joint frames (active or not), in list order.
+    ///
+    /// # Errors
+    /// A listed frame without a joint, or a wrong total length.
+    pub fn set_joint_state_of(&mut self, q: &[f64], joints: &[FrameId]) -> Result<()> {
+        let mut total = 0;
+        for &id in joints {
+            let f = self.frame(id)?;
+            match &f.joint {
+                Some(j) if j.dim() > 0 => total += j.dim(),
+                _ => {
+                    return Err(KinError::Invalid { frame: f.name.clone(), message: "is not a joint".into() });
+                }
+            }
+        }
+        check_vector("joint state", q, total)?;
+        let mut k = 0;
+        for &id in joints {
+            let i = match self.frames[id.0].joint.as_ref().and_then(|j| j.mimic) {
+                Some(src) => src.0,
+                None => id.0,
+            };
+            let d = self.state.q[i].len();
+            self.state.q[i].copy_from_slice(&q[k..k + d]);
+            k += d;
+            self.update_joint_rel(i);
+        }
+        self.update_mimics();
+        Ok(())
+    }
+
+    /// Joint names as RAI's `getJointNames`: active joints including mimics, multi-dof
+    /// joints expanded to `name:0`, `name:1`, ...
+    #[must_use]
+    pub fn joint_names(&self) -> Vec<String> {
+        let mut names = Vec::new();
+        for &i in &self.layout.active_with_mimics {
+            let f = &self.frames[i];
+            let d = f.joint.as_ref().map_or(0, Joint::dim);
+            if d == 1 {
+                names.push(f.name.clone());
+            } else {
+                names.extend((0..d).map(|k| format!("{}:{k}", f.name)));
+            }
+        }
+        names
+    }
+
+    /// Lower and upper limits of q (`lo = 0, hi = −1` where a joint has none).
+    #[must_use]
+    pub fn joint_limits(&self) -> (Vec<f64>, Vec<f64>) {
+        let mut lo = Vec::with_capacity(self.layout.n);
+        let mut hi = Vec::with_capacity(self.layout.n);
+        for &i in &self.layout.active {
+            if let Some(j) = &self.frames[i].joint {
+                for k in 0..j.dim() {
+                    let (l, h) = j.limit(k).unwrap_or((0.0, -1.0));
+                    lo.push(l);
+                    hi.push(h);
+                }
+            }
+        }
+        (lo, hi)
+    }
+
+    /// Redefines the active joints: exactly the listed ones, or with `not_those` all but
+    /// the listed ones.
+    ///
+    /// # Errors
+    /// A listed name that is not a frame.
+    pub fn select_joints(&mut self, names: &[String], not_those: bool) -> Result<()> {
+        let mut listed = vec![false; self.frames.len()];
+        for n in names {
+            listed[self.get(n)?.0] = true;
+        }
+        for (i, f) in self.frames.iter_mut().enumerate() {
+            if let Some(j) = &mut f.joint {
+                j.active = listed[i] != not_those;
+            }
+        }
+        self.structure_changed();
+        Ok(())
+    }
+
+    // ------------------------------------------------------------------ poses
+
+    /// Computes the world poses if anything changed since the last computation.
+    pub fn ensure_kinematics(&mut self) {
+        if self.state.world_valid {
+            return;
+        }
+        for &i in &self.layout.fk_order {
+            let w = match self.frames[i].parent {
+                Some(p) => self.state.world[p.0] * self.state.rel[i],
+                None => self.state.rel[i],
+            };
+            self.state.world[i] = w;
+        }
+        self.state.world_valid = true;
+    }
+
+    /// World pose of a frame.
+    ///
+    /// # Errors
+    /// An index out of range.
+    pub fn world(&mut self, id: FrameId) -> Result<Pose> {
+        self.frame(id)?;
+        self.ensure_kinematics();
+        Ok(self.state.world[id.0])
+    }
+
+    /// World pose from the cache. Requires [`Config::ensure_kinematics`] after the last
+    /// change; an index out of range gives the identity.
+    #[must_use]
+    pub fn world_cached(&self, id: FrameId) -> Pose {
+        debug_assert!(self.state.world_valid, "world poses read before ensure_kinematics");
+        self.state.world.get(id.0).copied().unwrap_or_else(Pose::identity)
+    }
+
+    /// All cached world poses (see [`Config::world_cached`]).
+    #[must_use]
+    pub fn world_poses_cached(&self) -> &[Pose] {
+        &self.state.world
+    }
+
+    /// Relative pose (identity for roots, as RAI reports it).
+    ///
+    /// # Errors
+    /// An index out of range.
+    pub fn rel(&self, id: FrameId) -> Result<Pose> {
+        let f = self.frame(id)?;
+        Ok(if f.parent.is_some() { self.state.rel[id.0] } else { Pose::identity() })
+    }
+
+    /// Sets the world pose; the relative pose is recomputed, descendants move along.
+    ///
+    /// # Errors
+    /// An index out of range.
+    pub fn set_world(&mut self, id: FrameId, pose: Pose) -> Result<()> {
+        self.frame(id)?;
+        let rel = match self.frames[id.0].parent {
+            Some(p) => {
+                self.ensure_kinematics();
+                self.state.world[p.0].inv_mul(&pose)
+            }
+            None => pose,
+        };
+        self.state.rel[id.0] = rel;
+        self.sync_joint_from_rel(id.0);
+        self.state.world_valid = false;
+        Ok(())
+    }
+
+    /// Sets the relative pose.
+    ///
+    /// # Errors
+    /// A root frame (RAI: "you cannot set relative position for a frame without parent").
+    pub fn set_rel(&mut self, id: FrameId, pose: Pose) -> Result<()> {
+        let f = self.frame(id)?;
+        if f.parent.is_none() {
+            return Err(KinError::Invalid {
+                frame: f.name.clone(),
+                message: "you cannot set a relative pose for a frame without parent".into(),
+            });
+        }
+        self.state.rel[id.0] = pose;
+        self.sync_joint_from_rel(id.0);
+        self.state.world_valid = false;
+        Ok(())
+    }
+
+    /// World poses of all frames as `N × 7` rows, quaternion sign canonical.
+    #[must_use]
+    pub fn frame_state(&mut self) -> Vec<[f64; 7]> {
+        self.ensure_kinematics();
+        self.state
+            .world
+            .iter()
+            .map(|p| {
+                let mut v = pose_to_7(p);
+                let q = canonical_sign([v[3], v[4], v[5], v[6]]);
+                v[3..].copy_from_slice(&q);
+                v
+            })
+            .collect()
+    }
+
+    /// Sets world poses (all frames, or the listed ones in that order); relative poses and
+    /// joint coordinates are re-derived.
+    ///
+    /// # Errors
+    /// Wrong number of rows or non-finite values.
+    pub fn set_frame_state(&mut self, poses: &[Pose], frames: &[FrameId]) -> Result<()> {
+        let targets: Vec<usize> =
+            if frames.is_empty() { (0..self.frames.len()).collect() } else { frames.iter().map(|f| f.0).collect() };
+        if poses.len() != targets.len() {
+            return Err(KinError::Shape {
+                what: "frame state".into(),
+                expected: format!("{} rows of 7", targets.len()),
+                given: poses.len(),
+            });
+        }
+        self.ensure_kinematics();
+        let mut world = self.state.world.clone();
+        for (k, &i) in targets.iter().enumerate() {
+            self.frame(FrameId(i))?;
+            world[i] = poses[k];
+        }
+        for i in 0..self.frames.len() {
+            self.state.rel[i] = match self.frames[i].parent {
+                Some(p) => world[p.0].inv_mul(&world[i]),
+                None => world[i],
+            };
+            self.sync_joint_from_rel(i);
+        }
+        self.state.world = world;
+        Ok(())
+    }
+
+    // ------------------------------------------------------------------ Jacobians
+
+    /// The joint frames whose motion moves frame `id`, with their first q column: the
+    /// frame itself and its ancestors that carry an active joint (or a mimic of one).
+    pub(crate) fn chain(&self, id: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
+        let mut cur = Some(id);
+        std::iter::from_fn(move || {
+            while let Some(i) = cur {
+                cur = self.frames.get(i).and_then(|f| f.parent).map(|p| p.0);
+                if let Some(col) = self.layout.q_index.get(i).copied().flatten() {
+                    return Some((i, col));
+                }
+            }
+            None
+        })
+    }
+
+    /// Adds `∂p/∂q` (3 × n, into `jp`) and optionally the angular Jacobian (into `jw`) of
+    /// a world point `p` rigidly attached to frame `id`. Requires
+    /// [`Config::ensure_kinematics`]. The matrices must be 3 × n and are *added to*.
+    pub fn jacobian_into(&self, id: FrameId, p: &Vector3<f64>, jp: Option<&mut DMatrix<f64>>, jw: Option<&mut DMatrix<f64>>) {
+        let mut jp = jp;
+        let mut jw = jw;
+        let mut twists = Vec::new();
+        for (i, col) in self.chain(id.0) {
+            let f = &self.frames[i];
+            let (Some(j), Some(parent)) = (&f.joint, f.parent) else { continue };
+            let parent_rot = self.state.world[parent.0].rotation;
+            let origin = self.state.world[i].translation.vector;
+            let mut jj_scale = 1.0;
+            let joint_for_twist;
+            let (jref, q) = if let Some(src) = j.mimic {
+                // A mimic moves with its source's coordinates: T_mimic(q) = T(s_m·s_src·q).
+                let src_scale = self.frames.get(src.0).and_then(|s| s.joint.as_ref()).map_or(1.0, |s| s.scale);
+                jj_scale = 1.0;
+                let mut jc = j.clone();
+                jc.scale = j.scale * src_scale;
+                joint_for_twist = jc;
+                (&joint_for_twist, &self.state.q[i])
+            } else {
+                (j, &self.state.q[i])
+            };
+            jref.local_twists(q, &mut twists);
+            for (k, (v, w)) in twists.iter().enumerate() {
+                let c = col + k;
+                let w_world = parent_rot * w * jj_scale;
+                if let Some(jp) = jp.as_deref_mut() {
+                    let dp = parent_rot * v * jj_scale + w_world.cross(&(p - origin));
+                    if c < jp.ncols() {
+                        for r in 0..3 {
+                            jp[(r, c)] += dp[r];
+                        }
+                    }
+                }
+                if let Some(jw) = jw.as_deref_mut() {
+                    if c < jw.ncols() {
+                        for r in 0..3 {
+                            jw[(r, c)] += w_world[r];
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// Position Jacobian (3 × n) of a world point attached to a frame.
+    pub fn jacobian_pos(&mut self, id: FrameId, p: &Vector3<f64>) -> DMatrix<f64> {
+        self.ensure_kinematics();
+        let mut jp = DMatrix::zeros(3, self.layout.n);
+        self.jacobian_into(id, p, Some(&mut jp), None);
+        jp
+    }
+
+    /// Angular Jacobian (3 × n) of a frame.
+    pub fn jacobian_ang(&mut self, id: FrameId) -> DMatrix<f64> {
+        self.ensure_kinematics();
+        let mut jw = DMatrix::zeros(3, self.layout.n);
+        self.jacobian_into(id, &Vector3::zeros(), None, Some(&mut jw));
+        jw
+    }
+
+    /// Joint coordinates of one frame's joint.
+    #[must_use]
+    pub fn frame_joint_state(&self, id: FrameId) -> Vec<f64> {
+        self.state.q.get(id.0).cloned().unwrap_or_default()
+    }
+
+    /// A short summary line as RAI's `report`.
+    #[must_use]
+    pub fn report(&self) -> String {
+        let shapes = self.frames.iter().filter(|f| f.shape.is_some()).count();
+        let inactive: usize = self.layout.inactive.iter().map(|&i| self.state.q[i].len()).sum();
+        format!(
+            "Configuration: q.N={} #frames={} #dofs={} #qInactive.N={} #shapes={} #proxies=0 #forces=0 #evals=0",
+            self.layout.n,
+            self.frames.len(),
+            self.layout.active.len(),
+            inactive,
+            shapes
+        )
+    }
+
+    /// The state (relative poses and coordinates).
+    #[must_use]
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+}
+
+/// Checks a vector's length and finiteness.
+///
+/// # Errors
+/// [`KinError::Shape`] or [`KinError::NotFinite`].
+pub fn check_vector(what: &str, v: &[f64], expected: usize) -> Result<()> {
+    if v.len() != expected {
+        return Err(KinError::Shape { what: what.into(), expected: expected.to_string(), given: v.len() });
+    }
+    if let Some((index, &value)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        return Err(KinError::NotFinite { what: what.into(), index, value });
+    }
+    Ok(())
+}

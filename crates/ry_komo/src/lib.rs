@@ -1,0 +1,1 @@
+//! `ry_komo`: KOMO path optimization (being written).

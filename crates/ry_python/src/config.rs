@@ -1,0 +1,350 @@
+//! `Config`: the Python face of `ry_kin::Config`. No algorithms here; each method checks
+//! its arguments, calls the core and converts the result.
+
+use crate::conv::{arr1, arr2, graph_to_dict, vec_f64, vec_n};
+use crate::errors::{guard, CoreError};
+use crate::frame::Frame;
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use ry_kin::transform::pose_from_7;
+use ry_kin::FrameId;
+use std::path::PathBuf;
+
+/// A configuration: a tree of frames with joints and shapes (RAI's `Config`).
+#[pyclass(module = "robotic_rs._native")]
+#[derive(Debug, Default)]
+pub struct Config {
+    pub(crate) inner: ry_kin::Config,
+}
+
+/// A frame given by name or as a `Frame` object.
+pub(crate) fn frame_id(c: &ry_kin::Config, obj: &Bound<'_, PyAny>) -> PyResult<FrameId> {
+    if let Ok(f) = obj.cast::<Frame>() {
+        let f = f.borrow();
+        return guard(|| Ok(c.by_uid(f.uid)?));
+    }
+    let name: String = obj.extract().map_err(|_| {
+        pyo3::exceptions::PyTypeError::new_err(format!("expected a frame name or Frame, given {}", crate::conv::type_name(obj)))
+    })?;
+    guard(|| Ok(c.get(&name)?))
+}
+
+pub(crate) fn frame_ids(c: &ry_kin::Config, obj: &Bound<'_, PyAny>) -> PyResult<Vec<FrameId>> {
+    if obj.is_none() {
+        return Ok(Vec::new());
+    }
+    if obj.extract::<String>().is_ok() {
+        return Ok(vec![frame_id(c, obj)?]);
+    }
+    obj.try_iter()?.map(|o| frame_id(c, &o?)).collect()
+}
+
+impl Config {
+    pub(crate) fn frame_obj(slf: &Bound<'_, Config>, id: FrameId) -> PyResult<Py<Frame>> {
+        let uid = guard(|| Ok(slf.borrow().inner.frame(id)?.uid))?;
+        Py::new(slf.py(), Frame { config: slf.clone().unbind(), uid })
+    }
+
+    fn print_warnings(&mut self) {
+        for w in self.inner.warnings.drain(..) {
+            eprintln!("-- robotic_rs warning: {w}");
+        }
+    }
+}
+
+#[pymethods]
+impl Config {
+    /// An empty configuration.
+    #[new]
+    fn new() -> Config {
+        Config::default()
+    }
+
+    /// Adds a frame (child of `parent` with identity relative pose; `args` is `.g`
+    /// attribute text). An existing name returns the existing frame.
+    #[pyo3(signature = (name, parent = "", args = ""))]
+    fn addFrame(slf: &Bound<'_, Config>, name: &str, parent: &str, args: &str) -> PyResult<Py<Frame>> {
+        let id = {
+            let mut c = slf.borrow_mut();
+            if let Some(id) = c.inner.find(name) {
+                eprintln!("-- robotic_rs warning: frame '{name}' already exists; returning it");
+                id
+            } else {
+                let parent_id = if parent.is_empty() {
+                    None
+                } else {
+                    match c.inner.find(parent) {
+                        Some(p) => Some(p),
+                        None => {
+                            return Err(crate::errors::FrameNotFoundError::new_err(format!(
+                                "addFrame('{name}'): parent frame '{parent}' doesn't exist"
+                            )))
+                        }
+                    }
+                };
+                let id = c.inner.add_frame(name, parent_id);
+                if !args.is_empty() {
+                    let r = guard(|| Ok(c.inner.set_frame_attributes_text(id, args)?));
+                    if let Err(e) = r {
+                        let _ = c.inner.delete_frame(id);
+                        return Err(e);
+                    }
+                }
+                id
+            }
+        };
+        Config::frame_obj(slf, id)
+    }
+
+    /// Loads a `.g` file; `namePrefix` is prepended to every frame name. Returns the first
+    /// added frame (None if the file has none).
+    #[pyo3(signature = (filename, namePrefix = None))]
+    fn addFile(slf: &Bound<'_, Config>, filename: PathBuf, namePrefix: Option<&str>) -> PyResult<Option<Py<Frame>>> {
+        let first = {
+            let mut c = slf.borrow_mut();
+            let r = guard(|| Ok(c.inner.add_file(&filename, namePrefix.unwrap_or(""))?));
+            c.print_warnings();
+            r?
+        };
+        first.map(|id| Config::frame_obj(slf, id)).transpose()
+    }
+
+    /// Appends a copy of another configuration, every name prefixed. Returns its first frame.
+    #[pyo3(signature = (config, prefix = "", tau = 1.0))]
+    fn addConfigurationCopy(slf: &Bound<'_, Config>, config: &Bound<'_, Config>, prefix: &str, tau: f64) -> PyResult<Option<Py<Frame>>> {
+        let _ = tau;
+        let graph = config.borrow().inner.to_graph();
+        let q_other = config.borrow().inner.clone();
+        let first = {
+            let mut c = slf.borrow_mut();
+            let before = c.inner.frame_count();
+            let r = guard(|| Ok(ry_kin::add_graph(&mut c.inner, &graph, prefix)?));
+            c.print_warnings();
+            let first = r?;
+            // Copy the exact relative poses (the written text is exact, this also keeps
+            // poses set directly on joint frames).
+            for i in 0..q_other.frame_count() {
+                if let Ok(p) = q_other.rel(FrameId(i)) {
+                    if q_other.frames()[i].parent.is_some() {
+                        let _ = c.inner.set_rel(FrameId(before + i), p);
+                    }
+                }
+            }
+            first
+        };
+        first.map(|id| Config::frame_obj(slf, id)).transpose()
+    }
+
+    /// Removes all frames.
+    fn clear(&mut self) {
+        self.inner.clear();
+    }
+
+    /// Deletes a frame (by name or Frame).
+    fn delFrame(&mut self, frame: &Bound<'_, PyAny>) -> PyResult<()> {
+        let id = frame_id(&self.inner, frame)?;
+        guard(|| Ok(self.inner.delete_frame(id)?))
+    }
+
+    /// Makes `frame2` a rigid child of `frame1`, keeping its world pose.
+    fn attach(&mut self, frame1: &Bound<'_, PyAny>, frame2: &Bound<'_, PyAny>) -> PyResult<()> {
+        let a = frame_id(&self.inner, frame1)?;
+        let b = frame_id(&self.inner, frame2)?;
+        guard(|| Ok(self.inner.attach(a, b)?))
+    }
+
+    /// The frame of this name (None with a warning if it does not exist).
+    #[pyo3(signature = (frameName, warnIfNotExist = true))]
+    fn getFrame(slf: &Bound<'_, Config>, frameName: &str, warnIfNotExist: bool) -> PyResult<Option<Py<Frame>>> {
+        let id = slf.borrow().inner.find(frameName);
+        match id {
+            Some(id) => Ok(Some(Config::frame_obj(slf, id)?)),
+            None => {
+                if warnIfNotExist {
+                    eprintln!("-- robotic_rs warning: frame '{frameName}' doesn't exist");
+                }
+                Ok(None)
+            }
+        }
+    }
+
+    /// The frame with this ID.
+    fn frame(slf: &Bound<'_, Config>, frameID: usize) -> PyResult<Py<Frame>> {
+        let n = slf.borrow().inner.frame_count();
+        if frameID >= n {
+            return Err(pyo3::exceptions::PyIndexError::new_err(format!("frame ID {frameID} out of range: the configuration has {n} frames")));
+        }
+        Config::frame_obj(slf, FrameId(frameID))
+    }
+
+    /// All frames in ID order.
+    fn getFrames(slf: &Bound<'_, Config>) -> PyResult<Vec<Py<Frame>>> {
+        let n = slf.borrow().inner.frame_count();
+        (0..n).map(|i| Config::frame_obj(slf, FrameId(i))).collect()
+    }
+
+    /// Frame names in ID order.
+    fn getFrameNames(&self) -> Vec<String> {
+        self.inner.frame_names()
+    }
+
+    /// Number of frames.
+    fn getFrameDimension(&self) -> usize {
+        self.inner.frame_count()
+    }
+
+    /// Length of the joint vector.
+    fn getJointDimension(&self) -> usize {
+        self.inner.joint_dim()
+    }
+
+    /// The joint vector q.
+    fn getJointState<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        arr1(py, &self.inner.joint_state())
+    }
+
+    /// Sets q (all active dofs), or only the listed joints.
+    #[pyo3(signature = (q, joints = None))]
+    fn setJointState(&mut self, q: &Bound<'_, PyAny>, joints: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
+        let joints = match joints {
+            Some(j) => frame_ids(&self.inner, j)?,
+            None => Vec::new(),
+        };
+        if joints.is_empty() {
+            let q = vec_n(q, "setJointState: q", self.inner.joint_dim())?;
+            guard(|| Ok(self.inner.set_joint_state(&q)?))
+        } else {
+            let q = vec_f64(q, "setJointState: q")?;
+            guard(|| Ok(self.inner.set_joint_state_of(&q, &joints)?))
+        }
+    }
+
+    /// Names of the active joints (incl. mimics; multi-dof expanded to `name:i`).
+    fn getJointNames(&self) -> Vec<String> {
+        self.inner.joint_names()
+    }
+
+    /// Frame IDs of the active joint frames (incl. mimics).
+    fn getJointIDs(&self) -> Vec<usize> {
+        self.inner.layout().active_with_mimics.clone()
+    }
+
+    /// Active joint frames (incl. mimics).
+    fn getJoints(slf: &Bound<'_, Config>) -> PyResult<Vec<Py<Frame>>> {
+        let ids = slf.borrow().inner.layout().active_with_mimics.clone();
+        ids.into_iter().map(|i| Config::frame_obj(slf, FrameId(i))).collect()
+    }
+
+    /// Limits as a 2 × n array: row 0 lower, row 1 upper ([0, −1] = none).
+    fn getJointLimits<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (mut lo, hi) = self.inner.joint_limits();
+        let n = lo.len();
+        lo.extend(hi);
+        arr2(py, 2, n, &lo)
+    }
+
+    /// Redefines the active joints (exactly these, or with `notThose` all others).
+    #[pyo3(signature = (jointNames, notThose = false))]
+    fn selectJoints(&mut self, jointNames: Vec<String>, notThose: bool) -> PyResult<()> {
+        guard(|| Ok(self.inner.select_joints(&jointNames, notThose)?))
+    }
+
+    /// World poses of all frames (N × 7, quaternion sign canonical).
+    fn getFrameState<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let x = self.inner.frame_state();
+        let flat: Vec<f64> = x.iter().flatten().copied().collect();
+        arr2(py, x.len(), 7, &flat)
+    }
+
+    /// Sets world poses (reshaped to ×7) of all frames or of the listed ones.
+    #[pyo3(signature = (X, frames = None))]
+    fn setFrameState(&mut self, X: &Bound<'_, PyAny>, frames: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
+        let ids = match frames {
+            Some(f) => frame_ids(&self.inner, f)?,
+            None => Vec::new(),
+        };
+        let v = vec_f64(X, "setFrameState: X")?;
+        let rows = if ids.is_empty() { self.inner.frame_count() } else { ids.len() };
+        if v.len() != rows * 7 {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "setFrameState: expected {rows} × 7 = {} numbers, given {}",
+                rows * 7,
+                v.len()
+            )));
+        }
+        ry_kin::check_vector("setFrameState: X", &v, v.len()).map_err(|e| PyErr::from(CoreError::from(e)))?;
+        let poses: Vec<_> = v.chunks_exact(7).map(|c| pose_from_7(&[c[0], c[1], c[2], c[3], c[4], c[5], c[6]])).collect();
+        guard(|| Ok(self.inner.set_frame_state(&poses, &ids)?))
+    }
+
+    /// `{ 'name(parent)': attributes }` of every frame, reflecting the current state.
+    fn asDict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        let g = self.inner.to_graph();
+        for n in &g.nodes {
+            let key = match n.parents.first() {
+                Some(p) => format!("{}({p})", n.key),
+                None => n.key.clone(),
+            };
+            if let ry_graph::Value::Graph(attrs) = &n.value {
+                d.set_item(key, graph_to_dict(py, attrs)?)?;
+            }
+        }
+        Ok(d)
+    }
+
+    /// The configuration as `.g` text; `addFile`/`addFrame` of it gives the same scene.
+    fn write(&self) -> String {
+        self.inner.write()
+    }
+
+    /// Writes the `.g` text to a file.
+    fn writeFile(&self, filename: PathBuf) -> PyResult<()> {
+        std::fs::write(&filename, self.inner.write())
+            .map_err(|e| crate::errors::RyError::new_err(format!("could not write '{}': {e}", filename.display())))
+    }
+
+    /// One summary line.
+    fn report(&self) -> String {
+        self.inner.report()
+    }
+
+    /// Frames without a parent.
+    fn getRoots(slf: &Bound<'_, Config>) -> PyResult<Vec<Py<Frame>>> {
+        let ids: Vec<usize> = slf.borrow().inner.frames().iter().enumerate().filter(|(_, f)| f.parent.is_none()).map(|(i, _)| i).collect();
+        ids.into_iter().map(|i| Config::frame_obj(slf, FrameId(i))).collect()
+    }
+
+    /// Frames that have a shape.
+    #[pyo3(signature = (shared_only_once = true))]
+    fn getShapes(slf: &Bound<'_, Config>, shared_only_once: bool) -> PyResult<Vec<Py<Frame>>> {
+        let _ = shared_only_once;
+        let ids: Vec<usize> = slf.borrow().inner.frames().iter().enumerate().filter(|(_, f)| f.shape.is_some()).map(|(i, _)| i).collect();
+        ids.into_iter().map(|i| Config::frame_obj(slf, FrameId(i))).collect()
+    }
+
+    fn __repr__(&self) -> String {
+        format!("<robotic_rs.Config with {} frames, {} dofs>", self.inner.frame_count(), self.inner.joint_dim())
+    }
+
+    /// The frame names (so that `list(C.getFrameNames())` and `len` style checks work).
+    fn __len__(&self) -> usize {
+        self.inner.frame_count()
+    }
+
+    /// Frames as a Python list of their names (helper used by the pure-Python layer).
+    fn _frame_names_list<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        PyList::new(py, self.inner.frame_names())
+    }
+
+    /// Raises a deliberate internal panic inside the guard (tests that no panic escapes).
+    fn _debug_panic(&self) -> PyResult<()> {
+        guard(|| -> Result<(), CoreError> {
+            let v: Vec<u8> = Vec::new();
+            #[expect(clippy::indexing_slicing, reason = "a deliberate panic to test the guard")]
+            let x = v[usize::from(v.is_empty())];
+            Err(CoreError::Runtime(format!("{x}")))
+        })
+    }
+}

@@ -1,0 +1,82 @@
+//! The exception tree of `robotic_rs` and the mapping of core errors onto it.
+//!
+//! `RyError` derives from `RuntimeError` because that is what the reference raises, so
+//! `except RuntimeError` keeps working. Shape and NaN errors are `ValueError`s (with
+//! expected versus given); a deleted frame handle is a `RyError`. Core errors pass through
+//! the local wrapper [`CoreError`] because the orphan rule forbids `From<KinError> for
+//! PyErr` here.
+
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+
+pyo3::create_exception!(robotic_rs, RyError, PyRuntimeError, "Base of every robotic_rs error (a RuntimeError, as the reference raises).");
+pyo3::create_exception!(robotic_rs, FrameNotFoundError, RyError, "A frame name that is not in the configuration.");
+pyo3::create_exception!(robotic_rs, ParseError, RyError, "A .g file or text that does not parse (message has file:line:column).");
+pyo3::create_exception!(robotic_rs, SolverError, RyError, "An optimization problem that cannot be solved as posed.");
+
+/// Any error of the core crates, on its way to Python.
+#[derive(Debug)]
+pub(crate) enum CoreError {
+    Kin(ry_kin::KinError),
+    Graph(ry_graph::GraphError),
+    Value(String),
+    Runtime(String),
+}
+
+impl From<ry_kin::KinError> for CoreError {
+    fn from(e: ry_kin::KinError) -> Self {
+        CoreError::Kin(e)
+    }
+}
+
+impl From<ry_graph::GraphError> for CoreError {
+    fn from(e: ry_graph::GraphError) -> Self {
+        CoreError::Graph(e)
+    }
+}
+
+impl From<CoreError> for PyErr {
+    fn from(e: CoreError) -> PyErr {
+        use ry_kin::KinError as K;
+        match e {
+            CoreError::Kin(K::FrameNotFound { name }) => FrameNotFoundError::new_err(format!("frame name '{name}' doesn't exist")),
+            CoreError::Kin(K::Graph(g)) | CoreError::Graph(g) => graph_err(&g),
+            CoreError::Kin(e @ (K::Shape { .. } | K::NotFinite { .. })) => PyValueError::new_err(e.to_string()),
+            CoreError::Kin(e) => RyError::new_err(e.to_string()),
+            CoreError::Value(m) => PyValueError::new_err(m),
+            CoreError::Runtime(m) => RyError::new_err(m),
+        }
+    }
+}
+
+fn graph_err(g: &ry_graph::GraphError) -> PyErr {
+    match g {
+        ry_graph::GraphError::Io { .. } => RyError::new_err(g.to_string()),
+        _ => ParseError::new_err(g.to_string()),
+    }
+}
+
+/// Runs core code so that neither an error nor a panic escapes as anything but a Python
+/// exception of this module: a panic (a bug of ours) becomes a `RyError` naming it.
+pub(crate) fn guard<T>(f: impl FnOnce() -> Result<T, CoreError>) -> PyResult<T> {
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)) {
+        Ok(r) => r.map_err(PyErr::from),
+        Err(payload) => {
+            let msg = payload
+                .downcast_ref::<&str>()
+                .map(|s| (*s).to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            Err(RyError::new_err(format!("internal error in robotic_rs (please report): {msg}")))
+        }
+    }
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("RyError", py.get_type::<RyError>())?;
+    m.add("FrameNotFoundError", py.get_type::<FrameNotFoundError>())?;
+    m.add("ParseError", py.get_type::<ParseError>())?;
+    m.add("SolverError", py.get_type::<SolverError>())?;
+    Ok(())
+}

@@ -1,0 +1,662 @@
+//! `Frame`: a handle to one frame of a `Config`. It holds the configuration and the
+//! frame's uid, so it stays valid when other frames are deleted, and raises when its own
+//! frame is gone. Every setter returns the frame so calls chain.
+
+use crate::config::{frame_id, Config};
+use crate::conv::{arr1, arr2, dict_to_graph, graph_to_dict, vec_f64, vec_finite, vec_n};
+use crate::errors::{guard, CoreError};
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use ry_kin::transform::{parse_transform, pose_to_7, quat_normalized, quat_to_4, Pose};
+use ry_kin::{FrameId, Joint, JointType, Shape, ShapeType};
+use nalgebra::{Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
+
+/// A frame of a configuration.
+#[pyclass(module = "robotic_rs._native")]
+#[derive(Debug)]
+pub struct Frame {
+    pub(crate) config: Py<Config>,
+    pub(crate) uid: u64,
+}
+
+type Slf<'py> = PyRef<'py, Frame>;
+
+impl Frame {
+    /// Runs `f` on the core configuration and this frame's current index.
+    fn with<T>(&self, py: Python<'_>, f: impl FnOnce(&mut ry_kin::Config, FrameId) -> Result<T, CoreError>) -> PyResult<T> {
+        let cfg = self.config.bind(py);
+        let mut c = cfg.try_borrow_mut().map_err(|e| crate::errors::RyError::new_err(e.to_string()))?;
+        let c = &mut c.inner;
+        guard(|| {
+            let id = c.by_uid(self.uid)?;
+            f(c, id)
+        })
+    }
+
+    fn other(&self, py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<FrameId> {
+        let cfg = self.config.bind(py);
+        let c = cfg.borrow();
+        frame_id(&c.inner, obj)
+    }
+
+    fn handle(&self, py: Python<'_>, id: FrameId) -> PyResult<Py<Frame>> {
+        Config::frame_obj(self.config.bind(py), id)
+    }
+}
+
+fn quat4(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<UnitQuaternion<f64>> {
+    let q = vec_n(obj, what, 4)?;
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    if n == 0.0 {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!("{what}: the zero quaternion is not a rotation")));
+    }
+    Ok(quat_normalized(q[0], q[1], q[2], q[3]))
+}
+
+fn pose7(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Pose> {
+    let v = vec_n(obj, what, 7)?;
+    if v[3..].iter().all(|x| *x == 0.0) {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!("{what}: the zero quaternion is not a rotation")));
+    }
+    Ok(ry_kin::transform::pose_from_7(&[v[0], v[1], v[2], v[3], v[4], v[5], v[6]]))
+}
+
+fn rot3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<UnitQuaternion<f64>> {
+    let v = vec_n(obj, what, 9)?;
+    let m = Matrix3::from_row_slice(&v);
+    let r = Rotation3::from_matrix_eps(&m, 1e-12, 100, Rotation3::identity());
+    Ok(UnitQuaternion::from_rotation_matrix(&r))
+}
+
+fn rot_rows(q: &UnitQuaternion<f64>) -> Vec<f64> {
+    let m = q.to_rotation_matrix();
+    let m = m.matrix();
+    (0..3).flat_map(|r| (0..3).map(move |c| m[(r, c)])).collect()
+}
+
+fn transform_rows(p: &Pose) -> Vec<f64> {
+    let m = p.to_homogeneous();
+    (0..4).flat_map(|r| (0..4).map(move |c| m[(r, c)])).collect()
+}
+
+#[pymethods]
+impl Frame {
+    /// The frame's name.
+    #[getter]
+    fn get_name(&self, py: Python<'_>) -> PyResult<String> {
+        self.with(py, |c, id| Ok(c.frame(id)?.name.clone()))
+    }
+
+    #[setter]
+    fn set_name(&self, py: Python<'_>, name: String) -> PyResult<()> {
+        self.with(py, |c, id| {
+            c.frame_mut(id)?.name = name;
+            c.structure_changed();
+            Ok(())
+        })
+    }
+
+    /// The frame's index in its configuration.
+    #[getter]
+    fn ID(&self, py: Python<'_>) -> PyResult<usize> {
+        self.with(py, |_, id| Ok(id.0))
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        self.with(py, |c, id| Ok(format!("<robotic_rs.Frame '{}' (ID {})>", c.frame(id)?.name, id.0)))
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.cast::<Frame>().is_ok_and(|o| {
+            let o = o.borrow();
+            o.uid == self.uid && o.config.is(&self.config)
+        })
+    }
+
+    fn __hash__(&self) -> u64 {
+        self.uid
+    }
+
+    // ------------------------------------------------------------- pose setters
+
+    /// Sets the world position.
+    fn setPosition<'py>(slf: Slf<'py>, position: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
+        let p = vec_n(position, "setPosition", 3)?;
+        slf.with(slf.py(), |c, id| {
+            let mut x = c.world(id)?;
+            x.translation = Translation3::new(p[0], p[1], p[2]);
+            Ok(c.set_world(id, x)?)
+        })?;
+        Ok(slf)
+    }
+
+    /// Sets the world orientation (w, x, y, z; normalized).
+    fn setQuaternion<'py>(slf: Slf<'py>, quaternion: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
+        let q = quat4(quaternion, "setQuaternion")?;
+        slf.with(slf.py(), |c, id| {
+            let mut x = c.world(id)?;
+            x.rotation = q;
+            Ok(c.set_world(id, x)?)
+        })?;
+        Ok(slf)
+    }
+
+    /// Sets the world pose [x y z qw qx qy qz].
+    fn setPose<'py>(slf: Slf<'py>, pose: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
+        let p = pose7(pose, "setPose")?;
+        slf.with(slf.py(), |c, id| Ok(c.set_world(id, p)?))?;
+        Ok(slf)
+    }
+
+    /// Sets the world rotation from a 3 × 3 matrix.
+    fn setRotationMatrix<'py>(slf: Slf<'py>, R: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
+        let q = rot3(R, "setRotationMatrix")?;
+        slf.with(slf.py(), |c, id| {
+            let mut x = c.world(id)?;
+            x.rotation = q;
+            Ok(c.set_world(id, x)?)
+        })?;
+        Ok(slf)
+    }
+
+    /// Sets the world pose from a transformation string (`"t(0 0 1) d(90 0 0 1)"`).
+    fn setPoseByText<'py>(slf: Slf<'py>, text: &str) -> PyResult<Slf<'py>> {
+        slf.with(slf.py(), |c, id| {
+            let p = parse_transform(text)?;
+            Ok(c.set_world(id, p)?)
+        })?;
+        Ok(slf)
+    }
+
+    /// Sets the position relative to the parent.
+    fn setRelativePosition<'py>(slf: Slf<'py>, position: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
+        let p = vec_n(position, "setRelativePosition", 3)?;
+        slf.with(slf.py(), |c, id| {
+            let mut q = c.rel(id)?;
+            q.translation = Translation3::new(p[0], p[1], p[2]);
+            Ok(c.set_rel(id, q)?)
+        })?;
+        Ok(slf)
+    }
+
+    /// Sets the orientation relative to the parent (normalized).
+    fn setRelativeQuaternion<'py>(slf: Slf<'py>, quaternion: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
+        let r = quat4(quaternion, "setRelativeQuaternion")?;
+        slf.with(slf.py(), |c, id| {
+            let mut q = c.rel(id)?;
+            q.rotation = r;
+            Ok(c.set_rel(id, q)?)
+        })?;
+        Ok(slf)
+    }
+
+    /// Sets the pose relative to the parent [x y z qw qx qy qz].
+    fn setRelativePose<'py>(slf: Slf<'py>, pose: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
+        let p = pose7(pose, "setRelativePose")?;
+        slf.with(slf.py(), |c, id| Ok(c.set_rel(id, p)?))?;
+        Ok(slf)
+    }
+
+    /// Sets the relative rotation from a 3 × 3 matrix.
+    fn setRelativeRotationMatrix<'py>(slf: Slf<'py>, R: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
+        let r = rot3(R, "setRelativeRotationMatrix")?;
+        slf.with(slf.py(), |c, id| {
+            let mut q = c.rel(id)?;
+            q.rotation = r;
+            Ok(c.set_rel(id, q)?)
+        })?;
+        Ok(slf)
+    }
+
+    /// Sets the relative pose from a transformation string.
+    fn setRelativePoseByText<'py>(slf: Slf<'py>, text: &str) -> PyResult<Slf<'py>> {
+        slf.with(slf.py(), |c, id| {
+            let p = parse_transform(text)?;
+            Ok(c.set_rel(id, p)?)
+        })?;
+        Ok(slf)
+    }
+
+    // ------------------------------------------------------------- pose getters
+
+    /// World position (or relative to another frame).
+    #[pyo3(signature = (relativeTo = None))]
+    fn getPosition<'py>(&self, py: Python<'py>, relativeTo: Option<&Bound<'_, PyAny>>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let rel = relativeTo.filter(|o| !o.is_none()).map(|o| self.other(py, o)).transpose()?;
+        let p = self.with(py, |c, id| {
+            let x = c.world(id)?;
+            Ok(match rel {
+                Some(r) => c.world(r)?.inv_mul(&x).translation.vector,
+                None => x.translation.vector,
+            })
+        })?;
+        Ok(arr1(py, p.as_slice()))
+    }
+
+    /// World orientation (w, x, y, z; sign as composed).
+    #[pyo3(signature = (relativeTo = None))]
+    fn getQuaternion<'py>(&self, py: Python<'py>, relativeTo: Option<&Bound<'_, PyAny>>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let rel = relativeTo.filter(|o| !o.is_none()).map(|o| self.other(py, o)).transpose()?;
+        let q = self.with(py, |c, id| {
+            let x = c.world(id)?;
+            Ok(match rel {
+                Some(r) => c.world(r)?.inv_mul(&x).rotation,
+                None => x.rotation,
+            })
+        })?;
+        Ok(arr1(py, &quat_to_4(&q)))
+    }
+
+    /// World pose [x y z qw qx qy qz].
+    #[pyo3(signature = (relativeTo = None))]
+    fn getPose<'py>(&self, py: Python<'py>, relativeTo: Option<&Bound<'_, PyAny>>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let rel = relativeTo.filter(|o| !o.is_none()).map(|o| self.other(py, o)).transpose()?;
+        let p = self.with(py, |c, id| {
+            let x = c.world(id)?;
+            Ok(match rel {
+                Some(r) => c.world(r)?.inv_mul(&x),
+                None => x,
+            })
+        })?;
+        Ok(arr1(py, &pose_to_7(&p)))
+    }
+
+    /// World rotation matrix (columns are the frame's axes).
+    fn getRotationMatrix<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let q = self.with(py, |c, id| Ok(c.world(id)?.rotation))?;
+        arr2(py, 3, 3, &rot_rows(&q))
+    }
+
+    /// World 4 × 4 homogeneous transform.
+    #[pyo3(signature = (relativeTo = None))]
+    fn getTransform<'py>(&self, py: Python<'py>, relativeTo: Option<&Bound<'_, PyAny>>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let rel = relativeTo.filter(|o| !o.is_none()).map(|o| self.other(py, o)).transpose()?;
+        let p = self.with(py, |c, id| {
+            let x = c.world(id)?;
+            Ok(match rel {
+                Some(r) => c.world(r)?.inv_mul(&x),
+                None => x,
+            })
+        })?;
+        arr2(py, 4, 4, &transform_rows(&p))
+    }
+
+    /// Position relative to the parent.
+    fn getRelativePosition<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let q = self.with(py, |c, id| Ok(c.rel(id)?))?;
+        Ok(arr1(py, q.translation.vector.as_slice()))
+    }
+
+    /// Orientation relative to the parent.
+    fn getRelativeQuaternion<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let q = self.with(py, |c, id| Ok(c.rel(id)?))?;
+        Ok(arr1(py, &quat_to_4(&q.rotation)))
+    }
+
+    /// Pose relative to the parent.
+    fn getRelativePose<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let q = self.with(py, |c, id| Ok(c.rel(id)?))?;
+        Ok(arr1(py, &pose_to_7(&q)))
+    }
+
+    /// Relative 4 × 4 transform.
+    fn getRelativeTransform<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let q = self.with(py, |c, id| Ok(c.rel(id)?))?;
+        arr2(py, 4, 4, &transform_rows(&q))
+    }
+
+    /// Relative rotation matrix.
+    fn getRelativeRotationMatrix<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let q = self.with(py, |c, id| Ok(c.rel(id)?))?;
+        arr2(py, 3, 3, &rot_rows(&q.rotation))
+    }
+
+    /// A point in frame coordinates to world coordinates.
+    fn trans_rel2world<'py>(&self, py: Python<'py>, point: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let p = vec_n(point, "trans_rel2world", 3)?;
+        let w = self.with(py, |c, id| Ok(c.world(id)? * nalgebra::Point3::new(p[0], p[1], p[2])))?;
+        Ok(arr1(py, w.coords.as_slice()))
+    }
+
+    /// Position Jacobian (3 × n) of the frame origin or of a world point fixed to it.
+    #[pyo3(signature = (world_pos = None))]
+    fn get_Jacobian_pos<'py>(&self, py: Python<'py>, world_pos: Option<&Bound<'_, PyAny>>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let point = world_pos.map(|w| vec_f64(w, "world_pos")).transpose()?.filter(|v| !v.is_empty());
+        if let Some(p) = &point {
+            ry_kin::check_vector("world_pos", p, 3).map_err(|e| PyErr::from(CoreError::from(e)))?;
+        }
+        let j = self.with(py, |c, id| {
+            let p = match &point {
+                Some(p) => Vector3::new(p[0], p[1], p[2]),
+                None => c.world(id)?.translation.vector,
+            };
+            Ok(c.jacobian_pos(id, &p))
+        })?;
+        let data: Vec<f64> = (0..3).flat_map(|r| (0..j.ncols()).map(move |k| (r, k))).map(|(r, k)| j[(r, k)]).collect();
+        arr2(py, 3, j.ncols(), &data)
+    }
+
+    /// Angular Jacobian (3 × n).
+    fn get_Jacobian_angular<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let j = self.with(py, |c, id| Ok(c.jacobian_ang(id)))?;
+        let data: Vec<f64> = (0..3).flat_map(|r| (0..j.ncols()).map(move |k| (r, k))).map(|(r, k)| j[(r, k)]).collect();
+        arr2(py, 3, j.ncols(), &data)
+    }
+
+    // ------------------------------------------------------------- shape
+
+    /// Attaches a shape of this type and size.
+    #[pyo3(signature = (type_, size))]
+    fn setShape<'py>(slf: Slf<'py>, type_: i32, size: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
+        let size = vec_finite(size, "setShape: size")?;
+        slf.with(slf.py(), |c, id| {
+            let kind = ShapeType::from_rai_value(type_).ok_or_else(|| CoreError::Value(format!("setShape: unknown shape type {type_}")))?;
+            let name = c.frame(id)?.name.clone();
+            kind.check_size(&size).map_err(|m| CoreError::Value(format!("frame '{name}': {m}")))?;
+            let f = c.frame_mut(id)?;
+            match &mut f.shape {
+                Some(s) => {
+                    s.kind = kind;
+                    s.size = size;
+                }
+                None => f.shape = Some(Shape::new(kind, size)),
+            }
+            Ok(())
+        })?;
+        Ok(slf)
+    }
+
+    /// The shape type (`ST.none` without a shape).
+    fn getShapeType(&self, py: Python<'_>) -> PyResult<i32> {
+        self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().map_or(-1, |s| s.kind.rai_value())))
+    }
+
+    /// The shape's size.
+    fn getSize<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let s = self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().map(|s| s.size.clone()).unwrap_or_default()))?;
+        Ok(arr1(py, &s))
+    }
+
+    /// Sets the color: 1 to 4 values in [0, 1].
+    fn setColor<'py>(slf: Slf<'py>, color: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
+        let col = vec_finite(color, "setColor")?;
+        if !(1..=4).contains(&col.len()) {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!("setColor: expected 1 to 4 values, given {}", col.len())));
+        }
+        slf.with(slf.py(), |c, id| {
+            let f = c.frame_mut(id)?;
+            f.shape.get_or_insert_with(|| Shape::new(ShapeType::Marker, Vec::new())).color = Some(col);
+            Ok(())
+        })?;
+        Ok(slf)
+    }
+
+    /// The color as given (empty without one).
+    fn getColor<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let s = self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().and_then(|s| s.color.clone()).unwrap_or_default()))?;
+        Ok(arr1(py, &s))
+    }
+
+    /// Sets the collision flag (0 off, > 0 on, −k: not with the k nearest ancestor links).
+    fn setContact<'py>(slf: Slf<'py>, cont: i32) -> PyResult<Slf<'py>> {
+        slf.with(slf.py(), |c, id| {
+            let f = c.frame_mut(id)?;
+            let name = f.name.clone();
+            match &mut f.shape {
+                Some(s) if s.kind == ShapeType::Marker && cont != 0 => Err(CoreError::Runtime(format!("frame '{name}': a marker cannot be collidable (setContact({cont}))"))),
+                Some(s) => {
+                    s.contact = cont;
+                    Ok(())
+                }
+                None => Err(CoreError::Runtime(format!("frame '{name}': setContact needs a shape (call setShape first)"))),
+            }
+        })?;
+        Ok(slf)
+    }
+
+    /// The collision flag.
+    fn getContact(&self, py: Python<'_>) -> PyResult<i32> {
+        self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().map_or(0, |s| s.contact)))
+    }
+
+    /// Sets the mass (and optionally the 3 × 3 inertia matrix).
+    #[pyo3(signature = (mass, inertiaMatrix = None))]
+    fn setMass<'py>(slf: Slf<'py>, mass: f64, inertiaMatrix: Option<&Bound<'_, PyAny>>) -> PyResult<Slf<'py>> {
+        if !mass.is_finite() {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!("setMass: mass must be finite, given {mass}")));
+        }
+        let tensor = inertiaMatrix.map(|m| vec_finite(m, "setMass: inertiaMatrix")).transpose()?.filter(|v| !v.is_empty());
+        if let Some(t) = &tensor {
+            if t.len() != 9 {
+                return Err(pyo3::exceptions::PyValueError::new_err(format!("setMass: inertiaMatrix must be 3 × 3 = 9 values, given {}", t.len())));
+            }
+        }
+        slf.with(slf.py(), |c, id| {
+            let f = c.frame_mut(id)?;
+            let mut inertia = ry_kin::Inertia::default_for(mass, f.shape.as_ref());
+            if let Some(t) = tensor {
+                inertia.tensor = [[t[0], t[1], t[2]], [t[3], t[4], t[5]], [t[6], t[7], t[8]]];
+            }
+            f.inertia = Some(inertia);
+            Ok(())
+        })?;
+        Ok(slf)
+    }
+
+    /// The mass (0 without inertia).
+    fn getMass(&self, py: Python<'_>) -> PyResult<f64> {
+        self.with(py, |c, id| Ok(c.frame(id)?.inertia.as_ref().map_or(0.0, |m| m.mass)))
+    }
+
+    /// (mass, com, 3 × 3 inertia tensor).
+    fn getInertia<'py>(&self, py: Python<'py>) -> PyResult<(f64, Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+        let m = self.with(py, |c, id| Ok(c.frame(id)?.inertia.clone()))?;
+        let m = m.unwrap_or(ry_kin::Inertia { mass: 0.0, com: [0.0; 3], tensor: [[0.0; 3]; 3] });
+        let t: Vec<f64> = m.tensor.iter().flatten().copied().collect();
+        Ok((m.mass, arr1(py, &m.com), arr2(py, 3, 3, &t)?))
+    }
+
+    /// Mesh vertices (V × 3) of a mesh-backed shape.
+    fn getMeshPoints<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let v = self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().and_then(|s| s.mesh.as_ref().map(|m| m.vertices.clone())).unwrap_or_default()))?;
+        let flat: Vec<f64> = v.iter().flatten().copied().collect();
+        arr2(py, v.len(), 3, &flat)
+    }
+
+    /// Mesh triangles (T × 3 vertex indices).
+    fn getMeshTriangles<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, numpy::PyArray2<u32>>> {
+        let t = self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().and_then(|s| s.mesh.as_ref().map(|m| m.triangles.clone())).unwrap_or_default()))?;
+        let flat: Vec<u32> = t.iter().flatten().copied().collect();
+        numpy::PyArray1::from_vec(py, flat).reshape([t.len(), 3])
+    }
+
+    /// Sets a mesh shape from vertices (V × 3) and triangles (T × 3).
+    #[pyo3(signature = (vertices, triangles = None, colors = None, cvxParts = None))]
+    fn setMesh<'py>(slf: Slf<'py>, vertices: &Bound<'_, PyAny>, triangles: Option<&Bound<'_, PyAny>>, colors: Option<&Bound<'_, PyAny>>, cvxParts: Option<&Bound<'_, PyAny>>) -> PyResult<Slf<'py>> {
+        let _ = (colors, cvxParts);
+        let v = vec_finite(vertices, "setMesh: vertices")?;
+        if v.len() % 3 != 0 {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!("setMesh: vertices must be V × 3, given {} numbers", v.len())));
+        }
+        let nv = v.len() / 3;
+        let t = triangles.map(|t| vec_f64(t, "setMesh: triangles")).transpose()?.unwrap_or_default();
+        if t.len() % 3 != 0 || t.iter().any(|&i| i < 0.0 || i.fract() != 0.0 || i as usize >= nv) {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!("setMesh: triangles must be T × 3 indices below {nv}")));
+        }
+        let mesh = ry_kin::MeshData {
+            vertices: v.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect(),
+            triangles: t.chunks_exact(3).map(|p| [p[0] as u32, p[1] as u32, p[2] as u32]).collect(),
+            colors: None,
+        };
+        slf.with(slf.py(), |c, id| {
+            let f = c.frame_mut(id)?;
+            let s = f.shape.get_or_insert_with(|| Shape::new(ShapeType::Mesh, Vec::new()));
+            if !matches!(s.kind, ShapeType::SsCvx) {
+                s.kind = if mesh.triangles.is_empty() { ShapeType::PointCloud } else { ShapeType::Mesh };
+            }
+            s.mesh = Some(std::sync::Arc::new(mesh));
+            s.mesh_file = None;
+            Ok(())
+        })?;
+        Ok(slf)
+    }
+
+    /// Sets a point-cloud shape.
+    #[pyo3(signature = (points, colors = None, normals = None))]
+    fn setPointCloud<'py>(slf: Slf<'py>, py: Python<'py>, points: &Bound<'_, PyAny>, colors: Option<&Bound<'_, PyAny>>, normals: Option<&Bound<'_, PyAny>>) -> PyResult<Slf<'py>> {
+        let _ = (colors, normals, py);
+        let slf = Frame::setMesh(slf, points, None, None, None)?;
+        Ok(slf)
+    }
+
+    /// Loads a mesh file as the shape.
+    #[pyo3(signature = (filename, scale = 1.0))]
+    fn setMeshFile<'py>(slf: Slf<'py>, filename: std::path::PathBuf, scale: f64) -> PyResult<Slf<'py>> {
+        slf.with(slf.py(), |c, id| {
+            let mesh = ry_kin::mesh::load_mesh(&filename, [scale; 3]).map_err(CoreError::Runtime)?;
+            let f = c.frame_mut(id)?;
+            let s = f.shape.get_or_insert_with(|| Shape::new(ShapeType::Mesh, Vec::new()));
+            s.kind = ShapeType::Mesh;
+            s.mesh = Some(std::sync::Arc::new(mesh));
+            s.mesh_file = Some((filename, [scale; 3]));
+            Ok(())
+        })?;
+        Ok(slf)
+    }
+
+    // ------------------------------------------------------------- joint
+
+    /// Makes this a joint frame.
+    #[pyo3(signature = (jointType, limits = None, axis = None, scale = 1.0, mimic = None))]
+    fn setJoint<'py>(slf: Slf<'py>, jointType: i32, limits: Option<&Bound<'_, PyAny>>, axis: Option<&Bound<'_, PyAny>>, scale: f64, mimic: Option<&Bound<'_, PyAny>>) -> PyResult<Slf<'py>> {
+        let limits = limits.map(|l| vec_finite(l, "setJoint: limits")).transpose()?.unwrap_or_default();
+        let axis = axis.map(|a| vec_finite(a, "setJoint: axis")).transpose()?.filter(|a| !a.is_empty());
+        let mimic = mimic.filter(|m| !m.is_none()).map(|m| slf.other(slf.py(), m)).transpose()?;
+        slf.with(slf.py(), |c, id| {
+            let kind = JointType::from_rai_value(jointType).ok_or_else(|| CoreError::Value(format!("setJoint: unknown joint type {jointType}")))?;
+            let mut j = Joint::new(kind);
+            j.scale = scale;
+            let d = j.dim();
+            if !limits.is_empty() {
+                if limits.len() < 2 * d {
+                    return Err(CoreError::Value(format!("setJoint: limits need {} numbers [lo.., hi..], given {}", 2 * d, limits.len())));
+                }
+                j.limits = limits;
+            }
+            if let Some(a) = axis {
+                if a.len() != 3 || a.iter().all(|v| *v == 0.0) {
+                    return Err(CoreError::Value("setJoint: axis must be a non-zero 3-vector".into()));
+                }
+                j.axis = Vector3::new(a[0], a[1], a[2]).normalize();
+            }
+            if jointType == 0 {
+                return Ok(c.set_joint(id, None, false)?);
+            }
+            j.mimic = mimic;
+            Ok(c.set_joint(id, Some(j), true)?)
+        })?;
+        Ok(slf)
+    }
+
+    /// The joint type (`JT.none` without a joint).
+    fn getJointType(&self, py: Python<'_>) -> PyResult<i32> {
+        self.with(py, |c, id| Ok(c.frame(id)?.joint.as_ref().map_or(0, |j| j.kind.rai_value())))
+    }
+
+    /// This joint's coordinates.
+    fn getJointState<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let q = self.with(py, |c, id| Ok(c.frame_joint_state(id)))?;
+        Ok(arr1(py, &q))
+    }
+
+    /// Sets this joint's coordinates.
+    fn setJointState<'py>(slf: Slf<'py>, q: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
+        let q = vec_finite(q, "Frame.setJointState")?;
+        slf.with(slf.py(), |c, id| Ok(c.set_joint_state_of(&q, &[id])?))?;
+        Ok(slf)
+    }
+
+    /// Index of this joint's first coordinate in q (or in the inactive vector).
+    fn getJointQIndex(&self, py: Python<'_>) -> PyResult<Option<usize>> {
+        self.with(py, |c, id| Ok(c.layout().q_index.get(id.0).copied().flatten().or_else(|| c.layout().inactive_index.get(id.0).copied().flatten())))
+    }
+
+    // ------------------------------------------------------------- tree
+
+    /// Re-parents the frame (keeping its relative pose, or its world pose with the flag).
+    #[pyo3(signature = (parent, keepAbsolutePose_and_adaptRelativePose = false, checkForLoop = false))]
+    fn setParent<'py>(slf: Slf<'py>, parent: &Bound<'_, PyAny>, keepAbsolutePose_and_adaptRelativePose: bool, checkForLoop: bool) -> PyResult<Slf<'py>> {
+        let _ = checkForLoop;
+        let p = slf.other(slf.py(), parent)?;
+        slf.with(slf.py(), |c, id| Ok(c.set_parent(id, Some(p), keepAbsolutePose_and_adaptRelativePose)?))?;
+        Ok(slf)
+    }
+
+    /// Makes the frame a root, keeping its world pose.
+    fn unLink<'py>(slf: Slf<'py>) -> PyResult<Slf<'py>> {
+        slf.with(slf.py(), |c, id| Ok(c.set_parent(id, None, true)?))?;
+        Ok(slf)
+    }
+
+    /// The parent frame (None for a root).
+    fn getParent(&self, py: Python<'_>) -> PyResult<Option<Py<Frame>>> {
+        let p = self.with(py, |c, id| Ok(c.frame(id)?.parent))?;
+        p.map(|p| self.handle(py, p)).transpose()
+    }
+
+    /// The children, in ID order.
+    fn getChildren(&self, py: Python<'_>) -> PyResult<Vec<Py<Frame>>> {
+        let ch = self.with(py, |c, id| Ok(c.layout().children.get(id.0).cloned().unwrap_or_default()))?;
+        ch.into_iter().map(|i| self.handle(py, FrameId(i))).collect()
+    }
+
+    /// This frame and all frames below it.
+    fn getSubtree(&self, py: Python<'_>) -> PyResult<Vec<Py<Frame>>> {
+        let ids = self.with(py, |c, id| {
+            let mut out = vec![id.0];
+            let mut k = 0;
+            while let Some(&i) = out.get(k) {
+                out.extend(c.layout().children.get(i).cloned().unwrap_or_default());
+                k += 1;
+            }
+            Ok(out)
+        })?;
+        ids.into_iter().map(|i| self.handle(py, FrameId(i))).collect()
+    }
+
+    // ------------------------------------------------------------- attributes
+
+    /// Adds or overwrites attributes (interpreted ones such as `shape`, `Q` take effect).
+    fn setAttributes<'py>(slf: Slf<'py>, dict: &Bound<'_, PyDict>) -> PyResult<Slf<'py>> {
+        let g = dict_to_graph(dict)?;
+        slf.with(slf.py(), |c, id| Ok(c.set_frame_attributes(id, &g)?))?;
+        Ok(slf)
+    }
+
+    /// Adds one attribute.
+    fn addAttributes<'py>(slf: Slf<'py>, dict: &Bound<'_, PyDict>) -> PyResult<Slf<'py>> {
+        Frame::setAttributes(slf, dict)
+    }
+
+    /// The attributes as read or set.
+    fn getAttributes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let g = self.with(py, |c, id| Ok(c.frame(id)?.attributes.clone()))?;
+        graph_to_dict(py, &g)
+    }
+
+    /// All attributes including derived ones (pose, joint, q, shape), as `write()` emits.
+    fn asDict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let g = self.with(py, |c, id| Ok(c.frame_graph(id.0)))?;
+        graph_to_dict(py, &g)
+    }
+
+    /// The frame's `.g` line.
+    fn write(&self, py: Python<'_>) -> PyResult<String> {
+        self.with(py, |c, id| {
+            let g = c.to_graph();
+            let node = g.nodes.into_iter().nth(id.0).ok_or_else(|| CoreError::Runtime("frame vanished".into()))?;
+            Ok(ry_graph::write_graph(&ry_graph::Graph { nodes: vec![node], warnings: Vec::new() }))
+        })
+    }
+}

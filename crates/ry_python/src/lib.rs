@@ -1,0 +1,23 @@
+//! `robotic_rs._native`: the PyO3 binding of robotic-rs.
+//!
+//! A thin layer: argument checks and conversions (`conv`), the exception tree (`errors`),
+//! one module per Python class (`config`, `frame`). Algorithms live in the core crates.
+
+#![allow(non_snake_case, reason = "Python names are robotic's camelCase exactly")]
+
+mod config;
+mod conv;
+mod errors;
+mod frame;
+
+use pyo3::prelude::*;
+
+/// The native module.
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<config::Config>()?;
+    m.add_class::<frame::Frame>()?;
+    errors::register(m)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}
