@@ -17,7 +17,8 @@ import os as _os
 
 from . import _native
 from ._enums import FS, JT, OT, ST, ArgWord, ControlMode, OptMethod, SimulationEngine, _left, _right
-from ._native import Config, FrameNotFoundError, ParseError, RyError, SolverError
+from ._config import Config
+from ._native import FrameNotFoundError, ParseError, RyError, SolverError
 
 Frame = _native.Frame
 

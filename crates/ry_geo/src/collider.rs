@@ -42,7 +42,7 @@ impl Hull {
     fn new(points: &[Point3<f64>]) -> Self {
         let distinct = distinct_points(points);
         let (points, triangles) = match hull_of(&distinct) {
-            Some(hull) => hull,
+            Some(hull) => (hull.vertices, hull.triangles),
             None => (distinct, Vec::new()),
         };
         let mut extremes = [0u32; 6];

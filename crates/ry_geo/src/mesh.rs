@@ -115,10 +115,7 @@ impl Mesh {
     #[must_use]
     pub fn convex_hull(&self) -> Self {
         let distinct = distinct_points(&self.vertices);
-        match hull_of(&distinct) {
-            Some((vertices, triangles)) => Self { vertices, triangles, colors: None },
-            None => Self { vertices: distinct, triangles: Vec::new(), colors: None },
-        }
+        hull_of(&distinct).unwrap_or(Self { vertices: distinct, triangles: Vec::new(), colors: None })
     }
 }
 
@@ -138,7 +135,7 @@ pub(crate) fn distinct_points(points: &[Point3<f64>]) -> Vec<Point3<f64>> {
 
 /// Parry's convex hull with its failure modes (errors, and panics on degenerate input inside
 /// the third-party code) turned into `None`; a hull with no triangles is also `None`.
-pub(crate) fn hull_of(points: &[Point3<f64>]) -> Option<(Vec<Point3<f64>>, Vec<[u32; 3]>)> {
+pub(crate) fn hull_of(points: &[Point3<f64>]) -> Option<Mesh> {
     if points.len() < 4 {
         return None;
     }
@@ -147,7 +144,7 @@ pub(crate) fn hull_of(points: &[Point3<f64>]) -> Option<(Vec<Point3<f64>>, Vec<[
         Ok(Ok((vertices, triangles))) if !triangles.is_empty() && !vertices.is_empty() => {
             let n = vertices.len();
             let in_range = triangles.iter().all(|t| t.iter().all(|&i| (i as usize) < n));
-            in_range.then_some((vertices, triangles))
+            in_range.then_some(Mesh { vertices, triangles, colors: None })
         }
         _ => None,
     }

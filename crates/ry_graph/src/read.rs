@@ -12,6 +12,10 @@
 //! | `ChDir: <dir>` | file tokens of the rest of the file resolve against `dir` |
 //! | `Quit` | dropped; reading continues (as in RAI 0.4.2) |
 //!
+//! An included file reads into the same node list as its includer: its `Delete`s and its
+//! `Edit`s (applied when the included file ends) act on every node read so far, also those
+//! of the including files (`pr2.g` includes files that edit its nodes).
+//!
 //! `Prefix` applies to the keys of nodes written in the current file (tag-style `Edit` keys
 //! included), never to names written in parent lists. An `Include` under a prefix prefixes
 //! every node the include produced (after the included file's own parents and edits are
@@ -44,8 +48,8 @@ const MAX_INCLUDE_DEPTH: usize = 64;
 pub fn read_file(path: &Path) -> Result<Graph, GraphError> {
     let text = read_text(path, None)?;
     let mut reader = Reader::default();
-    let nodes = reader.read_text(&text, Some(path), 0)?;
-    Ok(reader.finish(nodes))
+    reader.read_text(&text, Some(path), 0)?;
+    Ok(reader.finish())
 }
 
 /// Like [`read_file`] for text in memory. `file` names where the text came from: it is
@@ -68,8 +72,8 @@ pub fn read_file(path: &Path) -> Result<Graph, GraphError> {
 /// ```
 pub fn read_str(text: &str, file: Option<&Path>) -> Result<Graph, GraphError> {
     let mut reader = Reader::default();
-    let nodes = reader.read_text(text, file, 0)?;
-    Ok(reader.finish(nodes))
+    reader.read_text(text, file, 0)?;
+    Ok(reader.finish())
 }
 
 fn read_text(path: &Path, included_from: Option<&Location>) -> Result<String, GraphError> {
@@ -176,6 +180,8 @@ struct Edit {
 
 #[derive(Default)]
 struct Reader {
+    /// Every node read so far, by all files of the read.
+    nodes: Vec<Node>,
     warnings: Vec<String>,
 }
 
@@ -184,13 +190,14 @@ impl Reader {
         self.warnings.push(format!("{location}: {message}"));
     }
 
-    /// Parses one file's text (at include depth `depth`) and processes its directives.
+    /// Parses one file's text (at include depth `depth`), processes its directives and
+    /// appends its nodes to `self.nodes`.
     fn read_text(
         &mut self,
         text: &str,
         file: Option<&Path>,
         depth: usize,
-    ) -> Result<Vec<Node>, GraphError> {
+    ) -> Result<(), GraphError> {
         let raw = if is_yaml(file) {
             crate::yaml::parse_yaml(text, file)?
         } else {
@@ -200,8 +207,8 @@ impl Reader {
         self.process(raw.nodes, depth)
     }
 
-    fn process(&mut self, nodes: Vec<Node>, depth: usize) -> Result<Vec<Node>, GraphError> {
-        let mut out: Vec<Node> = Vec::with_capacity(nodes.len());
+    fn process(&mut self, nodes: Vec<Node>, depth: usize) -> Result<(), GraphError> {
+        self.nodes.reserve(nodes.len());
         let mut prefix: Option<String> = None;
         let mut chdir: Option<PathBuf> = None;
         let mut tagged_edits = Vec::new();
@@ -212,11 +219,11 @@ impl Reader {
             }
             match classify(&node)? {
                 Directive::Include => {
-                    let mut included = self.include(&node, depth)?;
+                    let first = self.nodes.len();
+                    self.include(&node, depth)?;
                     if let Some(prefix) = prefix.take() {
-                        prefix_included(&mut included, &prefix);
+                        prefix_included(self.nodes.get_mut(first..).unwrap_or_default(), &prefix);
                     }
-                    out.extend(included);
                 }
                 Directive::Prefix => {
                     prefix = match &node.value {
@@ -234,9 +241,9 @@ impl Reader {
                     };
                 }
                 Directive::Delete(name) => {
-                    let before = out.len();
-                    out.retain(|n| n.key != name);
-                    if out.len() == before {
+                    let before = self.nodes.len();
+                    self.nodes.retain(|n| n.key != name);
+                    if self.nodes.len() == before {
                         self.warn(
                             &node.location,
                             &format!("Delete '{name}' matched no node read so far"),
@@ -244,7 +251,7 @@ impl Reader {
                     }
                 }
                 Directive::DeleteBranch(name) => {
-                    if delete_branch(&mut out, &name) == 0 {
+                    if delete_branch(&mut self.nodes, &name) == 0 {
                         self.warn(
                             &node.location,
                             &format!("DeleteBranch '{name}' matched no node read so far"),
@@ -313,17 +320,17 @@ impl Reader {
                     if let Some(p) = &prefix {
                         node.key.insert_str(0, p);
                     }
-                    out.push(node);
+                    self.nodes.push(node);
                 }
             }
         }
         for edit in tagged_edits.iter().chain(&parented_edits) {
-            self.apply_edit(&mut out, edit);
+            self.apply_edit(edit);
         }
-        Ok(out)
+        Ok(())
     }
 
-    fn include(&mut self, node: &Node, depth: usize) -> Result<Vec<Node>, GraphError> {
+    fn include(&mut self, node: &Node, depth: usize) -> Result<(), GraphError> {
         let path = match &node.value {
             Value::File(token) => &token.resolved,
             Value::String(s) => {
@@ -349,9 +356,10 @@ impl Reader {
         self.read_text(&text, Some(path), depth + 1)
     }
 
-    fn apply_edit(&mut self, nodes: &mut [Node], edit: &Edit) {
+    fn apply_edit(&mut self, edit: &Edit) {
         let mut matched = false;
-        for node in nodes.iter_mut().filter(|n| n.key == edit.target) {
+        let mut warnings = Vec::new();
+        for node in self.nodes.iter_mut().filter(|n| n.key == edit.target) {
             matched = true;
             if !edit.parents.is_empty() {
                 node.parents.clone_from(&edit.parents);
@@ -365,8 +373,11 @@ impl Reader {
                     node.location,
                     node.value.type_name()
                 );
-                self.warn(&edit.location, &message);
+                warnings.push(message);
             }
+        }
+        for message in warnings {
+            self.warn(&edit.location, &message);
         }
         if !matched {
             self.warn(
@@ -377,10 +388,10 @@ impl Reader {
     }
 
     /// The top-level graph of a read: reports parents that name no node.
-    fn finish(mut self, nodes: Vec<Node>) -> Graph {
-        let keys: HashSet<&str> = nodes.iter().map(|n| n.key.as_str()).collect();
+    fn finish(mut self) -> Graph {
+        let keys: HashSet<&str> = self.nodes.iter().map(|n| n.key.as_str()).collect();
         let mut unknown = Vec::new();
-        for node in &nodes {
+        for node in &self.nodes {
             for parent in node.parents.iter().filter(|p| !keys.contains(p.as_str())) {
                 unknown.push(format!(
                     "{}: parent '{parent}' of '{}' is not a node of the file",
@@ -390,7 +401,7 @@ impl Reader {
         }
         self.warnings.extend(unknown);
         Graph {
-            nodes,
+            nodes: self.nodes,
             warnings: self.warnings,
         }
     }

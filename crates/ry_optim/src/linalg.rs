@@ -76,6 +76,29 @@ impl Csr {
         Ok(())
     }
 
+    /// Empties the matrix, keeping its buffers; rows are then appended with
+    /// [`push_entry`](Self::push_entry) and [`end_row`](Self::end_row).
+    pub(crate) fn clear_rows(&mut self, cols: usize) {
+        self.rows = 0;
+        self.cols = cols;
+        self.ptr.clear();
+        self.ptr.push(0);
+        self.idx.clear();
+        self.val.clear();
+    }
+
+    /// Appends an entry to the row being built (columns must increase).
+    pub(crate) fn push_entry(&mut self, col: usize, v: f64) {
+        self.idx.push(col);
+        self.val.push(v);
+    }
+
+    /// Closes the row being built.
+    pub(crate) fn end_row(&mut self) {
+        self.ptr.push(self.idx.len());
+        self.rows += 1;
+    }
+
     /// Column indices and values of row `r`.
     pub(crate) fn row(&self, r: usize) -> (&[usize], &[f64]) {
         let (a, b) = (self.ptr[r], self.ptr[r + 1]);
@@ -225,6 +248,16 @@ impl SymUpper {
     /// Position of the diagonal entry of column `j` in `val` (always stored, always last).
     pub(crate) fn diag_pos(&self, j: usize) -> usize {
         self.colptr[j + 1] - 1
+    }
+
+    /// Appends `extra` columns whose only (structural) entry is a zero diagonal.
+    pub(crate) fn extend_zero_diag(&mut self, extra: usize) {
+        for _ in 0..extra {
+            self.rowidx.push(self.n);
+            self.val.push(0.0);
+            self.colptr.push(self.rowidx.len());
+            self.n += 1;
+        }
     }
 
     /// Largest diagonal entry (0 for `n = 0`).

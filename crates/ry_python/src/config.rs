@@ -12,7 +12,7 @@ use ry_kin::FrameId;
 use std::path::PathBuf;
 
 /// A configuration: a tree of frames with joints and shapes (RAI's `Config`).
-#[pyclass(module = "robotic_rs._native")]
+#[pyclass(module = "robotic_rs._native", subclass)]
 #[derive(Debug, Default)]
 pub struct Config {
     pub(crate) inner: ry_kin::Config,
@@ -134,6 +134,42 @@ impl Config {
             first
         };
         first.map(|id| Config::frame_obj(slf, id)).transpose()
+    }
+
+    /// Evaluates a feature: `(y, J)` with J = ∂y/∂q (d × n), after `target` and `scale`.
+    #[pyo3(signature = (featureSymbol, frames = None, scale = None, target = None, order = -1))]
+    fn eval<'py>(
+        &mut self,
+        py: Python<'py>,
+        featureSymbol: i32,
+        frames: Option<&Bound<'_, PyAny>>,
+        scale: Option<&Bound<'_, PyAny>>,
+        target: Option<&Bound<'_, PyAny>>,
+        order: i32,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        crate::features::eval(self, py, featureSymbol, frames, scale, target, order)
+    }
+
+    /// Runs the collision check on the current state (fills the proxies).
+    fn computeCollisions(&mut self) -> PyResult<()> {
+        crate::features::compute_collisions(self)
+    }
+
+    /// Pairs closer than `belowMargin`: list of (name1, name2, signed distance).
+    #[pyo3(signature = (belowMargin = 0.0))]
+    fn getCollisions(&mut self, belowMargin: f64) -> PyResult<Vec<(String, String, f64)>> {
+        crate::features::get_collisions(self, belowMargin)
+    }
+
+    /// Sum (or maximum) of penetration depths over all collidable pairs.
+    #[pyo3(signature = (return_maximal = false))]
+    fn coll_totalViolation(&mut self, return_maximal: bool) -> PyResult<f64> {
+        crate::features::total_violation(self, return_maximal)
+    }
+
+    /// Flat list [A1, B1, A2, B2, ...] of the pairs the contact flags allow.
+    fn getCollidablePairs(&mut self) -> PyResult<Vec<String>> {
+        crate::features::collidable_pairs(self)
     }
 
     /// Removes all frames.

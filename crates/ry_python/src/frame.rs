@@ -3,6 +3,7 @@
 //! frame is gone. Every setter returns the frame so calls chain.
 
 use crate::config::{frame_id, Config};
+use numpy::PyArrayMethods;
 use crate::conv::{arr1, arr2, dict_to_graph, graph_to_dict, vec_f64, vec_finite, vec_n};
 use crate::errors::{guard, CoreError};
 use numpy::{PyArray1, PyArray2};
@@ -347,11 +348,11 @@ impl Frame {
     // ------------------------------------------------------------- shape
 
     /// Attaches a shape of this type and size.
-    #[pyo3(signature = (type_, size))]
-    fn setShape<'py>(slf: Slf<'py>, type_: i32, size: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
+    #[pyo3(signature = (r#type, size))]
+    fn setShape<'py>(slf: Slf<'py>, r#type: i32, size: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let size = vec_finite(size, "setShape: size")?;
         slf.with(slf.py(), |c, id| {
-            let kind = ShapeType::from_rai_value(type_).ok_or_else(|| CoreError::Value(format!("setShape: unknown shape type {type_}")))?;
+            let kind = ShapeType::from_rai_value(r#type).ok_or_else(|| CoreError::Value(format!("setShape: unknown shape type {}", r#type)))?;
             let name = c.frame(id)?.name.clone();
             kind.check_size(&size).map_err(|m| CoreError::Value(format!("frame '{name}': {m}")))?;
             let f = c.frame_mut(id)?;

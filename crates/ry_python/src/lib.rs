@@ -8,6 +8,7 @@
 mod config;
 mod conv;
 mod errors;
+mod features;
 mod frame;
 
 use pyo3::prelude::*;

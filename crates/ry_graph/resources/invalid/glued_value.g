@@ -1,0 +1,1 @@
+a: { size: [1 2]shape: box }

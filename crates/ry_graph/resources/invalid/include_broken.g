@@ -1,0 +1,1 @@
+Include: <parts/broken.g>

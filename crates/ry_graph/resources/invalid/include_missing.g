@@ -1,0 +1,2 @@
+a: {}
+Include: <parts/does_not_exist.g>

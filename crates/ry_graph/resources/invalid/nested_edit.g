@@ -1,0 +1,1 @@
+a: { logical: { Edit b: {} } }

@@ -1,0 +1,2 @@
+link0: {shape: mesh},
+link1: {}

@@ -1,0 +1,1 @@
+Include: <parts/stray.yml>
