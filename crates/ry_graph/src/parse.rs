@@ -167,7 +167,9 @@ pub(crate) fn describe_at(text: &str, pos: usize) -> String {
     match text.get(pos..).and_then(|s| s.chars().next()) {
         None => "end of file".to_owned(),
         Some('\n' | '\r') => "a line break".to_owned(),
-        Some(c) => format!("'{}'", c.escape_debug()),
+        Some('\'') => "\"'\"".to_owned(),
+        Some(c) if c.is_control() => format!("'{}'", c.escape_debug()),
+        Some(c) => format!("'{c}'"),
     }
 }
 
@@ -336,22 +338,21 @@ impl<'a> Parser<'a> {
 
     fn parse_node(&mut self) -> Result<Node, GraphError> {
         let start = self.pos;
-        let raw_key = match self.peek() {
-            Some(quote @ (b'"' | b'\'')) => self.quoted(quote, "key")?,
-            _ => {
-                while self.peek().is_some_and(|b| !ends_key(b)) {
-                    self.pos += 1;
-                }
-                let raw = self.slice(start, self.pos).trim_end_matches(' ');
-                // An empty key is fine before a parent list (`(a b): {...}`, an unnamed node).
-                if raw.is_empty() && self.peek() != Some(b'(') {
-                    return Err(self.error(
-                        self.pos,
-                        format!("expected a node key, found {}", self.found(self.pos)),
-                    ));
-                }
-                raw
+        let raw_key = if let Some(quote @ (b'"' | b'\'')) = self.peek() {
+            self.quoted(quote, "key")?
+        } else {
+            while self.peek().is_some_and(|b| !ends_key(b)) {
+                self.pos += 1;
             }
+            let raw = self.slice(start, self.pos).trim_end_matches(' ');
+            // An empty key is fine before a parent list (`(a b): {...}`, an unnamed node).
+            if raw.is_empty() && self.peek() != Some(b'(') {
+                return Err(self.error(
+                    self.pos,
+                    format!("expected a node key, found {}", self.found(self.pos)),
+                ));
+            }
+            raw
         };
         self.skip_inline_space();
         let parents = if self.peek() == Some(b'(') {
@@ -405,10 +406,7 @@ impl<'a> Parser<'a> {
     fn parse_graph(&mut self) -> Result<Value, GraphError> {
         let open = self.pos;
         if self.depth >= MAX_NESTING {
-            return Err(self.error(
-                open,
-                format!("sub-graphs nest deeper than {MAX_NESTING} levels"),
-            ));
+            return Err(self.error(open, format!("sub-graphs nest deeper than {MAX_NESTING} levels")));
         }
         self.pos += 1;
         self.depth += 1;
@@ -490,7 +488,7 @@ impl<'a> Parser<'a> {
             None => Err(self.error(
                 open,
                 format!(
-                    "expected {} to close the quoted {what} opened here, found end of file",
+                    "expected '{}' to close the quoted {what} opened here, found end of file",
                     quote as char
                 ),
             )),
@@ -634,89 +632,10 @@ impl<'a> Parser<'a> {
                 self.pos += 1;
                 Ok(Value::Numbers(Vec::new()))
             }
-            Some(b'[') => {
-                let mut rows = Vec::new();
-                loop {
-                    self.skip_filler();
-                    match self.peek() {
-                        Some(b']') => {
-                            self.pos += 1;
-                            return Ok(Value::Arrays(rows));
-                        }
-                        Some(b'[') => {
-                            let inner = self.pos;
-                            self.pos += 1;
-                            rows.push(self.numbers(inner)?);
-                        }
-                        None | Some(b'}') => return Err(self.unclosed_array(open)),
-                        Some(_) => {
-                            return Err(self.error(
-                                self.pos,
-                                format!(
-                                    "expected '[' or ']' in the nested array opened at {}, found {}",
-                                    self.position(open),
-                                    self.found(self.pos)
-                                ),
-                            ))
-                        }
-                    }
-                }
-            }
-            Some(b'"' | b'\'') => {
-                let mut strings = Vec::new();
-                loop {
-                    self.skip_filler();
-                    match self.peek() {
-                        Some(b']') => {
-                            self.pos += 1;
-                            return Ok(Value::Strings(strings));
-                        }
-                        Some(quote @ (b'"' | b'\'')) => {
-                            strings.push(self.quoted(quote, "string")?.to_owned());
-                        }
-                        None | Some(b'}') => return Err(self.unclosed_array(open)),
-                        Some(_) => {
-                            return Err(self.error(
-                                self.pos,
-                                format!(
-                                    "expected a quoted string or ']' in the array opened at {} (its first element is quoted, so all must be), found {}",
-                                    self.position(open),
-                                    self.found(self.pos)
-                                ),
-                            ))
-                        }
-                    }
-                }
-            }
-            Some(b'-' | b'+' | b'.' | b'0'..=b'9') => {
-                Ok(Value::Numbers(self.numbers(open)?))
-            }
-            Some(_) if self.starts_word_here() => {
-                let mut strings = Vec::new();
-                loop {
-                    self.skip_filler();
-                    match self.peek() {
-                        Some(b']') => {
-                            self.pos += 1;
-                            return Ok(Value::Strings(strings));
-                        }
-                        None | Some(b'}') => return Err(self.unclosed_array(open)),
-                        Some(_) if self.starts_word_here() => {
-                            strings.push(self.word().to_owned());
-                        }
-                        Some(_) => {
-                            return Err(self.error(
-                                self.pos,
-                                format!(
-                                    "expected an unquoted string (starting with a letter, '_' or '/') or ']' in the array opened at {}, found {}",
-                                    self.position(open),
-                                    self.found(self.pos)
-                                ),
-                            ))
-                        }
-                    }
-                }
-            }
+            Some(b'[') => self.nested_arrays(open),
+            Some(b'"' | b'\'') => self.quoted_strings(open),
+            Some(b'-' | b'+' | b'.' | b'0'..=b'9') => Ok(Value::Numbers(self.numbers(open)?)),
+            Some(_) if self.starts_word_here() => self.words(open),
             None | Some(b'}') => Err(self.unclosed_array(open)),
             Some(_) => Err(self.error(
                 self.pos,
@@ -726,6 +645,89 @@ impl<'a> Parser<'a> {
                     self.found(self.pos)
                 ),
             )),
+        }
+    }
+
+    fn nested_arrays(&mut self, open: usize) -> Result<Value, GraphError> {
+        let mut rows = Vec::new();
+        loop {
+            self.skip_filler();
+            match self.peek() {
+                Some(b']') => {
+                    self.pos += 1;
+                    return Ok(Value::Arrays(rows));
+                }
+                Some(b'[') => {
+                    let inner = self.pos;
+                    self.pos += 1;
+                    rows.push(self.numbers(inner)?);
+                }
+                None | Some(b'}') => return Err(self.unclosed_array(open)),
+                Some(_) => {
+                    return Err(self.error(
+                        self.pos,
+                        format!(
+                            "expected '[' or ']' in the nested array opened at {}, found {}",
+                            self.position(open),
+                            self.found(self.pos)
+                        ),
+                    ))
+                }
+            }
+        }
+    }
+
+    fn quoted_strings(&mut self, open: usize) -> Result<Value, GraphError> {
+        let mut strings = Vec::new();
+        loop {
+            self.skip_filler();
+            match self.peek() {
+                Some(b']') => {
+                    self.pos += 1;
+                    return Ok(Value::Strings(strings));
+                }
+                Some(quote @ (b'"' | b'\'')) => {
+                    strings.push(self.quoted(quote, "string")?.to_owned());
+                }
+                None | Some(b'}') => return Err(self.unclosed_array(open)),
+                Some(_) => {
+                    return Err(self.error(
+                        self.pos,
+                        format!(
+                            "expected a quoted string or ']' in the array opened at {} (its first element is quoted, so all must be), found {}",
+                            self.position(open),
+                            self.found(self.pos)
+                        ),
+                    ))
+                }
+            }
+        }
+    }
+
+    fn words(&mut self, open: usize) -> Result<Value, GraphError> {
+        let mut strings = Vec::new();
+        loop {
+            self.skip_filler();
+            match self.peek() {
+                Some(b']') => {
+                    self.pos += 1;
+                    return Ok(Value::Strings(strings));
+                }
+                None | Some(b'}') => return Err(self.unclosed_array(open)),
+                Some(_) if self.starts_word_here() => {
+                    strings.push(self.word().to_owned());
+                }
+                Some(_) => {
+                    return Err(self.error(
+                        self.pos,
+                        format!(
+                            "expected an unquoted string (starting with a letter, '_' or '/') or ']' in the array opened at {}, found {}",
+                            self.position(open),
+                            self.found(self.pos)
+                        ),
+                    ))
+                }
+            }
         }
     }
 
@@ -763,9 +765,7 @@ mod tests {
 
     fn syntax_error(text: &str) -> (u32, u32, String) {
         match parse_str(text, None) {
-            Err(GraphError::Syntax { location, message }) => {
-                (location.line, location.column, message)
-            }
+            Err(GraphError::Syntax { location, message }) => (location.line, location.column, message),
             other => panic!("expected a syntax error for {text:?}, got {other:?}"),
         }
     }
@@ -825,10 +825,7 @@ mod tests {
             value("a: [[1 2] [3], []]"),
             Value::Arrays(vec![vec![1.0, 2.0], vec![3.0], vec![]])
         );
-        assert_eq!(
-            value("a: (x y)"),
-            Value::Refs(vec!["x".into(), "y".into()])
-        );
+        assert_eq!(value("a: (x y)"), Value::Refs(vec!["x".into(), "y".into()]));
     }
 
     #[test]
@@ -846,7 +843,11 @@ mod tests {
         assert_eq!(
             summary,
             [
-                ("panda_link0", vec!["Edit".to_owned()], vec!["panda_base".to_owned()]),
+                (
+                    "panda_link0",
+                    vec!["Edit".to_owned()],
+                    vec!["panda_base".to_owned()]
+                ),
                 ("name", vec!["my".to_owned()], vec![]),
                 ("b1 b2", vec![], vec![]),
                 ("k.dot/x-y", vec![], vec![]),
@@ -912,7 +913,7 @@ mod tests {
             (
                 2,
                 4,
-                "expected \" to close the quoted string opened here, found end of file".to_owned()
+                "expected '\"' to close the quoted string opened here, found end of file".to_owned()
             )
         );
         assert_eq!(
@@ -951,7 +952,10 @@ mod tests {
             syntax_error("\n\n  : 1"),
             (3, 3, "expected a node key, found ':'".to_owned())
         );
-        assert_eq!(syntax_error("a: 1e999").2, "the number '1e999' is out of the range of a double");
+        assert_eq!(
+            syntax_error("a: 1e999").2,
+            "the number '1e999' is out of the range of a double"
+        );
         assert_eq!(syntax_error("a: +1").0, 1);
     }
 

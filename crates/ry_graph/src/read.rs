@@ -23,7 +23,7 @@
 //! value of their `mimic` attributes; the prefix is cleared right after that `Include`.
 //! `Delete` names are matched as written (a prefix is not added to them).
 
-use crate::parse::{parse_str, resolve_token};
+use crate::parse::{is_name_byte, parse_str, resolve_token};
 use crate::{Graph, GraphError, Location, Node, Value};
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
@@ -192,12 +192,7 @@ impl Reader {
 
     /// Parses one file's text (at include depth `depth`), processes its directives and
     /// appends its nodes to `self.nodes`.
-    fn read_text(
-        &mut self,
-        text: &str,
-        file: Option<&Path>,
-        depth: usize,
-    ) -> Result<(), GraphError> {
+    fn read_text(&mut self, text: &str, file: Option<&Path>, depth: usize) -> Result<(), GraphError> {
         let raw = if is_yaml(file) {
             crate::yaml::parse_yaml(text, file)?
         } else {
@@ -225,21 +220,7 @@ impl Reader {
                         prefix_included(self.nodes.get_mut(first..).unwrap_or_default(), &prefix);
                     }
                 }
-                Directive::Prefix => {
-                    prefix = match &node.value {
-                        Value::String(p) if !p.is_empty() => Some(p.clone()),
-                        Value::String(_) | Value::Bool(false) => None,
-                        other => {
-                            return Err(directive_error(
-                                &node,
-                                format!(
-                                    "Prefix expects a string or false, found a {}",
-                                    describe(other)
-                                ),
-                            ))
-                        }
-                    };
-                }
+                Directive::Prefix => prefix = prefix_value(&node)?,
                 Directive::Delete(name) => {
                     let before = self.nodes.len();
                     self.nodes.retain(|n| n.key != name);
@@ -263,10 +244,7 @@ impl Reader {
                     other => {
                         return Err(directive_error(
                             &node,
-                            format!(
-                                "ChDir expects a file token <dir>, found a {}",
-                                describe(other)
-                            ),
+                            format!("ChDir expects a file token <dir>, found a {}", describe(other)),
                         ))
                     }
                 },
@@ -287,32 +265,7 @@ impl Reader {
                         location: node.location,
                     });
                 }
-                Directive::EditParented => {
-                    let Value::Graph(attributes) = node.value else {
-                        return Err(directive_error(
-                            &node,
-                            format!(
-                                "Edit expects a sub-graph value `{{ ... }}`, found a {}",
-                                node.value.type_name()
-                            ),
-                        ));
-                    };
-                    let mut names = node.parents.into_iter();
-                    let Some(target) = names.next() else {
-                        return Err(GraphError::Directive {
-                            location: node.location,
-                            message: "Edit needs the node to edit: `Edit name: {...}` or `Edit (name): {...}`"
-                                .to_owned(),
-                        });
-                    };
-                    check_no_nested_edit(&attributes)?;
-                    parented_edits.push(Edit {
-                        target,
-                        parents: names.collect(),
-                        attributes,
-                        location: node.location,
-                    });
-                }
+                Directive::EditParented => parented_edits.push(parented_edit(node)?),
                 Directive::Node => {
                     if let Value::Graph(graph) = &node.value {
                         check_no_nested_edit(graph)?;
@@ -380,10 +333,7 @@ impl Reader {
             self.warn(&edit.location, &message);
         }
         if !matched {
-            self.warn(
-                &edit.location,
-                &format!("Edit '{}' matched no node", edit.target),
-            );
+            self.warn(&edit.location, &format!("Edit '{}' matched no node", edit.target));
         }
     }
 
@@ -404,6 +354,50 @@ impl Reader {
             nodes: self.nodes,
             warnings: self.warnings,
         }
+    }
+}
+
+/// An `Edit (name parents): {...}` node as an edit.
+fn parented_edit(node: Node) -> Result<Edit, GraphError> {
+    let Value::Graph(attributes) = node.value else {
+        return Err(directive_error(
+            &node,
+            format!(
+                "Edit expects a sub-graph value `{{ ... }}`, found a {}",
+                node.value.type_name()
+            ),
+        ));
+    };
+    let mut names = node.parents.into_iter();
+    let Some(target) = names.next() else {
+        return Err(GraphError::Directive {
+            location: node.location,
+            message: "Edit needs the node to edit: `Edit name: {...}` or `Edit (name): {...}`".to_owned(),
+        });
+    };
+    check_no_nested_edit(&attributes)?;
+    Ok(Edit {
+        target,
+        parents: names.collect(),
+        attributes,
+        location: node.location,
+    })
+}
+
+/// The new prefix set by a `Prefix` node (`None` clears it).
+fn prefix_value(node: &Node) -> Result<Option<String>, GraphError> {
+    match &node.value {
+        // Prefixed parent names must stay names, so a prefix is a name too.
+        Value::String(p) if !p.bytes().all(is_name_byte) => Err(directive_error(
+            node,
+            format!("Prefix \"{p}\" is not a name prefix (spaces, quotes and the characters of the grammar are not allowed)"),
+        )),
+        Value::String(p) if !p.is_empty() => Ok(Some(p.clone())),
+        Value::String(_) | Value::Bool(false) => Ok(None),
+        other => Err(directive_error(
+            node,
+            format!("Prefix expects a string or false, found a {}", describe(other)),
+        )),
     }
 }
 
@@ -437,9 +431,7 @@ fn delete_branch(nodes: &mut Vec<Node>, name: &str) -> usize {
     loop {
         let mut grew = false;
         for (node, doomed) in nodes.iter().zip(doomed.iter_mut()) {
-            if !*doomed
-                && (node.key == name || node.parents.iter().any(|p| branch.contains(p)))
-            {
+            if !*doomed && (node.key == name || node.parents.iter().any(|p| branch.contains(p))) {
                 *doomed = true;
                 branch.insert(node.key.clone());
                 grew = true;
@@ -467,9 +459,7 @@ fn prefix_included(nodes: &mut [Node], prefix: &str) {
         }
         if let Value::Graph(attributes) = &mut node.value {
             for attribute in &mut attributes.nodes {
-                if let ("mimic", Value::String(target)) =
-                    (attribute.key.as_str(), &mut attribute.value)
-                {
+                if let ("mimic", Value::String(target)) = (attribute.key.as_str(), &mut attribute.value) {
                     target.insert_str(0, prefix);
                 }
             }
@@ -496,8 +486,7 @@ fn check_no_nested_edit(graph: &Graph) -> Result<(), GraphError> {
         if node.key == "Edit" || node.tags.first().is_some_and(|t| t == "Edit") {
             return Err(directive_error(
                 node,
-                "Edit is only allowed at the top level of a file, not inside a sub-graph"
-                    .to_owned(),
+                "Edit is only allowed at the top level of a file, not inside a sub-graph".to_owned(),
             ));
         }
         if let Value::Graph(inner) = &node.value {
@@ -517,7 +506,11 @@ mod tests {
 
     #[test]
     fn prefix_applies_to_later_keys_not_to_parents() {
-        let graph = read_str("Prefix: \"P_\"\nx (y): {}\ny: {}\nPrefix: false\nz (P_y): {}", None).unwrap();
+        let graph = read_str(
+            "Prefix: \"P_\"\nx (y): {}\ny: {}\nPrefix: false\nz (P_y): {}",
+            None,
+        )
+        .unwrap();
         assert_eq!(keys(&graph), ["P_x", "P_y", "z"]);
         assert_eq!(graph.nodes[0].parents, ["y"]);
         assert_eq!(graph.nodes[2].parents, ["P_y"]);
@@ -575,6 +568,7 @@ mod tests {
         for (text, line, column) in [
             ("Include: \"x.g\"", 1, 1),
             ("a: {}\nPrefix: 3", 2, 1),
+            ("Prefix: \"a b\"", 1, 1),
             ("Delete: [1]", 1, 1),
             ("Edit: {}", 1, 1),
             ("Edit x: 5", 1, 1),

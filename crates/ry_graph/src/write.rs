@@ -55,7 +55,7 @@ fn write_node(out: &mut String, node: &Node) {
         node.key.clone()
     };
     // An empty key directly before the parent list is how the grammar spells an unnamed node.
-    if !(key_text.is_empty() && !node.parents.is_empty()) {
+    if !key_text.is_empty() || node.parents.is_empty() {
         if is_raw_key(&key_text) {
             out.push_str(&key_text);
         } else {
@@ -224,7 +224,9 @@ mod tests {
             let parsed = parse_str(&text, None).unwrap();
             assert_eq!(parsed.get("x"), Some(&Value::Number(x)), "{text}");
             assert_eq!(
-                parsed.get("x").map(|v| matches!(v, Value::Number(y) if y.to_bits() == x.to_bits())),
+                parsed
+                    .get("x")
+                    .map(|v| matches!(v, Value::Number(y) if y.to_bits() == x.to_bits())),
                 Some(true)
             );
         }

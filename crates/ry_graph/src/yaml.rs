@@ -131,11 +131,7 @@ impl<'a> Yaml<'a> {
             self.skip_inline_space();
             match self.peek() {
                 None => break,
-                Some(b'\n') => {
-                    self.pos += 1;
-                    continue;
-                }
-                Some(b'\r') => {
+                Some(b'\n' | b'\r') => {
                     self.pos += 1;
                     continue;
                 }
@@ -311,10 +307,7 @@ impl<'a> Yaml<'a> {
     fn enter(&mut self) -> Result<usize, GraphError> {
         let open = self.pos;
         if self.depth >= MAX_NESTING {
-            return Err(self.error(
-                open,
-                format!("collections nest deeper than {MAX_NESTING} levels"),
-            ));
+            return Err(self.error(open, format!("collections nest deeper than {MAX_NESTING} levels")));
         }
         self.depth += 1;
         self.pos += 1;
@@ -415,8 +408,7 @@ impl<'a> Yaml<'a> {
         let mixed = || {
             self.error(
                 open,
-                "expected a sequence of only numbers, only strings or only numeric sequences"
-                    .to_owned(),
+                "expected a sequence of only numbers, only strings or only numeric sequences".to_owned(),
             )
         };
         match items.first() {
@@ -435,7 +427,13 @@ impl<'a> Yaml<'a> {
                 .ok_or_else(mixed),
             Some(Value::Numbers(_)) => items
                 .into_iter()
-                .map(|v| if let Value::Numbers(row) = v { Some(row) } else { None })
+                .map(|v| {
+                    if let Value::Numbers(row) = v {
+                        Some(row)
+                    } else {
+                        None
+                    }
+                })
                 .collect::<Option<Vec<_>>>()
                 .map(Value::Arrays)
                 .ok_or_else(mixed),
@@ -561,10 +559,16 @@ mod tests {
             }))
         );
         let joint1 = &graph.nodes[1];
-        assert_eq!((joint1.key.as_str(), joint1.parents.as_slice()), ("joint1", &["link0".to_owned()][..]));
+        assert_eq!(
+            (joint1.key.as_str(), joint1.parents.as_slice()),
+            ("joint1", &["link0".to_owned()][..])
+        );
         assert_eq!((joint1.location.line, joint1.location.column), (4, 1));
         let attributes = joint1.value.as_graph().unwrap();
-        assert_eq!(attributes.get("limits"), Some(&Value::Numbers(vec![-2.8973, 2.8973])));
+        assert_eq!(
+            attributes.get("limits"),
+            Some(&Value::Numbers(vec![-2.8973, 2.8973]))
+        );
         assert_eq!(attributes.get("q"), Some(&Value::Number(0.5)));
         assert_eq!(attributes.get("mimic"), Some(&Value::String("a b".into())));
         assert_eq!(attributes.get("flag"), Some(&Value::Bool(true)));

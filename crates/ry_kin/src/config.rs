@@ -95,6 +95,9 @@ pub struct Config {
     pub(crate) state: State,
     pub(crate) layout: Layout,
     next_uid: u64,
+    /// Incremented each time world poses are recomputed (keys the collision proxies).
+    kin_version: u64,
+    pub(crate) coll: crate::collision::CollisionCache,
     /// Diagnostics of loading (unknown parents, ignored edits), oldest first.
     pub warnings: Vec<String>,
 }
@@ -349,6 +352,7 @@ impl Config {
         self.ensure_kinematics();
         let world = self.state.world[id.0];
         let parent_world = parent.map(|p| self.state.world[p.0]);
+        let was_root = self.frames[id.0].parent.is_none();
         self.frames[id.0].parent = parent;
         if keep_world {
             self.state.rel[id.0] = match parent_world {
@@ -358,6 +362,9 @@ impl Config {
             self.sync_joint_from_rel(id.0);
         } else if parent.is_none() {
             self.state.rel[id.0] = world;
+        } else if was_root {
+            // A root stores its world pose as `rel`, but its Q (what is kept) is the identity.
+            self.state.rel[id.0] = Pose::identity();
         }
         self.structure_changed();
         Ok(())
@@ -574,6 +581,7 @@ impl Config {
         if self.state.world_valid {
             return;
         }
+        self.kin_version += 1;
         for &i in &self.layout.fk_order {
             let w = match self.frames[i].parent {
                 Some(p) => self.state.world[p.0] * self.state.rel[i],
@@ -787,6 +795,12 @@ impl Config {
     #[must_use]
     pub fn frame_joint_state(&self, id: FrameId) -> Vec<f64> {
         self.state.q.get(id.0).cloned().unwrap_or_default()
+    }
+
+    /// The version of the current world poses; changes whenever they are recomputed.
+    #[must_use]
+    pub fn kin_version(&self) -> u64 {
+        self.kin_version
     }
 
     /// A short summary line as RAI's `report`.

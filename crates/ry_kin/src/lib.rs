@@ -17,8 +17,10 @@
 
 #![warn(missing_docs)]
 
+pub mod collision;
 mod config;
 mod error;
+pub mod features;
 pub mod joint;
 mod load;
 pub mod mesh;
@@ -27,7 +29,9 @@ pub mod transform;
 mod write;
 
 pub use config::{check_vector, Config, Frame, FrameId, Layout, State};
+pub use collision::Proxy;
 pub use error::{KinError, Result};
+pub use features::{Feature, FeatureSymbol, Scale};
 pub use joint::{Joint, JointType};
 pub use load::{add_graph, INTERPRETED_KEYS};
 pub use shape::{Inertia, MeshData, Shape, ShapeType};

@@ -331,7 +331,7 @@ pub(crate) fn interpret_frame<'a>(
             Some(v) => numbers(v).ok_or_else(|| err("attribute 'size' must be numbers".into()))?,
             None => Vec::new(),
         };
-        kind.check_size(&size).map_err(|m| err(m))?;
+        ry_geo::check_size(kind, &size).map_err(|m| err(m.to_string()))?;
         let mut shape = Shape::new(kind, size);
         if let Some(v) = attrs.get("color") {
             let c = numbers(v).filter(|c| (1..=4).contains(&c.len())).ok_or_else(|| err("attribute 'color' must be 1 to 4 numbers".into()))?;

@@ -1,1 +1,46 @@
-//! tmp
+//! `ry_optim`: nonlinear programs and their solvers. Knows no robotics.
+//!
+//! A problem implements [`Nlp`]: a decision vector `x` (with box bounds) maps to a
+//! feature vector `phi(x)` whose entries are typed ([`ObjectiveType`]: `f` and `sos`
+//! costs, `eq` and `ineq` constraints), with a sparse Jacobian ([`SparseJacobian`],
+//! triplets). [`Solver`] minimizes it and returns a [`SolverReturn`].
+//!
+//! Map of the crate:
+//! - [`nlp`](Nlp): the problem interface, [`summarize_errors`], [`check_jacobian`].
+//! - [`SolverOptions`], [`Method`], [`QpBackend`]: RAI's `NLP_SolverOptions` and
+//!   `OptMethod`, plus our additions (`constraint_tolerance`, `qp_backend`, `Method::Sqp`).
+//! - [`Solver`], [`SolverReturn`], [`StopReason`]: running a method, traces, results.
+//! - Methods: [`Method::AugmentedLag`] (RAI's default, reproduced: damped Gauss-Newton
+//!   inner loop, multiplier and penalty updates between runs), [`Method::SquaredPenalty`],
+//!   [`Method::LogBarrier`], [`Method::SingleSquaredPenalty`], [`Method::Newton`]
+//!   (unconstrained), and [`Method::Sqp`]: Gauss-Newton SQP whose elastic QP steps are
+//!   solved by Clarabel (sparse; small problems by a dense interior point).
+//! - [`format_g`]: numbers printed like C++ iostreams, for RAI-identical output.
+//!
+//! Which method to use: [`Method::Sqp`] reaches tight constraint errors (`<= 1e-3`
+//! summed) in a few evaluations and handles infeasible linearizations, so it is the
+//! recommended default for users; [`Method::AugmentedLag`] stays the default of
+//! [`SolverOptions`] because it is RAI's, and reproduces RAI's iterates.
+//!
+//! Everything is deterministic (no randomness, no hashing) and `Send`; a solve never
+//! panics on user input: malformed problems give [`OptimError`], NaN evaluations are
+//! rejected by the line searches, and evaluation counts are capped by `stop_evals`.
+
+#![warn(missing_docs)]
+
+mod error;
+mod eval;
+mod fmt;
+mod linalg;
+mod nlp;
+mod options;
+mod penalty;
+mod qp;
+mod solver;
+mod sqp;
+
+pub use error::OptimError;
+pub use fmt::{format_g, format_g_precision};
+pub use nlp::{check_jacobian, summarize_errors, JacobianCheck, Nlp, ObjectiveType, SparseJacobian, SparseMatrix};
+pub use options::{Method, QpBackend, SolverOptions, DENSE_QP_MAX_ROWS, DENSE_QP_MAX_VARS};
+pub use solver::{Solver, SolverReturn, StopReason};

@@ -263,7 +263,7 @@ pub fn check_jacobian(nlp: &mut dyn Nlp, x: &[f64], tolerance: f64) -> Result<Ja
     }
     let mut phi = Vec::with_capacity(m);
     let mut jac = SparseMatrix::new(m, n);
-    let mut eval = |nlp: &mut dyn Nlp, x: &[f64], phi: &mut Vec<f64>, jac: &mut SparseMatrix| {
+    let eval = |nlp: &mut dyn Nlp, x: &[f64], phi: &mut Vec<f64>, jac: &mut SparseMatrix| {
         phi.clear();
         jac.reset(m, n);
         nlp.evaluate(x, phi, jac)?;

@@ -81,6 +81,16 @@ fn transform_rows(p: &Pose) -> Vec<f64> {
     (0..4).flat_map(|r| (0..4).map(move |c| m[(r, c)])).collect()
 }
 
+/// The member of `robotic_rs.ST`/`JT` with this value, as the reference returns; a plain
+/// int for the types the Python enum does not list (circleZ, path, direction).
+fn rai_enum<'py>(py: Python<'py>, enum_name: &str, v: i32) -> PyResult<Bound<'py, PyAny>> {
+    let cls = py.import("robotic_rs._enums")?.getattr(enum_name)?;
+    match cls.call1((v,)) {
+        Ok(member) => Ok(member),
+        Err(_) => Ok(v.into_pyobject(py)?.into_any()),
+    }
+}
+
 #[pymethods]
 impl Frame {
     /// The frame's name.
@@ -352,9 +362,9 @@ impl Frame {
     fn setShape<'py>(slf: Slf<'py>, r#type: i32, size: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let size = vec_finite(size, "setShape: size")?;
         slf.with(slf.py(), |c, id| {
-            let kind = ShapeType::from_rai_value(r#type).ok_or_else(|| CoreError::Value(format!("setShape: unknown shape type {}", r#type)))?;
+            let kind = ShapeType::from_value(r#type).ok_or_else(|| CoreError::Value(format!("setShape: unknown shape type {}", r#type)))?;
             let name = c.frame(id)?.name.clone();
-            kind.check_size(&size).map_err(|m| CoreError::Value(format!("frame '{name}': {m}")))?;
+            ry_geo::check_size(kind, &size).map_err(|m| CoreError::Value(format!("frame '{name}': {m}")))?;
             let f = c.frame_mut(id)?;
             match &mut f.shape {
                 Some(s) => {
@@ -369,8 +379,9 @@ impl Frame {
     }
 
     /// The shape type (`ST.none` without a shape).
-    fn getShapeType(&self, py: Python<'_>) -> PyResult<i32> {
-        self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().map_or(-1, |s| s.kind.rai_value())))
+    fn getShapeType<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let v = self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().map_or(-1, |s| s.kind.value())))?;
+        rai_enum(py, "ST", v)
     }
 
     /// The shape's size.
@@ -461,7 +472,7 @@ impl Frame {
     /// Mesh vertices (V × 3) of a mesh-backed shape.
     fn getMeshPoints<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let v = self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().and_then(|s| s.mesh.as_ref().map(|m| m.vertices.clone())).unwrap_or_default()))?;
-        let flat: Vec<f64> = v.iter().flatten().copied().collect();
+        let flat: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
         arr2(py, v.len(), 3, &flat)
     }
 
@@ -486,7 +497,7 @@ impl Frame {
             return Err(pyo3::exceptions::PyValueError::new_err(format!("setMesh: triangles must be T × 3 indices below {nv}")));
         }
         let mesh = ry_kin::MeshData {
-            vertices: v.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect(),
+            vertices: v.chunks_exact(3).map(|p| nalgebra::Point3::new(p[0], p[1], p[2])).collect(),
             triangles: t.chunks_exact(3).map(|p| [p[0] as u32, p[1] as u32, p[2] as u32]).collect(),
             colors: None,
         };
@@ -561,8 +572,9 @@ impl Frame {
     }
 
     /// The joint type (`JT.none` without a joint).
-    fn getJointType(&self, py: Python<'_>) -> PyResult<i32> {
-        self.with(py, |c, id| Ok(c.frame(id)?.joint.as_ref().map_or(0, |j| j.kind.rai_value())))
+    fn getJointType<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let v = self.with(py, |c, id| Ok(c.frame(id)?.joint.as_ref().map_or(0, |j| j.kind.rai_value())))?;
+        rai_enum(py, "JT", v)
     }
 
     /// This joint's coordinates.
@@ -614,12 +626,15 @@ impl Frame {
 
     /// This frame and all frames below it.
     fn getSubtree(&self, py: Python<'_>) -> PyResult<Vec<Py<Frame>>> {
+        // Depth first, children in ID order (the reference's order).
         let ids = self.with(py, |c, id| {
-            let mut out = vec![id.0];
-            let mut k = 0;
-            while let Some(&i) = out.get(k) {
-                out.extend(c.layout().children.get(i).cloned().unwrap_or_default());
-                k += 1;
+            let mut out = Vec::new();
+            let mut stack = vec![id.0];
+            while let Some(i) = stack.pop() {
+                out.push(i);
+                if let Some(ch) = c.layout().children.get(i) {
+                    stack.extend(ch.iter().rev());
+                }
             }
             Ok(out)
         })?;

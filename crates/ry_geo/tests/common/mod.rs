@@ -6,14 +6,14 @@ use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use ry_geo::PairDistance;
 
 /// SplitMix64: deterministic and dependency-free, so every run checks the same cases.
-pub struct Rng(u64);
+pub(crate) struct Rng(u64);
 
 impl Rng {
-    pub fn new(seed: u64) -> Self {
+    pub(crate) fn new(seed: u64) -> Self {
         Self(seed)
     }
 
-    pub fn next_u64(&mut self) -> u64 {
+    pub(crate) fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -22,11 +22,11 @@ impl Rng {
     }
 
     /// Uniform in [lo, hi).
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+    pub(crate) fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
     }
 
-    pub fn vector(&mut self, half_range: f64) -> Vector3<f64> {
+    pub(crate) fn vector(&mut self, half_range: f64) -> Vector3<f64> {
         Vector3::new(
             self.uniform(-half_range, half_range),
             self.uniform(-half_range, half_range),
@@ -34,7 +34,7 @@ impl Rng {
         )
     }
 
-    pub fn rotation(&mut self) -> UnitQuaternion<f64> {
+    pub(crate) fn rotation(&mut self) -> UnitQuaternion<f64> {
         loop {
             let q = nalgebra::Quaternion::new(
                 self.uniform(-1.0, 1.0),
@@ -48,28 +48,28 @@ impl Rng {
         }
     }
 
-    pub fn pose(&mut self, half_range: f64) -> Isometry3<f64> {
+    pub(crate) fn pose(&mut self, half_range: f64) -> Isometry3<f64> {
         Isometry3::from_parts(Translation3::from(self.vector(half_range)), self.rotation())
     }
 }
 
-pub fn assert_close(actual: f64, expected: f64, tol: f64, what: &str) {
+pub(crate) fn assert_close(actual: f64, expected: f64, tol: f64, what: &str) {
     assert!((actual - expected).abs() <= tol, "{what}: got {actual}, expected {expected} (tol {tol})");
 }
 
-pub fn assert_point(actual: &Point3<f64>, expected: [f64; 3], tol: f64, what: &str) {
+pub(crate) fn assert_point(actual: &Point3<f64>, expected: [f64; 3], tol: f64, what: &str) {
     let e = Point3::from(expected);
     assert!((actual - e).norm() <= tol, "{what}: got {actual:?}, expected {e:?} (tol {tol})");
 }
 
-pub fn assert_vector(actual: &Vector3<f64>, expected: [f64; 3], tol: f64, what: &str) {
+pub(crate) fn assert_vector(actual: &Vector3<f64>, expected: [f64; 3], tol: f64, what: &str) {
     let e = Vector3::from(expected);
     assert!((actual - e).norm() <= tol, "{what}: got {actual:?}, expected {e:?} (tol {tol})");
 }
 
 /// The invariants every result must satisfy: unit normal, finite values, and
 /// `p1 − p2 = distance · normal`.
-pub fn assert_consistent(r: &PairDistance, tol: f64, what: &str) {
+pub(crate) fn assert_consistent(r: &PairDistance, tol: f64, what: &str) {
     assert!(r.distance.is_finite(), "{what}: distance not finite: {r:?}");
     assert!((r.normal.norm() - 1.0).abs() < 1e-9, "{what}: normal not unit: {r:?}");
     let residual = (r.vector() - r.normal * r.distance).norm();

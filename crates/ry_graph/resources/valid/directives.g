@@ -9,12 +9,12 @@ direct (world): {}                   # P_direct, with the parent as written
 Prefix: false
 Edit L_arm_base (world): { Q: "t(1 0 0)" }       # tag style: parent replaced, attribute added
 Edit (arm_base world): { Q: "t(-1 0 0)" }        # parent style: the first name is the target
-Edit arm_joint: { joint: hingeY, limits: [-1 1] } # overwrite and append
+Edit L_arm_joint: { joint: hingeY, limits: [-1 1] } # overwrite and append
 Edit nobody: { x: 1 }                # matches nothing: a warning
 tmp1: {}
 tmp1 (world): { duplicate }
 Delete: tmp1                         # removes both
-DeleteBranch L_arm_joint             # L_arm_joint and everything below it
+DeleteBranch arm_joint               # arm_joint and everything below it
 ChDir: <lib>
 after_chdir (world): { mesh: <deeper/m.obj> }
 Quit                                 # dropped; reading continues

@@ -1,0 +1,193 @@
+//! The parser never panics: arbitrary text and random mutations of the valid fixtures go
+//! through `parse_str` and `read_str`; whatever parses must survive a write/parse round trip.
+//! Generated graphs (within what the grammar can express) must round-trip too.
+
+#![expect(clippy::unwrap_used, clippy::panic, reason = "property helpers fail loudly")]
+
+mod common;
+
+use proptest::prelude::*;
+use ry_graph::{parse_str, read_str, write_graph, FileToken, Graph, Location, Node, Value};
+
+fn assert_round_trip(graph: &Graph, input: &str) {
+    let written = write_graph(graph);
+    match parse_str(&written, None) {
+        Ok(again) => assert!(
+            again.eq_ignoring_locations(graph),
+            "input {input:?}\nwritten {written:?}\n{graph:?}\n{again:?}"
+        ),
+        Err(e) => panic!("input {input:?}\nwritten {written:?} does not parse: {e}"),
+    }
+}
+
+fn check(text: &str) {
+    if let Ok(graph) = parse_str(text, None) {
+        assert_round_trip(&graph, text);
+    }
+    // `read_str` may open include files relative to the working directory (the crate);
+    // only regular files are read, so this cannot block.
+    if let Ok(graph) = read_str(text, None) {
+        assert_round_trip(&graph, text);
+    }
+}
+
+fn fixture_texts() -> Vec<String> {
+    common::fixtures("valid")
+        .into_iter()
+        .chain(common::fixtures("invalid"))
+        .map(|path| std::fs::read_to_string(path).unwrap())
+        .collect()
+}
+
+/// Characters the grammar cares about, so random text reaches deep into the parser.
+const ALPHABET: &str = " \t\n\r:=,;[]{}()<>!~'\"#-+.eE0123456789abcxyz_/%\u{e9}\u{feff}\u{a0}";
+
+fn grammar_text() -> impl Strategy<Value = String> {
+    let chars: Vec<char> = ALPHABET.chars().collect();
+    prop::collection::vec(prop::sample::select(chars), 0..80).prop_map(|v| v.into_iter().collect())
+}
+
+#[derive(Debug, Clone)]
+enum Edit {
+    Insert(usize, String),
+    Delete(usize, usize),
+    Replace(usize, String),
+}
+
+fn edits() -> impl Strategy<Value = Vec<Edit>> {
+    let piece = prop_oneof![
+        grammar_text().prop_map(|s| s.chars().take(4).collect()),
+        any::<char>().prop_map(String::from)
+    ];
+    prop::collection::vec(
+        prop_oneof![
+            (any::<usize>(), piece.clone()).prop_map(|(i, s)| Edit::Insert(i, s)),
+            (any::<usize>(), 1..8usize).prop_map(|(i, n)| Edit::Delete(i, n)),
+            (any::<usize>(), piece).prop_map(|(i, s)| Edit::Replace(i, s)),
+        ],
+        1..6,
+    )
+}
+
+fn apply(text: &str, edits: &[Edit]) -> String {
+    let mut chars: Vec<char> = text.chars().collect();
+    for edit in edits {
+        let len = chars.len();
+        match edit {
+            Edit::Insert(i, s) => {
+                let at = i % (len + 1);
+                chars.splice(at..at, s.chars());
+            }
+            Edit::Delete(i, n) if len > 0 => {
+                let at = i % len;
+                let end = (at + n).min(len);
+                chars.drain(at..end);
+            }
+            Edit::Replace(i, s) if len > 0 => {
+                let at = i % len;
+                chars.splice(at..=at, s.chars());
+            }
+            _ => {}
+        }
+    }
+    chars.into_iter().collect()
+}
+
+fn name() -> impl Strategy<Value = String> {
+    "[a-zA-Z_][a-zA-Z0-9_./-]{0,8}"
+}
+
+/// Any text the grammar can quote: without `"` or without `'`.
+fn text() -> impl Strategy<Value = String> {
+    prop_oneof!["[^\"]{0,10}", "[^']{0,10}"]
+}
+
+fn finite() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        any::<f64>().prop_filter("finite", |x| x.is_finite()),
+        -10.0..10.0f64
+    ]
+}
+
+fn leaf() -> impl Strategy<Value = Value> {
+    prop_oneof![
+        any::<bool>().prop_map(Value::Bool),
+        finite().prop_map(Value::Number),
+        text().prop_map(Value::String),
+        "[a-z/._]{1,10}".prop_map(|w| Value::File(FileToken {
+            resolved: w.clone().into(),
+            written: w
+        })),
+        prop::collection::vec(finite(), 0..4).prop_map(Value::Numbers),
+        prop::collection::vec(text(), 1..4).prop_map(Value::Strings),
+        prop::collection::vec(prop::collection::vec(finite(), 0..3), 1..3).prop_map(Value::Arrays),
+        prop::collection::vec(name(), 0..3).prop_map(Value::Refs),
+    ]
+}
+
+fn node(value: impl Strategy<Value = Value>) -> impl Strategy<Value = Node> {
+    (
+        value,
+        text(),
+        name(),
+        prop::collection::vec(name(), 0..2),
+        prop::collection::vec(name(), 0..3),
+    )
+        .prop_map(|(value, text_key, name_key, tags, parents)| {
+            let is_graph = matches!(value, Value::Graph(_));
+            Node {
+                // Sub-graph keys are single words; other keys may be any quotable text.
+                key: if is_graph { name_key } else { text_key },
+                tags: if is_graph { tags } else { Vec::new() },
+                parents,
+                value,
+                location: Location::default(),
+            }
+        })
+}
+
+fn graph() -> impl Strategy<Value = Graph> {
+    let value = leaf().prop_recursive(3, 24, 4, |inner| {
+        prop::collection::vec(node(inner), 0..4).prop_map(|nodes| {
+            Value::Graph(Graph {
+                nodes,
+                warnings: Vec::new(),
+            })
+        })
+    });
+    prop::collection::vec(node(value), 0..5).prop_map(|nodes| Graph {
+        nodes,
+        warnings: Vec::new(),
+    })
+}
+
+proptest! {
+    // 2000 cases each run in about a second; `PROPTEST_CASES=200000` for a longer hunt.
+    #![proptest_config(ProptestConfig {
+        cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(2000),
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })]
+
+    #[test]
+    fn arbitrary_text_never_panics(text in any::<String>()) {
+        check(&text);
+    }
+
+    #[test]
+    fn grammar_characters_never_panic(text in grammar_text()) {
+        check(&text);
+    }
+
+    #[test]
+    fn mutated_fixtures_never_panic(index in any::<usize>(), edits in edits()) {
+        let texts = fixture_texts();
+        let text = &texts[index % texts.len()];
+        check(&apply(text, &edits));
+    }
+
+    #[test]
+    fn generated_graphs_round_trip(graph in graph()) {
+        assert_round_trip(&graph, "<generated>");
+    }
+}
