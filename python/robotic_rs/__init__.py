@@ -21,6 +21,13 @@ from ._config import Config
 from ._native import FrameNotFoundError, ParseError, RyError, SolverError
 
 Frame = _native.Frame
+KOMO = _native.KOMO
+NLP = _native.NLP
+NLP_Factory = _native.NLP_Factory
+NLP_Solver = _native.NLP_Solver
+SolverReturn = _native.SolverReturn
+rnd_seed = _native.rnd_seed
+rnd_seed_random = _native.rnd_seed_random
 
 __version__: str = _native.__version__
 

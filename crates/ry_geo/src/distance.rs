@@ -229,13 +229,14 @@ fn point_cylinder(p: Point3<f64>, pose: &Isometry3<f64>, hh: f64, radius: f64) -
     let q = pose.inverse_transform_point(&p);
     let rho = q.coords.xy().norm();
     let radial = if rho > 0.0 { q.coords.xy() / rho } else { nalgebra::Vector2::x() };
-    let rim = radial * rho.min(radius);
-    let c = Point3::new(rim.x, rim.y, q.z.clamp(-hh, hh));
-    let v = q - c;
-    let d = v.norm();
-    if d > 0.0 {
+    // Decide inside/outside on the inputs: the rebuilt rim point `radial * rho` is not
+    // bit-equal to q, so `q - c` cannot serve as the test.
+    if rho > radius || q.z.abs() > hh {
+        let rim = if rho > radius { radial * radius } else { q.coords.xy() };
+        let c = Point3::new(rim.x, rim.y, q.z.clamp(-hh, hh));
+        let v = q - c;
         if let Some(normal) = v.try_normalize(0.0) {
-            return PairDistance { distance: d, p1: p, p2: pose * c, normal: pose.rotation * normal };
+            return PairDistance { distance: v.norm(), p1: p, p2: pose * c, normal: pose.rotation * normal };
         }
     }
     let (side, cap) = (radius - rho, hh - q.z.abs());
@@ -276,6 +277,11 @@ fn support_map_distance(a: &Core, b: &Core, pos12: &Isometry3<f64>) -> PairDista
 }
 
 fn penetration(a: &Core, b: &Core, pos12: &Isometry3<f64>, simplex: &VoronoiSimplex) -> PairDistance {
+    // From a one-point simplex parry's EPA answers the origin as both witnesses and a fixed
+    // normal without looking at the shapes.
+    if simplex.dimension() == 0 {
+        return max_gap(a, b, pos12, None);
+    }
     let run = || {
         EPA_SCRATCH.with(|cell| match cell.try_borrow_mut() {
             Ok(mut epa) => epa.closest_points(pos12, a, b, simplex),
@@ -375,7 +381,31 @@ fn max_gap(a: &Core, b: &Core, pos12: &Isometry3<f64>, seed: Option<Vector3<f64>
         }
     }
     let (g, on_a, on_b) = gap(a, b, pos12, &n);
-    PairDistance { distance: g, p1: on_a, p2: on_b, normal: n }
+    witnesses_along(a, b, pos12, g, &n).unwrap_or(PairDistance { distance: g, p1: on_a, p2: on_b, normal: n })
+}
+
+/// Witness points consistent with a known signed distance `d` and normal `n`.
+///
+/// Support points along `n` are not unique when faces or edges meet face-on, and arbitrary
+/// ones break `p1 − p2 = d·n`. Moving A along `n` by `−d + SEPARATION` leaves the pair
+/// exactly `SEPARATION` apart along `n` (translation changes the distance by at most its
+/// length, and the gap along `n` bounds it from below), so GJK on that separated pair
+/// returns closest points joined by `n`; undoing the motion gives the witnesses.
+fn witnesses_along(a: &Core, b: &Core, pos12: &Isometry3<f64>, d: f64, n: &Vector3<f64>) -> Option<PairDistance> {
+    const SEPARATION: f64 = 1e-4;
+    let shift = SEPARATION - d;
+    // Moving A by `shift·n` is moving B by `−shift·n` in A's frame.
+    let moved = nalgebra::Translation3::from(-n * shift) * pos12;
+    let mut simplex = VoronoiSimplex::new();
+    simplex.reset(CSOPoint::from_shapes(&moved, a, b, &Unit::new_unchecked(*n)));
+    match gjk::closest_points(&moved, a, b, f64::MAX, true, &mut simplex) {
+        GJKResult::ClosestPoints(on_a, on_b, _) => {
+            let result = PairDistance { distance: d, p1: on_a, p2: on_b + n * shift, normal: *n };
+            let residual = (result.vector() - n * d).norm();
+            (result.is_finite() && residual <= 1e-6 * (1.0 + d.abs())).then_some(result)
+        }
+        _ => None,
+    }
 }
 
 #[cfg(test)]

@@ -120,32 +120,30 @@ fn point_box_distance(p: &Point3<f64>, half: &Vector3<f64>, pose: &Isometry3<f64
     (q - c).norm()
 }
 
-/// Segment-segment distance by dense parameter search refined by ternary search (convex in
-/// each parameter), independent of the library's closed form.
+/// Segment-segment distance as the minimum of the convex quadratic |a(s) − b(t)|² over
+/// [0, 1]²: the interior stationary point if it is feasible, else the best point on one of the
+/// four sides (each a clamped 1-D minimisation). Independent of the library's closed form.
 fn segment_distance(a: (Point3<f64>, Point3<f64>), b: (Point3<f64>, Point3<f64>)) -> f64 {
-    let at = |s: f64, t: f64| ((a.0 + (a.1 - a.0) * s) - (b.0 + (b.1 - b.0) * t)).norm();
-    let best_t = |s: f64| {
-        let (mut lo, mut hi) = (0.0, 1.0);
-        for _ in 0..100 {
-            let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
-            if at(s, m1) < at(s, m2) {
-                hi = m2;
-            } else {
-                lo = m1;
-            }
-        }
-        at(s, 0.5 * (lo + hi))
-    };
-    let (mut lo, mut hi) = (0.0, 1.0);
-    for _ in 0..100 {
-        let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
-        if best_t(m1) < best_t(m2) {
-            hi = m2;
-        } else {
-            lo = m1;
+    let (u, v, w) = (a.1 - a.0, b.1 - b.0, a.0 - b.0);
+    let at = |s: f64, t: f64| (w + u * s - v * t).norm();
+    let (uu, uv, vv, uw, vw) = (u.dot(&u), u.dot(&v), v.dot(&v), u.dot(&w), v.dot(&w));
+    let mut best = f64::INFINITY;
+    let det = uu * vv - uv * uv;
+    if det > 1e-14 {
+        let s = (uv * vw - vv * uw) / det;
+        let t = (uu * vw - uv * uw) / det;
+        if (0.0..=1.0).contains(&s) && (0.0..=1.0).contains(&t) {
+            best = at(s, t);
         }
     }
-    best_t(0.5 * (lo + hi))
+    for fixed in [0.0, 1.0] {
+        // s fixed: minimise over t; t fixed: minimise over s.
+        let t = ((vw + uv * fixed) / vv).clamp(0.0, 1.0);
+        best = best.min(at(fixed, t));
+        let s = ((uv * fixed - uw) / uu).clamp(0.0, 1.0);
+        best = best.min(at(s, fixed));
+    }
+    best
 }
 
 /// Penetration depth of two boxes by the separating axis theorem over the 15 axes.

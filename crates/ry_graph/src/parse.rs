@@ -131,6 +131,9 @@ fn ends_number(b: Option<u8>) -> bool {
 #[derive(Debug)]
 pub(crate) struct LineIndex {
     starts: Vec<usize>,
+    /// The last (byte offset, column) computed: locations are mostly asked for in text
+    /// order, so counting from there keeps long lines linear instead of quadratic.
+    last: std::cell::Cell<(usize, usize)>,
 }
 
 impl LineIndex {
@@ -143,7 +146,10 @@ impl LineIndex {
                     .map(|(i, _)| i + 1),
             )
             .collect();
-        LineIndex { starts }
+        LineIndex {
+            starts,
+            last: std::cell::Cell::new((0, 1)),
+        }
     }
 
     /// The 1-based line and column (in characters) of byte offset `pos` of `text`.
@@ -153,7 +159,14 @@ impl LineIndex {
             .partition_point(|&start| start <= pos)
             .saturating_sub(1);
         let line_start = self.starts.get(index).copied().unwrap_or(0);
-        let column = text.get(line_start..pos).map_or(0, |s| s.chars().count()) + 1;
+        let (last_pos, last_column) = self.last.get();
+        let (from, base) = if (line_start..=pos).contains(&last_pos) {
+            (last_pos, last_column)
+        } else {
+            (line_start, 1)
+        };
+        let column = text.get(from..pos).map_or(0, |s| s.chars().count()) + base;
+        self.last.set((pos, column));
         Location {
             file: file.map(Path::to_path_buf),
             line: u32::try_from(index + 1).unwrap_or(u32::MAX),

@@ -220,6 +220,13 @@ impl Config {
         Ok(())
     }
 
+    /// Sets an empty proxy list for the current state (collisions disabled).
+    pub fn clear_proxies(&mut self) {
+        self.ensure_kinematics();
+        self.coll.proxies.clear();
+        self.coll.proxies_version = Some(self.kin_version());
+    }
+
     /// The proxies of the last computation.
     #[must_use]
     pub fn proxies(&self) -> &[Proxy] {

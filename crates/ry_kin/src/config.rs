@@ -17,6 +17,11 @@ use crate::{KinError, Result};
 use nalgebra::{DMatrix, Vector3};
 use ry_graph::Graph;
 use std::collections::HashMap;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Source of [`Frame::uid`]: unique across all configurations of the process, so a handle
+/// to a frame of one configuration never resolves to a frame of another.
+static NEXT_UID: AtomicU64 = AtomicU64::new(0);
 
 /// Index of a frame in its configuration (its RAI `ID`). Indices shift when a frame is
 /// deleted; a [`Frame::uid`] never does.
@@ -94,7 +99,6 @@ pub struct Config {
     pub(crate) frames: Vec<Frame>,
     pub(crate) state: State,
     pub(crate) layout: Layout,
-    next_uid: u64,
     /// Incremented each time world poses are recomputed (keys the collision proxies).
     kin_version: u64,
     pub(crate) coll: crate::collision::CollisionCache,
@@ -184,8 +188,7 @@ impl Config {
 
     /// Appends without rebuilding the layout (callers batch and call `structure_changed`).
     pub(crate) fn push_frame_raw(&mut self, name: &str, parent: Option<FrameId>) -> FrameId {
-        let uid = self.next_uid;
-        self.next_uid += 1;
+        let uid = NEXT_UID.fetch_add(1, Ordering::Relaxed);
         self.frames.push(Frame {
             name: name.to_string(),
             uid,

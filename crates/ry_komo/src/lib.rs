@@ -1,1 +1,23 @@
-//! `ry_komo`: KOMO path optimization (being written).
+//! `ry_komo`: KOMO (k-order Markov optimization) path problems over a configuration.
+//!
+//! A [`Komo`] holds k + T copies ("slices") of a configuration: the first k are the
+//! prefix (copies of the initial state, not optimized) and slice s holds time t = s − k.
+//! Objectives ([`Komo::add_objective`], [`Komo::add_control_objective`]) are features of
+//! order o evaluated on the tuples (t − o, …, t) of consecutive slices, over a window of
+//! time steps. The problem is an [`ry_optim::Nlp`] ([`KomoNlp`]) whose decision vector is
+//! the concatenation of the active joint vectors of slices t = 0 … T − 1 and whose
+//! Jacobian is assembled sparse, so its cost grows linearly with T.
+//!
+//! Map: `komo` (the problem), `nlp` (the `Nlp` view), `rng` (the seeded noise of
+//! initializations, RAI's `rnd_seed`), [`KomoError`].
+
+#![warn(missing_docs)]
+
+mod error;
+mod komo;
+mod nlp;
+pub mod rng;
+
+pub use error::KomoError;
+pub use komo::{Komo, Objective, ObjectiveKind, ObjectiveReport};
+pub use nlp::KomoNlp;

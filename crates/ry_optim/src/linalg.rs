@@ -250,6 +250,37 @@ impl SymUpper {
         self.colptr[j + 1] - 1
     }
 
+    /// Adds the full symmetric matrix into the dense row-major `out` (`n x n`).
+    pub(crate) fn add_to_dense(&self, out: &mut [f64]) {
+        let n = self.n;
+        for j in 0..n {
+            for p in self.colptr[j]..self.colptr[j + 1] {
+                let i = self.rowidx[p];
+                out[i * n + j] += self.val[p];
+                if i != j {
+                    out[j * n + i] += self.val[p];
+                }
+            }
+        }
+    }
+
+    /// Sets `self` to the upper triangle of the dense symmetric row-major `a` (`n x n`),
+    /// every entry stored.
+    pub(crate) fn assign_dense(&mut self, n: usize, a: &[f64]) {
+        self.n = n;
+        self.colptr.clear();
+        self.colptr.push(0);
+        self.rowidx.clear();
+        self.val.clear();
+        for j in 0..n {
+            for i in 0..=j {
+                self.rowidx.push(i);
+                self.val.push(a[i * n + j]);
+            }
+            self.colptr.push(self.rowidx.len());
+        }
+    }
+
     /// Appends `extra` columns whose only (structural) entry is a zero diagonal.
     pub(crate) fn extend_zero_diag(&mut self, extra: usize) {
         for _ in 0..extra {

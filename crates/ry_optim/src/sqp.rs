@@ -1,28 +1,36 @@
 //! [`Method::Sqp`](crate::Method::Sqp): sequential quadratic programming with a
-//! Gauss-Newton model and an elastic (ℓ1) QP, globalized by an ℓ1-merit line search.
+//! Gauss-Newton model and an elastic (ℓ1) QP, globalized by a trust region and an
+//! ℓ1-merit line search.
 //!
 //! At an iterate `x` with features `φ`, Jacobian `J`, the step `d` solves
 //!
 //! ```text
 //!   min_{d, s, t}  ½ dᵀ(B + βI)d + gᵀd + ν (Σ s_j + Σ t_i)
-//!   s.t.  |h_j + ∇h_j d| <= s_j         (eq)
-//!         g_i + ∇g_i d   <= t_i, t_i >= 0 (ineq, ineqB, ineqP)
-//!         lo - x <= d <= hi - x        (only rows of coordinates within reach of a bound)
+//!   s.t.  |h_j + ∇h_j d| <= s_j                     (eq)
+//!         g_i + ∇g_i d   <= t_i,  t_i >= 0            (ineq, ineqB, ineqP)
+//!         max(lo - x, -r) <= d <= min(hi - x, r)      (bounds, trust region)
 //! ```
 //!
-//! with `B = 2 J_sosᵀ J_sos + H_f` (the f-Hessian shifted to be positive semidefinite
-//! if needed), `g = ∇(f + sos)`. The QP is always feasible, so inconsistent
-//! linearizations (unreachable targets, rank loss at singularities) need no special
-//! mode: the step then minimizes the linearized violation. `ν` is raised when the QP
-//! leaves a linearized violation that a larger `ν` could remove, and lowered towards
-//! the multipliers once `x` is feasible; `β` follows the model's prediction quality
-//! (Levenberg-Marquardt / Nielsen). Steps longer than `5 · step_max` in any coordinate
-//! are scaled down. The line search backtracks on `F + ν V` (`V` = ℓ1 violation) with
-//! the Armijo constant `wolfe`.
+//! with `g = ∇(f + sos)` and `B = 2 J_sosᵀ J_sos + H_f + S`, where `S` (problems with at
+//! most [`DENSE_QP_MAX_VARS`] variables) is a structured secant estimate of the
+//! curvature Gauss-Newton misses (multipliers times constraint curvature, second
+//! derivatives of sos residuals; NL2SOL-style), so that weakly weighted costs next to
+//! curved constraints (IK) still converge superlinearly. If `B` is not positive
+//! definite it is convexified first by `σ Σ_active ∇c_iᵀ∇c_i` (which leaves the QP
+//! solution on the linearized constraints unchanged), then by a multiple of `I`.
 //!
-//! Convergence: `max |d| <= 0.1 · stop_tolerance` with `eq` and `ineq` within
-//! `constraint_tolerance` (if `constraint_tolerance <= 0`: within `1e-3`); the other
-//! stopping rules are those of [`StopReason`].
+//! The QP is always feasible, so inconsistent linearizations (unreachable targets, rank
+//! loss at singularities) need no special mode: the step then reduces the linearized
+//! violation as far as the trust region allows. `ν` is raised while that removes
+//! linearized violation a feasibility QP shows to be removable (Byrd-Nocedal-Waltz
+//! steering) and lowered towards the multipliers once `x` is feasible. `β` (relative
+//! damping) and `r` (starting at `2 · step_max`, at most `10 · step_max`) follow the
+//! ratio of actual to predicted merit reduction. The line search backtracks on
+//! `F + ν V` (`V` = ℓ1 violation) with the Armijo constant `wolfe`.
+//!
+//! Convergence: `max |d| <= 0.01 · stop_tolerance` with `eq` and `ineq` within
+//! `constraint_tolerance` (`1e-3` if that is not positive); the other stopping rules
+//! are those of [`StopReason`].
 
 use crate::eval::{Point, Problem};
 use crate::linalg::{abs_max, dot, Csr, Skyline, SymUpper};
@@ -38,6 +46,7 @@ const NU_MAX: f64 = 1e9;
 const BETA_REL_MIN: f64 = 1e-9;
 const BETA_REL_MAX: f64 = 1e8;
 const BETA_FLOOR: f64 = 1e-6;
+const CAP_MIN: f64 = 1e-8;
 
 struct Sqp {
     n: usize,
@@ -49,14 +58,20 @@ struct Sqp {
     qp: Qp,
     sol: QpSolution,
     jt: Csr,
+    /// The model Hessian `B` (not necessarily positive definite).
     hess: SymUpper,
+    /// `B` convexified, the Hessian the QP uses (before damping).
+    hess_qp: SymUpper,
     grad: Vec<f64>,
     zeros: Vec<f64>,
     nu: f64,
     beta_rel: f64,
+    /// ℓ∞ trust radius.
     cap: f64,
+    cap_max: f64,
     tol_c: f64,
     dual: Vec<f64>,
+    secant: Option<Secant>,
 }
 
 /// The step of one QP solve and what the line search needs of it.
@@ -66,7 +81,7 @@ struct Step {
     v_lin: f64,
     /// `gᵀd`.
     gd: f64,
-    /// `dᵀ B d` (without damping).
+    /// `dᵀ B d` (the model, without convexification and damping).
     dbd: f64,
     /// Largest multiplier magnitude.
     lambda_max: f64,
@@ -96,13 +111,17 @@ impl Sqp {
             sol: QpSolution::default(),
             jt: Csr::default(),
             hess: SymUpper::default(),
+            hess_qp: SymUpper::default(),
             grad: vec![0.0; prob.n],
             zeros: vec![0.0; prob.n],
             nu: 1.0,
             beta_rel: (1e-3 * opts.damping).clamp(BETA_REL_MIN, BETA_REL_MAX),
-            cap: if opts.step_max > 0.0 { 5.0 * opts.step_max } else { f64::INFINITY },
+            cap: if opts.step_max > 0.0 { 2.0 * opts.step_max } else { f64::INFINITY },
+            cap_max: if opts.step_max > 0.0 { 10.0 * opts.step_max } else { f64::INFINITY },
             tol_c,
             dual: vec![0.0; prob.m],
+            secant: (prob.n <= DENSE_QP_MAX_VARS)
+                .then(|| Secant { n: prob.n, s: vec![0.0; prob.n * prob.n], pending: None }),
         }
     }
 
@@ -110,9 +129,9 @@ impl Sqp {
         pt.errs[2] <= self.tol_c && pt.errs[3] <= self.tol_c
     }
 
-    /// Gradient and Gauss-Newton Hessian of `f + sos` at `pt`; returns the shift that
-    /// makes the Hessian positive semidefinite (0 without f-Hessian).
-    fn build_model(&mut self, prob: &Problem, pt: &Point) -> f64 {
+    /// Gradient, model Hessian and convexified QP Hessian at `pt`.
+    fn build_model(&mut self, prob: &Problem, pt: &Point) {
+        let n = self.n;
         self.grad.iter_mut().for_each(|g| *g = 0.0);
         let coeff: Vec<f64> = prob
             .types
@@ -127,27 +146,152 @@ impl Sqp {
         pt.jac.add_transpose_times(&coeff, &mut self.grad);
         pt.jac.transpose_into(&mut self.jt);
         self.hess.assign_gauss_newton(&pt.jac, &self.jt, &self.weight, pt.f_hess.as_ref(), &self.zeros);
-        pt.f_hess.as_ref().map_or(0.0, |_| convexify_shift(&self.hess))
+
+        let Some(sec) = self.secant.as_mut() else {
+            // Large problems: Gauss-Newton only, shifted if an f-Hessian is indefinite.
+            self.hess_qp.clone_from(&self.hess);
+            if pt.f_hess.is_some() {
+                let g = self.hess.gershgorin_min();
+                if g < 0.0 {
+                    for j in 0..n {
+                        let pos = self.hess_qp.diag_pos(j);
+                        self.hess_qp.val[pos] -= g;
+                    }
+                }
+            }
+            return;
+        };
+        if let Some((s, y_l)) = sec.pending.take() {
+            // The curvature B_GN(x+) does not explain is what S must learn.
+            let mut bs = vec![0.0; n];
+            self.hess.mul(&s, &mut bs);
+            let y_sharp: Vec<f64> = y_l.iter().zip(&bs).map(|(a, b)| a - b).collect();
+            sec.update(&s, &y_sharp);
+        }
+        let mut model = sec.s.clone();
+        self.hess.add_to_dense(&mut model);
+        self.hess.assign_dense(n, &model);
+        let convex = self.convexify(pt, &model);
+        self.hess_qp.assign_dense(n, &convex);
     }
 
-    /// Assembles the elastic QP at `pt` for the current `ν` and damping `diag_add`.
-    fn assemble(&mut self, prob: &Problem, pt: &Point, diag_add: f64) {
+    /// `model` made positive definite: first `+ σ Σ ∇c_iᵀ∇c_i` over the equalities and
+    /// the inequalities that are violated or have a positive multiplier, then `+ δ I`.
+    fn convexify(&self, pt: &Point, model: &[f64]) -> Vec<f64> {
+        let n = self.n;
+        let scale = (0..n).map(|i| model[i * n + i].abs()).fold(1e-12, f64::max);
+        let mut sky = Skyline::default();
+        let is_pd = |a: &[f64], sky: &mut Skyline| {
+            sky.dense(n);
+            for i in 0..n {
+                for j in 0..=i {
+                    *sky.at(i, j) = a[i * n + j];
+                }
+            }
+            sky.add_diag(1e-12 * scale);
+            sky.factor()
+        };
+        if is_pd(model, &mut sky) {
+            return model.to_vec();
+        }
+        let mut c = vec![0.0; n * n];
+        let active = self.eq_rows.iter().chain(self.in_rows.iter().filter(|&&r| {
+            pt.phi.get(r).is_some_and(|&p| p > 0.0) || self.dual.get(r).is_some_and(|&l| l > 0.0)
+        }));
+        for &r in active {
+            let (idx, val) = pt.jac.row(r);
+            for (&i, &a) in idx.iter().zip(val) {
+                for (&j, &b) in idx.iter().zip(val) {
+                    c[i * n + j] += a * b;
+                }
+            }
+        }
+        let c_scale = (0..n).map(|i| c[i * n + i]).fold(0.0, f64::max);
+        let mut a = model.to_vec();
+        if c_scale > 0.0 {
+            let mut sigma = 1e-2 * scale / c_scale;
+            for _ in 0..8 {
+                for (ai, (&mi, &ci)) in a.iter_mut().zip(model.iter().zip(&c)) {
+                    *ai = mi + sigma * ci;
+                }
+                if is_pd(&a, &mut sky) {
+                    return a;
+                }
+                sigma *= 10.0;
+            }
+        }
+        // Still indefinite on the constraints' null space: shift the diagonal.
+        let mut delta = 1e-8 * scale;
+        let base = a.clone();
+        for _ in 0..30 {
+            for i in 0..n {
+                a[i * n + i] = base[i * n + i] + delta;
+            }
+            if is_pd(&a, &mut sky) {
+                break;
+            }
+            delta *= 4.0;
+        }
+        a
+    }
+
+    /// `∇_x (f + sos + Σ λ_i φ_i)` at `pt` for the multipliers `dual`.
+    fn lagrangian_gradient(prob: &Problem, pt: &Point, dual: &[f64]) -> Vec<f64> {
+        let coeff: Vec<f64> = prob
+            .types
+            .iter()
+            .zip(&pt.phi)
+            .zip(dual)
+            .map(|((&t, &p), &l)| match t {
+                ObjectiveType::Sos => 2.0 * p,
+                ObjectiveType::F => 1.0,
+                ObjectiveType::None => 0.0,
+                _ => l,
+            })
+            .collect();
+        let mut g = vec![0.0; prob.n];
+        pt.jac.add_transpose_times(&coeff, &mut g);
+        g
+    }
+
+    /// Records the secant pair of the accepted step `from → to` (multipliers of the QP
+    /// that produced it).
+    fn record_step(&mut self, prob: &Problem, from: &Point, to: &Point) {
+        if self.secant.is_none() {
+            return;
+        }
+        let s: Vec<f64> = to.x.iter().zip(&from.x).map(|(a, b)| a - b).collect();
+        let g1 = Self::lagrangian_gradient(prob, to, &self.dual);
+        let g0 = Self::lagrangian_gradient(prob, from, &self.dual);
+        let y: Vec<f64> = g1.iter().zip(&g0).map(|(a, b)| a - b).collect();
+        if let Some(sec) = self.secant.as_mut() {
+            sec.pending = Some((s, y));
+        }
+    }
+
+    /// Assembles the elastic QP at `pt` with penalty `nu` and damping `diag_add`; with
+    /// `feasibility` the cost terms are dropped (the QP then minimizes the linearized
+    /// violation, regularized by `diag_add`).
+    fn assemble(&mut self, prob: &Problem, pt: &Point, diag_add: f64, nu: f64, feasibility: bool) {
         let n = self.n;
         let (ne, ni) = (self.eq_rows.len(), self.in_rows.len());
         let nz = n + ne + ni;
-        // P: the model Hessian plus damping, zero on the elastic variables.
-        self.qp.p.n = n;
-        self.qp.p.colptr.clone_from(&self.hess.colptr);
-        self.qp.p.rowidx.clone_from(&self.hess.rowidx);
-        self.qp.p.val.clone_from(&self.hess.val);
+        self.qp.p.clone_from(&self.hess_qp);
+        if feasibility {
+            self.qp.p.val.iter_mut().for_each(|v| *v = 0.0);
+        }
         for j in 0..n {
             let pos = self.qp.p.diag_pos(j);
             self.qp.p.val[pos] += diag_add;
         }
         self.qp.p.extend_zero_diag(ne + ni);
         self.qp.q.clear();
-        self.qp.q.extend_from_slice(&self.grad);
-        self.qp.q.resize(nz, self.nu);
+        if feasibility {
+            self.qp.q.resize(n, 0.0);
+        } else {
+            self.qp.q.extend_from_slice(&self.grad);
+        }
+        self.qp.q.resize(nz, nu);
         let g = &mut self.qp.g;
         let h = &mut self.qp.h;
         g.clear_rows(nz);
@@ -175,21 +319,22 @@ impl Sqp {
             g.end_row();
             h.push(0.0);
         }
+        // The trust region |d_i| <= cap, intersected with the variable bounds.
         for i in 0..n {
-            if !prob.bounded[i] {
-                continue;
+            let (mut below, mut above) = (self.cap, self.cap);
+            if prob.bounded[i] {
+                below = below.min((pt.x[i] - prob.lo[i]).max(0.0));
+                above = above.min((prob.hi[i] - pt.x[i]).max(0.0));
             }
-            let below = pt.x[i] - prob.lo[i];
-            let above = prob.hi[i] - pt.x[i];
-            if below < self.cap {
+            if below.is_finite() {
                 g.push_entry(i, -1.0);
                 g.end_row();
-                h.push(below.max(0.0));
+                h.push(below);
             }
-            if above < self.cap {
+            if above.is_finite() {
                 g.push_entry(i, 1.0);
                 g.end_row();
-                h.push(above.max(0.0));
+                h.push(above);
             }
         }
     }
@@ -206,26 +351,45 @@ impl Sqp {
         v
     }
 
-    /// Solves the QP at `pt` (raising `ν` while that removes linearized violation).
-    /// `None` if the QP engine fails.
-    fn compute_step(&mut self, prob: &Problem, pt: &Point, shift: f64) -> Option<Step> {
+    /// Solves the QP at `pt`, raising `ν` while that removes linearized violation that
+    /// the linearization allows to remove (compared with the least violation within the
+    /// trust region, found by a feasibility QP). `None` if the QP engine fails.
+    fn compute_step(&mut self, prob: &Problem, pt: &Point) -> Option<Step> {
         let n = self.n;
-        let scale = (self.hess.max_diag() + shift).max(BETA_FLOOR);
+        let scale = self.hess_qp.max_diag().max(BETA_FLOOR);
         let v = pt.violation();
+        let mut v_feas: Option<f64> = None;
         let mut raises = 0;
         loop {
-            let diag_add = shift + self.beta_rel * scale;
-            self.assemble(prob, pt, diag_add);
-            let status = self.engine.solve(&self.qp, &mut self.sol);
-            if status == QpStatus::Failed {
+            self.assemble(prob, pt, self.beta_rel * scale, self.nu, false);
+            if self.engine.solve(&self.qp, &mut self.sol) == QpStatus::Failed {
                 return None;
             }
             let d: Vec<f64> = self.sol.z.get(..n)?.to_vec();
             let v_lin = self.linear_violation(pt, &d);
-            if v_lin > 1e-9 + 1e-6 * v && self.nu < NU_MAX && raises < 12 {
-                self.nu = (self.nu * 10.0).min(NU_MAX);
-                raises += 1;
-                continue;
+            let eps = 1e-9 + 1e-6 * v;
+            if v_lin > eps && self.nu < NU_MAX && raises < 12 {
+                let best = match v_feas {
+                    Some(b) => b,
+                    None => {
+                        let lambda = std::mem::take(&mut self.sol.lambda);
+                        self.assemble(prob, pt, 1e-6 * scale, 1.0, true);
+                        let b = if self.engine.solve(&self.qp, &mut self.sol) == QpStatus::Failed {
+                            0.0
+                        } else {
+                            let df: Vec<f64> = self.sol.z.get(..n)?.to_vec();
+                            self.linear_violation(pt, &df)
+                        };
+                        self.sol.lambda = lambda;
+                        v_feas = Some(b);
+                        b
+                    }
+                };
+                if v_lin > best + 0.1 * (v - best).max(0.0) + eps {
+                    self.nu = (self.nu * 10.0).min(NU_MAX);
+                    raises += 1;
+                    continue;
+                }
             }
             // Multipliers per feature entry: eq = λ⁺ − λ⁻, ineq = λ.
             let mut lambda_max: f64 = 0.0;
@@ -243,35 +407,46 @@ impl Sqp {
                 lambda_max = lambda_max.max(l);
             }
             let gd = dot(&self.grad, &d);
-            let dbd = self.hess.quad(&d) + shift * dot(&d, &d);
+            let dbd = self.hess.quad(&d);
             return Some(Step { d, v_lin, gd, dbd, lambda_max });
         }
     }
 }
 
-/// Shift `σ >= 0` such that `H + σI` is positive semidefinite: the smallest of
-/// `0, 1e-8·s, 1e-6·s, …` that lets a Cholesky succeed for small `n`, the Gershgorin
-/// bound otherwise.
-fn convexify_shift(h: &SymUpper) -> f64 {
-    let gersh = h.gershgorin_min();
-    if gersh >= 0.0 {
-        return 0.0;
-    }
-    let bound = -gersh;
-    if h.n <= DENSE_QP_MAX_VARS {
-        let s = h.max_diag().abs().max(bound).max(1e-12);
-        let mut sky = Skyline::default();
-        let mut shift = 0.0;
-        while shift < bound {
-            sky.assign_sym_upper(h);
-            sky.add_diag(shift);
-            if sky.factor() {
-                return shift;
+/// Structured secant estimate `S ≈ ∇²L − B_GN` (NL2SOL): PSB updates with
+/// Dennis-Welsch sizing, dense.
+struct Secant {
+    n: usize,
+    s: Vec<f64>,
+    pending: Option<(Vec<f64>, Vec<f64>)>,
+}
+
+impl Secant {
+    fn update(&mut self, s: &[f64], y: &[f64]) {
+        let n = self.n;
+        let ss = dot(s, s);
+        if ss <= 1e-24 || !y.iter().all(|v| v.is_finite()) {
+            return;
+        }
+        let mut ms = vec![0.0; n];
+        for (i, m) in ms.iter_mut().enumerate() {
+            *m = (0..n).map(|j| self.s[i * n + j] * s[j]).sum();
+        }
+        let sms = dot(s, &ms);
+        if sms != 0.0 {
+            // Shrink S when the observed curvature along s is smaller than S predicts.
+            let tau = (dot(s, y).abs() / sms.abs()).min(1.0);
+            self.s.iter_mut().for_each(|v| *v *= tau);
+            ms.iter_mut().for_each(|v| *v *= tau);
+        }
+        let r: Vec<f64> = y.iter().zip(&ms).map(|(a, b)| a - b).collect();
+        let rs = dot(&r, s);
+        for i in 0..n {
+            for j in 0..n {
+                self.s[i * n + j] += (r[i] * s[j] + s[i] * r[j]) / ss - rs * s[i] * s[j] / (ss * ss);
             }
-            shift = if shift == 0.0 { 1e-8 * s } else { shift * 10.0 };
         }
     }
-    bound
 }
 
 /// Runs the SQP method from `x0`.
@@ -301,15 +476,15 @@ pub(crate) fn solve(
     let mut tiny_x = 0;
     let mut tiny_f = 0;
     let mut failures = 0;
-    let x_tol = 0.1 * opts.stop_tolerance;
+    let x_tol = 0.01 * opts.stop_tolerance;
 
     let stop = loop {
         if iterations >= opts.stop_inners {
             break StopReason::MaxIterations;
         }
         iterations += 1;
-        let shift = sqp.build_model(prob, &pt);
-        let Some(mut step) = sqp.compute_step(prob, &pt, shift) else {
+        sqp.build_model(prob, &pt);
+        let Some(mut step) = sqp.compute_step(prob, &pt) else {
             // A failed QP is retried with much more damping; repeated failure ends the solve.
             sqp.beta_rel = (sqp.beta_rel * 100.0).min(BETA_REL_MAX);
             failures += 1;
@@ -318,28 +493,29 @@ pub(crate) fn solve(
             }
             continue;
         };
-        // Scale overly long steps; the linearized violation is re-evaluated for the
-        // scaled step (by convexity it is at most the interpolation).
-        let dmax = abs_max(&step.d);
+        let mut dmax = abs_max(&step.d);
         if dmax > sqp.cap {
+            // Only an inaccurate QP answer leaves the trust region; pull it back.
             let s = sqp.cap / dmax;
             step.d.iter_mut().for_each(|v| *v *= s);
             step.gd *= s;
             step.dbd *= s * s;
             step.v_lin = sqp.linear_violation(&pt, &step.d);
+            dmax = sqp.cap;
         }
-        let dmax = abs_max(&step.d);
+        let at_radius = dmax >= 0.9 * sqp.cap;
         let v = pt.violation();
         let merit = pt.cost() + sqp.nu * v;
         if opts.verbose > 1 {
             println!(
-                "--sqp-- it: {iterations:4}  evals: {:4}  F: {:.6e}  V: {:.3e}  |d|: {:.3e}  nu: {:.2e}  beta: {:.2e}",
+                "--sqp-- it: {iterations:4}  evals: {:4}  F: {:.6e}  V: {:.3e}  |d|: {:.3e}  nu: {:.2e}  beta: {:.2e}  r: {:.2e}",
                 prob.evals,
                 pt.cost(),
                 v,
                 dmax,
                 sqp.nu,
-                sqp.beta_rel
+                sqp.beta_rel,
+                sqp.cap
             );
         }
         if dmax <= x_tol {
@@ -347,7 +523,7 @@ pub(crate) fn solve(
         }
         let slope = step.gd + sqp.nu * (step.v_lin - v);
         let pred = -(step.gd + 0.5 * step.dbd) + sqp.nu * (v - step.v_lin);
-        if slope >= 0.0 || pred <= 0.0 {
+        if slope >= 0.0 {
             // Not a descent direction for the merit: the QP answer is unusable.
             sqp.beta_rel = (sqp.beta_rel * 100.0).min(BETA_REL_MAX);
             failures += 1;
@@ -389,6 +565,7 @@ pub(crate) fn solve(
         }
         if !accepted {
             sqp.beta_rel = (sqp.beta_rel * 16.0).min(BETA_REL_MAX);
+            sqp.cap = (0.25 * dmax).max(CAP_MIN);
             failures += 1;
             tiny_x += 1;
             if failures > 3 || tiny_x > opts.stop_tiny_steps {
@@ -397,27 +574,39 @@ pub(crate) fn solve(
             continue;
         }
         failures = 0;
-        // Levenberg-Marquardt damping from the model's prediction quality.
+        let rho = if pred > 0.0 { (merit - merit_y) / pred } else { 0.0 };
+        if opts.verbose > 2 {
+            println!(
+                "--sqp--   alpha: {alpha}  rho: {rho:.3}  v_lin: {:.3e}  slope: {slope:.3e}  pred: {pred:.3e}",
+                step.v_lin
+            );
+        }
+        // Levenberg-Marquardt damping and the trust radius from the model's quality.
         if alpha >= 1.0 {
-            let rho = (merit - merit_y) / pred;
-            let factor = (1.0 - (2.0 * rho - 1.0).powi(3)).max(1.0 / 3.0);
-            sqp.beta_rel = (sqp.beta_rel * factor.min(4.0)).clamp(BETA_REL_MIN, BETA_REL_MAX);
+            let factor = (1.0 - (2.0 * rho - 1.0).powi(3)).clamp(1.0 / 3.0, 4.0);
+            sqp.beta_rel = (sqp.beta_rel * factor).clamp(BETA_REL_MIN, BETA_REL_MAX);
+            if rho > 0.75 && at_radius {
+                sqp.cap = (2.0 * sqp.cap).min(sqp.cap_max);
+            } else if rho < 0.25 {
+                sqp.cap = (0.5 * dmax).max(CAP_MIN);
+            }
         } else {
             sqp.beta_rel = (sqp.beta_rel * 4.0).min(BETA_REL_MAX);
+            sqp.cap = (alpha * dmax).max(CAP_MIN);
         }
         let moved = alpha * dmax;
         let decrease = merit - merit_y;
+        sqp.record_step(prob, &pt, &trial);
         std::mem::swap(&mut pt, &mut trial);
         let feasible = sqp.feasible(&pt);
         if feasible && 100.0 * step.lambda_max < sqp.nu {
             sqp.nu = (10.0 * step.lambda_max).max(NU_MIN);
         }
         tiny_x = if moved < 1e-2 * opts.stop_tolerance { tiny_x + 1 } else { 0 };
-        tiny_f = if feasible && opts.stop_f_tolerance > 0.0 && decrease < opts.stop_f_tolerance {
-            tiny_f + 1
-        } else {
-            0
-        };
+        // Without feasibility, only a merit decrease at rounding level counts as tiny.
+        let tiny_decrease = (feasible && opts.stop_f_tolerance > 0.0 && decrease < opts.stop_f_tolerance)
+            || decrease <= 1e-12 * merit.abs();
+        tiny_f = if tiny_decrease { tiny_f + 1 } else { 0 };
         if tiny_x > opts.stop_tiny_steps {
             break StopReason::TinySteps;
         }
@@ -427,7 +616,10 @@ pub(crate) fn solve(
     };
     if opts.verbose > 1 {
         let (setups, updates) = sqp.engine.clarabel_stats();
-        println!("--sqp-- stop: {stop:?}  clarabel setups: {setups}  updates: {updates}");
+        println!(
+            "--sqp-- stop: {stop:?}  clarabel setups: {setups}  updates: {updates}  dense not solved: {}",
+            sqp.engine.dense_failures
+        );
     }
     let done = !matches!(stop, StopReason::MaxEvals | StopReason::MaxIterations | StopReason::QpFailed);
     Ok(MethodOutcome { point: pt, dual: sqp.dual, done, stop, iterations })

@@ -209,8 +209,8 @@ fn traces_and_summaries() {
     assert_eq!(s.trace_x()[0], vec![0.0, 0.0]);
     // At (0, 0): sos 2, ineq max(0, −1) = 0, eq |−0.2|.
     assert_eq!(s.trace_errs()[0], [0.0, 2.0, 0.0, 0.2]);
-    use ObjectiveType::*;
-    let e = summarize_errors(&[F, Sos, Ineq, Eq, IneqB, None, Ineq], &[2.0, 3.0, 0.5, -0.25, 1.0, 7.0, -4.0]);
+    use ObjectiveType as T;
+    let e = summarize_errors(&[T::F, T::Sos, T::Ineq, T::Eq, T::IneqB, T::None, T::Ineq], &[2.0, 3.0, 0.5, -0.25, 1.0, 7.0, -4.0]);
     assert_eq!(e, [2.0, 9.0, 1.5, 0.25]);
     s.clear_tracing();
     assert!(s.trace_x().is_empty());

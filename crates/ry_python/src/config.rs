@@ -21,8 +21,12 @@ pub struct Config {
 /// A frame given by name or as a `Frame` object.
 pub(crate) fn frame_id(c: &ry_kin::Config, obj: &Bound<'_, PyAny>) -> PyResult<FrameId> {
     if let Ok(f) = obj.cast::<Frame>() {
-        let f = f.borrow();
-        return guard(|| Ok(c.by_uid(f.uid)?));
+        let uid = f.borrow().uid;
+        return c.by_uid(uid).map_err(|_| {
+            crate::errors::RyError::new_err(format!(
+                "the Frame (uid {uid}) is not in this configuration: it was deleted or belongs to another Config"
+            ))
+        });
     }
     let name: String = obj.extract().map_err(|_| {
         pyo3::exceptions::PyTypeError::new_err(format!("expected a frame name or Frame, given {}", crate::conv::type_name(obj)))

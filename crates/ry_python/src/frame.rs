@@ -66,7 +66,14 @@ fn pose7(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Pose> {
 fn rot3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<UnitQuaternion<f64>> {
     let v = vec_n(obj, what, 9)?;
     let m = Matrix3::from_row_slice(&v);
-    let r = Rotation3::from_matrix_eps(&m, 1e-12, 100, Rotation3::identity());
+    let det = m.determinant();
+    if !(det > 0.0) {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!("{what}: not a rotation matrix (determinant {det})")));
+    }
+    // The direct conversion is exact for a rotation matrix; the iteration only projects a
+    // slightly non-orthonormal input onto the nearest rotation.
+    let guess = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m)).to_rotation_matrix();
+    let r = Rotation3::from_matrix_eps(&m, f64::EPSILON, 100, guess);
     Ok(UnitQuaternion::from_rotation_matrix(&r))
 }
 

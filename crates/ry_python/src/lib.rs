@@ -10,6 +10,7 @@ mod conv;
 mod errors;
 mod features;
 mod frame;
+mod komo;
 
 use pyo3::prelude::*;
 
@@ -18,6 +19,13 @@ use pyo3::prelude::*;
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<config::Config>()?;
     m.add_class::<frame::Frame>()?;
+    m.add_class::<komo::Komo>()?;
+    m.add_class::<komo::Nlpy>()?;
+    m.add_class::<komo::NlpFactory>()?;
+    m.add_class::<komo::NlpSolver>()?;
+    m.add_class::<komo::PySolverReturn>()?;
+    m.add_function(wrap_pyfunction!(komo::rnd_seed, m)?)?;
+    m.add_function(wrap_pyfunction!(komo::rnd_seed_random, m)?)?;
     errors::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

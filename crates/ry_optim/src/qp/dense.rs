@@ -12,6 +12,8 @@ const TOLERANCE: f64 = 1e-10;
 #[derive(Debug, Default)]
 pub(crate) struct DenseIpm {
     kkt: Skyline,
+    /// Objective scale: the QP is solved for `c·P, c·q`, multipliers are `c·λ`.
+    c: f64,
     s: Vec<f64>,
     gz: Vec<f64>,
     rd: Vec<f64>,
@@ -29,6 +31,13 @@ pub(crate) struct DenseIpm {
 impl DenseIpm {
     /// Solves `qp` into `sol` (`sol.z`, `sol.lambda`).
     pub(crate) fn solve(&mut self, qp: &Qp, sol: &mut QpSolution) -> QpStatus {
+        let status = self.solve_scaled(qp, sol);
+        let c = self.c;
+        sol.lambda.iter_mut().for_each(|l| *l /= c);
+        status
+    }
+
+    fn solve_scaled(&mut self, qp: &Qp, sol: &mut QpSolution) -> QpStatus {
         let n = qp.n();
         let m = qp.m();
         sol.z.clear();
@@ -52,13 +61,15 @@ impl DenseIpm {
             v.clear();
             v.resize(m, 0.0);
         }
+        let pmax = qp.p.val.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        self.c = 1.0 / abs_max(&qp.q).max(pmax).max(1.0);
         if m == 0 {
             // Unconstrained: P z = -q.
             if !self.factor(qp, &[], 0.0) {
                 return QpStatus::Failed;
             }
-            for (z, q) in sol.z.iter_mut().zip(&qp.q) {
-                *z = -q;
+                for (z, q) in sol.z.iter_mut().zip(&qp.q) {
+                *z = -self.c * q;
             }
             self.kkt.solve(&mut sol.z);
             return if sol.z.iter().all(|v| v.is_finite()) { QpStatus::Solved } else { QpStatus::Failed };
@@ -71,7 +82,7 @@ impl DenseIpm {
             return QpStatus::Failed;
         }
         for (t, q) in self.tmp.iter_mut().zip(&qp.q) {
-            *t = -q;
+            *t = -self.c * q;
         }
         qp.g.add_transpose_times(&qp.h, &mut self.tmp);
         sol.z.copy_from_slice(&self.tmp);
@@ -84,7 +95,7 @@ impl DenseIpm {
         shift_positive(&mut self.s);
         shift_positive(&mut sol.lambda);
 
-        let scale_q = 1.0 + abs_max(&qp.q);
+        let scale_q = 1.0 + self.c * abs_max(&qp.q);
         let scale_h = 1.0 + abs_max(&qp.h);
         let m_f = m as f64;
         let mut status = QpStatus::Failed;
@@ -92,7 +103,7 @@ impl DenseIpm {
             // Residuals.
             qp.p.mul(&sol.z, &mut self.rd);
             for (r, q) in self.rd.iter_mut().zip(&qp.q) {
-                *r += q;
+                *r = self.c * (*r + q);
             }
             qp.g.add_transpose_times(&sol.lambda, &mut self.rd);
             for i in 0..m {
@@ -101,7 +112,7 @@ impl DenseIpm {
             }
             let gap: f64 = self.s.iter().zip(&sol.lambda).map(|(s, l)| s * l).sum();
             let mu = gap / m_f;
-            let pobj = 0.5 * qp.p.quad(&sol.z) + crate::linalg::dot(&qp.q, &sol.z);
+            let pobj = self.c * (0.5 * qp.p.quad(&sol.z) + crate::linalg::dot(&qp.q, &sol.z));
             let rd_n = abs_max(&self.rd);
             let rp_n = abs_max(&self.rp);
             if !(rd_n.is_finite() && rp_n.is_finite() && gap.is_finite()) {
@@ -164,7 +175,7 @@ impl DenseIpm {
         for j in 0..n {
             for p in qp.p.colptr[j]..qp.p.colptr[j + 1] {
                 let i = qp.p.rowidx[p];
-                *self.kkt.at(j, i) += qp.p.val[p];
+                *self.kkt.at(j, i) += self.c * qp.p.val[p];
             }
         }
         for (r, &wr) in w.iter().enumerate() {

@@ -57,6 +57,7 @@ pub(crate) struct QpEngine {
     backend: QpBackend,
     dense: dense::DenseIpm,
     clarabel: clarabel::ClarabelQp,
+    pub(crate) dense_failures: usize,
 }
 
 impl QpEngine {
@@ -73,6 +74,9 @@ impl QpEngine {
         };
         let status = if use_dense {
             let s = self.dense.solve(qp, sol);
+            if s != QpStatus::Solved {
+                self.dense_failures += 1;
+            }
             if s == QpStatus::Failed && self.backend == QpBackend::Auto {
                 self.clarabel.solve(qp, sol)
             } else {

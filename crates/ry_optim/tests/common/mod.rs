@@ -7,14 +7,14 @@ use ry_optim::{Nlp, ObjectiveType, OptimError, SparseJacobian, SparseMatrix};
 use ObjectiveType::{Eq, Ineq, Sos, F};
 
 /// A problem given by closures: `eval(x) -> (phi, dense row-major J)`.
-pub struct Closure<E: FnMut(&[f64]) -> (Vec<f64>, Vec<f64>) + Send> {
-    pub n: usize,
-    pub lo: Vec<f64>,
-    pub hi: Vec<f64>,
-    pub types: Vec<ObjectiveType>,
-    pub x0: Vec<f64>,
-    pub eval: E,
-    pub hess: Option<fn(&[f64]) -> Vec<f64>>,
+pub(crate) struct Closure<E: FnMut(&[f64]) -> (Vec<f64>, Vec<f64>) + Send> {
+    pub(crate) n: usize,
+    pub(crate) lo: Vec<f64>,
+    pub(crate) hi: Vec<f64>,
+    pub(crate) types: Vec<ObjectiveType>,
+    pub(crate) x0: Vec<f64>,
+    pub(crate) eval: E,
+    pub(crate) hess: Option<fn(&[f64]) -> Vec<f64>>,
 }
 
 impl<E: FnMut(&[f64]) -> (Vec<f64>, Vec<f64>) + Send> Nlp for Closure<E> {
@@ -42,11 +42,11 @@ impl<E: FnMut(&[f64]) -> (Vec<f64>, Vec<f64>) + Send> Nlp for Closure<E> {
     }
 }
 
-pub type Boxed = Box<dyn Nlp>;
+pub(crate) type Boxed = Box<dyn Nlp>;
 
 /// komo.md §4: min (x−1)²+(y−1)² s.t. x+y−1 <= 0, x−y−0.2 = 0, bounds [−2,2]², start (0,0).
 /// Optimum (0.6, 0.4), multipliers ineq 1.0, eq −0.2.
-pub fn textbook() -> Boxed {
+pub(crate) fn textbook() -> Boxed {
     Box::new(Closure {
         n: 2,
         lo: vec![-2.0; 2],
@@ -64,7 +64,7 @@ pub fn textbook() -> Boxed {
 }
 
 /// min (x−3)² + (y+1)², 0 <= x, y <= 1 → (1, 0), both at bounds.
-pub fn bound_active() -> Boxed {
+pub(crate) fn bound_active() -> Boxed {
     Box::new(Closure {
         n: 2,
         lo: vec![0.0; 2],
@@ -77,7 +77,7 @@ pub fn bound_active() -> Boxed {
 }
 
 /// min x² + y² s.t. x + 2y = 1 → (0.2, 0.4), unbounded ([0, −1] bounds).
-pub fn equality_only() -> Boxed {
+pub(crate) fn equality_only() -> Boxed {
     Box::new(Closure {
         n: 2,
         lo: vec![0.0; 2],
@@ -91,7 +91,7 @@ pub fn equality_only() -> Boxed {
 
 /// HS071: min x1 x4 (x1+x2+x3) + x3 s.t. x1x2x3x4 >= 25, Σx² = 40, 1 <= x <= 5,
 /// start (1, 5, 5, 1). Optimum (1, 4.74299963, 3.82114998, 1.37940829), f* = 17.0140173.
-pub fn hs071() -> Boxed {
+pub(crate) fn hs071() -> Boxed {
     fn hess(x: &[f64]) -> Vec<f64> {
         let (x1, x2, x3, x4) = (x[0], x[1], x[2], x[3]);
         vec![
@@ -134,7 +134,7 @@ pub fn hs071() -> Boxed {
 }
 
 /// Rosenbrock as sos: (10 (y − x²))² + (1 − x)², start (−1.2, 1) → (1, 1).
-pub fn rosenbrock() -> Boxed {
+pub(crate) fn rosenbrock() -> Boxed {
     Box::new(Closure {
         n: 2,
         lo: vec![],
@@ -147,7 +147,7 @@ pub fn rosenbrock() -> Boxed {
 }
 
 /// x >= 1 and x <= 0 with cost x²: infeasible.
-pub fn infeasible() -> Boxed {
+pub(crate) fn infeasible() -> Boxed {
     Box::new(Closure {
         n: 1,
         lo: vec![-5.0],
@@ -162,7 +162,7 @@ pub fn infeasible() -> Boxed {
 /// Like `accumulatedCollisions`: min (x−2)² + (y−2)² s.t. the penetration
 /// `max(0, 1.5 − |p − c|)` of p = (x, y) into the disc around c = (1, 1) is 0 (eq).
 /// (2, 2) lies inside the disc, so the optimum is the boundary point c + 1.5 (1, 1)/√2.
-pub fn nonsmooth_collision() -> Boxed {
+pub(crate) fn nonsmooth_collision() -> Boxed {
     Box::new(Closure {
         n: 2,
         lo: vec![-5.0; 2],
@@ -181,7 +181,7 @@ pub fn nonsmooth_collision() -> Boxed {
 }
 
 /// KOMO-like 1-d IK: sos (x − 2) and x → x = 1.
-pub fn one_d() -> Boxed {
+pub(crate) fn one_d() -> Boxed {
     Box::new(Closure {
         n: 1,
         lo: vec![-10.0],
@@ -194,15 +194,15 @@ pub fn one_d() -> Boxed {
 }
 
 /// A 7-joint spatial chain (axes z, y, z, y, z, y, z; links of length 0.3 along z).
-pub struct Arm;
+pub(crate) struct Arm;
 
 impl Arm {
-    pub const N: usize = 7;
+    pub(crate) const N: usize = 7;
     const AXES: [usize; 7] = [2, 1, 2, 1, 2, 1, 2];
     const LINK: f64 = 0.3;
 
     /// End-effector position and the 3x7 position Jacobian (row-major).
-    pub fn fk(q: &[f64]) -> ([f64; 3], [f64; 21]) {
+    pub(crate) fn fk(q: &[f64]) -> ([f64; 3], [f64; 21]) {
         let mut rot = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
         let mut pos = [0.0, 0.0, 0.2];
         let mut origins = [[0.0; 3]; 7];
@@ -239,18 +239,24 @@ impl Arm {
         (pos, jac)
     }
 
-    pub fn home() -> Vec<f64> {
+    pub(crate) fn home() -> Vec<f64> {
         vec![0.0, -0.5, 0.0, -2.0, 0.0, 1.5, 0.0]
+    }
+
+    /// A reachable target: the end-effector position at `home + offset`.
+    pub(crate) fn target(offset: &[f64; 7]) -> [f64; 3] {
+        let q: Vec<f64> = Self::home().iter().zip(offset).map(|(a, b)| a + b).collect();
+        Self::fk(&q).0
     }
 }
 
 /// Seed-tutorial-like IK on [`Arm`]: sos 0.1·(q − q0), sos 0.1·(q − q_home),
 /// eq 10·(p(q) − target), eq `max(0, 0.15 − |p − obstacle|)` (a collision-like term),
 /// joint limits ±2.9 (joint 4: [−3, −0.1]).
-pub struct ArmIk {
-    pub target: [f64; 3],
-    pub obstacle: [f64; 3],
-    pub q0: Vec<f64>,
+pub(crate) struct ArmIk {
+    pub(crate) target: [f64; 3],
+    pub(crate) obstacle: [f64; 3],
+    pub(crate) q0: Vec<f64>,
 }
 
 impl Nlp for ArmIk {
@@ -307,15 +313,15 @@ impl Nlp for ArmIk {
 /// sos control costs order 0 (scale 0.1, to home) and order 2 (scale 1, τ = 0.1·... as
 /// KOMO: Δ²q/τ²·√τ), eq waypoints 10·(p(q_t) − w_k) at slices `T/4·k − 1`, eq final
 /// velocity (q_T−1 − q_T−2)/τ = 0.
-pub struct ArmPath {
-    pub t: usize,
-    pub q_start: Vec<f64>,
-    pub waypoints: Vec<[f64; 3]>,
-    pub tau: f64,
+pub(crate) struct ArmPath {
+    pub(crate) t: usize,
+    pub(crate) q_start: Vec<f64>,
+    pub(crate) waypoints: Vec<[f64; 3]>,
+    pub(crate) tau: f64,
 }
 
 impl ArmPath {
-    pub fn new(t: usize) -> Self {
+    pub(crate) fn new(t: usize) -> Self {
         Self {
             t,
             q_start: Arm::home(),
