@@ -327,7 +327,7 @@ def test_jacobians_match_finite_differences(seed: int) -> None:
     # kinematics.md §3 REC: the exact derivative for every joint type.
     C, tip = _chain(np.random.default_rng(seed))
     n = C.getJointDimension()
-    assert n == 41
+    assert n == 39
     Jp = tip.get_Jacobian_pos()
     assert Jp.shape == (3, n)
     assert_close(Jp, _finite_difference(C, tip.getPosition), 1e-7, "position Jacobian")

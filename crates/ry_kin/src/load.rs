@@ -296,7 +296,7 @@ pub(crate) fn interpret_frame<'a>(
             None => j.q0.clone(),
         };
         j.q0.clone_from(&q);
-        let keep_rel = attrs.get("q").is_none() && (attrs.get("Q").is_some() || attrs.get("X").is_some());
+        let keep_rel = attrs.get("q").is_none() && ["Q", "X", "pose"].iter().any(|k| attrs.get(k).is_some());
         config.state.q[i] = q;
         config.frames[i].joint = Some(j);
         if !keep_rel {

@@ -63,6 +63,11 @@ struct Sqp {
     /// `B` convexified, the Hessian the QP uses (before damping).
     hess_qp: SymUpper,
     grad: Vec<f64>,
+    /// `grad` plus the linear part of the convexification term.
+    grad_qp: Vec<f64>,
+    /// Weight and rows of the augmented-Lagrangian convexification term.
+    sigma: f64,
+    sigma_rows: Vec<usize>,
     zeros: Vec<f64>,
     nu: f64,
     beta_rel: f64,
@@ -113,6 +118,9 @@ impl Sqp {
             hess: SymUpper::default(),
             hess_qp: SymUpper::default(),
             grad: vec![0.0; prob.n],
+            grad_qp: vec![0.0; prob.n],
+            sigma: 0.0,
+            sigma_rows: Vec::new(),
             zeros: vec![0.0; prob.n],
             nu: 1.0,
             beta_rel: (1e-3 * opts.damping).clamp(BETA_REL_MIN, BETA_REL_MAX),
@@ -147,6 +155,7 @@ impl Sqp {
         pt.jac.transpose_into(&mut self.jt);
         self.hess.assign_gauss_newton(&pt.jac, &self.jt, &self.weight, pt.f_hess.as_ref(), &self.zeros);
 
+        self.grad_qp.clone_from(&self.grad);
         let Some(sec) = self.secant.as_mut() else {
             // Large problems: Gauss-Newton only, shifted if an f-Hessian is indefinite.
             self.hess_qp.clone_from(&self.hess);
@@ -173,11 +182,24 @@ impl Sqp {
         self.hess.assign_dense(n, &model);
         let convex = self.convexify(pt, &model);
         self.hess_qp.assign_dense(n, &convex);
+        // The linear part of σ|c + ∇c d|².
+        self.grad_qp.clone_from(&self.grad);
+        if self.sigma > 0.0 {
+            let mut coeff = vec![0.0; pt.phi.len()];
+            for &r in &self.sigma_rows {
+                coeff[r] = self.sigma * pt.phi[r];
+            }
+            pt.jac.add_transpose_times(&coeff, &mut self.grad_qp);
+        }
     }
 
     /// `model` made positive definite: first `+ σ Σ ∇c_iᵀ∇c_i` over the equalities and
-    /// the inequalities that are violated or have a positive multiplier, then `+ δ I`.
-    fn convexify(&self, pt: &Point, model: &[f64]) -> Vec<f64> {
+    /// the inequalities that are violated or have a positive multiplier (the QP then also
+    /// gets `+ σ Σ c_i ∇c_i` in its linear term, so that it adds the augmented-Lagrangian
+    /// term `σ |c + ∇c d|²`, zero on the linearized constraints), then `+ δ I`.
+    fn convexify(&mut self, pt: &Point, model: &[f64]) -> Vec<f64> {
+        self.sigma = 0.0;
+        self.sigma_rows.clear();
         let n = self.n;
         let scale = (0..n).map(|i| model[i * n + i].abs()).fold(1e-12, f64::max);
         let mut sky = Skyline::default();
@@ -195,10 +217,15 @@ impl Sqp {
             return model.to_vec();
         }
         let mut c = vec![0.0; n * n];
-        let active = self.eq_rows.iter().chain(self.in_rows.iter().filter(|&&r| {
-            pt.phi.get(r).is_some_and(|&p| p > 0.0) || self.dual.get(r).is_some_and(|&l| l > 0.0)
-        }));
-        for &r in active {
+        let active: Vec<usize> = self
+            .eq_rows
+            .iter()
+            .chain(self.in_rows.iter().filter(|&&r| {
+                pt.phi.get(r).is_some_and(|&p| p > 0.0) || self.dual.get(r).is_some_and(|&l| l > 0.0)
+            }))
+            .copied()
+            .collect();
+        for &r in &active {
             let (idx, val) = pt.jac.row(r);
             for (&i, &a) in idx.iter().zip(val) {
                 for (&j, &b) in idx.iter().zip(val) {
@@ -215,10 +242,14 @@ impl Sqp {
                     *ai = mi + sigma * ci;
                 }
                 if is_pd(&a, &mut sky) {
+                    self.sigma = sigma;
+                    self.sigma_rows = active;
                     return a;
                 }
                 sigma *= 10.0;
             }
+            self.sigma = sigma / 10.0;
+            self.sigma_rows = active;
         }
         // Still indefinite on the constraints' null space: shift the diagonal.
         let mut delta = 1e-8 * scale;
@@ -289,7 +320,7 @@ impl Sqp {
         if feasibility {
             self.qp.q.resize(n, 0.0);
         } else {
-            self.qp.q.extend_from_slice(&self.grad);
+            self.qp.q.extend_from_slice(&self.grad_qp);
         }
         self.qp.q.resize(nz, nu);
         let g = &mut self.qp.g;
@@ -596,7 +627,11 @@ pub(crate) fn solve(
         }
         let moved = alpha * dmax;
         let decrease = merit - merit_y;
-        sqp.record_step(prob, &pt, &trial);
+        if step.v_lin <= 1e-9 + 1e-6 * v {
+            // Multipliers of an elastic step sit at ±ν and say nothing about the curvature
+            // near the solution.
+            sqp.record_step(prob, &pt, &trial);
+        }
         std::mem::swap(&mut pt, &mut trial);
         let feasible = sqp.feasible(&pt);
         if feasible && 100.0 * step.lambda_max < sqp.nu {

@@ -6,7 +6,7 @@ use super::{Qp, QpSolution, QpStatus};
 use crate::linalg::{abs_max, Skyline};
 
 const MAX_ITERATIONS: usize = 60;
-const TOLERANCE: f64 = 1e-10;
+const TOLERANCE: f64 = 1e-9;
 
 /// Workspace of the dense interior point.
 #[derive(Debug, Default)]
@@ -14,6 +14,7 @@ pub(crate) struct DenseIpm {
     kkt: Skyline,
     /// Objective scale: the QP is solved for `c·P, c·q`, multipliers are `c·λ`.
     c: f64,
+    last_it: usize,
     s: Vec<f64>,
     gz: Vec<f64>,
     rd: Vec<f64>,
@@ -32,6 +33,9 @@ impl DenseIpm {
     /// Solves `qp` into `sol` (`sol.z`, `sol.lambda`).
     pub(crate) fn solve(&mut self, qp: &Qp, sol: &mut QpSolution) -> QpStatus {
         let status = self.solve_scaled(qp, sol);
+        if status != QpStatus::Solved && std::env::var("RY_SQP_DEBUG").is_ok() {
+            println!("dense qp {status:?}: n {} m {} c {:.3e} it {}", qp.n(), qp.m(), self.c, self.last_it);
+        }
         let c = self.c;
         sol.lambda.iter_mut().for_each(|l| *l /= c);
         status
@@ -99,7 +103,8 @@ impl DenseIpm {
         let scale_h = 1.0 + abs_max(&qp.h);
         let m_f = m as f64;
         let mut status = QpStatus::Failed;
-        for _ in 0..MAX_ITERATIONS {
+        for it in 0..MAX_ITERATIONS {
+            self.last_it = it;
             // Residuals.
             qp.p.mul(&sol.z, &mut self.rd);
             for (r, q) in self.rd.iter_mut().zip(&qp.q) {
@@ -118,6 +123,9 @@ impl DenseIpm {
             if !(rd_n.is_finite() && rp_n.is_finite() && gap.is_finite()) {
                 return QpStatus::Failed;
             }
+            if std::env::var("RY_QP_TRACE").is_ok() {
+                println!("  ipm it {it}: rd {rd_n:.2e} rp {rp_n:.2e} gap {gap:.2e} pobj {pobj:.4e}");
+            }
             if rd_n <= TOLERANCE * scale_q && rp_n <= TOLERANCE * scale_h && gap <= TOLERANCE * (1.0 + pobj.abs()) {
                 return QpStatus::Solved;
             }
@@ -126,6 +134,11 @@ impl DenseIpm {
             } else {
                 QpStatus::Failed
             };
+            // Once complementarity has collapsed, further iterations only amplify the
+            // rounding errors of the normal equations.
+            if gap <= 1e-14 * (1.0 + pobj.abs()) {
+                return status;
+            }
 
             for i in 0..m {
                 self.rc[i] = sol.lambda[i] / self.s[i];

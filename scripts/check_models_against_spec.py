@@ -10,7 +10,7 @@ mimic joints copy their source), shape, size, color, contact, limits and the
 extra attributes. Frames the table marks `mesh` must carry no shape yet
 (visual meshes are added separately), and their colors are not checked.
 
-Usage: python3 models/tools/check_against_spec.py [path/to/models.md]
+Usage: python3 scripts/check_models_against_spec.py [path/to/models.md]
 Exit status 0 if every file matches, 1 otherwise. Needs numpy only.
 """
 
@@ -23,8 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
-MODELS_DIR = Path(__file__).resolve().parent.parent
-DEFAULT_SPEC = Path("/work/shared/spec/models.md")
+MODELS_DIR = Path(__file__).resolve().parent.parent / "python" / "robotic_rs" / "rai-robotModels"
+DEFAULT_SPEC = Path(__file__).resolve().parent.parent.parent / "shared" / "spec" / "models.md"
 POSE_TOL = 1e-9
 NUM_TOL = 1e-12
 
