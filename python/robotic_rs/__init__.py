@@ -18,6 +18,7 @@ import os as _os
 from . import _native
 from ._enums import FS, JT, OT, ST, ArgWord, ControlMode, OptMethod, SimulationEngine, _left, _right
 from ._config import Config
+from . import test
 from ._native import FrameNotFoundError, ParseError, RyError, SolverError
 
 Frame = _native.Frame
@@ -27,6 +28,7 @@ NLP_Factory = _native.NLP_Factory
 NLP_Solver = _native.NLP_Solver
 SolverReturn = _native.SolverReturn
 rnd_seed = _native.rnd_seed
+solveKOMOsParallel = _native.solveKOMOsParallel
 rnd_seed_random = _native.rnd_seed_random
 
 __version__: str = _native.__version__
@@ -67,6 +69,50 @@ def setRaiPath(path: str) -> None:
     """Redefines the model directory used by `raiPath`."""
     global _rai_path
     _rai_path = _os.path.join(_os.path.abspath(path), "")
+
+
+_params: dict = {}
+
+
+def params_add(params: dict) -> None:
+    """Adds or overwrites global parameters (kept for scripts written for robotic; the
+    Rust core takes its options explicitly)."""
+    _params.update(params)
+
+
+def params_get(key: str, default=None):
+    """A global parameter."""
+    return _params.get(key, default)
+
+
+def params_print() -> None:
+    """Prints the global parameters."""
+    print(_params)
+
+
+def params_clear() -> None:
+    """Removes every global parameter."""
+    _params.clear()
+
+
+get_params = params_get
+clear_params = params_clear
+
+
+def depthImage2PointCloud(depth, fxycxy):
+    """Back-projects a depth image (H × W, metres) to an H × W × 3 point array in camera
+    coordinates: pixel (row v, column u) with depth d → ((u − cx)/fx·d, (v − cy)/fy·d, d)."""
+    import numpy as np
+
+    d = np.asarray(depth, dtype=np.float64)
+    if d.ndim != 2:
+        raise ValueError(f"depthImage2PointCloud: depth must be H × W, given shape {d.shape}")
+    f = np.asarray(fxycxy, dtype=np.float64).ravel()
+    if f.shape != (4,):
+        raise ValueError(f"depthImage2PointCloud: fxycxy must have 4 values, given {f.size}")
+    fx, fy, cx, cy = f
+    v, u = np.indices(d.shape, dtype=np.float64)
+    return np.stack([(u - cx) / fx * d, (v - cy) / fy * d, d], axis=-1)
 
 
 def version() -> str:

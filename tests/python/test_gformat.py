@@ -176,17 +176,19 @@ def test_fixture_joints() -> None:
     c, s = np.cos(a), np.sin(a)
     assert_close(frame(C, "ptxy").getJointState(), [a, c * 0.1 + s * 0.2, -s * 0.1 + c * 0.2], 1e-12)
     assert_close(frame(C, "uni").getJointState(), [0, 0], 1e-12)
-    # until q is set, the file's Q stays (with the translation a hinge cannot express)
+    # until q is set, the file's Q (or pose) stays, with the translation a hinge cannot express
     assert_close(frame(C, "hz").getRelativePosition(), [0, 0, 1], 0.0)
+    assert_close(frame(C, "hp").getRelativePosition(), [0, 0, 1], 0.0)
+    assert_close(frame(C, "hp").getJointState(), [a], 1e-12)
     # q broadcast over all dofs; multi-dof q; limits lo.. hi..
     assert_close(frame(C, "bc").getJointState(), [0.25, 0.25, 0.25], 0.0)
     assert_close(frame(C, "txy").getJointState(), [0.1, 0.2], 0.0)
     # mimic: no dof, copies the pose; inactive joints are not in q; joint_scale; hinge axis
     assert C.getJointNames() == [
         "hz", "ptxy:0", "ptxy:1", "ptxy:2", "uni:0", "uni:1", "bc:0", "bc:1", "bc:2", "txy:0", "txy:1",
-        "mim:0", "mim:1", "sc", "ax", "pre",
+        "mim:0", "mim:1", "sc", "ax", "pre", "hp",
     ]
-    assert C.getJointDimension() == 14
+    assert C.getJointDimension() == 15
     assert_close(frame(C, "mim").getRelativePosition(), [0.1, 0.2, 0], 0.0)
     assert frame(C, "off").getJointQIndex() == 0
     assert_close(frame(C, "off").getJointState(), [0.3], 0.0)
@@ -204,6 +206,7 @@ def test_fixture_joints() -> None:
     q = C.getJointState()
     C.setJointState(q)
     assert_close(frame(C, "hz").getRelativePosition(), [0, 0, 0], 0.0)
+    assert_close(frame(C, "hp").getRelativePosition(), [0, 0, 0], 0.0)
 
 
 def test_fixture_directives() -> None:

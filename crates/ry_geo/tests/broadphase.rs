@@ -1,6 +1,8 @@
 //! The broadphase reports exactly the pairs whose grown boxes overlap (brute force), keeps
 //! doing so as poses change, and never misses a pair closer than its margin.
 
+#![allow(clippy::unwrap_used, reason = "test helpers outside #[test] fns: a failed unwrap is a failed test")]
+
 mod common;
 
 use common::Rng;

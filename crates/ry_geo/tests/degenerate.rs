@@ -1,6 +1,8 @@
 //! Flat, one-dimensional and single-point cores, coincident and touching configurations:
 //! the cases where GJK/EPA are fragile. Every result must be exact, finite and consistent.
 
+#![allow(clippy::unwrap_used, reason = "test helpers outside #[test] fns: a failed unwrap is a failed test")]
+
 mod common;
 
 use common::{assert_close, assert_consistent, assert_point};
@@ -21,6 +23,9 @@ fn rotated(axis: Vector3<f64>, angle: f64, at: [f64; 3]) -> Isometry3<f64> {
         UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(axis), angle),
     )
 }
+
+/// Name, A, pose of A, B, pose of B, expected signed distance.
+type Case<'a> = (&'a str, &'a Collider, Isometry3<f64>, &'a Collider, Isometry3<f64>, f64);
 
 #[test]
 fn degenerate_configurations() {
@@ -45,7 +50,7 @@ fn degenerate_configurations() {
     let o = Isometry3::identity();
     let t = Isometry3::translation;
     let tilt = 0.7f64;
-    let cases: Vec<(&str, &Collider, Isometry3<f64>, &Collider, Isometry3<f64>, f64)> = vec![
+    let cases: Vec<Case<'_>> = vec![
         ("coplanar quads", &quad, o, &quad, t(0.3, 0.2, 0.0), 0.0),
         ("identical quads", &quad, o, &quad, o, 0.0),
         // Plates crossing along x: lift one by the other's height 0.5·sin(tilt).

@@ -1,5 +1,7 @@
 //! Closed-form signed distances, witness points and normals for every primitive pair.
 
+#![allow(clippy::unwrap_used, reason = "test helpers outside #[test] fns: a failed unwrap is a failed test")]
+
 mod common;
 
 use common::{assert_close, assert_consistent, assert_point, assert_vector};

@@ -1,6 +1,8 @@
 //! Invariance under a common rigid motion, symmetry under swapping, and an independent
 //! reference for box pairs (exact polytope distance and SAT penetration depth).
 
+#![allow(clippy::unwrap_used, reason = "test helpers outside #[test] fns: a failed unwrap is a failed test")]
+
 mod common;
 
 use common::{assert_close, assert_consistent, Rng};

@@ -1,6 +1,8 @@
 //! Mesh readers: every format on small files with known geometry (volumes, boxes, colors),
 //! binary variants written by the test, and error reporting.
 
+#![allow(clippy::unwrap_used, reason = "test helpers outside #[test] fns: a failed unwrap is a failed test")]
+
 use nalgebra::{Point3, Vector3};
 use ry_geo::{load_mesh, parse_mesh, GeoError, Mesh, MeshFormat, MeshLocation};
 use std::path::{Path, PathBuf};

@@ -616,7 +616,7 @@ pub(crate) fn solve(
         if alpha >= 1.0 {
             let factor = (1.0 - (2.0 * rho - 1.0).powi(3)).clamp(1.0 / 3.0, 4.0);
             sqp.beta_rel = (sqp.beta_rel * factor).clamp(BETA_REL_MIN, BETA_REL_MAX);
-            if rho > 0.75 && at_radius {
+            if rho > 0.5 && at_radius {
                 sqp.cap = (2.0 * sqp.cap).min(sqp.cap_max);
             } else if rho < 0.25 {
                 sqp.cap = (0.5 * dmax).max(CAP_MIN);

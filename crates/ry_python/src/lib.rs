@@ -25,6 +25,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<komo::NlpSolver>()?;
     m.add_class::<komo::PySolverReturn>()?;
     m.add_function(wrap_pyfunction!(komo::rnd_seed, m)?)?;
+    m.add_function(wrap_pyfunction!(komo::solveKOMOsParallel, m)?)?;
     m.add_function(wrap_pyfunction!(komo::rnd_seed_random, m)?)?;
     errors::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

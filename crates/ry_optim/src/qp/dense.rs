@@ -1,11 +1,13 @@
 //! A dense primal-dual interior-point method (Mehrotra predictor-corrector) for small
 //! inequality-form QPs. Each iteration factors the `n x n` matrix `P + Gᵀ diag(λ/s) G`
-//! by Cholesky; `G` is used row-sparse.
+//! by Cholesky (`G` used row-sparse); the Newton directions are refined against the
+//! unassembled system, since the normal equations lose accuracy as complementarity
+//! goes to zero. The best iterate is returned.
 
 use super::{Qp, QpSolution, QpStatus};
-use crate::linalg::{abs_max, Skyline};
+use crate::linalg::{abs_max, dot, Skyline};
 
-const MAX_ITERATIONS: usize = 60;
+const MAX_ITERATIONS: usize = 50;
 const TOLERANCE: f64 = 1e-9;
 
 /// Workspace of the dense interior point.
@@ -14,19 +16,26 @@ pub(crate) struct DenseIpm {
     kkt: Skyline,
     /// Objective scale: the QP is solved for `c·P, c·q`, multipliers are `c·λ`.
     c: f64,
-    last_it: usize,
     s: Vec<f64>,
-    gz: Vec<f64>,
     rd: Vec<f64>,
     rp: Vec<f64>,
+    rc: Vec<f64>,
+    w: Vec<f64>,
     dz: Vec<f64>,
     ds: Vec<f64>,
     dl: Vec<f64>,
     dz_aff: Vec<f64>,
     ds_aff: Vec<f64>,
     dl_aff: Vec<f64>,
-    rc: Vec<f64>,
     tmp: Vec<f64>,
+    tmp_m: Vec<f64>,
+    best_z: Vec<f64>,
+    best_l: Vec<f64>,
+}
+
+fn reset(v: &mut Vec<f64>, len: usize) {
+    v.clear();
+    v.resize(len, 0.0);
 }
 
 impl DenseIpm {
@@ -34,7 +43,7 @@ impl DenseIpm {
     pub(crate) fn solve(&mut self, qp: &Qp, sol: &mut QpSolution) -> QpStatus {
         let status = self.solve_scaled(qp, sol);
         if status != QpStatus::Solved && std::env::var("RY_SQP_DEBUG").is_ok() {
-            println!("dense qp {status:?}: n {} m {} c {:.3e} it {}", qp.n(), qp.m(), self.c, self.last_it);
+            println!("dense qp {status:?}: n {} m {}", qp.n(), qp.m());
         }
         let c = self.c;
         sol.lambda.iter_mut().for_each(|l| *l /= c);
@@ -44,45 +53,42 @@ impl DenseIpm {
     fn solve_scaled(&mut self, qp: &Qp, sol: &mut QpSolution) -> QpStatus {
         let n = qp.n();
         let m = qp.m();
-        sol.z.clear();
-        sol.z.resize(n, 0.0);
-        sol.lambda.clear();
-        sol.lambda.resize(m, 0.0);
+        reset(&mut sol.z, n);
+        reset(&mut sol.lambda, m);
         for v in [&mut self.rd, &mut self.dz, &mut self.dz_aff, &mut self.tmp] {
-            v.clear();
-            v.resize(n, 0.0);
+            reset(v, n);
         }
         for v in [
             &mut self.s,
-            &mut self.gz,
             &mut self.rp,
+            &mut self.rc,
+            &mut self.w,
             &mut self.ds,
             &mut self.dl,
             &mut self.ds_aff,
             &mut self.dl_aff,
-            &mut self.rc,
+            &mut self.tmp_m,
         ] {
-            v.clear();
-            v.resize(m, 0.0);
+            reset(v, m);
         }
         let pmax = qp.p.val.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         self.c = 1.0 / abs_max(&qp.q).max(pmax).max(1.0);
         if m == 0 {
             // Unconstrained: P z = -q.
-            if !self.factor(qp, &[], 0.0) {
+            if !self.factor(qp, 0.0) {
                 return QpStatus::Failed;
             }
-                for (z, q) in sol.z.iter_mut().zip(&qp.q) {
+            for (z, q) in sol.z.iter_mut().zip(&qp.q) {
                 *z = -self.c * q;
             }
             self.kkt.solve(&mut sol.z);
             return if sol.z.iter().all(|v| v.is_finite()) { QpStatus::Solved } else { QpStatus::Failed };
         }
 
-        // Start: the solution of the equality-relaxed KKT system with unit weights
-        // (P + GᵀG) z = -q + Gᵀh, then s and λ shifted into the positive orthant.
-        let ones = vec![1.0; m];
-        if !self.factor(qp, &ones, 0.0) {
+        // Start (as CVXOPT): the solution of the KKT system with unit weights,
+        // (P + GᵀG) z = -q + Gᵀh, then s = h - Gz and λ = -s shifted to be positive.
+        self.w.iter_mut().for_each(|w| *w = 1.0);
+        if !self.factor(qp, 0.0) {
             return QpStatus::Failed;
         }
         for (t, q) in self.tmp.iter_mut().zip(&qp.q) {
@@ -92,8 +98,7 @@ impl DenseIpm {
         sol.z.copy_from_slice(&self.tmp);
         self.kkt.solve(&mut sol.z);
         for i in 0..m {
-            self.gz[i] = qp.g.row_dot(i, &sol.z);
-            self.s[i] = qp.h[i] - self.gz[i];
+            self.s[i] = qp.h[i] - qp.g.row_dot(i, &sol.z);
             sol.lambda[i] = -self.s[i];
         }
         shift_positive(&mut self.s);
@@ -102,87 +107,99 @@ impl DenseIpm {
         let scale_q = 1.0 + self.c * abs_max(&qp.q);
         let scale_h = 1.0 + abs_max(&qp.h);
         let m_f = m as f64;
-        let mut status = QpStatus::Failed;
-        for it in 0..MAX_ITERATIONS {
-            self.last_it = it;
-            // Residuals.
-            qp.p.mul(&sol.z, &mut self.rd);
-            for (r, q) in self.rd.iter_mut().zip(&qp.q) {
-                *r = self.c * (*r + q);
-            }
-            qp.g.add_transpose_times(&sol.lambda, &mut self.rd);
-            for i in 0..m {
-                self.gz[i] = qp.g.row_dot(i, &sol.z);
-                self.rp[i] = self.gz[i] + self.s[i] - qp.h[i];
-            }
-            let gap: f64 = self.s.iter().zip(&sol.lambda).map(|(s, l)| s * l).sum();
+        let mut best = f64::INFINITY;
+        self.best_z.clone_from(&sol.z);
+        self.best_l.clone_from(&sol.lambda);
+        for _ in 0..MAX_ITERATIONS {
+            self.residuals(qp, sol);
+            let gap = dot(&self.s, &sol.lambda);
             let mu = gap / m_f;
-            let pobj = self.c * (0.5 * qp.p.quad(&sol.z) + crate::linalg::dot(&qp.q, &sol.z));
-            let rd_n = abs_max(&self.rd);
-            let rp_n = abs_max(&self.rp);
-            if !(rd_n.is_finite() && rp_n.is_finite() && gap.is_finite()) {
-                return QpStatus::Failed;
+            let pobj = self.c * (0.5 * qp.p.quad(&sol.z) + dot(&qp.q, &sol.z));
+            let err = (abs_max(&self.rd) / scale_q)
+                .max(abs_max(&self.rp) / scale_h)
+                .max(gap / (1.0 + pobj.abs()));
+            if !err.is_finite() {
+                break;
             }
-            if std::env::var("RY_QP_TRACE").is_ok() {
-                println!("  ipm it {it}: rd {rd_n:.2e} rp {rp_n:.2e} gap {gap:.2e} pobj {pobj:.4e}");
+            if err < best {
+                best = err;
+                self.best_z.clone_from(&sol.z);
+                self.best_l.clone_from(&sol.lambda);
             }
-            if rd_n <= TOLERANCE * scale_q && rp_n <= TOLERANCE * scale_h && gap <= TOLERANCE * (1.0 + pobj.abs()) {
-                return QpStatus::Solved;
-            }
-            status = if rd_n <= 1e-6 * scale_q && rp_n <= 1e-6 * scale_h && gap <= 1e-6 * (1.0 + pobj.abs()) {
-                QpStatus::Inaccurate
-            } else {
-                QpStatus::Failed
-            };
-            // Once complementarity has collapsed, further iterations only amplify the
-            // rounding errors of the normal equations.
-            if gap <= 1e-14 * (1.0 + pobj.abs()) {
-                return status;
+            // Stop at convergence, and once complementarity has collapsed (further
+            // iterations then only amplify rounding errors).
+            if err <= TOLERANCE || gap <= 1e-14 * (1.0 + pobj.abs()) {
+                break;
             }
 
             for i in 0..m {
-                self.rc[i] = sol.lambda[i] / self.s[i];
+                self.w[i] = sol.lambda[i] / self.s[i];
             }
-            let weights = std::mem::take(&mut self.rc);
-            let factored = self.factor(qp, &weights, 1e-14) || self.factor(qp, &weights, 1e-9);
-            self.rc = weights;
-            if !factored {
-                return status;
+            if !(self.factor(qp, 1e-14) || self.factor(qp, 1e-9)) {
+                break;
             }
 
             // Predictor (affine scaling).
             for i in 0..m {
                 self.rc[i] = self.s[i] * sol.lambda[i];
             }
-            self.direction(qp, sol, true);
-            let a_aff = max_step(&self.s, &self.ds_aff).min(max_step(&sol.lambda, &self.dl_aff)).min(1.0);
+            let (mut dz, mut ds, mut dl) = (
+                std::mem::take(&mut self.dz_aff),
+                std::mem::take(&mut self.ds_aff),
+                std::mem::take(&mut self.dl_aff),
+            );
+            self.direction(qp, sol, &mut dz, &mut ds, &mut dl);
+            let a_aff = max_step(&self.s, &ds).min(max_step(&sol.lambda, &dl)).min(1.0);
             let mut mu_aff = 0.0;
             for i in 0..m {
-                mu_aff += (self.s[i] + a_aff * self.ds_aff[i]) * (sol.lambda[i] + a_aff * self.dl_aff[i]);
+                mu_aff += (self.s[i] + a_aff * ds[i]) * (sol.lambda[i] + a_aff * dl[i]);
             }
             mu_aff /= m_f;
             let sigma = (mu_aff / mu).clamp(0.0, 1.0).powi(3);
-
             // Corrector.
             for i in 0..m {
-                self.rc[i] = self.s[i] * sol.lambda[i] + self.ds_aff[i] * self.dl_aff[i] - sigma * mu;
+                self.rc[i] = self.s[i] * sol.lambda[i] + ds[i] * dl[i] - sigma * mu;
             }
-            self.direction(qp, sol, false);
-            let a_max = max_step(&self.s, &self.ds).min(max_step(&sol.lambda, &self.dl));
+            (self.dz_aff, self.ds_aff, self.dl_aff) = (dz, ds, dl);
+            let (mut dz, mut ds, mut dl) =
+                (std::mem::take(&mut self.dz), std::mem::take(&mut self.ds), std::mem::take(&mut self.dl));
+            self.direction(qp, sol, &mut dz, &mut ds, &mut dl);
+            let a_max = max_step(&self.s, &ds).min(max_step(&sol.lambda, &dl));
             let alpha = (0.99 * a_max).min(1.0);
-            for (z, d) in sol.z.iter_mut().zip(&self.dz) {
+            for (z, d) in sol.z.iter_mut().zip(&dz) {
                 *z += alpha * d;
             }
             for i in 0..m {
-                self.s[i] += alpha * self.ds[i];
-                sol.lambda[i] += alpha * self.dl[i];
+                self.s[i] += alpha * ds[i];
+                sol.lambda[i] += alpha * dl[i];
             }
+            (self.dz, self.ds, self.dl) = (dz, ds, dl);
         }
-        status
+        sol.z.clone_from(&self.best_z);
+        sol.lambda.clone_from(&self.best_l);
+        if best <= TOLERANCE {
+            QpStatus::Solved
+        } else if best <= 1e-6 {
+            QpStatus::Inaccurate
+        } else {
+            QpStatus::Failed
+        }
     }
 
-    /// Factors `P + Gᵀ diag(w) G + reg·(1 + max diag) I`.
-    fn factor(&mut self, qp: &Qp, w: &[f64], reg: f64) -> bool {
+    /// `rd = c(Pz + q) + Gᵀλ`, `rp = Gz + s - h`.
+    fn residuals(&mut self, qp: &Qp, sol: &QpSolution) {
+        qp.p.mul(&sol.z, &mut self.rd);
+        for (r, q) in self.rd.iter_mut().zip(&qp.q) {
+            *r = self.c * (*r + q);
+        }
+        qp.g.add_transpose_times(&sol.lambda, &mut self.rd);
+        for i in 0..qp.m() {
+            self.rp[i] = qp.g.row_dot(i, &sol.z) + self.s[i] - qp.h[i];
+        }
+    }
+
+    /// Factors `c P + Gᵀ diag(w) G + reg·(1 + max diag) I`.
+    fn factor(&mut self, qp: &Qp, reg: f64) -> bool {
         let n = qp.n();
         self.kkt.dense(n);
         for j in 0..n {
@@ -191,7 +208,7 @@ impl DenseIpm {
                 *self.kkt.at(j, i) += self.c * qp.p.val[p];
             }
         }
-        for (r, &wr) in w.iter().enumerate() {
+        for (r, &wr) in self.w.iter().enumerate() {
             let (idx, val) = qp.g.row(r);
             for (a, (&i, &gi)) in idx.iter().zip(val).enumerate() {
                 let wgi = wr * gi;
@@ -207,30 +224,47 @@ impl DenseIpm {
         self.kkt.factor()
     }
 
-    /// Newton direction for the complementarity residual in `self.rc`, into the
-    /// affine (`aff`) or the final buffers.
-    fn direction(&mut self, qp: &Qp, sol: &QpSolution, aff: bool) {
+    /// Newton direction for the complementarity residual `self.rc`:
+    /// `P Δz + Gᵀ Δλ = -rd`, `G Δz + Δs = -rp`, `λ∘Δs + s∘Δλ = -rc`, solved through the
+    /// normal equations and refined twice on the first equation.
+    fn direction(&mut self, qp: &Qp, sol: &QpSolution, dz: &mut [f64], ds: &mut [f64], dl: &mut [f64]) {
         let m = qp.m();
         // rhs = -rd - Gᵀ[(-rc + λ∘rp)/s]
         for (t, r) in self.tmp.iter_mut().zip(&self.rd) {
             *t = -r;
         }
-        let mut coeff = std::mem::take(&mut self.gz);
         for i in 0..m {
-            coeff[i] = -(-self.rc[i] + sol.lambda[i] * self.rp[i]) / self.s[i];
+            self.tmp_m[i] = -(-self.rc[i] + sol.lambda[i] * self.rp[i]) / self.s[i];
         }
-        qp.g.add_transpose_times(&coeff, &mut self.tmp);
-        self.gz = coeff;
-        let (dz, ds, dl) = if aff {
-            (&mut self.dz_aff, &mut self.ds_aff, &mut self.dl_aff)
-        } else {
-            (&mut self.dz, &mut self.ds, &mut self.dl)
-        };
+        qp.g.add_transpose_times(&self.tmp_m, &mut self.tmp);
         dz.copy_from_slice(&self.tmp);
         self.kkt.solve(dz);
-        for i in 0..m {
-            let gdz = qp.g.row_dot(i, dz);
-            ds[i] = -self.rp[i] - gdz;
+        self.complete(qp, sol, dz, ds, dl);
+        for _ in 0..2 {
+            // e = -rd - c P Δz - Gᵀ Δλ, evaluated without the assembled matrix.
+            qp.p.mul(dz, &mut self.tmp);
+            for (t, r) in self.tmp.iter_mut().zip(&self.rd) {
+                *t = -r - self.c * *t;
+            }
+            for (t, l) in self.tmp_m.iter_mut().zip(dl.iter()) {
+                *t = -l;
+            }
+            qp.g.add_transpose_times(&self.tmp_m, &mut self.tmp);
+            if abs_max(&self.tmp) <= 1e-15 * (1.0 + abs_max(&self.rd)) {
+                break;
+            }
+            self.kkt.solve(&mut self.tmp);
+            for (d, e) in dz.iter_mut().zip(&self.tmp) {
+                *d += e;
+            }
+            self.complete(qp, sol, dz, ds, dl);
+        }
+    }
+
+    /// `Δs` and `Δλ` from `Δz` (the second and third Newton equations, exactly).
+    fn complete(&self, qp: &Qp, sol: &QpSolution, dz: &[f64], ds: &mut [f64], dl: &mut [f64]) {
+        for i in 0..qp.m() {
+            ds[i] = -self.rp[i] - qp.g.row_dot(i, dz);
             dl[i] = (-self.rc[i] - sol.lambda[i] * ds[i]) / self.s[i];
         }
     }
