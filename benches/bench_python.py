@@ -18,7 +18,10 @@ is the first of: the `--python-<module>` option, this interpreter, and for
 A case that a module cannot run (missing call, exception) prints `n/a` and the
 exception; the other cases go on.  Times are medians of wall-clock time
 (`time.perf_counter`); the ratio column is robotic_rs / robotic (< 1 means
-robotic_rs is faster).
+robotic_rs is faster), `target` the project's goal for that ratio, `succ` the
+success rates of the cases that have one (IK: feasible and within 5 mm; KOMO:
+feasible), and `check` says whether the ratio meets the goal with at least
+robotic's success rate.
 
 Inputs are deterministic: random joint vectors come from
 `numpy.random.default_rng` with fixed seeds, and reachable IK targets are the
@@ -109,7 +112,8 @@ def ik_run(ry, np, C, targets, qHome, gripper, collisions, tol=5e-3):
 
 
 # --------------------------------------------------------------------------
-# the cases: each takes (ry, np, reps) and returns (median seconds, info string)
+# the cases: each takes (ry, np, reps) and returns (median seconds, info string) or
+# (median seconds, info string, metrics dict with optional "success" and "evals")
 
 
 def case_load(ry, np, reps):
@@ -182,9 +186,13 @@ def case_tutorial_ik(ry, np, reps):
     targets = panda_targets(ry, np, C, reps["ik_targets"])
     t, rate, ev = ik_run(ry, np, C, targets, qHome, "l_gripper", collisions=True)
     centroid = np.mean(targets, axis=0)
-    return t, (
-        f"{len(targets)} targets, success {rate:.0%}, median evals {ev:g}, "
-        f"target centroid [{centroid[0]:.3f} {centroid[1]:.3f} {centroid[2]:.3f}]"
+    return (
+        t,
+        (
+            f"{len(targets)} targets, success {rate:.0%}, median evals {ev:g}, "
+            f"target centroid [{centroid[0]:.3f} {centroid[1]:.3f} {centroid[2]:.3f}]"
+        ),
+        {"success": rate, "evals": ev},
     )
 
 
@@ -218,9 +226,14 @@ def _case_komo(ry, np, reps, slices):
     C.setJointState(path[-1])
     err = np.linalg.norm(np.asarray(C.getFrame("l_gripper").getPosition()) - GOAL)
     ret = rets[-1]
-    return median(ts), (
-        f"feasible {bool(ret.feasible)}, evals {ret.evals}, eq {ret.eq:.3g}, "
-        f"sos {ret.sos:.4g}, final gripper error {err:.2g}"
+    rate = sum(bool(r.feasible) for r in rets) / len(rets)
+    return (
+        median(ts),
+        (
+            f"{len(rets)} solves, feasible {rate:.0%}, last: evals {ret.evals}, eq {ret.eq:.3g}, "
+            f"sos {ret.sos:.4g}, final gripper error {err:.2g}"
+        ),
+        {"success": rate, "evals": median([r.evals for r in rets])},
     )
 
 
@@ -261,7 +274,7 @@ def _case_chain(ry, np, reps, n):
         targets.append(np.asarray(ee.getPosition(), dtype=float))
     C.setJointState(qHome)
     t, rate, ev = ik_run(ry, np, C, targets, qHome, "ee", collisions=False)
-    return t, f"{len(targets)} targets, success {rate:.0%}, median evals {ev:g}"
+    return t, f"{len(targets)} targets, success {rate:.0%}, median evals {ev:g}", {"success": rate, "evals": ev}
 
 
 CASES = [
@@ -309,8 +322,11 @@ def worker(module, quick, out_path, start=0):
         results["cases"][name] = {"running": True}
         _dump(results, out_path)
         try:
-            t, info = fn(ry, np, reps)
+            out = fn(ry, np, reps)
+            t, info = out[0], out[1]
             results["cases"][name] = {"median_s": t, "info": info}
+            if len(out) > 2:
+                results["cases"][name].update(out[2])
         except Exception as e:
             msg = " ".join(str(e).split())
             results["cases"][name] = {"error": f"{type(e).__name__}: {msg[:300]}"}
@@ -418,32 +434,73 @@ def fmt_time(t):
     return f"{t:.2f} s"
 
 
+# Project targets for the ratio robotic_rs / robotic (median times); cases with a success
+# rate must also reach at least robotic's rate.
+TARGET_RATIO = {
+    "load pandaSingle.g": 1 / 5,
+    "setJointState + getPosition": 1 / 3,
+    "setJointState + eval(position)": 1 / 3,
+    "computeCollisions + eval(accColl)": 1 / 3,
+    "tutorial IK w/ collisions": 1 / 2,
+    "KOMO 20 slices order 2 coll": 1 / 2,
+    "KOMO 40 slices order 2 coll": 1 / 2,
+    "chain IK 7 hinges": 1 / 2,
+    "chain IK 20 hinges": 1 / 2,
+    "chain IK 50 hinges": 1 / 2,
+    "chain IK 100 hinges": 1 / 2,
+}
+
+
+def fmt_rate(r):
+    return "" if r is None else f"{r:.0%}"
+
+
 def print_table(results, modules):
+    """One row per case: the median time of each module, the ratio robotic_rs / robotic,
+    the success rates where the case has one, and the target check."""
     w = 36
+    both = len(modules) == 2
     print()
-    head = f"{'case':<{w}}" + "".join(f"{m:>14}" for m in modules)
-    if len(modules) == 2:
-        head += f"{'ratio rs/rai':>14}"
+    head = f"{'case':<{w}}" + "".join(f"{m:>12}" for m in modules)
+    if both:
+        head += f"{'ratio rs/rai':>14}{'target':>8}"
+    head += "".join(f"{'succ ' + ('rs' if m == 'robotic_rs' else 'rai'):>9}" for m in modules)
+    if both:
+        head += f"{'check':>7}"
     print(head)
     print("-" * len(head))
     notes = []
     for name, _fn in CASES:
         row = f"{name:<{w}}"
-        ts = []
+        ts, rates = [], []
         for m in modules:
             c = results[m]["cases"].get(name, {})
             t = c.get("median_s")
             ts.append(t)
-            row += f"{fmt_time(t):>14}"
+            rates.append(c.get("success"))
+            row += f"{fmt_time(t):>12}"
             if "import_error" in results[m]:
                 continue
             if "error" in c:
                 notes.append(f"  [{m}] {name}: n/a -- {c['error']}")
             elif c.get("info"):
                 notes.append(f"  [{m}] {name}: {c['info']}")
-        if len(modules) == 2:
+        ratio = None
+        if both:
             a, b = ts
-            row += f"{(a / b if a and b else float('nan')):>14.3g}" if a and b else f"{'n/a':>14}"
+            ratio = a / b if a and b else None
+            goal = TARGET_RATIO.get(name)
+            row += f"{ratio:>14.3g}" if ratio is not None else f"{'n/a':>14}"
+            row += f"{'<=' + format(goal, '.2g'):>8}" if goal else f"{'':>8}"
+        row += "".join(f"{fmt_rate(r):>9}" for r in rates)
+        if both:
+            check = ""
+            if ratio is not None and goal:
+                ok = ratio <= goal
+                if rates[0] is not None and rates[1] is not None:
+                    ok = ok and rates[0] >= rates[1]
+                check = "ok" if ok else "MISS"
+            row += f"{check:>7}"
         print(row)
     print()
     for m in modules:

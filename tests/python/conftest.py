@@ -69,6 +69,13 @@ def assert_close(actual: Any, expected: Any, tol: float, what: str = "") -> None
     np.testing.assert_allclose(a, e, rtol=0.0, atol=tol, err_msg=what)
 
 
+def get_frame(C: ry.Config, name: str) -> ry.Frame:
+    """The frame of this name (the test fails if it does not exist)."""
+    f = C.getFrame(name, False)
+    assert f is not None, f"no frame '{name}' in {C.getFrameNames()}"
+    return f
+
+
 def parent_name(f: ry.Frame) -> str | None:
     p = f.getParent()
     return None if p is None else p.name

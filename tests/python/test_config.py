@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import assert_close, load_file, load_model, parent_name
+from conftest import assert_close, get_frame, load_file, load_model, parent_name
 
 import robotic_rs as ry
 
@@ -110,8 +110,8 @@ def test_add_file_name_prefix_is_consistent() -> None:
     # g-format.md §3.2: the prefix applies to every node and to mimic references.
     C = load_model("panda/panda.g", "L_")
     assert all(n.startswith("L_") for n in C.getFrameNames())
-    assert parent_name(C.getFrame("L_panda_link0")) == "L_panda_base"
-    assert C.getFrame("L_panda_finger_joint2").asDict()["mimic"] == "L_panda_finger_joint1"
+    assert parent_name(get_frame(C, "L_panda_link0")) == "L_panda_base"
+    assert get_frame(C, "L_panda_finger_joint2").asDict()["mimic"] == "L_panda_finger_joint1"
     assert C.getJointNames() == [f"L_panda_joint{i}" for i in range(1, 8)]
 
 
@@ -125,6 +125,40 @@ def test_raipath_is_plain_concatenation() -> None:
 def test_module_info_functions() -> None:
     assert ry.version() == ry.__version__
     assert ry.__version__ in ry.compiled()
+
+
+def test_set_rai_path(tmp_path: Path) -> None:
+    old = ry.raiPath("")
+    try:
+        ry.setRaiPath(str(tmp_path))
+        assert ry.raiPath("x.g") == str(tmp_path) + "/x.g"
+    finally:
+        ry.setRaiPath(old)
+    assert ry.raiPath("") == old
+
+
+def test_depth_image_to_point_cloud() -> None:
+    # api.md: fxycxy [2, 2, 2, 1.5], depth 1, pixel (0, 0) -> (-1, -0.75, 1)
+    pts = ry.depthImage2PointCloud(np.ones((3, 4), dtype=np.float32), [2, 2, 2, 1.5])
+    assert pts.shape == (3, 4, 3)
+    assert_close(pts[0, 0], [-1, -0.75, 1], 0.0)
+    assert_close(pts[2, 3], [(3 - 2) / 2, (2 - 1.5) / 2, 1], 0.0)
+
+
+def test_params_registry() -> None:
+    ry.params_add({"botsim/verbose": 2})
+    assert ry.params_get("botsim/verbose") == 2
+    assert ry.get_params("missing", 7) == 7
+    ry.params_clear()
+    assert ry.params_get("botsim/verbose") is None
+
+
+def test_install_check_random_scene() -> None:
+    # the tutorial's install check `ry.test.RndScene()` (headless: build only)
+    C = ry.test.RndScene()
+    assert isinstance(C, ry.Config)
+    assert C.getFrameDimension() > 1
+    assert all(f.getShapeType() is not ry.ST.none for f in C.getFrames())
 
 
 # ------------------------------------------------------------------ lookup
@@ -177,10 +211,10 @@ def test_panda_joint_vector(panda: ry.Config) -> None:
 def test_set_joint_state_moves_frames_and_does_not_clip(panda: ry.Config) -> None:
     q = np.array(PANDA_Q_HOME, dtype=float)
     q[0] = 5.0  # outside [-2.8973, 2.8973]: RAI never clips
-    before = panda.getFrame("gripper").getPosition()
+    before = get_frame(panda, "gripper").getPosition()
     panda.setJointState(q)
     assert_close(panda.getJointState(), q, 0.0)
-    after = panda.getFrame("gripper").getPosition()
+    after = get_frame(panda, "gripper").getPosition()
     # joint 1 is a z rotation at the base: the gripper turns by 5 rad about the world z axis
     c, s = np.cos(5.0), np.sin(5.0)
     assert_close(after, [c * before[0] - s * before[1], s * before[0] + c * before[1], before[2]], 1e-12)
@@ -276,7 +310,7 @@ def test_select_joints_two_pandas() -> None:
 
 def test_frame_state_sign_rule() -> None:
     # kinematics.md §2: flip if w < 0; w == 0 and x < 0; w == x == 0 and y < 0; z alone no.
-    quats = [[-1, 0, 0, 0], [0, 0, 0, -1], [0, -1, 0, 0], [0, 0, -1, 0], [0, 0, -1, -1], [-0.5, 0.5, 0.5, 0.5]]
+    quats: list[list[float]] = [[-1, 0, 0, 0], [0, 0, 0, -1], [0, -1, 0, 0], [0, 0, -1, 0], [0, 0, -1, -1], [-0.5, 0.5, 0.5, 0.5]]
     C = ry.Config()
     for i, q in enumerate(quats):
         C.addFrame(f"f{i}").setQuaternion(q)

@@ -94,7 +94,7 @@ def test_enums_are_int_enums() -> None:
     with pytest.raises(ValueError):
         ry.ST(99)
     with pytest.raises(AttributeError):
-        _ = ry.JT.circleZ  # C++ only (kinematics.md §3)
+        _ = ry.JT.circleZ  # type: ignore[attr-defined]  # C++ only (kinematics.md §3)
 
 
 def test_module_level_gripper_selectors() -> None:

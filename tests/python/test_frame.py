@@ -449,7 +449,7 @@ def test_mass_and_inertia() -> None:
     assert_close(com, [0, 0, 0], 0.0)
     assert_close(inertia, 2e-4 * np.eye(3), 1e-18)
     g = C.addFrame("g").setShape(ry.ST.sphere, [0.05])
-    g.setMass(0.5, [[1, 0.1, 0], [0.1, 2, 0], [0, 0, 3]])
+    g.setMass(0.5, np.array([[1, 0.1, 0], [0.1, 2, 0], [0, 0, 3]]))
     assert_close(g.getInertia()[2], [[1, 0.1, 0], [0.1, 2, 0], [0, 0, 3]], 0.0)
 
 

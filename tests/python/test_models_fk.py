@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import FK_TOL, PANDA_MODELS, assert_close, load_model, parent_name
+from conftest import FK_TOL, PANDA_MODELS, assert_close, get_frame, load_model, parent_name
 
 import robotic_rs as ry
 
@@ -77,7 +77,7 @@ def test_gripper_position_and_jacobian(model: tuple[str, ry.Config, dict[str, An
     for k, s in enumerate(ref["samples"]):
         C.setJointState(s["q"])
         for g, r in s["grippers"].items():
-            f = C.getFrame(g)
+            f = get_frame(C, g)
             assert_close(f.getPosition(), r["position"], FK_TOL, f"{rel} sample {k}: {g} position")
             assert_close(f.get_Jacobian_pos(), r["J"], FK_TOL, f"{rel} sample {k}: {g} Jacobian")
 

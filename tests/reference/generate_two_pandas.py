@@ -69,7 +69,12 @@ def collision_calls(C):
 
 def main():
     C = two_pandas()
-    home = {"q": np.asarray(C.getJointState()), **collision_calls(C)}
+    home = {"q": np.asarray(C.getJointState())}
+    # A capsule with itself: 0.14 = 2r at home, but RAI's answer for this degenerate query
+    # changes with the pose (0.2172 at the state below on a fresh config, 0.2055 after the
+    # calls below): recorded for information.
+    home["negDistance"] = [{"frames": p, **G.eval_case(C, ry.FS.negDistance, p)} for p in PAIRS]
+    home.update(collision_calls(C))
     C.setJointState(Q_SET, JOINTS)
     state = {"q": np.asarray(C.getJointState())}
     state["negDistance"] = [{"frames": p, **G.eval_case(C, ry.FS.negDistance, p)} for p in PAIRS]
@@ -79,7 +84,8 @@ def main():
         {
             "config": "C.addFile(raiPath('panda/panda.g')); C.addFile(raiPath('panda/panda.g'), 'r_'); "
             "C.getFrame('r_panda_base').setPosition([0, .5, 0])",
-            "home": "both arms at the home q: computeCollisions() then the queries",
+            "home": "both arms at the home q: eval(FS.negDistance, pair) for each pair, then computeCollisions() "
+            "and the queries",
             "state": f"C.setJointState({Q_SET}, {JOINTS}); C.eval(FS.negDistance, pair) for each pair; "
             "then computeCollisions(); eval(accumulatedCollisions); getCollisions(); coll_totalViolation(); "
             "coll_totalViolation(True); negDistance of every reported pair",

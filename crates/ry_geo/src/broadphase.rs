@@ -102,7 +102,13 @@ impl Broadphase {
     }
 
     /// Adds an entry and returns its slot (0, 1, … in push order) for [`Broadphase::set_pose`].
-    pub fn push(&mut self, id: usize, collider: &Collider, pose: &Isometry3<f64>, group: Option<u32>) -> usize {
+    pub fn push(
+        &mut self,
+        id: usize,
+        collider: &Collider,
+        pose: &Isometry3<f64>,
+        group: Option<u32>,
+    ) -> usize {
         let (lo, hi) = collider.core_aabb();
         let mut entry = Entry {
             id,
@@ -128,7 +134,10 @@ impl Broadphase {
     pub fn set_pose(&mut self, slot: usize, pose: &Isometry3<f64>) -> Result<(), GeoError> {
         let len = self.entries.len();
         let inflate = self.margin / 2.0;
-        let entry = self.entries.get_mut(slot).ok_or(GeoError::UnknownSlot { slot, len })?;
+        let entry = self
+            .entries
+            .get_mut(slot)
+            .ok_or(GeoError::UnknownSlot { slot, len })?;
         entry.fit(pose, inflate);
         Ok(())
     }
@@ -162,7 +171,9 @@ impl Broadphase {
     /// The grown world box `(min, max)` of the entry in `slot` (including `margin / 2`).
     #[must_use]
     pub fn world_aabb(&self, slot: usize) -> Option<(Point3<f64>, Point3<f64>)> {
-        self.entries.get(slot).map(|e| (Point3::from(e.min), Point3::from(e.max)))
+        self.entries
+            .get(slot)
+            .map(|e| (Point3::from(e.min), Point3::from(e.max)))
     }
 
     /// The candidate pairs at the current poses; see the type docs for the contract.
@@ -177,9 +188,13 @@ impl Broadphase {
 
         self.pairs.clear();
         for (k, &i) in self.order.iter().enumerate() {
-            let Some(a) = entries.get(i as usize) else { continue };
+            let Some(a) = entries.get(i as usize) else {
+                continue;
+            };
             for &j in self.order.get(k + 1..).unwrap_or_default() {
-                let Some(b) = entries.get(j as usize) else { continue };
+                let Some(b) = entries.get(j as usize) else {
+                    continue;
+                };
                 if b.min[axis] > a.max[axis] {
                     break;
                 }
@@ -188,7 +203,8 @@ impl Broadphase {
                 }
                 let overlap = (0..3).all(|d| a.min[d] <= b.max[d] && b.min[d] <= a.max[d]);
                 if overlap {
-                    self.pairs.push(if a.id < b.id { (a.id, b.id) } else { (b.id, a.id) });
+                    self.pairs
+                        .push(if a.id < b.id { (a.id, b.id) } else { (b.id, a.id) });
                 }
             }
         }

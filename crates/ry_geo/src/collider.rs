@@ -58,15 +58,28 @@ impl Hull {
         } else {
             (Vec::new(), Vec::new())
         };
-        Self { points, offsets, neighbours, extremes }
+        Self {
+            points,
+            offsets,
+            neighbours,
+            extremes,
+        }
     }
 
     fn support(&self, dir: &Vector3<f64>) -> Point3<f64> {
-        let score = |i: u32| self.points.get(i as usize).map_or(f64::NEG_INFINITY, |p| p.coords.dot(dir));
+        let score = |i: u32| {
+            self.points
+                .get(i as usize)
+                .map_or(f64::NEG_INFINITY, |p| p.coords.dot(dir))
+        };
         let best = if self.offsets.is_empty() {
             arg_best(&self.points, |p| p.coords.dot(dir))
         } else {
-            let mut current = self.extremes.iter().copied().fold(0u32, |a, b| if score(b) > score(a) { b } else { a });
+            let mut current =
+                self.extremes
+                    .iter()
+                    .copied()
+                    .fold(0u32, |a, b| if score(b) > score(a) { b } else { a });
             let mut current_score = score(current);
             // A vertex of a convex polytope no neighbour of which is strictly better maximizes
             // every linear function; the strict test also guarantees termination.
@@ -88,7 +101,10 @@ impl Hull {
             }
             current
         };
-        self.points.get(best as usize).copied().unwrap_or_else(Point3::origin)
+        self.points
+            .get(best as usize)
+            .copied()
+            .unwrap_or_else(Point3::origin)
     }
 }
 
@@ -140,13 +156,21 @@ impl SupportMap for Core {
             Self::Cylinder { half_height, radius } => {
                 let xy = dir.xy();
                 let norm = xy.norm();
-                let rim = if norm > 0.0 { xy * (*radius / norm) } else { xy * 0.0 };
+                let rim = if norm > 0.0 {
+                    xy * (*radius / norm)
+                } else {
+                    xy * 0.0
+                };
                 Point3::new(rim.x, rim.y, half_height.copysign(dir.z))
             }
             Self::BoxEllipsoid { half, radii } => {
                 let scaled = radii.component_mul(dir);
                 let norm = scaled.norm();
-                let ellipsoid = if norm > 0.0 { radii.component_mul(&scaled) / norm } else { Vector3::zeros() };
+                let ellipsoid = if norm > 0.0 {
+                    radii.component_mul(&scaled) / norm
+                } else {
+                    Vector3::zeros()
+                };
                 Point3::from(cuboid_support(half, dir) + ellipsoid)
             }
             Self::Hull(hull) => hull.support(dir),
@@ -155,7 +179,11 @@ impl SupportMap for Core {
 }
 
 fn cuboid_support(half: &Vector3<f64>, dir: &Vector3<f64>) -> Vector3<f64> {
-    Vector3::new(half.x.copysign(dir.x), half.y.copysign(dir.y), half.z.copysign(dir.z))
+    Vector3::new(
+        half.x.copysign(dir.x),
+        half.y.copysign(dir.y),
+        half.z.copysign(dir.z),
+    )
 }
 
 /// The collision geometry of one shape: a convex core (in the shape's frame) inflated by a
@@ -210,10 +238,20 @@ impl Collider {
         let (core, radius) = match kind {
             ShapeKind::Sphere => (Core::Point, at(0)),
             ShapeKind::Capsule => (segment_or_point(at(0) / 2.0), at(1)),
-            ShapeKind::Box => (Core::Cuboid { half: Vector3::new(at(0), at(1), at(2)) / 2.0 }, 0.0),
+            ShapeKind::Box => (
+                Core::Cuboid {
+                    half: Vector3::new(at(0), at(1), at(2)) / 2.0,
+                },
+                0.0,
+            ),
             ShapeKind::SsBox => {
                 let r = at(3);
-                (Core::Cuboid { half: Vector3::new(at(0), at(1), at(2)).add_scalar(-2.0 * r) / 2.0 }, r)
+                (
+                    Core::Cuboid {
+                        half: Vector3::new(at(0), at(1), at(2)).add_scalar(-2.0 * r) / 2.0,
+                    },
+                    r,
+                )
             }
             ShapeKind::Cylinder => (cylinder(at(0) / 2.0, at(1)), 0.0),
             ShapeKind::SsCylinder => {
@@ -223,9 +261,20 @@ impl Collider {
             ShapeKind::SsBoxElip => {
                 let r = at(6);
                 let half = Vector3::new(at(0), at(1), at(2)).add_scalar(-2.0 * r) / 2.0;
-                (Core::BoxEllipsoid { half, radii: Vector3::new(at(3), at(4), at(5)) }, r)
+                (
+                    Core::BoxEllipsoid {
+                        half,
+                        radii: Vector3::new(at(3), at(4), at(5)),
+                    },
+                    r,
+                )
             }
-            ShapeKind::Quad => (Core::Cuboid { half: Vector3::new(at(0) / 2.0, at(1) / 2.0, 0.0) }, 0.0),
+            ShapeKind::Quad => (
+                Core::Cuboid {
+                    half: Vector3::new(at(0) / 2.0, at(1) / 2.0, 0.0),
+                },
+                0.0,
+            ),
             ShapeKind::Marker | ShapeKind::Camera => (Core::Point, 0.0),
             ShapeKind::Mesh | ShapeKind::PointCloud => (hull_core(kind, mesh)?, 0.0),
             ShapeKind::SsCvx => (hull_core(kind, mesh)?, at(0)),
@@ -242,7 +291,13 @@ impl Collider {
 
     fn from_core(kind: ShapeKind, core: Core, radius: f64) -> Self {
         let (core_min, core_max) = core_aabb(&core);
-        Self { kind, core, radius, core_min, core_max }
+        Self {
+            kind,
+            core,
+            radius,
+            core_min,
+            core_max,
+        }
     }
 
     /// The shape type this collider was built for ([`Collider::point`] reports `Marker`).
@@ -266,7 +321,10 @@ impl Collider {
     /// The bounding box `(min, max)` of the inflated shape (core ± radius), in the shape's frame.
     #[must_use]
     pub fn local_aabb(&self) -> (Point3<f64>, Point3<f64>) {
-        (self.core_min.map(|c| c - self.radius), self.core_max.map(|c| c + self.radius))
+        (
+            self.core_min.map(|c| c - self.radius),
+            self.core_max.map(|c| c + self.radius),
+        )
     }
 
     /// The point of the inflated shape farthest along `dir` (local frame; `dir` need not be
@@ -301,8 +359,13 @@ fn segment_or_point(half_length: f64) -> Core {
 
 fn cylinder(half_height: f64, radius: f64) -> Core {
     match (half_height > 0.0, radius > 0.0) {
-        (_, true) => Core::Cylinder { half_height: half_height.max(0.0), radius },
-        (true, false) => Core::Segment { half_length: half_height },
+        (_, true) => Core::Cylinder {
+            half_height: half_height.max(0.0),
+            radius,
+        },
+        (true, false) => Core::Segment {
+            half_length: half_height,
+        },
         (false, false) => Core::Point,
     }
 }
@@ -312,8 +375,14 @@ fn hull_core(kind: ShapeKind, mesh: Option<&Mesh>) -> Result<Core, GeoError> {
     if mesh.vertices.is_empty() {
         return Err(GeoError::EmptyMesh { kind });
     }
-    if let Some(i) = mesh.vertices.iter().position(|v| !v.coords.iter().all(|c| c.is_finite())) {
-        return Err(GeoError::InvalidMesh { reason: format!("vertex {i} has a non-finite coordinate") });
+    if let Some(i) = mesh
+        .vertices
+        .iter()
+        .position(|v| !v.coords.iter().all(|c| c.is_finite()))
+    {
+        return Err(GeoError::InvalidMesh {
+            reason: format!("vertex {i} has a non-finite coordinate"),
+        });
     }
     Ok(Core::Hull(Hull::new(&mesh.vertices)))
 }
@@ -327,7 +396,10 @@ fn core_aabb(core: &Core) -> (Point3<f64>, Point3<f64>) {
         Core::BoxEllipsoid { half, radii } => half + radii,
         Core::Hull(h) => {
             let first = h.points.first().copied().unwrap_or_else(Point3::origin);
-            return h.points.iter().fold((first, first), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
+            return h
+                .points
+                .iter()
+                .fold((first, first), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
         }
     };
     (Point3::from(-half), Point3::from(half))
@@ -343,35 +415,59 @@ mod tests {
             let theta = std::f64::consts::PI * i as f64 / n_lat as f64;
             for j in 0..n_lon {
                 let phi = 2.0 * std::f64::consts::PI * j as f64 / n_lon as f64;
-                vertices.push(Point3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos()));
+                vertices.push(Point3::new(
+                    theta.sin() * phi.cos(),
+                    theta.sin() * phi.sin(),
+                    theta.cos(),
+                ));
             }
         }
-        Mesh { vertices, triangles: Vec::new(), colors: None }
+        Mesh {
+            vertices,
+            triangles: Vec::new(),
+            colors: None,
+        }
     }
 
     #[test]
     fn hill_climbing_matches_brute_force() {
         let c = Collider::new(ShapeKind::Mesh, &[], Some(&sphere_mesh(12, 16))).unwrap();
-        let Core::Hull(hull) = &c.core else { panic!("expected a hull core") };
-        assert!(!hull.offsets.is_empty(), "the test mesh must be large enough to hill-climb");
+        let Core::Hull(hull) = &c.core else {
+            panic!("expected a hull core")
+        };
+        assert!(
+            !hull.offsets.is_empty(),
+            "the test mesh must be large enough to hill-climb"
+        );
         let mut seed = 12345u64;
         let mut next = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
         for _ in 0..500 {
             let d = Vector3::new(next(), next(), next());
             let fast = hull.support(&d).coords.dot(&d);
-            let brute = hull.points.iter().map(|p| p.coords.dot(&d)).fold(f64::NEG_INFINITY, f64::max);
+            let brute = hull
+                .points
+                .iter()
+                .map(|p| p.coords.dot(&d))
+                .fold(f64::NEG_INFINITY, f64::max);
             assert!((fast - brute).abs() < 1e-12, "{fast} vs {brute}");
         }
     }
 
     #[test]
     fn degenerate_kinds_collapse() {
-        assert!(matches!(Collider::new(ShapeKind::Capsule, &[0.0, 0.1], None).unwrap().core, Core::Point));
         assert!(matches!(
-            Collider::new(ShapeKind::SsCylinder, &[0.2, 0.05, 0.05], None).unwrap().core,
+            Collider::new(ShapeKind::Capsule, &[0.0, 0.1], None).unwrap().core,
+            Core::Point
+        ));
+        assert!(matches!(
+            Collider::new(ShapeKind::SsCylinder, &[0.2, 0.05, 0.05], None)
+                .unwrap()
+                .core,
             Core::Segment { .. }
         ));
     }

@@ -44,7 +44,12 @@ impl PairDistance {
     /// The same result seen from the other side: witness points swapped, normal negated.
     #[must_use]
     pub fn flipped(&self) -> Self {
-        Self { distance: self.distance, p1: self.p2, p2: self.p1, normal: -self.normal }
+        Self {
+            distance: self.distance,
+            p1: self.p2,
+            p2: self.p1,
+            normal: -self.normal,
+        }
     }
 
     /// `p1 − p2` (RAI's `pairCollision_vector`), equal to `distance · normal`.
@@ -55,7 +60,12 @@ impl PairDistance {
 
     fn nan() -> Self {
         let p = Point3::new(f64::NAN, f64::NAN, f64::NAN);
-        Self { distance: f64::NAN, p1: p, p2: p, normal: Vector3::new(f64::NAN, f64::NAN, f64::NAN) }
+        Self {
+            distance: f64::NAN,
+            p1: p,
+            p2: p,
+            normal: Vector3::new(f64::NAN, f64::NAN, f64::NAN),
+        }
     }
 
     fn transformed(&self, pose: &Isometry3<f64>) -> Self {
@@ -69,7 +79,12 @@ impl PairDistance {
 
     fn is_finite(&self) -> bool {
         self.distance.is_finite()
-            && self.p1.coords.iter().chain(self.p2.coords.iter()).all(|c| c.is_finite())
+            && self
+                .p1
+                .coords
+                .iter()
+                .chain(self.p2.coords.iter())
+                .all(|c| c.is_finite())
             && (self.normal.norm() - 1.0).abs() < 1e-6
     }
 }
@@ -101,7 +116,12 @@ impl PairDistance {
 /// # Ok::<(), ry_geo::GeoError>(())
 /// ```
 #[must_use]
-pub fn pair_distance(a: &Collider, pose_a: &Isometry3<f64>, b: &Collider, pose_b: &Isometry3<f64>) -> PairDistance {
+pub fn pair_distance(
+    a: &Collider,
+    pose_a: &Isometry3<f64>,
+    b: &Collider,
+    pose_b: &Isometry3<f64>,
+) -> PairDistance {
     if !pose_is_finite(pose_a) || !pose_is_finite(pose_b) {
         return PairDistance::nan();
     }
@@ -115,7 +135,11 @@ pub fn pair_distance(a: &Collider, pose_a: &Isometry3<f64>, b: &Collider, pose_b
 }
 
 fn pose_is_finite(pose: &Isometry3<f64>) -> bool {
-    pose.translation.vector.iter().chain(pose.rotation.coords.iter()).all(|c| c.is_finite())
+    pose.translation
+        .vector
+        .iter()
+        .chain(pose.rotation.coords.iter())
+        .all(|c| c.is_finite())
 }
 
 fn core_distance(a: &Core, pa: &Isometry3<f64>, b: &Core, pb: &Isometry3<f64>) -> PairDistance {
@@ -124,7 +148,9 @@ fn core_distance(a: &Core, pa: &Isometry3<f64>, b: &Core, pb: &Isometry3<f64>) -
         (Core::Point, Core::Point) => point_point(center(pa), center(pb)),
         (Core::Point, Core::Segment { half_length }) => point_segment(center(pa), pb, *half_length),
         (Core::Segment { half_length }, Core::Point) => point_segment(center(pb), pa, *half_length).flipped(),
-        (Core::Segment { half_length: la }, Core::Segment { half_length: lb }) => segment_segment(pa, *la, pb, *lb),
+        (Core::Segment { half_length: la }, Core::Segment { half_length: lb }) => {
+            segment_segment(pa, *la, pb, *lb)
+        }
         (Core::Point, Core::Cuboid { half }) => point_cuboid(center(pa), pb, half),
         (Core::Cuboid { half }, Core::Point) => point_cuboid(center(pb), pa, half).flipped(),
         (Core::Point, Core::Cylinder { half_height, radius }) => {
@@ -141,7 +167,12 @@ fn point_point(pa: Point3<f64>, pb: Point3<f64>) -> PairDistance {
     let v = pa - pb;
     let d = v.norm();
     let normal = if d > DIRECTIONLESS { v / d } else { Vector3::z() };
-    PairDistance { distance: d, p1: pa, p2: pb, normal }
+    PairDistance {
+        distance: d,
+        p1: pa,
+        p2: pb,
+        normal,
+    }
 }
 
 /// Point `p` (world) against the segment of half length `hl` along the local z of `pose`.
@@ -151,12 +182,20 @@ fn point_segment(p: Point3<f64>, pose: &Isometry3<f64>, hl: f64) -> PairDistance
     let v = q - c;
     let d = v.norm();
     let normal = if d > DIRECTIONLESS { v / d } else { Vector3::x() };
-    PairDistance { distance: d, p1: p, p2: pose * c, normal: pose.rotation * normal }
+    PairDistance {
+        distance: d,
+        p1: p,
+        p2: pose * c,
+        normal: pose.rotation * normal,
+    }
 }
 
 /// Two segments along the local z axes of their poses (half lengths `la`, `lb` > 0).
 fn segment_segment(pa: &Isometry3<f64>, la: f64, pb: &Isometry3<f64>, lb: f64) -> PairDistance {
-    let (ca, cb) = (Point3::from(pa.translation.vector), Point3::from(pb.translation.vector));
+    let (ca, cb) = (
+        Point3::from(pa.translation.vector),
+        Point3::from(pb.translation.vector),
+    );
     let (ua, ub) = (pa.rotation * Vector3::z(), pb.rotation * Vector3::z());
     let r = ca - cb;
     let (b, c, f) = (ua.dot(&ub), ua.dot(&r), ub.dot(&r));
@@ -185,25 +224,41 @@ fn segment_segment(pa: &Isometry3<f64>, la: f64, pb: &Isometry3<f64>, lb: f64) -
         // their common perpendicular (or, for parallel ones, any perpendicular of A).
         let mut n = ua.cross(&ub).try_normalize(1e-9).unwrap_or_else(|| {
             let off_axis = r - ua * ua.dot(&r);
-            off_axis.try_normalize(DIRECTIONLESS).unwrap_or_else(|| pa.rotation * Vector3::x())
+            off_axis
+                .try_normalize(DIRECTIONLESS)
+                .unwrap_or_else(|| pa.rotation * Vector3::x())
         });
         if n.dot(&r) < 0.0 {
             n = -n;
         }
         n
     };
-    PairDistance { distance: d, p1: qa, p2: qb, normal }
+    PairDistance {
+        distance: d,
+        p1: qa,
+        p2: qb,
+        normal,
+    }
 }
 
 /// Point `p` (world) against the cuboid `[-half, half]` of `pose`.
 fn point_cuboid(p: Point3<f64>, pose: &Isometry3<f64>, half: &Vector3<f64>) -> PairDistance {
     let q = pose.inverse_transform_point(&p);
-    let c = Point3::new(q.x.clamp(-half.x, half.x), q.y.clamp(-half.y, half.y), q.z.clamp(-half.z, half.z));
+    let c = Point3::new(
+        q.x.clamp(-half.x, half.x),
+        q.y.clamp(-half.y, half.y),
+        q.z.clamp(-half.z, half.z),
+    );
     let v = q - c;
     let d = v.norm();
     if d > 0.0 {
         if let Some(normal) = v.try_normalize(0.0) {
-            return PairDistance { distance: d, p1: p, p2: pose * c, normal: pose.rotation * normal };
+            return PairDistance {
+                distance: d,
+                p1: p,
+                p2: pose * c,
+                normal: pose.rotation * normal,
+            };
         }
     }
     // Inside (or on the surface): leave through the nearest face; ties go to the lower axis.
@@ -221,33 +276,64 @@ fn point_cuboid(p: Point3<f64>, pose: &Isometry3<f64>, half: &Vector3<f64>) -> P
     face[axis] = sign * half[axis];
     let mut normal = Vector3::zeros();
     normal[axis] = sign;
-    PairDistance { distance: -depth, p1: p, p2: pose * face, normal: pose.rotation * normal }
+    PairDistance {
+        distance: -depth,
+        p1: p,
+        p2: pose * face,
+        normal: pose.rotation * normal,
+    }
 }
 
 /// Point `p` (world) against the cylinder along local z (`|z| <= hh`, radius `radius`).
 fn point_cylinder(p: Point3<f64>, pose: &Isometry3<f64>, hh: f64, radius: f64) -> PairDistance {
     let q = pose.inverse_transform_point(&p);
     let rho = q.coords.xy().norm();
-    let radial = if rho > 0.0 { q.coords.xy() / rho } else { nalgebra::Vector2::x() };
+    let radial = if rho > 0.0 {
+        q.coords.xy() / rho
+    } else {
+        nalgebra::Vector2::x()
+    };
     // Decide inside/outside on the inputs: the rebuilt rim point `radial * rho` is not
     // bit-equal to q, so `q - c` cannot serve as the test.
     if rho > radius || q.z.abs() > hh {
-        let rim = if rho > radius { radial * radius } else { q.coords.xy() };
+        let rim = if rho > radius {
+            radial * radius
+        } else {
+            q.coords.xy()
+        };
         let c = Point3::new(rim.x, rim.y, q.z.clamp(-hh, hh));
         let v = q - c;
         if let Some(normal) = v.try_normalize(0.0) {
-            return PairDistance { distance: v.norm(), p1: p, p2: pose * c, normal: pose.rotation * normal };
+            return PairDistance {
+                distance: v.norm(),
+                p1: p,
+                p2: pose * c,
+                normal: pose.rotation * normal,
+            };
         }
     }
     let (side, cap) = (radius - rho, hh - q.z.abs());
     let (depth, face, normal) = if side < cap {
         let on_side = radial * radius;
-        (side, Point3::new(on_side.x, on_side.y, q.z), Vector3::new(radial.x, radial.y, 0.0))
+        (
+            side,
+            Point3::new(on_side.x, on_side.y, q.z),
+            Vector3::new(radial.x, radial.y, 0.0),
+        )
     } else {
         let sign = if q.z < 0.0 { -1.0 } else { 1.0 };
-        (cap, Point3::new(q.x, q.y, sign * hh), Vector3::new(0.0, 0.0, sign))
+        (
+            cap,
+            Point3::new(q.x, q.y, sign * hh),
+            Vector3::new(0.0, 0.0, sign),
+        )
     };
-    PairDistance { distance: -depth, p1: p, p2: pose * face, normal: pose.rotation * normal }
+    PairDistance {
+        distance: -depth,
+        p1: p,
+        p2: pose * face,
+        normal: pose.rotation * normal,
+    }
 }
 
 thread_local! {
@@ -263,8 +349,17 @@ fn support_map_distance(a: &Core, b: &Core, pos12: &Isometry3<f64>) -> PairDista
         GJKResult::ClosestPoints(p1, p2, a_to_b) => {
             let v = p1 - p2;
             let d = v.norm();
-            let normal = if d > DIRECTIONLESS { v / d } else { -a_to_b.into_inner() };
-            let result = PairDistance { distance: d, p1, p2, normal };
+            let normal = if d > DIRECTIONLESS {
+                v / d
+            } else {
+                -a_to_b.into_inner()
+            };
+            let result = PairDistance {
+                distance: d,
+                p1,
+                p2,
+                normal,
+            };
             if result.is_finite() {
                 result
             } else {
@@ -290,19 +385,29 @@ fn penetration(a: &Core, b: &Core, pos12: &Isometry3<f64>, simplex: &VoronoiSimp
     };
     // EPA is numerically delicate on flat or degenerate polytopes; a failure of any kind
     // (including a panic inside the third-party code) falls back to the direct search.
-    let epa = std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)).ok().flatten();
+    let epa = std::panic::catch_unwind(std::panic::AssertUnwindSafe(run))
+        .ok()
+        .flatten();
     let Some((p1, p2, a_to_b)) = epa else {
         return max_gap(a, b, pos12, None);
     };
     let normal = -a_to_b.into_inner();
-    let result = PairDistance { distance: (p1 - p2).dot(&normal), p1, p2, normal };
+    let result = PairDistance {
+        distance: (p1 - p2).dot(&normal),
+        p1,
+        p2,
+        normal,
+    };
     if !result.is_finite() {
         return max_gap(a, b, pos12, None);
     }
-    // gap(n) <= d for every n, with equality at the optimum: EPA's answer must attain it.
-    let (gap_at_normal, _, _) = gap(a, b, pos12, &normal);
+    // gap(n) <= d for every n, with equality at the optimum: EPA's answer must attain it,
+    // and its witnesses must lie on the two support planes along its normal.
+    let (gap_at_normal, low_a, high_b) = gap(a, b, pos12, &normal);
     let tolerance = 1e-9 + 1e-7 * result.distance.abs();
-    if (gap_at_normal - result.distance).abs() <= tolerance {
+    let on_planes =
+        (p1 - low_a).dot(&normal).abs() <= tolerance && (p2 - high_b).dot(&normal).abs() <= tolerance;
+    if on_planes && (gap_at_normal - result.distance).abs() <= tolerance {
         result
     } else {
         max_gap(a, b, pos12, Some(normal))
@@ -364,7 +469,13 @@ fn max_gap(a: &Core, b: &Core, pos12: &Isometry3<f64>, seed: Option<Vector3<f64>
     let mut iterations = 0;
     while step > 1e-10 && iterations < 400 {
         iterations += 1;
-        let t1 = n.cross(&if n.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() }).normalize();
+        let t1 = n
+            .cross(&if n.x.abs() < 0.9 {
+                Vector3::x()
+            } else {
+                Vector3::y()
+            })
+            .normalize();
         let t2 = n.cross(&t1);
         let mut improved = false;
         for t in [t1, -t1, t2, -t2] {
@@ -381,7 +492,12 @@ fn max_gap(a: &Core, b: &Core, pos12: &Isometry3<f64>, seed: Option<Vector3<f64>
         }
     }
     let (g, on_a, on_b) = gap(a, b, pos12, &n);
-    witnesses_along(a, b, pos12, g, &n).unwrap_or(PairDistance { distance: g, p1: on_a, p2: on_b, normal: n })
+    witnesses_along(a, b, pos12, g, &n).unwrap_or(PairDistance {
+        distance: g,
+        p1: on_a,
+        p2: on_b,
+        normal: n,
+    })
 }
 
 /// Witness points consistent with a known signed distance `d` and normal `n`.
@@ -391,7 +507,13 @@ fn max_gap(a: &Core, b: &Core, pos12: &Isometry3<f64>, seed: Option<Vector3<f64>
 /// exactly `SEPARATION` apart along `n` (translation changes the distance by at most its
 /// length, and the gap along `n` bounds it from below), so GJK on that separated pair
 /// returns closest points joined by `n`; undoing the motion gives the witnesses.
-fn witnesses_along(a: &Core, b: &Core, pos12: &Isometry3<f64>, d: f64, n: &Vector3<f64>) -> Option<PairDistance> {
+fn witnesses_along(
+    a: &Core,
+    b: &Core,
+    pos12: &Isometry3<f64>,
+    d: f64,
+    n: &Vector3<f64>,
+) -> Option<PairDistance> {
     const SEPARATION: f64 = 1e-4;
     let shift = SEPARATION - d;
     // Moving A by `shift·n` is moving B by `−shift·n` in A's frame.
@@ -400,7 +522,12 @@ fn witnesses_along(a: &Core, b: &Core, pos12: &Isometry3<f64>, d: f64, n: &Vecto
     simplex.reset(CSOPoint::from_shapes(&moved, a, b, &Unit::new_unchecked(*n)));
     match gjk::closest_points(&moved, a, b, f64::MAX, true, &mut simplex) {
         GJKResult::ClosestPoints(on_a, on_b, _) => {
-            let result = PairDistance { distance: d, p1: on_a, p2: on_b + n * shift, normal: *n };
+            let result = PairDistance {
+                distance: d,
+                p1: on_a,
+                p2: on_b + n * shift,
+                normal: *n,
+            };
             let residual = (result.vector() - n * d).norm();
             (result.is_finite() && residual <= 1e-6 * (1.0 + d.abs())).then_some(result)
         }
@@ -413,7 +540,9 @@ mod tests {
     use super::*;
 
     fn unit_cube() -> Core {
-        Core::Cuboid { half: Vector3::new(0.5, 0.5, 0.5) }
+        Core::Cuboid {
+            half: Vector3::new(0.5, 0.5, 0.5),
+        }
     }
 
     #[test]
@@ -433,10 +562,16 @@ mod tests {
     fn penetration_matches_max_gap() {
         let pos = Isometry3::new(Vector3::new(0.7, 0.2, -0.1), Vector3::new(0.3, -0.2, 0.5));
         let a = unit_cube();
-        let b = Core::Cylinder { half_height: 0.4, radius: 0.3 };
+        let b = Core::Cylinder {
+            half_height: 0.4,
+            radius: 0.3,
+        };
         let via_gjk = support_map_distance(&a, &b, &pos);
         let via_search = max_gap(&a, &b, &pos, None);
         assert!(via_gjk.distance < 0.0);
-        assert!((via_gjk.distance - via_search.distance).abs() < 1e-7, "{via_gjk:?} {via_search:?}");
+        assert!(
+            (via_gjk.distance - via_search.distance).abs() < 1e-7,
+            "{via_gjk:?} {via_search:?}"
+        );
     }
 }

@@ -14,7 +14,8 @@ use std::collections::HashMap;
 pub struct Mesh {
     /// The vertex positions.
     pub vertices: Vec<Point3<f64>>,
-    /// Triangles as counter-clockwise (outward normal) triples of vertex indices.
+    /// Triangles as triples of vertex indices, in the file's order (counter-clockwise seen
+    /// from outside for well-formed closed meshes).
     pub triangles: Vec<[u32; 3]>,
     /// One color per vertex, if the file had any.
     pub colors: Option<Vec<[f32; 3]>>,
@@ -26,7 +27,11 @@ impl Mesh {
     /// # Errors
     /// [`GeoError::InvalidMesh`] if an index is out of range or a coordinate is not finite.
     pub fn new(vertices: Vec<Point3<f64>>, triangles: Vec<[u32; 3]>) -> Result<Self, GeoError> {
-        let mesh = Self { vertices, triangles, colors: None };
+        let mesh = Self {
+            vertices,
+            triangles,
+            colors: None,
+        };
         mesh.validate()?;
         Ok(mesh)
     }
@@ -37,8 +42,14 @@ impl Mesh {
     /// # Errors
     /// [`GeoError::InvalidMesh`] naming the first problem found.
     pub fn validate(&self) -> Result<(), GeoError> {
-        if let Some(i) = self.vertices.iter().position(|v| !v.coords.iter().all(|c| c.is_finite())) {
-            return Err(GeoError::InvalidMesh { reason: format!("vertex {i} has a non-finite coordinate") });
+        if let Some(i) = self
+            .vertices
+            .iter()
+            .position(|v| !v.coords.iter().all(|c| c.is_finite()))
+        {
+            return Err(GeoError::InvalidMesh {
+                reason: format!("vertex {i} has a non-finite coordinate"),
+            });
         }
         let n = self.vertices.len();
         for (t, tri) in self.triangles.iter().enumerate() {
@@ -75,7 +86,11 @@ impl Mesh {
     #[must_use]
     pub fn bounding_box(&self) -> Option<(Point3<f64>, Point3<f64>)> {
         let first = *self.vertices.first()?;
-        Some(self.vertices.iter().fold((first, first), |(lo, hi), v| (lo.inf(v), hi.sup(v))))
+        Some(
+            self.vertices
+                .iter()
+                .fold((first, first), |(lo, hi), v| (lo.inf(v), hi.sup(v))),
+        )
     }
 
     /// Scales every vertex component-wise by `s` (RAI's `meshscale`). A negative factor
@@ -115,7 +130,11 @@ impl Mesh {
     #[must_use]
     pub fn convex_hull(&self) -> Self {
         let distinct = distinct_points(&self.vertices);
-        hull_of(&distinct).unwrap_or(Self { vertices: distinct, triangles: Vec::new(), colors: None })
+        hull_of(&distinct).unwrap_or(Self {
+            vertices: distinct,
+            triangles: Vec::new(),
+            colors: None,
+        })
     }
 }
 
@@ -144,7 +163,11 @@ pub(crate) fn hull_of(points: &[Point3<f64>]) -> Option<Mesh> {
         Ok(Ok((vertices, triangles))) if !triangles.is_empty() && !vertices.is_empty() => {
             let n = vertices.len();
             let in_range = triangles.iter().all(|t| t.iter().all(|&i| (i as usize) < n));
-            in_range.then_some(Mesh { vertices, triangles, colors: None })
+            in_range.then_some(Mesh {
+                vertices,
+                triangles,
+                colors: None,
+            })
         }
         _ => None,
     }
@@ -157,7 +180,11 @@ mod tests {
     #[test]
     fn negative_scale_flips_orientation() {
         let mut m = Mesh::new(
-            vec![Point3::origin(), Point3::new(1.0, 0.0, 0.0), Point3::new(0.0, 1.0, 0.0)],
+            vec![
+                Point3::origin(),
+                Point3::new(1.0, 0.0, 0.0),
+                Point3::new(0.0, 1.0, 0.0),
+            ],
             vec![[0, 1, 2]],
         )
         .unwrap();
@@ -168,7 +195,11 @@ mod tests {
 
     #[test]
     fn distinct_points_merges_signed_zero() {
-        let pts = [Point3::new(0.0, 1.0, 2.0), Point3::new(-0.0, 1.0, 2.0), Point3::new(0.0, 1.0, 3.0)];
+        let pts = [
+            Point3::new(0.0, 1.0, 2.0),
+            Point3::new(-0.0, 1.0, 2.0),
+            Point3::new(0.0, 1.0, 3.0),
+        ];
         assert_eq!(distinct_points(&pts).len(), 2);
     }
 

@@ -161,9 +161,17 @@ pub fn check_size(kind: ShapeKind, size: &[f64]) -> Result<(), GeoError> {
         return Ok(());
     };
     if size.len() != expected {
-        return Err(GeoError::WrongSize { kind, expected, given: size.len() });
+        return Err(GeoError::WrongSize {
+            kind,
+            expected,
+            given: size.len(),
+        });
     }
-    let invalid = |reason: &str| GeoError::InvalidSize { kind, size: size.to_vec(), reason: reason.to_owned() };
+    let invalid = |reason: &str| GeoError::InvalidSize {
+        kind,
+        size: size.to_vec(),
+        reason: reason.to_owned(),
+    };
     if size.iter().any(|s| !s.is_finite()) {
         return Err(invalid("all sizes must be finite"));
     }

@@ -1,7 +1,10 @@
 //! Flat, one-dimensional and single-point cores, coincident and touching configurations:
 //! the cases where GJK/EPA are fragile. Every result must be exact, finite and consistent.
 
-#![allow(clippy::unwrap_used, reason = "test helpers outside #[test] fns: a failed unwrap is a failed test")]
+#![allow(
+    clippy::unwrap_used,
+    reason = "test helpers outside #[test] fns: a failed unwrap is a failed test"
+)]
 
 mod common;
 
@@ -14,7 +17,16 @@ fn prim(kind: ShapeKind, size: &[f64]) -> Collider {
 }
 
 fn hull(points: Vec<Point3<f64>>) -> Collider {
-    Collider::new(ShapeKind::Mesh, &[], Some(&Mesh { vertices: points, triangles: vec![], colors: None })).unwrap()
+    Collider::new(
+        ShapeKind::Mesh,
+        &[],
+        Some(&Mesh {
+            vertices: points,
+            triangles: vec![],
+            colors: None,
+        }),
+    )
+    .unwrap()
 }
 
 fn rotated(axis: Vector3<f64>, angle: f64, at: [f64; 3]) -> Isometry3<f64> {
@@ -25,7 +37,14 @@ fn rotated(axis: Vector3<f64>, angle: f64, at: [f64; 3]) -> Isometry3<f64> {
 }
 
 /// Name, A, pose of A, B, pose of B, expected signed distance.
-type Case<'a> = (&'a str, &'a Collider, Isometry3<f64>, &'a Collider, Isometry3<f64>, f64);
+type Case<'a> = (
+    &'a str,
+    &'a Collider,
+    Isometry3<f64>,
+    &'a Collider,
+    Isometry3<f64>,
+    f64,
+);
 
 #[test]
 fn degenerate_configurations() {
@@ -44,7 +63,11 @@ fn degenerate_configurations() {
     let single = Collider::new(
         ShapeKind::PointCloud,
         &[],
-        Some(&Mesh { vertices: vec![Point3::new(0.1, 0.0, 0.0)], triangles: vec![], colors: None }),
+        Some(&Mesh {
+            vertices: vec![Point3::new(0.1, 0.0, 0.0)],
+            triangles: vec![],
+            colors: None,
+        }),
     )
     .unwrap();
     let o = Isometry3::identity();
@@ -54,15 +77,50 @@ fn degenerate_configurations() {
         ("coplanar quads", &quad, o, &quad, t(0.3, 0.2, 0.0), 0.0),
         ("identical quads", &quad, o, &quad, o, 0.0),
         // Plates crossing along x: lift one by the other's height 0.5·sin(tilt).
-        ("crossing quads", &quad, o, &quad, rotated(Vector3::x(), tilt, [0.0; 3]), -0.5 * tilt.sin()),
+        (
+            "crossing quads",
+            &quad,
+            o,
+            &quad,
+            rotated(Vector3::x(), tilt, [0.0; 3]),
+            -0.5 * tilt.sin(),
+        ),
         ("stacked quads", &quad, o, &quad, t(0.3, 0.2, 0.5), 0.5),
         ("identical boxes", &cube, o, &cube, o, -1.0),
         ("quad through box", &cube, o, &quad, o, -0.5),
-        ("boxes touching at a corner", &cube, o, &cube, t(1.0, 1.0, 1.0), 0.0),
-        ("boxes touching along an edge", &cube, o, &cube, t(1.0, 1.0, 0.3), 0.0),
-        ("capsule lying in a quad", &capsule, rotated(Vector3::y(), std::f64::consts::FRAC_PI_2, [0.1, 0.0, 0.0]), &quad, o, -0.1),
+        (
+            "boxes touching at a corner",
+            &cube,
+            o,
+            &cube,
+            t(1.0, 1.0, 1.0),
+            0.0,
+        ),
+        (
+            "boxes touching along an edge",
+            &cube,
+            o,
+            &cube,
+            t(1.0, 1.0, 0.3),
+            0.0,
+        ),
+        (
+            "capsule lying in a quad",
+            &capsule,
+            rotated(Vector3::y(), std::f64::consts::FRAC_PI_2, [0.1, 0.0, 0.0]),
+            &quad,
+            o,
+            -0.1,
+        ),
         ("stick through quad", &stick, o, &quad, o, -0.2),
-        ("crossing sticks", &stick, o, &stick, rotated(Vector3::x(), tilt, [0.0; 3]), 0.0),
+        (
+            "crossing sticks",
+            &stick,
+            o,
+            &stick,
+            rotated(Vector3::x(), tilt, [0.0; 3]),
+            0.0,
+        ),
         ("stick inside capsule", &stick, o, &capsule, o, -0.1),
         ("overlapping discs", &disc, o, &disc, t(0.1, 0.0, 0.0), 0.0),
         ("disc on quad", &disc, o, &quad, o, 0.0),
@@ -86,7 +144,11 @@ fn single_point_hull_witnesses_are_the_point() {
     let single = Collider::new(
         ShapeKind::PointCloud,
         &[],
-        Some(&Mesh { vertices: vec![Point3::new(0.1, 0.0, 0.0)], triangles: vec![], colors: None }),
+        Some(&Mesh {
+            vertices: vec![Point3::new(0.1, 0.0, 0.0)],
+            triangles: vec![],
+            colors: None,
+        }),
     )
     .unwrap();
     let r = pair_distance(&single, &Isometry3::identity(), &single, &Isometry3::identity());
@@ -102,6 +164,11 @@ fn stick_through_quad_witnesses() {
     let stick = hull(vec![Point3::new(0.0, 0.0, -0.2), Point3::new(0.0, 0.0, 0.2)]);
     let r = pair_distance(&stick, &Isometry3::identity(), &quad, &Isometry3::identity());
     assert_close(r.normal.z.abs(), 1.0, 1e-9, "normal along z");
-    assert_point(&r.p1, [0.0, 0.0, -0.2 * r.normal.z], 1e-9, "p1 at the stick's end");
+    assert_point(
+        &r.p1,
+        [0.0, 0.0, -0.2 * r.normal.z],
+        1e-9,
+        "p1 at the stick's end",
+    );
     assert_point(&r.p2, [0.0, 0.0, 0.0], 1e-9, "p2 on the plate");
 }

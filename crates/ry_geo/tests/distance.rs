@@ -1,6 +1,9 @@
 //! Closed-form signed distances, witness points and normals for every primitive pair.
 
-#![allow(clippy::unwrap_used, reason = "test helpers outside #[test] fns: a failed unwrap is a failed test")]
+#![allow(
+    clippy::unwrap_used,
+    reason = "test helpers outside #[test] fns: a failed unwrap is a failed test"
+)]
 
 mod common;
 
@@ -55,7 +58,11 @@ fn cube_mesh(half: f64) -> Mesh {
             }
         }
     }
-    Mesh { vertices, triangles: Vec::new(), colors: None }
+    Mesh {
+        vertices,
+        triangles: Vec::new(),
+        colors: None,
+    }
 }
 
 #[test]
@@ -63,7 +70,14 @@ fn sphere_sphere_from_features_md() {
     // r = 0.1 at the origin vs r = 0.1 at x = 0.15: 0.05 deep, normal from B to A is -x.
     let a = shape(ShapeKind::Sphere, &[0.1]);
     let r = dist_unique(&a, &at(0.0, 0.0, 0.0), &a, &at(0.15, 0.0, 0.0));
-    check(&r, -0.05, [0.1, 0.0, 0.0], [0.05, 0.0, 0.0], [-1.0, 0.0, 0.0], TOL);
+    check(
+        &r,
+        -0.05,
+        [0.1, 0.0, 0.0],
+        [0.05, 0.0, 0.0],
+        [-1.0, 0.0, 0.0],
+        TOL,
+    );
 }
 
 #[test]
@@ -75,7 +89,14 @@ fn sphere_sphere_touching_separated_and_coincident() {
 
     // Centres 0.5 apart along (0.6, 0.8, 0).
     let r = dist_unique(&a, &at(0.0, 0.0, 0.0), &b, &at(0.3, 0.4, 0.0));
-    check(&r, 0.35, [0.06, 0.08, 0.0], [0.27, 0.36, 0.0], [-0.6, -0.8, 0.0], TOL);
+    check(
+        &r,
+        0.35,
+        [0.06, 0.08, 0.0],
+        [0.27, 0.36, 0.0],
+        [-0.6, -0.8, 0.0],
+        TOL,
+    );
 
     // Same centre: full penetration r_A + r_B along the fixed +z.
     let r = pair_distance(&a, &at(1.0, 2.0, 3.0), &b, &at(1.0, 2.0, 3.0));
@@ -103,7 +124,14 @@ fn sphere_box_face_edge_corner() {
     // Edge (x = 0.2, y = 0.1).
     let r = dist(&s, &at(0.3, 0.2, 0.0), &b, &o);
     let h = 0.5f64.sqrt();
-    check(&r, 0.02f64.sqrt() - 0.05, [0.3 - 0.05 * h, 0.2 - 0.05 * h, 0.0], [0.2, 0.1, 0.0], [h, h, 0.0], TOL);
+    check(
+        &r,
+        0.02f64.sqrt() - 0.05,
+        [0.3 - 0.05 * h, 0.2 - 0.05 * h, 0.0],
+        [0.2, 0.1, 0.0],
+        [h, h, 0.0],
+        TOL,
+    );
     // Corner (0.2, 0.1, 0.05).
     let r = dist(&s, &at(0.3, 0.2, 0.15), &b, &o);
     let k = 1.0 / 3.0f64.sqrt();
@@ -119,10 +147,24 @@ fn sphere_box_face_edge_corner() {
     let r = dist_unique(&s, &at(0.25, 0.0, 0.0), &b, &o);
     check(&r, 0.0, [0.2, 0.0, 0.0], [0.2, 0.0, 0.0], [1.0, 0.0, 0.0], TOL);
     let r = dist_unique(&s, &at(0.22, 0.01, 0.0), &b, &o);
-    check(&r, -0.03, [0.17, 0.01, 0.0], [0.2, 0.01, 0.0], [1.0, 0.0, 0.0], TOL);
+    check(
+        &r,
+        -0.03,
+        [0.17, 0.01, 0.0],
+        [0.2, 0.01, 0.0],
+        [1.0, 0.0, 0.0],
+        TOL,
+    );
     // Centre inside: depths x 0.03, y 0.08, z 0.05 -> leaves through +x.
     let r = dist_unique(&s, &at(0.17, 0.02, 0.0), &b, &o);
-    check(&r, -0.08, [0.12, 0.02, 0.0], [0.2, 0.02, 0.0], [1.0, 0.0, 0.0], TOL);
+    check(
+        &r,
+        -0.08,
+        [0.12, 0.02, 0.0],
+        [0.2, 0.02, 0.0],
+        [1.0, 0.0, 0.0],
+        TOL,
+    );
 }
 
 #[test]
@@ -136,7 +178,14 @@ fn sphere_rotated_box() {
     );
     let e = 0.1 * 2.0f64.sqrt();
     let r = dist_unique(&s, &at(0.5, 0.0, 0.02), &b, &pose);
-    check(&r, 0.5 - e - 0.05, [0.45, 0.0, 0.02], [e, 0.0, 0.02], [1.0, 0.0, 0.0], TOL);
+    check(
+        &r,
+        0.5 - e - 0.05,
+        [0.45, 0.0, 0.02],
+        [e, 0.0, 0.02],
+        [1.0, 0.0, 0.0],
+        TOL,
+    );
 }
 
 #[test]
@@ -148,10 +197,24 @@ fn point_box_inside_and_outside() {
     check(&r, 0.3, [0.5, 0.0, 0.0], [0.2, 0.0, 0.0], [1.0, 0.0, 0.0], TOL);
     // Depths to the faces: x 0.1, y 0.05, z 0.04 -> -0.04 through +z.
     let r = dist_unique(&p, &at(0.1, 0.05, 0.01), &b, &o);
-    check(&r, -0.04, [0.1, 0.05, 0.01], [0.1, 0.05, 0.05], [0.0, 0.0, 1.0], TOL);
+    check(
+        &r,
+        -0.04,
+        [0.1, 0.05, 0.01],
+        [0.1, 0.05, 0.05],
+        [0.0, 0.0, 1.0],
+        TOL,
+    );
     // Through -y.
     let r = dist_unique(&p, &at(0.0, -0.08, 0.0), &b, &o);
-    check(&r, -0.02, [0.0, -0.08, 0.0], [0.0, -0.1, 0.0], [0.0, -1.0, 0.0], TOL);
+    check(
+        &r,
+        -0.02,
+        [0.0, -0.08, 0.0],
+        [0.0, -0.1, 0.0],
+        [0.0, -1.0, 0.0],
+        TOL,
+    );
 }
 
 #[test]
@@ -202,7 +265,14 @@ fn sphere_capsule() {
     check(&r, 0.2, [0.0, 0.0, 0.45], [0.0, 0.0, 0.25], [0.0, 0.0, 1.0], TOL);
     // Centre on the axis: the core distance is 0, normal the capsule's local x.
     let r = dist_unique(&s, &at(0.0, 0.0, 0.1), &c, &o);
-    check(&r, -0.1, [-0.05, 0.0, 0.1], [0.05, 0.0, 0.1], [1.0, 0.0, 0.0], TOL);
+    check(
+        &r,
+        -0.1,
+        [-0.05, 0.0, 0.1],
+        [0.05, 0.0, 0.1],
+        [1.0, 0.0, 0.0],
+        TOL,
+    );
 }
 
 #[test]
@@ -222,7 +292,14 @@ fn capsule_capsule_parallel_crossing_and_self() {
     let o = at(0.0, 0.0, 0.0);
     // Parallel, axes 0.3 apart, overlapping in z over [-0.1, 0.2]: witness at the middle.
     let r = dist_unique(&c, &o, &c, &at(0.3, 0.0, 0.1));
-    check(&r, 0.2, [0.05, 0.0, 0.05], [0.25, 0.0, 0.05], [-1.0, 0.0, 0.0], TOL);
+    check(
+        &r,
+        0.2,
+        [0.05, 0.0, 0.05],
+        [0.25, 0.0, 0.05],
+        [-1.0, 0.0, 0.0],
+        TOL,
+    );
     // Crossing at right angles, 0.3 apart along y.
     let along_x = Isometry3::from_parts(
         nalgebra::Translation3::new(0.0, 0.3, 0.0),
@@ -321,7 +398,14 @@ fn sphere_cylinder_side_cap_rim_inside() {
     check(&r, 0.4, [0.45, 0.0, 0.0], [0.05, 0.0, 0.0], [1.0, 0.0, 0.0], TOL);
     // Cap.
     let r = dist_unique(&s, &at(0.01, 0.02, 0.5), &c, &o);
-    check(&r, 0.25, [0.01, 0.02, 0.45], [0.01, 0.02, 0.2], [0.0, 0.0, 1.0], TOL);
+    check(
+        &r,
+        0.25,
+        [0.01, 0.02, 0.45],
+        [0.01, 0.02, 0.2],
+        [0.0, 0.0, 1.0],
+        TOL,
+    );
     // Rim (0.05, 0, 0.2).
     let r = dist(&s, &at(0.3, 0.0, 0.4), &c, &o);
     let v = Vector3::new(0.25, 0.0, 0.2);
@@ -336,7 +420,14 @@ fn sphere_cylinder_side_cap_rim_inside() {
     );
     // Centre inside: side depth 0.04 < cap depth 0.1.
     let r = dist_unique(&s, &at(0.01, 0.0, 0.1), &c, &o);
-    check(&r, -0.09, [-0.04, 0.0, 0.1], [0.05, 0.0, 0.1], [1.0, 0.0, 0.0], TOL);
+    check(
+        &r,
+        -0.09,
+        [-0.04, 0.0, 0.1],
+        [0.05, 0.0, 0.1],
+        [1.0, 0.0, 0.0],
+        TOL,
+    );
 }
 
 #[test]
@@ -358,7 +449,12 @@ fn ss_cylinder_and_box_cylinder() {
     // Penetrating the side by 0.03.
     let r = dist(&b, &at(0.17, 0.0, 0.05), &cyl, &at(0.0, 0.0, 0.0));
     assert_close(r.distance, -0.03, 1e-7, "box-cylinder penetration");
-    assert_vector(&r.normal, [1.0, 0.0, 0.0], 1e-5, "box-cylinder penetration normal");
+    assert_vector(
+        &r.normal,
+        [1.0, 0.0, 0.0],
+        1e-5,
+        "box-cylinder penetration normal",
+    );
 }
 
 #[test]
@@ -403,7 +499,12 @@ fn mesh_hull_matches_box() {
         let exact = pair_distance(&s, &pose_s, &b, &pose_b);
         let via_hull = dist(&s, &pose_s, &hull, &pose_b);
         assert_close(via_hull.distance, exact.distance, 1e-9, &format!("case {i}"));
-        assert_vector(&via_hull.normal, exact.normal.into(), 1e-6, &format!("case {i} normal"));
+        assert_vector(
+            &via_hull.normal,
+            exact.normal.into(),
+            1e-6,
+            &format!("case {i} normal"),
+        );
         assert_point(&via_hull.p2, exact.p2.into(), 1e-6, &format!("case {i} p2"));
     }
 }
@@ -411,7 +512,12 @@ fn mesh_hull_matches_box() {
 #[test]
 fn ss_cvx_inflates_the_hull() {
     let tetra = Mesh::new(
-        vec![Point3::new(0.0, 0.0, 0.0), Point3::new(1.0, 0.0, 0.0), Point3::new(0.0, 1.0, 0.0), Point3::new(0.0, 0.0, 1.0)],
+        vec![
+            Point3::new(0.0, 0.0, 0.0),
+            Point3::new(1.0, 0.0, 0.0),
+            Point3::new(0.0, 1.0, 0.0),
+            Point3::new(0.0, 0.0, 1.0),
+        ],
         vec![],
     )
     .unwrap();

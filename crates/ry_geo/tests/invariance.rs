@@ -1,7 +1,10 @@
 //! Invariance under a common rigid motion, symmetry under swapping, and an independent
 //! reference for box pairs (exact polytope distance and SAT penetration depth).
 
-#![allow(clippy::unwrap_used, reason = "test helpers outside #[test] fns: a failed unwrap is a failed test")]
+#![allow(
+    clippy::unwrap_used,
+    reason = "test helpers outside #[test] fns: a failed unwrap is a failed test"
+)]
 
 mod common;
 
@@ -11,7 +14,12 @@ use ry_geo::{pair_distance, Collider, Mesh, ShapeKind};
 
 fn zoo() -> Vec<(&'static str, Collider)> {
     let tetra = Mesh::new(
-        vec![Point3::new(0.0, 0.0, 0.0), Point3::new(0.3, 0.0, 0.0), Point3::new(0.0, 0.2, 0.0), Point3::new(0.0, 0.0, 0.25)],
+        vec![
+            Point3::new(0.0, 0.0, 0.0),
+            Point3::new(0.3, 0.0, 0.0),
+            Point3::new(0.0, 0.2, 0.0),
+            Point3::new(0.0, 0.0, 0.25),
+        ],
         vec![],
     )
     .unwrap();
@@ -23,11 +31,17 @@ fn zoo() -> Vec<(&'static str, Collider)> {
         ("ssBox", n(ShapeKind::SsBox, &[0.3, 0.2, 0.15, 0.03])),
         ("cylinder", n(ShapeKind::Cylinder, &[0.3, 0.08])),
         ("ssCylinder", n(ShapeKind::SsCylinder, &[0.3, 0.1, 0.02])),
-        ("ssBoxElip", n(ShapeKind::SsBoxElip, &[0.3, 0.2, 0.1, 0.02, 0.03, 0.04, 0.01])),
+        (
+            "ssBoxElip",
+            n(ShapeKind::SsBoxElip, &[0.3, 0.2, 0.1, 0.02, 0.03, 0.04, 0.01]),
+        ),
         ("quad", n(ShapeKind::Quad, &[0.3, 0.2])),
         ("marker", Collider::point()),
         ("mesh", Collider::new(ShapeKind::Mesh, &[], Some(&tetra)).unwrap()),
-        ("ssCvx", Collider::new(ShapeKind::SsCvx, &[0.02], Some(&tetra)).unwrap()),
+        (
+            "ssCvx",
+            Collider::new(ShapeKind::SsCvx, &[0.02], Some(&tetra)).unwrap(),
+        ),
     ]
 }
 
@@ -59,7 +73,10 @@ fn common_rigid_motion_and_swap() {
                 if (m.normal - moved_normal).norm() > 1e-5 {
                     assert_alternative_optimum(a, &(motion * pa), b, &(motion * pb), &m, &what);
                 } else {
-                    assert!((m.p1 - motion * r.p1).norm() < 1e-5, "{what}: moved p1 {m:?} vs {r:?}");
+                    assert!(
+                        (m.p1 - motion * r.p1).norm() < 1e-5,
+                        "{what}: moved p1 {m:?} vs {r:?}"
+                    );
                 }
 
                 let s = pair_distance(b, &pb, a, &pa);
@@ -71,7 +88,10 @@ fn common_rigid_motion_and_swap() {
         }
     }
     // The random poses must exercise both regimes.
-    assert!(penetrating > cases / 5 && penetrating < cases * 4 / 5, "{penetrating} of {cases}");
+    assert!(
+        penetrating > cases / 5 && penetrating < cases * 4 / 5,
+        "{penetrating} of {cases}"
+    );
 }
 
 /// A result whose normal differs from the expected one is still right if it attains the
@@ -88,7 +108,11 @@ fn assert_alternative_optimum(
     let low_a = pa * a.local_support_point(&(pa.inverse_transform_vector(&-n)));
     let high_b = pb * b.local_support_point(&pb.inverse_transform_vector(&n));
     let gap = (low_a - high_b).dot(&n);
-    assert!((gap - r.distance).abs() < 1e-6, "{what}: normal {n:?} gives gap {gap}, distance {}", r.distance);
+    assert!(
+        (gap - r.distance).abs() < 1e-6,
+        "{what}: normal {n:?} gives gap {gap}, distance {}",
+        r.distance
+    );
 }
 
 fn box_vertices(half: &Vector3<f64>, pose: &Isometry3<f64>) -> Vec<Point3<f64>> {
@@ -118,7 +142,11 @@ fn box_edges(half: &Vector3<f64>, pose: &Isometry3<f64>) -> Vec<(Point3<f64>, Po
 
 fn point_box_distance(p: &Point3<f64>, half: &Vector3<f64>, pose: &Isometry3<f64>) -> f64 {
     let q = pose.inverse_transform_point(p);
-    let c = Point3::new(q.x.clamp(-half.x, half.x), q.y.clamp(-half.y, half.y), q.z.clamp(-half.z, half.z));
+    let c = Point3::new(
+        q.x.clamp(-half.x, half.x),
+        q.y.clamp(-half.y, half.y),
+        q.z.clamp(-half.z, half.z),
+    );
     (q - c).norm()
 }
 
@@ -181,8 +209,16 @@ fn box_box_against_independent_reference() {
     let mut separated = 0;
     let mut penetrating = 0;
     for i in 0..400 {
-        let ha = Vector3::new(rng.uniform(0.05, 0.3), rng.uniform(0.05, 0.3), rng.uniform(0.05, 0.3));
-        let hb = Vector3::new(rng.uniform(0.05, 0.3), rng.uniform(0.05, 0.3), rng.uniform(0.05, 0.3));
+        let ha = Vector3::new(
+            rng.uniform(0.05, 0.3),
+            rng.uniform(0.05, 0.3),
+            rng.uniform(0.05, 0.3),
+        );
+        let hb = Vector3::new(
+            rng.uniform(0.05, 0.3),
+            rng.uniform(0.05, 0.3),
+            rng.uniform(0.05, 0.3),
+        );
         let pa = rng.pose(0.3);
         let pb = rng.pose(0.3);
         let a = Collider::new(ShapeKind::Box, &[2.0 * ha.x, 2.0 * ha.y, 2.0 * ha.z], None).unwrap();
@@ -212,5 +248,8 @@ fn box_box_against_independent_reference() {
             assert_close(r.distance, d, 1e-8, &format!("case {i}: separation"));
         }
     }
-    assert!(separated > 50 && penetrating > 50, "{separated} separated, {penetrating} penetrating");
+    assert!(
+        separated > 50 && penetrating > 50,
+        "{separated} separated, {penetrating} penetrating"
+    );
 }

@@ -1,14 +1,19 @@
 //! Mesh readers: every format on small files with known geometry (volumes, boxes, colors),
 //! binary variants written by the test, and error reporting.
 
-#![allow(clippy::unwrap_used, reason = "test helpers outside #[test] fns: a failed unwrap is a failed test")]
+#![allow(
+    clippy::unwrap_used,
+    reason = "test helpers outside #[test] fns: a failed unwrap is a failed test"
+)]
 
 use nalgebra::{Point3, Vector3};
 use ry_geo::{load_mesh, parse_mesh, GeoError, Mesh, MeshFormat, MeshLocation};
 use std::path::{Path, PathBuf};
 
 fn data(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -30,7 +35,10 @@ fn assert_unit_cube(m: &Mesh) {
     assert_eq!(m.vertices.len(), 8);
     assert_eq!(m.triangles.len(), 12);
     assert!((volume(m) - 1.0).abs() < 1e-12, "volume {}", volume(m));
-    assert_eq!(m.bounding_box(), Some((Point3::new(-0.5, -0.5, -0.5), Point3::new(0.5, 0.5, 0.5))));
+    assert_eq!(
+        m.bounding_box(),
+        Some((Point3::new(-0.5, -0.5, -0.5), Point3::new(0.5, 0.5, 0.5)))
+    );
 }
 
 const TETRA: [[f32; 3]; 4] = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
@@ -72,7 +80,11 @@ fn stl_binary_tetrahedron() {
     broken[0] = b'x';
     broken.pop();
     match parse_mesh(&broken, MeshFormat::Stl) {
-        Err(GeoError::MeshParse { location: MeshLocation::Byte(80), message, .. }) => {
+        Err(GeoError::MeshParse {
+            location: MeshLocation::Byte(80),
+            message,
+            ..
+        }) => {
             assert!(message.contains("announces 4 triangles"), "{message}");
         }
         other => panic!("expected a parse error, got {other:?}"),
@@ -88,19 +100,29 @@ fn obj_cube_with_every_corner_form() {
 fn obj_vertex_colors() {
     let m = load_mesh(&data("colored_triangle.obj")).unwrap();
     assert_eq!(m.triangles, vec![[0, 1, 2]]);
-    assert_eq!(m.colors, Some(vec![[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]));
+    assert_eq!(
+        m.colors,
+        Some(vec![[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+    );
 }
 
 #[test]
 fn obj_errors_name_the_line() {
     let text = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n";
     match parse_mesh(text, MeshFormat::Obj) {
-        Err(GeoError::MeshParse { location: MeshLocation::Line(4), .. }) => {}
+        Err(GeoError::MeshParse {
+            location: MeshLocation::Line(4),
+            ..
+        }) => {}
         other => panic!("expected an error at line 4, got {other:?}"),
     }
     let text = b"v 0 0 0\nv 1 zero 0\n";
     match parse_mesh(text, MeshFormat::Obj) {
-        Err(GeoError::MeshParse { location: MeshLocation::Line(2), message, .. }) => {
+        Err(GeoError::MeshParse {
+            location: MeshLocation::Line(2),
+            message,
+            ..
+        }) => {
             assert!(message.contains("zero"), "{message}");
         }
         other => panic!("expected an error at line 2, got {other:?}"),
@@ -115,22 +137,45 @@ fn ply_ascii_cube_with_colors_and_extra_data() {
     let colors = m.colors.as_ref().unwrap();
     assert_eq!(colors[0], [1.0, 0.0, 0.0]);
     assert_eq!(colors[3], [1.0, 1.0, 1.0]);
-    assert!((colors[5][0] - 0.2).abs() < 1e-6 && (colors[5][1] - 0.4).abs() < 1e-6 && (colors[5][2] - 0.6).abs() < 1e-6);
+    assert!(
+        (colors[5][0] - 0.2).abs() < 1e-6
+            && (colors[5][1] - 0.4).abs() < 1e-6
+            && (colors[5][2] - 0.6).abs() < 1e-6
+    );
 }
 
 fn cube_corners() -> Vec<[f64; 3]> {
     let mut v = Vec::new();
-    for (x, y, z) in [(-1, -1, -1), (1, -1, -1), (1, 1, -1), (-1, 1, -1), (-1, -1, 1), (1, -1, 1), (1, 1, 1), (-1, 1, 1)] {
+    for (x, y, z) in [
+        (-1, -1, -1),
+        (1, -1, -1),
+        (1, 1, -1),
+        (-1, 1, -1),
+        (-1, -1, 1),
+        (1, -1, 1),
+        (1, 1, 1),
+        (-1, 1, 1),
+    ] {
         v.push([0.5 * f64::from(x), 0.5 * f64::from(y), 0.5 * f64::from(z)]);
     }
     v
 }
 
-const CUBE_QUADS: [[i32; 4]; 6] =
-    [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [2, 3, 7, 6], [0, 4, 7, 3], [1, 2, 6, 5]];
+const CUBE_QUADS: [[i32; 4]; 6] = [
+    [0, 3, 2, 1],
+    [4, 5, 6, 7],
+    [0, 1, 5, 4],
+    [2, 3, 7, 6],
+    [0, 4, 7, 3],
+    [1, 2, 6, 5],
+];
 
 fn binary_ply(big_endian: bool) -> Vec<u8> {
-    let format = if big_endian { "binary_big_endian" } else { "binary_little_endian" };
+    let format = if big_endian {
+        "binary_big_endian"
+    } else {
+        "binary_little_endian"
+    };
     let header = format!(
         "ply\nformat {format} 1.0\ncomment double coordinates, an int16 property to skip\n\
          element vertex 8\nproperty double x\nproperty double y\nproperty double z\n\
@@ -180,8 +225,14 @@ fn ply_binary_truncated_reports_byte_offset() {
     let full = bytes.len();
     bytes.truncate(full - 3);
     match parse_mesh(&bytes, MeshFormat::Ply) {
-        Err(GeoError::MeshParse { location: MeshLocation::Byte(at), .. }) => {
-            assert!(at as usize >= full - 4 && at as usize <= full - 3, "offset {at} of {full}");
+        Err(GeoError::MeshParse {
+            location: MeshLocation::Byte(at),
+            ..
+        }) => {
+            assert!(
+                at as usize >= full - 4 && at as usize <= full - 3,
+                "offset {at} of {full}"
+            );
         }
         other => panic!("expected a byte-located error, got {other:?}"),
     }
@@ -191,7 +242,11 @@ fn ply_binary_truncated_reports_byte_offset() {
 fn ply_header_errors_name_the_line() {
     let text = b"ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n0\n";
     match parse_mesh(text, MeshFormat::Ply) {
-        Err(GeoError::MeshParse { location: MeshLocation::Line(4), message, .. }) => {
+        Err(GeoError::MeshParse {
+            location: MeshLocation::Line(4),
+            message,
+            ..
+        }) => {
             assert!(message.contains("quad"), "{message}");
         }
         other => panic!("expected an error at line 4, got {other:?}"),
@@ -220,14 +275,26 @@ fn convex_hull_of_a_cube_with_interior_points() {
     m.vertices.push(Point3::new(0.0, 0.0, 0.0));
     m.vertices.push(Point3::new(0.5, 0.5, 0.5));
     let hull = m.convex_hull();
-    assert_eq!(hull.vertices.len(), 8, "interior and duplicate points are dropped");
+    assert_eq!(
+        hull.vertices.len(),
+        8,
+        "interior and duplicate points are dropped"
+    );
     assert!((volume(&hull) - 1.0).abs() < 1e-12, "outward hull of volume 1");
     assert_eq!(hull.bounding_box(), m.bounding_box());
 }
 
 #[test]
 fn convex_hull_of_degenerate_sets() {
-    let flat = Mesh::new(vec![Point3::new(0.0, 0.0, 0.0), Point3::new(1.0, 0.0, 0.0), Point3::new(2.0, 0.0, 0.0)], vec![]).unwrap();
+    let flat = Mesh::new(
+        vec![
+            Point3::new(0.0, 0.0, 0.0),
+            Point3::new(1.0, 0.0, 0.0),
+            Point3::new(2.0, 0.0, 0.0),
+        ],
+        vec![],
+    )
+    .unwrap();
     let hull = flat.convex_hull();
     assert_eq!(hull.vertices.len(), 3);
     assert!(Mesh::default().convex_hull().vertices.is_empty());
@@ -237,7 +304,13 @@ fn convex_hull_of_degenerate_sets() {
 fn scale_and_bounding_box() {
     let mut m = load_mesh(&data("cube.obj")).unwrap();
     m.scale(Vector3::new(2.0, 1.0, -0.5));
-    assert_eq!(m.bounding_box(), Some((Point3::new(-1.0, -0.5, -0.25), Point3::new(1.0, 0.5, 0.25))));
-    assert!((volume(&m) - 1.0).abs() < 1e-12, "mirrored mesh stays outward (volume 2 · 1 · 0.5)");
+    assert_eq!(
+        m.bounding_box(),
+        Some((Point3::new(-1.0, -0.5, -0.25), Point3::new(1.0, 0.5, 0.25)))
+    );
+    assert!(
+        (volume(&m) - 1.0).abs() < 1e-12,
+        "mirrored mesh stays outward (volume 2 · 1 · 0.5)"
+    );
     assert_eq!(Mesh::default().bounding_box(), None);
 }

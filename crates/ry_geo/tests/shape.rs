@@ -52,23 +52,40 @@ fn size_lengths() {
         }
         check_size(kind, &ok).unwrap_or_else(|e| panic!("{kind}: {e}"));
         match check_size(kind, &vec![0.5; n + 1]) {
-            Err(GeoError::WrongSize { kind: k, expected, given }) => {
+            Err(GeoError::WrongSize {
+                kind: k,
+                expected,
+                given,
+            }) => {
                 assert_eq!((k, expected, given), (kind, n, n + 1));
             }
             other => panic!("{kind}: expected WrongSize, got {other:?}"),
         }
     }
-    for kind in [ShapeKind::Marker, ShapeKind::Mesh, ShapeKind::PointCloud, ShapeKind::Camera] {
+    for kind in [
+        ShapeKind::Marker,
+        ShapeKind::Mesh,
+        ShapeKind::PointCloud,
+        ShapeKind::Camera,
+    ] {
         check_size(kind, &[]).unwrap();
         check_size(kind, &[1.0, 2.0, 3.0, 4.0, 5.0]).unwrap();
     }
-    let message = check_size(ShapeKind::Box, &[0.1, 0.2, 0.3, 0.4]).unwrap_err().to_string();
-    assert!(message.contains("wrong size attribute") && message.contains("box"), "{message}");
+    let message = check_size(ShapeKind::Box, &[0.1, 0.2, 0.3, 0.4])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        message.contains("wrong size attribute") && message.contains("box"),
+        "{message}"
+    );
 }
 
 #[test]
 fn size_values() {
-    assert!(matches!(check_size(ShapeKind::SsBox, &[0.4, 0.2, 0.04, 0.02]), Err(GeoError::InvalidSize { .. })));
+    assert!(matches!(
+        check_size(ShapeKind::SsBox, &[0.4, 0.2, 0.04, 0.02]),
+        Err(GeoError::InvalidSize { .. })
+    ));
     assert!(check_size(ShapeKind::SsBox, &[0.4, 0.2, 0.041, 0.02]).is_ok());
     assert!(check_size(ShapeKind::SsBox, &[0.4, 0.2, 0.1, 0.0]).is_ok());
     assert!(check_size(ShapeKind::Box, &[0.4, -0.2, 0.1]).is_err());
@@ -92,7 +109,10 @@ fn local_aabbs() {
     for (kind, size, half) in cases {
         let (lo, hi) = Collider::new(kind, size, None).unwrap().local_aabb();
         for k in 0..3 {
-            assert!((hi[k] - half[k]).abs() < 1e-15 && (lo[k] + half[k]).abs() < 1e-15, "{kind}: {lo:?} {hi:?}");
+            assert!(
+                (hi[k] - half[k]).abs() < 1e-15 && (lo[k] + half[k]).abs() < 1e-15,
+                "{kind}: {lo:?} {hi:?}"
+            );
         }
     }
 }
@@ -100,21 +120,48 @@ fn local_aabbs() {
 #[test]
 fn hull_kinds_need_vertices() {
     for kind in [ShapeKind::Mesh, ShapeKind::PointCloud] {
-        assert!(matches!(Collider::new(kind, &[], None), Err(GeoError::MissingMesh { .. })));
-        assert!(matches!(Collider::new(kind, &[], Some(&Mesh::default())), Err(GeoError::EmptyMesh { .. })));
+        assert!(matches!(
+            Collider::new(kind, &[], None),
+            Err(GeoError::MissingMesh { .. })
+        ));
+        assert!(matches!(
+            Collider::new(kind, &[], Some(&Mesh::default())),
+            Err(GeoError::EmptyMesh { .. })
+        ));
     }
-    assert!(matches!(Collider::new(ShapeKind::SsCvx, &[0.1], None), Err(GeoError::MissingMesh { .. })));
-    let bad = Mesh { vertices: vec![Point3::new(f64::INFINITY, 0.0, 0.0)], triangles: vec![], colors: None };
-    assert!(matches!(Collider::new(ShapeKind::Mesh, &[], Some(&bad)), Err(GeoError::InvalidMesh { .. })));
-    assert!(matches!(Collider::new(ShapeKind::Sdf, &[], None), Err(GeoError::UnsupportedShape { .. })));
+    assert!(matches!(
+        Collider::new(ShapeKind::SsCvx, &[0.1], None),
+        Err(GeoError::MissingMesh { .. })
+    ));
+    let bad = Mesh {
+        vertices: vec![Point3::new(f64::INFINITY, 0.0, 0.0)],
+        triangles: vec![],
+        colors: None,
+    };
+    assert!(matches!(
+        Collider::new(ShapeKind::Mesh, &[], Some(&bad)),
+        Err(GeoError::InvalidMesh { .. })
+    ));
+    assert!(matches!(
+        Collider::new(ShapeKind::Sdf, &[], None),
+        Err(GeoError::UnsupportedShape { .. })
+    ));
     // ssCvx: hull of the core points, inflated.
     let tetra = Mesh::new(
-        vec![Point3::new(0.0, 0.0, 0.0), Point3::new(1.0, 0.0, 0.0), Point3::new(0.0, 1.0, 0.0), Point3::new(0.0, 0.0, 1.0)],
+        vec![
+            Point3::new(0.0, 0.0, 0.0),
+            Point3::new(1.0, 0.0, 0.0),
+            Point3::new(0.0, 1.0, 0.0),
+            Point3::new(0.0, 0.0, 1.0),
+        ],
         vec![],
     )
     .unwrap();
     let c = Collider::new(ShapeKind::SsCvx, &[0.1], Some(&tetra)).unwrap();
     assert_eq!(c.radius(), 0.1);
-    assert_eq!(c.local_aabb(), (Point3::new(-0.1, -0.1, -0.1), Point3::new(1.1, 1.1, 1.1)));
+    assert_eq!(
+        c.local_aabb(),
+        (Point3::new(-0.1, -0.1, -0.1), Point3::new(1.1, 1.1, 1.1))
+    );
     assert_eq!(c.core_vertices().map(<[_]>::len), Some(4));
 }

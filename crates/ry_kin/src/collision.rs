@@ -187,7 +187,9 @@ impl Config {
             }
             let c = self.collider(FrameId(i))?;
             let pose = self.world_cached(FrameId(i));
-            bp.push(i, &c, &pose, None);
+            // Shapes on the same link never collide: the group drops those pairs early.
+            let link = u32::try_from(self.link_of(i)).unwrap_or(u32::MAX);
+            bp.push(i, &c, &pose, Some(link));
             ids.push(i);
         }
         let candidates = bp.candidate_pairs().to_vec();

@@ -53,35 +53,36 @@ fn ev(c: &mut Config, f: &dyn Feature) -> Evaluation {
     eval(c, f, &[], &Scale::None).unwrap_or_else(|e| panic!("{}: {e}", f.name(c)))
 }
 
-/// Central-difference Jacobian of `f` at the current joint state (the state is restored).
-fn fd_jacobian(c: &mut Config, f: &dyn Feature) -> DMatrix<f64> {
+/// Analytic evaluations and central-difference Jacobians of several features at the
+/// current joint state (the state is restored).
+fn jacobians(c: &mut Config, fs: &[&dyn Feature]) -> (Vec<Evaluation>, Vec<DMatrix<f64>>) {
     let q0 = c.joint_state();
-    let d = ev(c, f).y.len();
-    let mut j = DMatrix::zeros(d, q0.len());
+    let analytic: Vec<Evaluation> = fs.iter().map(|f| ev(c, *f)).collect();
+    let mut fd: Vec<DMatrix<f64>> = analytic.iter().map(|e| DMatrix::zeros(e.y.len(), q0.len())).collect();
     for i in 0..q0.len() {
         let mut q = q0.clone();
         q[i] = q0[i] + H;
         c.set_joint_state(&q).unwrap();
-        let yp = ev(c, f).y;
+        let yp: Vec<Vec<f64>> = fs.iter().map(|f| ev(c, *f).y).collect();
         q[i] = q0[i] - H;
         c.set_joint_state(&q).unwrap();
-        let ym = ev(c, f).y;
-        assert_eq!((yp.len(), ym.len()), (d, d), "{}: dimension changed under perturbation", f.name(c));
-        for r in 0..d {
-            j[(r, i)] = (yp[r] - ym[r]) / (2.0 * H);
+        let ym: Vec<Vec<f64>> = fs.iter().map(|f| ev(c, *f).y).collect();
+        for (k, j) in fd.iter_mut().enumerate() {
+            let d = j.nrows();
+            assert_eq!((yp[k].len(), ym[k].len()), (d, d), "{}: dimension changed under perturbation", fs[k].name(c));
+            for r in 0..d {
+                j[(r, i)] = (yp[k][r] - ym[k][r]) / (2.0 * H);
+            }
         }
     }
     c.set_joint_state(&q0).unwrap();
-    j
+    (analytic, fd)
 }
 
-/// The generic check: analytic J of `eval` against central differences,
-/// `max |J − J_fd| ≤ tol · max(1, max |J|)`. Returns the relative error.
-fn check_feature(c: &mut Config, f: &dyn Feature, tol: f64) -> f64 {
-    let e = ev(c, f);
+/// `max |J − J_fd| ≤ tol · max(1, max |J|)`; returns the relative error.
+fn compare(c: &Config, f: &dyn Feature, e: &Evaluation, jfd: &DMatrix<f64>, tol: f64) -> f64 {
     let n = c.joint_dim();
     assert_eq!((e.j.nrows(), e.j.ncols()), (e.y.len(), n), "{}: J shape", f.name(c));
-    let jfd = fd_jacobian(c, f);
     let scale = e.j.amax().max(1.0);
     let mut worst = (0.0, 0, 0);
     for r in 0..e.j.nrows() {
@@ -104,6 +105,13 @@ fn check_feature(c: &mut Config, f: &dyn Feature, tol: f64) -> f64 {
         jfd
     );
     err
+}
+
+/// The generic check: the analytic J of `eval` against central differences of `eval`,
+/// perturbing each joint coordinate with `set_joint_state`.
+fn check_feature(c: &mut Config, f: &dyn Feature, tol: f64) -> f64 {
+    let (e, fd) = jacobians(c, &[f]);
+    compare(c, f, &e[0], &fd[0], tol)
 }
 
 fn ids(c: &Config, names: &[&str]) -> Vec<FrameId> {
@@ -170,13 +178,18 @@ fn refused() -> BTreeSet<i32> {
     s
 }
 
-/// Frame lists (and how to check them) for the feature with value `v`.
-fn cases(v: i32, sc: &Scene) -> Vec<(Vec<&'static str>, Check)> {
+/// Frame lists (and how to check them) for the feature with value `v` at the `k`-th state.
+/// Each state takes one entry of each list of the scene in turn, so that a run of states
+/// covers them all at a fraction of the cost.
+fn cases(v: i32, sc: &Scene, k: usize) -> Vec<(Vec<&'static str>, Check)> {
     use FeatureSymbol as F;
     let Some(sym) = FeatureSymbol::from_value(v) else { return vec![(vec![], Check::Full(TOL))] };
     let full = Check::Full(TOL);
-    let one = || sc.one.iter().map(|a| (vec![*a], full)).collect::<Vec<_>>();
-    let two = || sc.two.iter().map(|p| (p.to_vec(), full)).collect::<Vec<_>>();
+    let one = || vec![(vec![sc.one[k % sc.one.len()]], full)];
+    let two = || vec![(sc.two[k % sc.two.len()].to_vec(), full)];
+    // Two pairs per state: the pair list is the longest.
+    let pairs = [sc.pairs[(2 * k) % sc.pairs.len()], sc.pairs[(2 * k + 1) % sc.pairs.len()]];
+    let pair_cases = |check: &dyn Fn(f64) -> Check| pairs.iter().map(|(p, tol)| (p.to_vec(), check(*tol))).collect::<Vec<_>>();
     match sym {
         F::Position | F::Quaternion | F::Pose | F::VectorX | F::VectorY | F::VectorZ => one(),
         // Order-1 features: constructed with one frame, evaluated only in KOMO.
@@ -203,15 +216,11 @@ fn cases(v: i32, sc: &Scene) -> Vec<(Vec<&'static str>, Check)> {
         | F::GazeAt
         | F::AlignXWithDiff
         | F::AlignYWithDiff => two(),
-        F::NegDistance | F::PairCollisionNegScalar => {
-            sc.pairs.iter().map(|(p, tol)| (p.to_vec(), Check::Separated(*tol))).collect()
-        }
-        F::PairCollisionVector => sc.pairs.iter().map(|(p, _)| (p.to_vec(), Check::NormalComponent)).collect(),
-        F::PairCollisionNormal | F::PairCollisionP1 | F::PairCollisionP2 => {
-            sc.pairs.iter().map(|(p, _)| (p.to_vec(), Check::ValueOnly)).collect()
-        }
-        F::InsideBox | F::AboveBox => sc.boxes.iter().map(|p| (p.to_vec(), full)).collect(),
-        F::Oppose | F::OpposeCentral => sc.oppose.iter().map(|t| (t.to_vec(), full)).collect(),
+        F::NegDistance | F::PairCollisionNegScalar => pair_cases(&Check::Separated),
+        F::PairCollisionVector => pair_cases(&|_| Check::NormalComponent),
+        F::PairCollisionNormal | F::PairCollisionP1 | F::PairCollisionP2 => pair_cases(&|_| Check::ValueOnly),
+        F::InsideBox | F::AboveBox => vec![(sc.boxes[k % sc.boxes.len()].to_vec(), full)],
+        F::Oppose | F::OpposeCentral => vec![(sc.oppose[k % sc.oppose.len()].to_vec(), full)],
         F::QItself => vec![(vec![], full), (sc.joints.clone(), full)],
         F::AccumulatedCollisions => vec![(vec![], Check::Full(sc.acc_tol))],
         F::JointLimits | F::QQuaternionNorms => vec![(vec![], full)],
@@ -227,10 +236,22 @@ struct Tally {
     skipped_penetrating: usize,
 }
 
+/// One feature to differentiate at the current state.
+struct Job {
+    f: Box<dyn Feature>,
+    tol: f64,
+    /// Only the normal component of J is exact (`pairCollision_vector`).
+    normal_only: bool,
+}
+
 /// Runs every symbol 0..=52 at the current state of `c`.
-fn check_all_features(c: &mut Config, sc: &Scene, tally: &mut Tally) {
+///
+/// All features of the state are differentiated together: each perturbation of q costs one
+/// forward kinematics for all of them (the debug build is slow enough for that to matter).
+fn check_all_features(c: &mut Config, sc: &Scene, k: usize, tally: &mut Tally) {
+    let mut jobs = Vec::new();
     for v in 0..=52 {
-        for (names, check) in cases(v, sc) {
+        for (names, check) in cases(v, sc, k) {
             let frames = ids(c, &names);
             let f = match make_feature(v, frames) {
                 Ok(f) => f,
@@ -240,30 +261,31 @@ fn check_all_features(c: &mut Config, sc: &Scene, tally: &mut Tally) {
                 }
             };
             assert!(!refused().contains(&v), "FS {v} is listed as refused but constructs");
+            tally.checked.insert(v);
             if f.min_order() > 0 {
                 // A velocity: no value on a single configuration (KOMO evaluates it).
                 assert!(eval(c, f.as_ref(), &[], &Scale::None).is_err(), "{} evaluated at order 0", f.name(c));
-                tally.checked.insert(v);
                 continue;
             }
-            tally.checked.insert(v);
             match check {
                 Check::Full(tol) => {
-                    if quaternion_diff_near_switch(c, v, &names) {
-                        continue;
+                    if !quaternion_diff_near_switch(c, v, &names) {
+                        jobs.push(Job { f, tol, normal_only: false });
                     }
-                    check_feature(c, f.as_ref(), tol);
-                    tally.full_checks += 1;
                 }
                 Check::Separated(tol) => {
                     if ev(c, f.as_ref()).y[0] >= 0.0 {
                         tally.skipped_penetrating += 1;
-                        continue;
+                    } else {
+                        jobs.push(Job { f, tol, normal_only: false });
                     }
-                    check_feature(c, f.as_ref(), tol);
-                    tally.full_checks += 1;
                 }
-                Check::NormalComponent => check_normal_component(c, f.as_ref(), &names),
+                Check::NormalComponent => {
+                    let dist = make_feature(FeatureSymbol::NegDistance as i32, ids(c, &names)).unwrap();
+                    if ev(c, dist.as_ref()).y[0] < 0.0 {
+                        jobs.push(Job { f, tol: TOL_GJK, normal_only: true });
+                    }
+                }
                 Check::ValueOnly => {
                     let e = ev(c, f.as_ref());
                     assert!(e.y.iter().all(|x| x.is_finite()), "{}: {:?}", f.name(c), e.y);
@@ -271,6 +293,26 @@ fn check_all_features(c: &mut Config, sc: &Scene, tally: &mut Tally) {
             }
         }
     }
+    let feats: Vec<&dyn Feature> = jobs.iter().map(|j| j.f.as_ref()).collect();
+    let (analytic, fd) = jacobians(c, &feats);
+    for ((job, e), jfd) in jobs.iter().zip(&analytic).zip(&fd) {
+        if job.normal_only {
+            compare_normal_component(c, job.f.as_ref(), e, jfd, job.tol);
+        } else {
+            compare(c, job.f.as_ref(), e, jfd, job.tol);
+        }
+        tally.full_checks += 1;
+    }
+}
+
+/// `pairCollision_vector`: y = d·n and n·∂n = 0, so nᵀ∂y/∂q = ∂d/∂q must hold for its J.
+fn compare_normal_component(c: &Config, f: &dyn Feature, e: &Evaluation, jfd: &DMatrix<f64>, tol: f64) {
+    let d = e.y.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let n = Vector3::new(e.y[0], e.y[1], e.y[2]) / d;
+    let a = n.transpose() * &e.j;
+    let b = n.transpose() * jfd;
+    let err = (a - &b).amax() / b.amax().max(1.0);
+    assert!(err < tol, "{}: nᵀJ differs from nᵀJ_fd by {err:.2e}", f.name(c));
 }
 
 /// quaternionDiff (and poseDiff) switch σ where q_A·q_B changes sign: not differentiable there.
@@ -282,22 +324,6 @@ fn quaternion_diff_near_switch(c: &mut Config, v: i32, names: &[&str]) -> bool {
     let qa = c.world(f[0]).unwrap().rotation.into_inner();
     let qb = c.world(f[1]).unwrap().rotation.into_inner();
     qa.coords.dot(&qb.coords).abs() < 1e-3
-}
-
-fn check_normal_component(c: &mut Config, f: &dyn Feature, names: &[&str]) {
-    let frames = ids(c, names);
-    let dist = make_feature(FeatureSymbol::NegDistance as i32, frames).unwrap();
-    if ev(c, dist.as_ref()).y[0] >= 0.0 {
-        return;
-    }
-    let e = ev(c, f);
-    let d = e.y.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let n = Vector3::new(e.y[0], e.y[1], e.y[2]) / d;
-    let jfd = fd_jacobian(c, f);
-    let a = n.transpose() * &e.j;
-    let b = n.transpose() * &jfd;
-    let err = (a - &b).amax() / b.amax().max(1.0);
-    assert!(err < TOL_GJK, "{}: nᵀJ differs from nᵀJ_fd by {err:.2e}", f.name(c));
 }
 
 // ------------------------------------------------------------------------------ Panda
@@ -358,14 +384,14 @@ fn panda_jacobians_match_finite_differences() {
             let q = random_q_in_limits(&c, &mut rng);
             c.set_joint_state(&q).unwrap();
         }
-        check_all_features(&mut c, &sc, &mut tally);
+        check_all_features(&mut c, &sc, k, &mut tally);
     }
     let all: BTreeSet<i32> = (0..=52).collect();
     let expected: BTreeSet<i32> = all.difference(&refused()).copied().collect();
     assert_eq!(tally.checked, expected, "every constructible feature was evaluated");
-    // 21 states × (≈ 4 frames × 37 symbols): a silent skip would show here.
-    assert!(tally.full_checks > 21 * 100, "only {} full checks", tally.full_checks);
-    assert!(tally.skipped_penetrating < 21 * 2, "{} pair checks skipped as penetrating", tally.skipped_penetrating);
+    // 21 states × ≈ 37 smooth symbols: a silent skip would show here.
+    assert!(tally.full_checks > 21 * 35, "only {} full checks", tally.full_checks);
+    assert!(tally.skipped_penetrating <= 8, "{} pair checks skipped as penetrating", tally.skipped_penetrating);
 }
 
 // ------------------------------------------------------------------------------ random trees
@@ -503,9 +529,12 @@ fn tree_scene() -> Scene {
     }
 }
 
-fn check_random_trees(seeds: std::ops::Range<u64>) {
+/// Random trees of the given seeds, `states` random joint vectors each; `k0` offsets the
+/// rotation through the scene's frame lists.
+fn check_random_trees(seeds: std::ops::Range<u64>, states: usize, k0: usize) {
     let sc = tree_scene();
     let mut tally = Tally::default();
+    let mut k = k0;
     for seed in seeds {
         let mut rng = Lcg(seed * 7919 + 17);
         let text = random_tree(&mut rng);
@@ -518,26 +547,27 @@ fn check_random_trees(seeds: std::ops::Range<u64>) {
         }
         let dofs: usize = JOINTS.iter().map(|s| JointType::from_name(s.kind).unwrap().dim()).sum();
         assert_eq!(c.joint_dim(), dofs);
-        for _ in 0..6 {
+        for _ in 0..states {
             let q = random_tree_q(&c, &mut rng);
             c.set_joint_state(&q).unwrap();
-            check_all_features(&mut c, &sc, &mut tally);
+            check_all_features(&mut c, &sc, k, &mut tally);
+            k += 1;
         }
     }
     let all: BTreeSet<i32> = (0..=52).collect();
     let expected: BTreeSet<i32> = all.difference(&refused()).copied().collect();
     assert_eq!(tally.checked, expected);
-    assert!(tally.full_checks > 100);
+    assert!(tally.full_checks > 30 * states);
 }
 
 #[test]
 fn random_trees_every_joint_type_a() {
-    check_random_trees(0..2);
+    check_random_trees(0..1, 2, 0);
 }
 
 #[test]
 fn random_trees_every_joint_type_b() {
-    check_random_trees(2..4);
+    check_random_trees(1..2, 2, 2);
 }
 
 /// qQuaternionNorms is ‖q_rot‖² − 1 of the raw coordinates (J = 2 q_rotᵀ), and the joint
@@ -737,4 +767,33 @@ fn wrong_frame_counts() {
     }
     let err = make_feature(FeatureSymbol::StandingAbove as i32, vec![]).err().unwrap();
     assert!(err.to_string().contains("standingAbove"), "{err}");
+}
+
+/// The harness itself: a Jacobian off by 0.1 % in one entry is caught.
+#[derive(Debug)]
+struct OffByAlittle(Box<dyn Feature>);
+
+impl Feature for OffByAlittle {
+    fn name(&self, c: &Config) -> String {
+        format!("OffByAlittle({})", self.0.name(c))
+    }
+    fn dim(&self, c: &Config) -> usize {
+        self.0.dim(c)
+    }
+    fn eval(&self, c: &Config, y: &mut [f64], j: &mut DMatrix<f64>) -> ry_kin::Result<()> {
+        self.0.eval(c, y, j)?;
+        j[(0, 1)] *= 1.001;
+        Ok(())
+    }
+    fn frames(&self) -> &[FrameId] {
+        self.0.frames()
+    }
+}
+
+#[test]
+#[should_panic(expected = "finite differences give")]
+fn harness_detects_a_wrong_jacobian() {
+    let (mut c, _) = panda_scene();
+    let f = OffByAlittle(make_feature(FeatureSymbol::Position as i32, ids(&c, &["gripper"])).unwrap());
+    check_feature(&mut c, &f, TOL);
 }

@@ -18,6 +18,9 @@ pub enum ObjectiveKind {
     Control {
         /// `(column in q, weight H, default coordinate q0)` per row.
         dofs: Vec<(usize, f64, f64)>,
+        /// The frames RAI reports: each controlled joint frame and its parent, or `#N`
+        /// when there are more than three.
+        frames: Vec<String>,
     },
 }
 
@@ -90,6 +93,30 @@ fn err_of(ot: ObjectiveType, phi: &[f64]) -> f64 {
         ObjectiveType::Ineq | ObjectiveType::IneqB | ObjectiveType::IneqP => phi.iter().map(|v| v.max(0.0)).sum(),
         ObjectiveType::F => phi.iter().sum(),
         ObjectiveType::None => 0.0,
+    }
+}
+
+/// RAI's objective name: the order suffix sits between the feature name and its frame
+/// list (`F_Position/vel[e]`, `F_qItself/acc[#14]`).
+fn with_order_suffix(name: &str, order: usize) -> String {
+    let suffix = match order {
+        0 => String::new(),
+        1 => "/vel".to_string(),
+        2 => "/acc".to_string(),
+        o => format!("/order{o}"),
+    };
+    match name.split_once('[') {
+        Some((head, frames)) => format!("{head}{suffix}[{frames}"),
+        None => format!("{name}{suffix}"),
+    }
+}
+
+/// RAI's short frame tag: the names of up to three frames, else `#N`.
+fn frame_tag(frames: &[String]) -> Vec<String> {
+    if frames.len() <= 3 {
+        frames.to_vec()
+    } else {
+        vec![format!("#{}", frames.len())]
     }
 }
 
@@ -236,13 +263,7 @@ impl Komo {
         let ids: Vec<FrameId> = frames.iter().map(|f| base.get(f)).collect::<std::result::Result<_, _>>()?;
         let feature = make_feature(symbol, ids)?;
         let order = if order < 0 { feature.min_order() } else { order as usize };
-        let mut name = feature.name(base);
-        match order {
-            0 => {}
-            1 => name.push_str("/vel"),
-            2 => name.push_str("/acc"),
-            o => name.push_str(&format!("/order{o}")),
-        }
+        let name = with_order_suffix(&feature.name(base), order);
         if order > self.k_order {
             return Err(KomoError::Order { name, order, k_order: self.k_order });
         }
@@ -282,16 +303,24 @@ impl Komo {
     pub fn add_control_objective(&mut self, times: &[f64], order: usize, scale: f64, target: Vec<f64>, delta_from: i64, delta_to: i64) -> Result<usize> {
         let base = &self.slices[0];
         let mut dofs = Vec::new();
+        let mut frame_names = Vec::new();
         for &i in &base.layout().active {
             let Some(j) = &base.frames()[i].joint else { continue };
             let col = base.layout().q_index[i].unwrap_or(0);
+            if j.ctrl_h > 0.0 && j.dim() > 0 {
+                frame_names.push(base.frames()[i].name.clone());
+                if let Some(p) = base.frames()[i].parent {
+                    frame_names.push(base.frames()[p.0].name.clone());
+                }
+            }
             for k in 0..j.dim() {
                 if j.ctrl_h > 0.0 {
                     dofs.push((col + k, j.ctrl_h, j.q0.get(k).copied().unwrap_or(0.0)));
                 }
             }
         }
-        let name = format!("F_qItself[#{}]{}", dofs.len(), match order { 0 => "", 1 => "/vel", 2 => "/acc", _ => "/order" });
+        let frames = frame_tag(&frame_names);
+        let name = with_order_suffix(&format!("F_qItself[{}]", frames.join(",")), order);
         if order > self.k_order {
             return Err(KomoError::Order { name, order, k_order: self.k_order });
         }
@@ -310,7 +339,7 @@ impl Komo {
         let dim = dofs.len();
         self.objectives.push(Objective {
             name,
-            kind: ObjectiveKind::Control { dofs },
+            kind: ObjectiveKind::Control { dofs, frames },
             ot: ObjectiveType::Sos,
             scale: Scale::Scalar(scale),
             target,
@@ -562,7 +591,7 @@ impl Komo {
                 let ev = apply_target_scale(f.as_ref(), y, jfull, &o.target, &o.scale)?;
                 (ev.y, ev.j)
             }
-            ObjectiveKind::Control { dofs } => {
+            ObjectiveKind::Control { dofs, .. } => {
                 let d = dofs.len();
                 let mut y = vec![0.0; d];
                 let mut jfull = DMatrix::zeros(d, (ord + 1) * n);
@@ -634,13 +663,15 @@ impl Komo {
             row += len;
             let frames = match &o.kind {
                 ObjectiveKind::Feature(f) => f.frames().iter().map(|id| self.slices[0].frames()[id.0].name.clone()).collect(),
-                ObjectiveKind::Control { .. } => Vec::new(),
+                ObjectiveKind::Control { frames, .. } => frames.clone(),
             };
-            let scale = match &o.scale {
-                Scale::None => Vec::new(),
-                Scale::Scalar(s) => vec![*s],
-                Scale::Vector(v) => v.clone(),
-                Scale::Matrix { data, .. } => data.clone(),
+            let scale = match (&o.kind, &o.scale) {
+                // RAI reports a control cost's scale per dof, H included.
+                (ObjectiveKind::Control { dofs, .. }, Scale::Scalar(s)) => dofs.iter().map(|&(_, h, _)| s * h).collect(),
+                (_, Scale::None) => Vec::new(),
+                (_, Scale::Scalar(s)) => vec![*s],
+                (_, Scale::Vector(v)) => v.clone(),
+                (_, Scale::Matrix { data, .. }) => data.clone(),
             };
             let slices = match (o.steps.first(), o.steps.last()) {
                 (Some(a), Some(b)) => [*a as i64, *b as i64],

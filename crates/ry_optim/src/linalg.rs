@@ -445,19 +445,17 @@ impl Skyline {
         for i in 0..self.n {
             let fi = self.first[i];
             let si = self.start[i];
-            let mut s = b[i];
-            for k in fi..i {
-                s -= self.data[si + k - fi] * b[k];
-            }
-            b[i] = s / self.data[si + i - fi];
+            let row = &self.data[si..si + i - fi];
+            let s: f64 = row.iter().zip(&b[fi..i]).map(|(l, x)| l * x).sum();
+            b[i] = (b[i] - s) / self.data[si + i - fi];
         }
         for i in (0..self.n).rev() {
             let fi = self.first[i];
             let si = self.start[i];
             let xi = b[i] / self.data[si + i - fi];
             b[i] = xi;
-            for k in fi..i {
-                b[k] -= self.data[si + k - fi] * xi;
+            for (bk, l) in b[fi..i].iter_mut().zip(&self.data[si..si + i - fi]) {
+                *bk -= l * xi;
             }
         }
     }

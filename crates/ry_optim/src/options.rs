@@ -140,14 +140,17 @@ impl Method {
 /// Which QP engine [`Method::Sqp`] uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum QpBackend {
-    /// Dense interior point for small QPs (at most [`DENSE_QP_MAX_VARS`] variables and
-    /// [`DENSE_QP_MAX_ROWS`] inequality rows), Clarabel otherwise.
+    /// First an exact active-set shortcut: the QP with the previous iteration's active
+    /// inequalities and bounds as equalities, solved by a sparse Cholesky and a Schur
+    /// complement, accepted only if it satisfies all of the QP's optimality conditions.
+    /// Otherwise the dense interior point for small QPs (at most [`DENSE_QP_MAX_VARS`]
+    /// variables and [`DENSE_QP_MAX_ROWS`] inequality rows) and Clarabel for all others.
     #[default]
     Auto,
-    /// Always Clarabel (sparse, reuses its factorization structure across iterations
-    /// while the sparsity pattern is unchanged).
+    /// Every QP by Clarabel (sparse; reuses its equilibration and symbolic factorization
+    /// across iterations while the sparsity pattern is unchanged).
     Clarabel,
-    /// Always the dense interior point (cost grows with the cube of the size).
+    /// Every QP by the dense interior point (cost grows with the cube of the size).
     Dense,
 }
 

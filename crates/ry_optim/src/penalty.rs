@@ -25,9 +25,11 @@ pub(crate) struct Lagrangian {
 }
 
 impl Lagrangian {
-    /// `L = Σ_f φ + Σ_sos φ² + Σ_eq (μh² + λh) + Σ_ineq [active] μg² + λg (λ > 0)
-    /// + Σ_ineqP [g > 0] μg² + Σ_ineqB −μ_LB log(−g)`; with `use_lb`, plain inequalities
-    /// take the log barrier too. NaN where a barrier is violated.
+    /// The value
+    /// `L = Σ_f φ + Σ_sos φ² + Σ_eq (μh² + λh) + Σ_ineq ([active] μg² + [λ > 0] λg)`
+    /// `+ Σ_ineqP [g > 0] μg² + Σ_ineqB −μ_LB log(−g)`, where an inequality is active if
+    /// `g > 0` or `λ > 0`; with `use_lb`, plain inequalities take the log barrier too.
+    /// NaN where a barrier is violated.
     pub(crate) fn value(&self, types: &[ObjectiveType], phi: &[f64]) -> f64 {
         let mut l = 0.0;
         for (i, (&t, &p)) in types.iter().zip(phi).enumerate() {
@@ -274,7 +276,11 @@ impl Newton {
                 println!("--newton-- alpha: {} evals: {} f(y): {fy}", self.alpha, prob.evals);
             }
             if !fy.is_nan() && wolfe {
-                if opts.stop_f_tolerance > 0.0 && self.fx - fy < self.stop_f_tolerance {
+                // The relative test (not RAI's) ends inner loops that crawl on a huge
+                // penalty value, as for infeasible problems.
+                let tiny_f = (opts.stop_f_tolerance > 0.0 && self.fx - fy < self.stop_f_tolerance)
+                    || self.fx - fy < 1e-9 * self.fx.abs();
+                if tiny_f {
                     self.num_tiny_f += 1;
                 } else {
                     self.num_tiny_f = 0;
@@ -290,7 +296,7 @@ impl Newton {
                 self.alpha *= opts.step_inc;
                 break;
             }
-            if prob.evals > opts.stop_evals || line_steps > opts.stop_line_steps {
+            if prob.evals >= opts.stop_evals || line_steps > opts.stop_line_steps {
                 self.num_tiny_x += 1;
                 break;
             }
@@ -438,8 +444,11 @@ pub(crate) fn solve(
         newton.refresh(prob, &lag);
         x_before.clone_from(&newton.pt.x);
         newton.alpha = newton.alpha.clamp(0.01, 1.0);
-        newton.stop_tolerance = opts.stop_tolerance;
-        newton.stop_f_tolerance = opts.stop_f_tolerance;
+        // While only the honest tolerance keeps the loop going, the inner loop must
+        // resolve steps below RAI's x-tolerance, or it stops without moving.
+        let refine = if extra_outers > 0 { 0.01 } else { 1.0 };
+        newton.stop_tolerance = refine * opts.stop_tolerance;
+        newton.stop_f_tolerance = refine * opts.stop_f_tolerance;
     };
     let dual = if method == Method::AugmentedLag { lag.lambda } else { vec![0.0; m] };
     Ok(MethodOutcome {

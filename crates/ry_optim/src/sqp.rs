@@ -39,17 +39,23 @@ use crate::options::DENSE_QP_MAX_VARS;
 use crate::penalty::non_finite_at_start;
 use crate::qp::{Qp, QpEngine, QpSolution, QpStatus};
 use crate::solver::{MethodOutcome, StopReason};
-use crate::{OptimError, SolverOptions};
+use crate::{OptimError, QpBackend, SolverOptions};
 
 const NU_MIN: f64 = 1e-6;
 const NU_MAX: f64 = 1e9;
-const BETA_REL_MIN: f64 = 1e-9;
+const BETA_REL_MIN: f64 = 1e-10;
+/// Regularization `β` of the QP Hessian relative to its largest diagonal entry; the
+/// trust region controls the steps, `β` only grows to recover from failures.
+const BETA_REL_INIT: f64 = 1e-8;
 const BETA_REL_MAX: f64 = 1e8;
 const BETA_FLOOR: f64 = 1e-6;
 const CAP_MIN: f64 = 1e-8;
+/// Most equality rows for which the equality-only step forms a dense Schur complement.
+const EQP_MAX_ROWS: usize = 200;
 
 struct Sqp {
     n: usize,
+    backend: QpBackend,
     eq_rows: Vec<usize>,
     in_rows: Vec<usize>,
     /// Gauss-Newton weight of each feature row: 2 for sos, 0 otherwise.
@@ -77,6 +83,17 @@ struct Sqp {
     tol_c: f64,
     dual: Vec<f64>,
     secant: Option<Secant>,
+    /// Coordinate and "is a variable bound (not only the trust region)" of each box row.
+    box_rows: Vec<(usize, i8, bool)>,
+    /// Bounds active in the last QP: -1 lower, +1 upper, 0 none.
+    bound_active: Vec<i8>,
+    sky: Skyline,
+    /// Steps taken by the equality-only shortcut (statistics).
+    eqp_steps: usize,
+    /// Accepted second-order corrections (statistics).
+    soc_steps: usize,
+    /// `(coordinate, x_i - bound_i, weight)` of bound terms in the convexification.
+    sigma_bounds: Vec<(usize, f64, f64)>,
 }
 
 /// The step of one QP solve and what the line search needs of it.
@@ -108,6 +125,7 @@ impl Sqp {
         let tol_c = if opts.constraint_tolerance > 0.0 { opts.constraint_tolerance } else { 1e-3 };
         Self {
             n: prob.n,
+            backend: opts.qp_backend,
             eq_rows,
             in_rows,
             weight,
@@ -123,13 +141,19 @@ impl Sqp {
             sigma_rows: Vec::new(),
             zeros: vec![0.0; prob.n],
             nu: 1.0,
-            beta_rel: (1e-3 * opts.damping).clamp(BETA_REL_MIN, BETA_REL_MAX),
+            beta_rel: BETA_REL_INIT,
             cap: if opts.step_max > 0.0 { 2.0 * opts.step_max } else { f64::INFINITY },
             cap_max: if opts.step_max > 0.0 { 10.0 * opts.step_max } else { f64::INFINITY },
             tol_c,
             dual: vec![0.0; prob.m],
             secant: (prob.n <= DENSE_QP_MAX_VARS)
                 .then(|| Secant { n: prob.n, s: vec![0.0; prob.n * prob.n], pending: None }),
+            box_rows: Vec::new(),
+            bound_active: vec![0; prob.n],
+            sigma_bounds: Vec::new(),
+            sky: Skyline::default(),
+            eqp_steps: 0,
+            soc_steps: 0,
         }
     }
 
@@ -177,10 +201,37 @@ impl Sqp {
             let y_sharp: Vec<f64> = y_l.iter().zip(&bs).map(|(a, b)| a - b).collect();
             sec.update(&s, &y_sharp);
         }
-        let mut model = sec.s.clone();
-        self.hess.add_to_dense(&mut model);
+        let mut gn = vec![0.0; n * n];
+        self.hess.add_to_dense(&mut gn);
+        let mut model: Vec<f64> = gn.iter().zip(&sec.s).map(|(a, b)| a + b).collect();
+        // Active bound per coordinate: from the last QP, or by proximity.
+        let at_bound: Vec<Option<f64>> = (0..n)
+            .map(|i| {
+                if !prob.bounded[i] {
+                    None
+                } else if self.bound_active[i] < 0 || pt.x[i] <= prob.lo[i] + 1e-6 * (1.0 + prob.lo[i].abs()) {
+                    Some(prob.lo[i])
+                } else if self.bound_active[i] > 0 || pt.x[i] >= prob.hi[i] - 1e-6 * (1.0 + prob.hi[i].abs()) {
+                    Some(prob.hi[i])
+                } else {
+                    None
+                }
+            })
+            .collect();
+        let (mut convex, mut shifted) = self.convexify(pt, &model, &at_bound);
+        if shifted {
+            // The model is indefinite on the active constraints' null space. A secant
+            // estimate that causes this is distrusted: restart it from zero.
+            if let Some(sec) = self.secant.as_mut() {
+                if sec.s.iter().any(|&v| v != 0.0) {
+                    sec.s.iter_mut().for_each(|v| *v = 0.0);
+                    model = gn;
+                    (convex, shifted) = self.convexify(pt, &model, &at_bound);
+                }
+            }
+        }
+        let _ = shifted;
         self.hess.assign_dense(n, &model);
-        let convex = self.convexify(pt, &model);
         self.hess_qp.assign_dense(n, &convex);
         // The linear part of σ|c + ∇c d|².
         self.grad_qp.clone_from(&self.grad);
@@ -190,6 +241,9 @@ impl Sqp {
                 coeff[r] = self.sigma * pt.phi[r];
             }
             pt.jac.add_transpose_times(&coeff, &mut self.grad_qp);
+            for &(i, off, w) in &self.sigma_bounds {
+                self.grad_qp[i] += self.sigma * w * off;
+            }
         }
     }
 
@@ -197,9 +251,10 @@ impl Sqp {
     /// the inequalities that are violated or have a positive multiplier (the QP then also
     /// gets `+ σ Σ c_i ∇c_i` in its linear term, so that it adds the augmented-Lagrangian
     /// term `σ |c + ∇c d|²`, zero on the linearized constraints), then `+ δ I`.
-    fn convexify(&mut self, pt: &Point, model: &[f64]) -> Vec<f64> {
+    fn convexify(&mut self, pt: &Point, model: &[f64], at_bound: &[Option<f64>]) -> (Vec<f64>, bool) {
         self.sigma = 0.0;
         self.sigma_rows.clear();
+        self.sigma_bounds.clear();
         let n = self.n;
         let scale = (0..n).map(|i| model[i * n + i].abs()).fold(1e-12, f64::max);
         let mut sky = Skyline::default();
@@ -214,7 +269,7 @@ impl Sqp {
             sky.factor()
         };
         if is_pd(model, &mut sky) {
-            return model.to_vec();
+            return (model.to_vec(), false);
         }
         let mut c = vec![0.0; n * n];
         let active: Vec<usize> = self
@@ -233,9 +288,18 @@ impl Sqp {
                 }
             }
         }
-        let c_scale = (0..n).map(|i| c[i * n + i]).fold(0.0, f64::max);
+        let c_scale = (0..n).map(|i| c[i * n + i]).fold(0.0, f64::max).max(1.0);
+        // Coordinates at a bound are active constraints too: + c_scale (x_i + d_i − b_i)².
+        let bound_terms: Vec<(usize, f64, f64)> = at_bound
+            .iter()
+            .enumerate()
+            .filter_map(|(i, b)| b.map(|b| (i, pt.x[i] - b, c_scale)))
+            .collect();
+        for &(i, _, w) in &bound_terms {
+            c[i * n + i] += w;
+        }
         let mut a = model.to_vec();
-        if c_scale > 0.0 {
+        if !active.is_empty() || !bound_terms.is_empty() {
             let mut sigma = 1e-2 * scale / c_scale;
             for _ in 0..8 {
                 for (ai, (&mi, &ci)) in a.iter_mut().zip(model.iter().zip(&c)) {
@@ -244,12 +308,14 @@ impl Sqp {
                 if is_pd(&a, &mut sky) {
                     self.sigma = sigma;
                     self.sigma_rows = active;
-                    return a;
+                    self.sigma_bounds = bound_terms;
+                    return (a, false);
                 }
                 sigma *= 10.0;
             }
             self.sigma = sigma / 10.0;
             self.sigma_rows = active;
+            self.sigma_bounds = bound_terms;
         }
         // Still indefinite on the constraints' null space: shift the diagonal.
         let mut delta = 1e-8 * scale;
@@ -263,7 +329,7 @@ impl Sqp {
             }
             delta *= 4.0;
         }
-        a
+        (a, true)
     }
 
     /// `∇_x (f + sos + Σ λ_i φ_i)` at `pt` for the multipliers `dual`.
@@ -323,8 +389,7 @@ impl Sqp {
             self.qp.q.extend_from_slice(&self.grad_qp);
         }
         self.qp.q.resize(nz, nu);
-        let g = &mut self.qp.g;
-        let h = &mut self.qp.h;
+        let (g, h) = (&mut self.qp.g, &mut self.qp.h);
         g.clear_rows(nz);
         h.clear();
         for (k, &r) in self.eq_rows.iter().enumerate() {
@@ -351,6 +416,7 @@ impl Sqp {
             h.push(0.0);
         }
         // The trust region |d_i| <= cap, intersected with the variable bounds.
+        self.box_rows.clear();
         for i in 0..n {
             let (mut below, mut above) = (self.cap, self.cap);
             if prob.bounded[i] {
@@ -361,11 +427,13 @@ impl Sqp {
                 g.push_entry(i, -1.0);
                 g.end_row();
                 h.push(below);
+                self.box_rows.push((i, -1, below < self.cap));
             }
             if above.is_finite() {
                 g.push_entry(i, 1.0);
                 g.end_row();
                 h.push(above);
+                self.box_rows.push((i, 1, above < self.cap));
             }
         }
     }
@@ -382,6 +450,256 @@ impl Sqp {
         v
     }
 
+    /// The QP's solution by one active-set guess: the inequality features and bounds
+    /// active in the previous QP (plus coordinates sitting on a bound) are treated as
+    /// equalities with the equality features, and the equality-constrained QP
+    /// `min ½dᵀPd + qᵀd s.t. a_kᵀd = r_k` is solved by a sparse Cholesky of `P`
+    /// (envelope, so banded paths factor in `O(n b²)`) and the dense Schur complement.
+    /// If the result satisfies every other inequality (trust region included) and the
+    /// multipliers have the right signs and stay below `ν`, it is the exact solution of
+    /// the elastic QP; otherwise (or for an inconsistent linearization) `None`, and the
+    /// general QP engine decides.
+    fn try_equality_step(&mut self, prob: &Problem, pt: &Point, diag_add: f64) -> Option<Step> {
+        let n = self.n;
+        // Working set: (kind, index, sign) with kind 0 = eq feature, 1 = ineq feature,
+        // 2 = bound of coordinate `index` (sign -1 lower, +1 upper).
+        let mut work: Vec<(u8, usize, i8)> = self.eq_rows.iter().map(|&r| (0, r, 0)).collect();
+        for &r in &self.in_rows {
+            if self.dual[r] > 0.0 {
+                work.push((1, r, 0));
+            }
+        }
+        for i in 0..n {
+            if !prob.bounded[i] {
+                continue;
+            }
+            let at_lo = pt.x[i] <= prob.lo[i] + 1e-12 * (1.0 + prob.lo[i].abs());
+            let at_hi = pt.x[i] >= prob.hi[i] - 1e-12 * (1.0 + prob.hi[i].abs());
+            if self.bound_active[i] < 0 || (at_lo && self.bound_active[i] == 0) {
+                work.push((2, i, -1));
+            } else if self.bound_active[i] > 0 || at_hi {
+                work.push((2, i, 1));
+            }
+        }
+        let mw = work.len();
+        if mw > EQP_MAX_ROWS {
+            return None;
+        }
+        let row_rhs = |&(kind, idx, sign): &(u8, usize, i8)| -> f64 {
+            match kind {
+                0 | 1 => -pt.phi[idx],
+                _ if sign < 0 => prob.lo[idx] - pt.x[idx],
+                _ => prob.hi[idx] - pt.x[idx],
+            }
+        };
+        let row_dot = |&(kind, idx, _): &(u8, usize, i8), v: &[f64]| -> f64 {
+            if kind == 2 {
+                v[idx]
+            } else {
+                pt.jac.row_dot(idx, v)
+            }
+        };
+        self.sky.assign_sym_upper(&self.hess_qp);
+        self.sky.add_diag(diag_add);
+        if !self.sky.factor() {
+            return None;
+        }
+        let mut y: Vec<f64> = self.grad_qp.iter().map(|g| -g).collect();
+        self.sky.solve(&mut y);
+        // W = P⁻¹ Aᵀ, one column per working row.
+        let mut w = vec![0.0; n * mw];
+        for (k, wk) in work.iter().enumerate() {
+            let col = &mut w[k * n..(k + 1) * n];
+            if wk.0 == 2 {
+                col[wk.1] = 1.0;
+            } else {
+                let (idx, val) = pt.jac.row(wk.1);
+                for (&c, &a) in idx.iter().zip(val) {
+                    col[c] = a;
+                }
+            }
+            self.sky.solve(col);
+        }
+        let mut lambda = vec![0.0; mw];
+        let mut schur = Skyline::default();
+        if mw > 0 {
+            schur.dense(mw);
+            for (k, wk) in work.iter().enumerate() {
+                for l in 0..=k {
+                    *schur.at(k, l) = row_dot(wk, &w[l * n..(l + 1) * n]);
+                }
+            }
+            // A nearly singular Schur complement means an inconsistent or degenerate
+            // linearization: leave it to the elastic QP.
+            let max_diag = schur.max_diag();
+            schur.add_diag(1e-12 * (1.0 + max_diag));
+            if !schur.factor() {
+                return None;
+            }
+            for (k, wk) in work.iter().enumerate() {
+                lambda[k] = row_dot(wk, &y) - row_rhs(wk);
+            }
+            schur.solve(&mut lambda);
+            if !lambda.iter().all(|l| l.is_finite()) {
+                return None;
+            }
+        }
+        let mut d = y;
+        for (k, &l) in lambda.iter().enumerate() {
+            for (di, wi) in d.iter_mut().zip(&w[k * n..(k + 1) * n]) {
+                *di -= l * wi;
+            }
+        }
+        // Iterative refinement of the working rows' residual (the Schur complement of an
+        // ill-conditioned P loses digits).
+        let mut residual: f64 = 0.0;
+        for pass in 0..3 {
+            let mut r: Vec<f64> = work.iter().map(|wk| row_dot(wk, &d) - row_rhs(wk)).collect();
+            residual = r.iter().map(|v| v.abs()).sum();
+            if pass == 2 || mw == 0 || residual <= 1e-12 * (1.0 + pt.errs[2] + pt.errs[3]) {
+                break;
+            }
+            schur.solve(&mut r);
+            for (k, &dl) in r.iter().enumerate() {
+                lambda[k] += dl;
+                for (di, wi) in d.iter_mut().zip(&w[k * n..(k + 1) * n]) {
+                    *di -= dl * wi;
+                }
+            }
+        }
+        let scale = 1.0 + pt.errs[2] + pt.errs[3] + abs_max(&d);
+        if residual.is_nan() || residual > 1e-9 * scale {
+            return None;
+        }
+        // Multiplier signs (λ ≥ 0 for ineq and upper bounds, ≤ 0 for lower bounds) and
+        // |λ| < ν for the elastic features.
+        let mut lambda_max: f64 = 0.0;
+        for (wk, &l) in work.iter().zip(&lambda) {
+            match wk.0 {
+                0 => lambda_max = lambda_max.max(l.abs()),
+                1 => {
+                    if l < 0.0 {
+                        return None;
+                    }
+                    lambda_max = lambda_max.max(l);
+                }
+                _ => {
+                    if f64::from(wk.2) * l < 0.0 {
+                        return None;
+                    }
+                }
+            }
+        }
+        // Every other inequality must hold strictly.
+        let fixed: Vec<bool> = {
+            let mut f = vec![false; n];
+            for wk in work.iter().filter(|wk| wk.0 == 2) {
+                f[wk.1] = true;
+            }
+            f
+        };
+        for (i, &di) in d.iter().enumerate() {
+            if fixed[i] {
+                continue;
+            }
+            let (mut below, mut above) = (self.cap, self.cap);
+            if prob.bounded[i] {
+                below = below.min((pt.x[i] - prob.lo[i]).max(0.0));
+                above = above.min((prob.hi[i] - pt.x[i]).max(0.0));
+            }
+            if !(di > -below && di < above) {
+                return None;
+            }
+        }
+        if self.cap.is_finite() && abs_max(&d) > self.cap {
+            return None;
+        }
+        for &r in &self.in_rows {
+            let g = pt.phi[r] + pt.jac.row_dot(r, &d);
+            if self.dual[r] <= 0.0 && (g.is_nan() || g >= 0.0) {
+                return None;
+            }
+        }
+        // The elastic QP has this solution iff |λ| <= ν; raise ν where needed.
+        if lambda_max >= self.nu {
+            self.nu = (2.0 * lambda_max).min(NU_MAX);
+            if lambda_max >= self.nu {
+                return None;
+            }
+        }
+        self.dual.iter_mut().for_each(|x| *x = 0.0);
+        self.bound_active.iter_mut().for_each(|b| *b = 0);
+        for (wk, &l) in work.iter().zip(&lambda) {
+            match wk.0 {
+                0 | 1 => self.dual[wk.1] = l,
+                _ => {
+                    if l != 0.0 {
+                        self.bound_active[wk.1] = wk.2;
+                    }
+                }
+            }
+        }
+        let v_lin = self.linear_violation(pt, &d);
+        let gd = dot(&self.grad, &d);
+        let dbd = self.hess.quad(&d);
+        Some(Step { d, v_lin, gd, dbd, lambda_max })
+    }
+
+    /// Second-order correction for the trial point `trial = x + d`: the least-norm
+    /// `ĉ` with `∇c(x) ĉ = -c(x + d)` over the equality features and the inequality
+    /// features that are violated at `trial` or active in the QP, so that `x + d + ĉ`
+    /// removes the violation the constraints' curvature added.
+    fn second_order_correction(&self, pt: &Point, trial: &Point) -> Option<Vec<f64>> {
+        let n = self.n;
+        let rows: Vec<usize> = self
+            .eq_rows
+            .iter()
+            .copied()
+            .chain(self.in_rows.iter().copied().filter(|&r| trial.phi[r] > 0.0 || self.dual[r] > 0.0))
+            .collect();
+        let mw = rows.len();
+        if mw == 0 || mw > EQP_MAX_ROWS {
+            return None;
+        }
+        let mut gram = Skyline::default();
+        gram.dense(mw);
+        for (k, &rk) in rows.iter().enumerate() {
+            let (ik, vk) = pt.jac.row(rk);
+            for (l, &rl) in rows.iter().enumerate().take(k + 1) {
+                let (il, vl) = pt.jac.row(rl);
+                // Sparse dot product of two sorted rows.
+                let (mut a, mut b, mut sum) = (0, 0, 0.0);
+                while a < ik.len() && b < il.len() {
+                    match ik[a].cmp(&il[b]) {
+                        std::cmp::Ordering::Less => a += 1,
+                        std::cmp::Ordering::Greater => b += 1,
+                        std::cmp::Ordering::Equal => {
+                            sum += vk[a] * vl[b];
+                            a += 1;
+                            b += 1;
+                        }
+                    }
+                }
+                *gram.at(k, l) = sum;
+            }
+        }
+        let max_diag = gram.max_diag();
+        gram.add_diag(1e-10 * (1.0 + max_diag));
+        if !gram.factor() {
+            return None;
+        }
+        let mut mu: Vec<f64> = rows.iter().map(|&r| -trial.phi[r]).collect();
+        gram.solve(&mut mu);
+        let mut corr = vec![0.0; n];
+        for (&r, &m) in rows.iter().zip(&mu) {
+            let (idx, val) = pt.jac.row(r);
+            for (&c, &v) in idx.iter().zip(val) {
+                corr[c] += m * v;
+            }
+        }
+        corr.iter().all(|v| v.is_finite()).then_some(corr)
+    }
+
     /// Solves the QP at `pt`, raising `ν` while that removes linearized violation that
     /// the linearization allows to remove (compared with the least violation within the
     /// trust region, found by a feasibility QP). `None` if the QP engine fails.
@@ -389,6 +707,11 @@ impl Sqp {
         let n = self.n;
         let scale = self.hess_qp.max_diag().max(BETA_FLOOR);
         let v = pt.violation();
+        let shortcut = self.backend == QpBackend::Auto;
+        if let Some(step) = shortcut.then(|| self.try_equality_step(prob, pt, self.beta_rel * scale)).flatten() {
+            self.eqp_steps += 1;
+            return Some(step);
+        }
         let mut v_feas: Option<f64> = None;
         let mut raises = 0;
         loop {
@@ -436,6 +759,21 @@ impl Sqp {
                 let l = self.sol.lambda.get(off + 2 * k).copied().unwrap_or(0.0).max(0.0);
                 self.dual[r] = l;
                 lambda_max = lambda_max.max(l);
+            }
+            // Bounds whose rows carry a multiplier are active (the next model treats them
+            // as constraints when convexifying).
+            let box_off = off + 2 * self.in_rows.len();
+            let l_tol = 1e-6 * (1.0 + abs_max(&self.sol.lambda));
+            self.bound_active.iter_mut().for_each(|b| *b = 0);
+            for (k, &(i, side, is_bound)) in self.box_rows.iter().enumerate() {
+                let row = box_off + k;
+                let Some(&hb) = self.qp.h.get(row) else { continue };
+                // The step must reach the bound and the bound must carry a multiplier.
+                let slack = hb - f64::from(side) * d[i];
+                let reaches = slack <= 1e-4 * (1.0 + hb.abs());
+                if is_bound && reaches && self.sol.lambda.get(row).is_some_and(|&l| l > l_tol) {
+                    self.bound_active[i] = side;
+                }
             }
             let gd = dot(&self.grad, &d);
             let dbd = self.hess.quad(&d);
@@ -575,8 +913,8 @@ pub(crate) fn solve(
                 out_of_evals = true;
                 break;
             }
-            for i in 0..n {
-                y[i] = pt.x[i] + alpha * step.d[i];
+            for ((yi, xi), di) in y.iter_mut().zip(&pt.x).zip(&step.d) {
+                *yi = xi + alpha * di;
             }
             prob.clip(&mut y);
             let finite = prob.evaluate(&y, &mut trial)?;
@@ -584,6 +922,23 @@ pub(crate) fn solve(
             if merit_y <= merit + opts.wolfe * alpha * slope {
                 accepted = true;
                 break;
+            }
+            // Maratos effect: a full step that the constraints' curvature makes look bad
+            // gets a second-order correction before any backtracking.
+            if alpha >= 1.0 && finite && trial.violation() > step.v_lin && prob.evals < opts.stop_evals {
+                if let Some(corr) = sqp.second_order_correction(&pt, &trial) {
+                    for (i, yi) in y.iter_mut().enumerate() {
+                        *yi = pt.x[i] + step.d[i] + corr[i];
+                    }
+                    prob.clip(&mut y);
+                    let finite = prob.evaluate(&y, &mut trial)?;
+                    merit_y = if finite { trial.cost() + sqp.nu * trial.violation() } else { f64::NAN };
+                    if merit_y <= merit + opts.wolfe * slope {
+                        sqp.soc_steps += 1;
+                        accepted = true;
+                        break;
+                    }
+                }
             }
             line_steps += 1;
             if line_steps > opts.stop_line_steps {
@@ -612,17 +967,15 @@ pub(crate) fn solve(
                 step.v_lin
             );
         }
-        // Levenberg-Marquardt damping and the trust radius from the model's quality.
+        // The trust radius from the model's quality; the damping decays to its floor.
         if alpha >= 1.0 {
-            let factor = (1.0 - (2.0 * rho - 1.0).powi(3)).clamp(1.0 / 3.0, 4.0);
-            sqp.beta_rel = (sqp.beta_rel * factor).clamp(BETA_REL_MIN, BETA_REL_MAX);
+            sqp.beta_rel = (sqp.beta_rel / 10.0).max(BETA_REL_MIN);
             if rho > 0.5 && at_radius {
                 sqp.cap = (2.0 * sqp.cap).min(sqp.cap_max);
             } else if rho < 0.25 {
                 sqp.cap = (0.5 * dmax).max(CAP_MIN);
             }
         } else {
-            sqp.beta_rel = (sqp.beta_rel * 4.0).min(BETA_REL_MAX);
             sqp.cap = (alpha * dmax).max(CAP_MIN);
         }
         let moved = alpha * dmax;
@@ -652,8 +1005,8 @@ pub(crate) fn solve(
     if opts.verbose > 1 {
         let (setups, updates) = sqp.engine.clarabel_stats();
         println!(
-            "--sqp-- stop: {stop:?}  clarabel setups: {setups}  updates: {updates}  dense not solved: {}",
-            sqp.engine.dense_failures
+            "--sqp-- stop: {stop:?}  soc: {}  equality steps: {}  clarabel setups: {setups}  updates: {updates}  dense not solved: {}  qp secs: {:.4}",
+            sqp.soc_steps, sqp.eqp_steps, sqp.engine.dense_failures, sqp.engine.secs
         );
     }
     let done = !matches!(stop, StopReason::MaxEvals | StopReason::MaxIterations | StopReason::QpFailed);

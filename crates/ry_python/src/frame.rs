@@ -67,7 +67,7 @@ fn rot3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<UnitQuaternion<f64>> {
     let v = vec_n(obj, what, 9)?;
     let m = Matrix3::from_row_slice(&v);
     let det = m.determinant();
-    if !(det > 0.0) {
+    if det.is_nan() || det <= 0.0 {
         return Err(pyo3::exceptions::PyValueError::new_err(format!("{what}: not a rotation matrix (determinant {det})")));
     }
     // The direct conversion is exact for a rotation matrix; the iteration only projects a

@@ -258,7 +258,10 @@ impl Komo {
             s.set_item("enableCollisions", k.collisions_enabled())?;
             s.set_item("tau", k.tau())?;
             s.set_item("#slices", k.t() + k.k_order())?;
-            s.set_item("#totalDOF", (k.t() + k.k_order()) * k.n())?;
+            // RAI counts the decision dofs (the prefix is not optimized) and the frames of all slices.
+            s.set_item("#totalDOF", k.t() * k.n())?;
+            let frames_per_slice = guard(|| k.slice(0).map_err(komo_err))?.frame_count();
+            s.set_item("#frames", (k.t() + k.k_order()) * frames_per_slice)?;
             d.set_item("specs", s)?;
         }
         let mut totals = [0.0; 4];
@@ -278,17 +281,18 @@ impl Komo {
         if listObjectives {
             for (i, r) in indexed {
                 let o = PyDict::new(py);
-                o.set_item("name", &r.name)?;
+                // RAI reports the feature's name without order suffix and frames.
+                o.set_item("name", r.name.split(['/', '[']).next().unwrap_or(&r.name))?;
                 o.set_item("frames", PyList::new(py, &r.frames)?)?;
                 o.set_item("err", r.err)?;
-                o.set_item("order", r.order)?;
+                o.set_item("order", r.order as f64)?;
                 o.set_item("type", ot_name(r.ot))?;
                 o.set_item("scale", PyList::new(py, &r.scale)?)?;
                 if !r.target.is_empty() {
                     o.set_item("target", PyList::new(py, &r.target)?)?;
                 }
                 o.set_item("times", PyList::new(py, &r.times)?)?;
-                o.set_item("slices", PyList::new(py, r.slices)?)?;
+                o.set_item("slices", PyList::new(py, r.slices.map(|s| s as f64))?)?;
                 d.set_item(format!("o{i}"), o)?;
             }
         }
@@ -303,10 +307,13 @@ impl Komo {
 
     /// A copy of slice t's configuration (0 = first optimized slice).
     #[pyo3(signature = (t = 0))]
-    fn getConfig(&mut self, t: i64) -> PyResult<Config> {
+    fn getConfig(&mut self, py: Python<'_>, t: i64) -> PyResult<Py<PyAny>> {
         let k = self.get()?;
-        let c = guard(|| k.slice(t).map_err(komo_err))?;
-        Ok(Config { inner: c.clone() })
+        let c = guard(|| k.slice(t).map_err(komo_err))?.clone();
+        // An instance of the Python subclass, so that view() & co. are there.
+        let obj = py.import("robotic_rs")?.getattr("Config")?.call0()?;
+        obj.cast::<Config>()?.borrow_mut().inner = c;
+        Ok(obj.unbind())
     }
 
     /// Display (headless: returns 0 at once).
@@ -719,6 +726,18 @@ fn default_options(verbose: i32) -> SolverOptions {
     o
 }
 
+/// The problem behind an `NLP` (KOMO or Python) or an `NLP_Factory` (which RAI derives from
+/// `NLP`: its `dimension`, `bounds`, `types` and `evaluate` make it a Python problem).
+fn nlp_source(problem: &Bound<'_, PyAny>) -> PyResult<NlpSource> {
+    if let Ok(n) = problem.cast::<Nlpy>() {
+        return Ok(n.borrow().source.clone());
+    }
+    if problem.cast::<NlpFactory>().is_ok() {
+        return Ok(NlpSource::Python(problem.clone().unbind()));
+    }
+    Err(pyo3::exceptions::PyTypeError::new_err("NLP_Solver: the problem must be an NLP (komo.nlp()) or an NLP_Factory; use setPyProblem for other Python objects"))
+}
+
 /// Solves an NLP.
 #[pyclass(module = "robotic_rs._native", name = "NLP_Solver")]
 #[derive(Debug)]
@@ -733,15 +752,16 @@ pub struct NlpSolver {
 impl NlpSolver {
     #[new]
     #[pyo3(signature = (problem = None, verbose = None))]
-    fn new(problem: Option<&Bound<'_, Nlpy>>, verbose: Option<i32>) -> Self {
+    fn new(problem: Option<&Bound<'_, PyAny>>, verbose: Option<i32>) -> PyResult<Self> {
         let verbose = verbose.unwrap_or(if problem.is_some() { 0 } else { 1 });
-        NlpSolver { problem: problem.map(|p| p.borrow().source.clone()), solver: ry_optim::Solver::new(default_options(verbose)), x: None, dual: Vec::new() }
+        let problem = problem.map(nlp_source).transpose()?;
+        Ok(NlpSolver { problem, solver: ry_optim::Solver::new(default_options(verbose)), x: None, dual: Vec::new() })
     }
 
-    /// Sets the problem (chainable).
-    fn setProblem<'py>(mut slf: PyRefMut<'py, Self>, problem: &Bound<'_, Nlpy>) -> PyRefMut<'py, Self> {
-        slf.problem = Some(problem.borrow().source.clone());
-        slf
+    /// Sets the problem (`komo.nlp()` or an `NLP_Factory`; chainable).
+    fn setProblem<'py>(mut slf: PyRefMut<'py, Self>, problem: &Bound<'_, PyAny>) -> PyResult<PyRefMut<'py, Self>> {
+        slf.problem = Some(nlp_source(problem)?);
+        Ok(slf)
     }
 
     /// A Python object with `dimension`, `bounds`, `types`, `evaluate(x)` as the problem.

@@ -43,7 +43,10 @@ impl MeshFormat {
             "stl" => Ok(Self::Stl),
             "obj" => Ok(Self::Obj),
             "ply" => Ok(Self::Ply),
-            _ => Err(GeoError::UnsupportedExtension { path: path.to_path_buf(), extension: extension.to_owned() }),
+            _ => Err(GeoError::UnsupportedExtension {
+                path: path.to_path_buf(),
+                extension: extension.to_owned(),
+            }),
         }
     }
 }
@@ -62,8 +65,10 @@ impl MeshFormat {
 /// ```
 pub fn load_mesh(path: &Path) -> Result<Mesh, GeoError> {
     let format = MeshFormat::from_path(path)?;
-    let bytes =
-        std::fs::read(path).map_err(|source| GeoError::MeshUnreadable { path: path.to_path_buf(), source })?;
+    let bytes = std::fs::read(path).map_err(|source| GeoError::MeshUnreadable {
+        path: path.to_path_buf(),
+        source,
+    })?;
     parse_at(&bytes, format, path)
 }
 
@@ -103,11 +108,17 @@ struct ParseError {
 
 impl ParseError {
     fn line(line: usize, message: impl Into<String>) -> Self {
-        Self { location: MeshLocation::Line(line), message: message.into() }
+        Self {
+            location: MeshLocation::Line(line),
+            message: message.into(),
+        }
     }
 
     fn byte(offset: usize, message: impl Into<String>) -> Self {
-        Self { location: MeshLocation::Byte(offset as u64), message: message.into() }
+        Self {
+            location: MeshLocation::Byte(offset as u64),
+            message: message.into(),
+        }
     }
 }
 
@@ -154,6 +165,9 @@ fn parse_f64(token: &str, line: usize, what: &str) -> Result<f64, ParseError> {
     match token.parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
         Ok(_) => Err(ParseError::line(line, format!("{what} '{token}' is not finite"))),
-        Err(_) => Err(ParseError::line(line, format!("{what} '{token}' is not a number"))),
+        Err(_) => Err(ParseError::line(
+            line,
+            format!("{what} '{token}' is not a number"),
+        )),
     }
 }

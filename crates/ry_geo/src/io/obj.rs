@@ -44,7 +44,10 @@ pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, ParseError> {
                 for corner in tokens {
                     let index_text = corner.split('/').next().unwrap_or_default();
                     let index: i64 = index_text.parse().map_err(|_| {
-                        ParseError::line(line_no, format!("face corner '{corner}' does not start with an index"))
+                        ParseError::line(
+                            line_no,
+                            format!("face corner '{corner}' does not start with an index"),
+                        )
                     })?;
                     let resolved = match index {
                         0 => return Err(ParseError::line(line_no, "face index 0 (OBJ indices start at 1)")),
@@ -76,9 +79,17 @@ pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, ParseError> {
     if let Some(&(line_no, index)) = corner_lines.iter().find(|(_, i)| *i as usize >= vertices.len()) {
         return Err(ParseError::line(
             line_no,
-            format!("face index {} but the file has {} vertices", index + 1, vertices.len()),
+            format!(
+                "face index {} but the file has {} vertices",
+                index + 1,
+                vertices.len()
+            ),
         ));
     }
     let colors = (all_colored && !vertices.is_empty()).then_some(colors);
-    Ok(Mesh { vertices, triangles, colors })
+    Ok(Mesh {
+        vertices,
+        triangles,
+        colors,
+    })
 }

@@ -94,7 +94,10 @@ fn parse_header(bytes: &[u8]) -> Result<Header, ParseError> {
     for (line_no, line) in numbered_lines(bytes) {
         // Keep `offset` at the start of the next line: the body begins right after `end_header`.
         let rest = bytes.get(offset..).unwrap_or_default();
-        offset += rest.iter().position(|&b| b == b'\n').map_or(rest.len(), |p| p + 1);
+        offset += rest
+            .iter()
+            .position(|&b| b == b'\n')
+            .map_or(rest.len(), |p| p + 1);
         let mut tokens = line.split_whitespace();
         let keyword = tokens.next();
         if line_no == 1 {
@@ -118,12 +121,18 @@ fn parse_header(bytes: &[u8]) -> Result<Header, ParseError> {
                 });
             }
             Some("element") => {
-                let name = tokens.next().ok_or_else(|| ParseError::line(line_no, "'element' needs a name"))?;
+                let name = tokens
+                    .next()
+                    .ok_or_else(|| ParseError::line(line_no, "'element' needs a name"))?;
                 let count = tokens
                     .next()
                     .and_then(|c| c.parse::<usize>().ok())
                     .ok_or_else(|| ParseError::line(line_no, "'element' needs a non-negative count"))?;
-                elements.push(Element { name: name.to_owned(), count, properties: Vec::new() });
+                elements.push(Element {
+                    name: name.to_owned(),
+                    count,
+                    properties: Vec::new(),
+                });
             }
             Some("property") => {
                 let element = elements
@@ -135,21 +144,38 @@ fn parse_header(bytes: &[u8]) -> Result<Header, ParseError> {
                         .ok_or_else(|| ParseError::line(line_no, format!("unknown property type '{name}'")))
                 };
                 let property = match words.as_slice() {
-                    ["list", count, item, name] => {
-                        Property { name: (*name).to_owned(), kind: PropertyKind::List { count: scalar(count)?, item: scalar(item)? } }
-                    }
-                    [ty, name] => Property { name: (*name).to_owned(), kind: PropertyKind::Scalar(scalar(ty)?) },
+                    ["list", count, item, name] => Property {
+                        name: (*name).to_owned(),
+                        kind: PropertyKind::List {
+                            count: scalar(count)?,
+                            item: scalar(item)?,
+                        },
+                    },
+                    [ty, name] => Property {
+                        name: (*name).to_owned(),
+                        kind: PropertyKind::Scalar(scalar(ty)?),
+                    },
                     _ => return Err(ParseError::line(line_no, "malformed 'property' line")),
                 };
                 element.properties.push(property);
             }
             Some("end_header") => {
-                let encoding =
-                    encoding.ok_or_else(|| ParseError::line(line_no, "no 'format' line before 'end_header'"))?;
-                return Ok(Header { encoding, elements, body_start: offset.min(bytes.len()), body_line: line_no + 1 });
+                let encoding = encoding
+                    .ok_or_else(|| ParseError::line(line_no, "no 'format' line before 'end_header'"))?;
+                return Ok(Header {
+                    encoding,
+                    elements,
+                    body_start: offset.min(bytes.len()),
+                    body_line: line_no + 1,
+                });
             }
             Some("comment" | "obj_info") | None => {}
-            Some(other) => return Err(ParseError::line(line_no, format!("unknown header keyword '{other}'"))),
+            Some(other) => {
+                return Err(ParseError::line(
+                    line_no,
+                    format!("unknown header keyword '{other}'"),
+                ))
+            }
         }
     }
     Err(ParseError::line(1, "the header has no 'end_header' line"))
@@ -172,12 +198,19 @@ struct AsciiReader<'a> {
 impl ValueReader for AsciiReader<'_> {
     fn scalar(&mut self, _ty: Scalar) -> Result<f64, ParseError> {
         while self.next_token >= self.tokens.len() {
-            let (line_no, line) = self.lines.next().ok_or_else(|| self.error("unexpected end of file".to_owned()))?;
+            let (line_no, line) = self
+                .lines
+                .next()
+                .ok_or_else(|| self.error("unexpected end of file".to_owned()))?;
             self.line = line_no;
             self.tokens = line.split_whitespace().map(str::to_owned).collect();
             self.next_token = 0;
         }
-        let token = self.tokens.get(self.next_token).map(String::as_str).unwrap_or_default();
+        let token = self
+            .tokens
+            .get(self.next_token)
+            .map(String::as_str)
+            .unwrap_or_default();
         self.next_token += 1;
         match token.parse::<f64>() {
             Ok(v) if v.is_finite() => Ok(v),
@@ -273,7 +306,11 @@ fn read_body(elements: &[Element], reader: &mut dyn ValueReader) -> Result<Mesh,
         match element.name.as_str() {
             "vertex" => {
                 let slots = vertex_slots(element);
-                has_colors = (0..3).all(|c| slots.iter().any(|s| matches!(s, VertexSlot::Color(k, _) if *k == c)));
+                has_colors = (0..3).all(|c| {
+                    slots
+                        .iter()
+                        .any(|s| matches!(s, VertexSlot::Color(k, _) if *k == c))
+                });
                 vertices.reserve(element.count);
                 for _ in 0..element.count {
                     let mut p = [0.0f64; 3];
@@ -299,10 +336,10 @@ fn read_body(elements: &[Element], reader: &mut dyn ValueReader) -> Result<Mesh,
                 }
             }
             "face" => {
-                let index_property = element
-                    .properties
-                    .iter()
-                    .position(|p| matches!(p.kind, PropertyKind::List { .. }) && (p.name == "vertex_indices" || p.name == "vertex_index"));
+                let index_property = element.properties.iter().position(|p| {
+                    matches!(p.kind, PropertyKind::List { .. })
+                        && (p.name == "vertex_indices" || p.name == "vertex_index")
+                });
                 for _ in 0..element.count {
                     for (i, property) in element.properties.iter().enumerate() {
                         match (&property.kind, Some(i) == index_property) {
@@ -311,8 +348,12 @@ fn read_body(elements: &[Element], reader: &mut dyn ValueReader) -> Result<Mesh,
                                 polygon.clear();
                                 for _ in 0..n {
                                     let v = reader.scalar(*item)?;
-                                    let id = index_of(v, vertices.len())
-                                        .ok_or_else(|| reader.error(format!("face index {v} out of range for {} vertices", vertices.len())))?;
+                                    let id = index_of(v, vertices.len()).ok_or_else(|| {
+                                        reader.error(format!(
+                                            "face index {v} out of range for {} vertices",
+                                            vertices.len()
+                                        ))
+                                    })?;
                                     polygon.push(id);
                                 }
                                 // Faces with fewer than 3 corners (points, edges) carry no surface.
@@ -335,7 +376,11 @@ fn read_body(elements: &[Element], reader: &mut dyn ValueReader) -> Result<Mesh,
         }
     }
     let colors = (has_colors && !vertices.is_empty()).then_some(colors);
-    Ok(Mesh { vertices, triangles, colors })
+    Ok(Mesh {
+        vertices,
+        triangles,
+        colors,
+    })
 }
 
 fn vertex_slots(element: &Element) -> Vec<VertexSlot> {
@@ -347,8 +392,12 @@ fn vertex_slots(element: &Element) -> Vec<VertexSlot> {
             (PropertyKind::Scalar(_), "y") => VertexSlot::Coord(1),
             (PropertyKind::Scalar(_), "z") => VertexSlot::Coord(2),
             (PropertyKind::Scalar(ty), "red" | "diffuse_red" | "r") => VertexSlot::Color(0, ty.color_scale()),
-            (PropertyKind::Scalar(ty), "green" | "diffuse_green" | "g") => VertexSlot::Color(1, ty.color_scale()),
-            (PropertyKind::Scalar(ty), "blue" | "diffuse_blue" | "b") => VertexSlot::Color(2, ty.color_scale()),
+            (PropertyKind::Scalar(ty), "green" | "diffuse_green" | "g") => {
+                VertexSlot::Color(1, ty.color_scale())
+            }
+            (PropertyKind::Scalar(ty), "blue" | "diffuse_blue" | "b") => {
+                VertexSlot::Color(2, ty.color_scale())
+            }
             _ => VertexSlot::Ignored,
         })
         .collect()

@@ -19,8 +19,14 @@ pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, ParseError> {
             return parse_binary(bytes, n);
         }
     }
-    let text_start = bytes.iter().position(|b| !b.is_ascii_whitespace()).unwrap_or(bytes.len());
-    if bytes.get(text_start..).is_some_and(|rest| rest.starts_with(b"solid")) {
+    let text_start = bytes
+        .iter()
+        .position(|b| !b.is_ascii_whitespace())
+        .unwrap_or(bytes.len());
+    if bytes
+        .get(text_start..)
+        .is_some_and(|rest| rest.starts_with(b"solid"))
+    {
         return parse_ascii(bytes);
     }
     match binary_count {
@@ -32,7 +38,10 @@ pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, ParseError> {
                 bytes.len()
             ),
         )),
-        None => Err(ParseError::byte(0, "neither a binary STL (too short) nor an ASCII one (no 'solid')")),
+        None => Err(ParseError::byte(
+            0,
+            "neither a binary STL (too short) nor an ASCII one (no 'solid')",
+        )),
     }
 }
 
@@ -58,11 +67,17 @@ fn parse_binary(bytes: &[u8], count: usize) -> Result<Mesh, ParseError> {
                 }
                 *c = f64::from(v);
             }
-            *id = welder.id(p).ok_or_else(|| ParseError::byte(at, "more than 2^32 vertices"))?;
+            *id = welder
+                .id(p)
+                .ok_or_else(|| ParseError::byte(at, "more than 2^32 vertices"))?;
         }
         triangles.push(tri);
     }
-    Ok(Mesh { vertices: welder.vertices, triangles, colors: None })
+    Ok(Mesh {
+        vertices: welder.vertices,
+        triangles,
+        colors: None,
+    })
 }
 
 fn parse_ascii(bytes: &[u8]) -> Result<Mesh, ParseError> {
@@ -85,7 +100,9 @@ fn parse_ascii(bytes: &[u8]) -> Result<Mesh, ParseError> {
                         .ok_or_else(|| ParseError::line(line_no, "'vertex' needs 3 coordinates"))?;
                     *c = parse_f64(token, line_no, "coordinate")?;
                 }
-                let id = welder.id(p).ok_or_else(|| ParseError::line(line_no, "more than 2^32 vertices"))?;
+                let id = welder
+                    .id(p)
+                    .ok_or_else(|| ParseError::line(line_no, "more than 2^32 vertices"))?;
                 polygon.push(id);
             }
             Some("endfacet") => {
@@ -101,5 +118,9 @@ fn parse_ascii(bytes: &[u8]) -> Result<Mesh, ParseError> {
             _ => {}
         }
     }
-    Ok(Mesh { vertices: welder.vertices, triangles, colors: None })
+    Ok(Mesh {
+        vertices: welder.vertices,
+        triangles,
+        colors: None,
+    })
 }

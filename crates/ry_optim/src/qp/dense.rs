@@ -42,9 +42,6 @@ impl DenseIpm {
     /// Solves `qp` into `sol` (`sol.z`, `sol.lambda`).
     pub(crate) fn solve(&mut self, qp: &Qp, sol: &mut QpSolution) -> QpStatus {
         let status = self.solve_scaled(qp, sol);
-        if status != QpStatus::Solved && std::env::var("RY_SQP_DEBUG").is_ok() {
-            println!("dense qp {status:?}: n {} m {}", qp.n(), qp.m());
-        }
         let c = self.c;
         sol.lambda.iter_mut().for_each(|l| *l /= c);
         status

@@ -58,6 +58,8 @@ pub(crate) struct QpEngine {
     dense: dense::DenseIpm,
     clarabel: clarabel::ClarabelQp,
     pub(crate) dense_failures: usize,
+    /// Seconds spent in QP solves.
+    pub(crate) secs: f64,
 }
 
 impl QpEngine {
@@ -67,6 +69,13 @@ impl QpEngine {
 
     /// Solves `qp` into `sol`; on a failure of the dense engine, Clarabel retries.
     pub(crate) fn solve(&mut self, qp: &Qp, sol: &mut QpSolution) -> QpStatus {
+        let t0 = std::time::Instant::now();
+        let st = self.solve_inner(qp, sol);
+        self.secs += t0.elapsed().as_secs_f64();
+        st
+    }
+
+    fn solve_inner(&mut self, qp: &Qp, sol: &mut QpSolution) -> QpStatus {
         let use_dense = match self.backend {
             QpBackend::Dense => true,
             QpBackend::Clarabel => false,

@@ -1,23 +1,31 @@
 //! Test problems with known solutions, shared by the integration tests.
 
-#![allow(dead_code)]
+#![allow(dead_code, reason = "each test crate uses a different subset")]
+#![allow(clippy::needless_range_loop, reason = "index loops mirror the formulas")]
 
 use ry_optim::{Nlp, ObjectiveType, OptimError, SparseJacobian, SparseMatrix};
 
 use ObjectiveType::{Eq, Ineq, Sos, F};
 
-/// A problem given by closures: `eval(x) -> (phi, dense row-major J)`.
-pub(crate) struct Closure<E: FnMut(&[f64]) -> (Vec<f64>, Vec<f64>) + Send> {
+/// `x -> (phi, dense row-major J)`.
+pub(crate) trait Eval: FnMut(&[f64]) -> (Vec<f64>, Vec<f64>) + Send {}
+impl<T: FnMut(&[f64]) -> (Vec<f64>, Vec<f64>) + Send> Eval for T {}
+
+/// A problem given by a closure.
+pub(crate) struct Closure<E: Eval> {
     pub(crate) n: usize,
     pub(crate) lo: Vec<f64>,
     pub(crate) hi: Vec<f64>,
     pub(crate) types: Vec<ObjectiveType>,
     pub(crate) x0: Vec<f64>,
     pub(crate) eval: E,
-    pub(crate) hess: Option<fn(&[f64]) -> Vec<f64>>,
+    pub(crate) hess: Option<HessFn>,
 }
 
-impl<E: FnMut(&[f64]) -> (Vec<f64>, Vec<f64>) + Send> Nlp for Closure<E> {
+/// Dense row-major f-Hessian.
+pub(crate) type HessFn = fn(&[f64]) -> Vec<f64>;
+
+impl<E: Eval> Nlp for Closure<E> {
     fn dimension(&self) -> usize {
         self.n
     }
@@ -257,6 +265,14 @@ pub(crate) struct ArmIk {
     pub(crate) target: [f64; 3],
     pub(crate) obstacle: [f64; 3],
     pub(crate) q0: Vec<f64>,
+    /// If set, an extra inequality `q[1] - max <= 0`.
+    pub(crate) q1_max: Option<f64>,
+}
+
+impl ArmIk {
+    pub(crate) fn new(target: [f64; 3]) -> Self {
+        Self { target, obstacle: [2.0; 3], q0: Arm::home(), q1_max: None }
+    }
 }
 
 impl Nlp for ArmIk {
@@ -273,6 +289,9 @@ impl Nlp for ArmIk {
     fn feature_types(&self) -> Vec<ObjectiveType> {
         let mut t = vec![Sos; 14];
         t.extend([Eq; 4]);
+        if self.q1_max.is_some() {
+            t.push(Ineq);
+        }
         t
     }
     fn evaluate(&mut self, q: &[f64], phi: &mut Vec<f64>, jac: &mut SparseJacobian) -> Result<(), OptimError> {
@@ -302,6 +321,10 @@ impl Nlp for ArmIk {
                 jac.push(17, c, g);
             }
         }
+        if let Some(m) = self.q1_max {
+            phi.push(q[1] - m);
+            jac.push(18, 1, 1.0);
+        }
         Ok(())
     }
     fn initialization(&mut self) -> Vec<f64> {
@@ -325,7 +348,12 @@ impl ArmPath {
         Self {
             t,
             q_start: Arm::home(),
-            waypoints: vec![[0.3, 0.3, 0.6], [0.4, -0.1, 0.5], [0.2, -0.4, 0.7], [-0.1, -0.4, 0.6]],
+            waypoints: vec![
+                Arm::target(&[0.3, 0.2, 0.0, 0.3, 0.0, -0.2, 0.0]),
+                Arm::target(&[0.5, 0.3, 0.2, 0.5, -0.2, -0.3, 0.0]),
+                Arm::target(&[0.2, 0.1, 0.3, 0.2, -0.3, 0.0, 0.0]),
+                Arm::target(&[-0.2, -0.1, 0.1, -0.1, 0.0, 0.2, 0.0]),
+            ],
             tau: 0.1,
         }
     }

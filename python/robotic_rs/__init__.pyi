@@ -1,0 +1,75 @@
+"""Type stubs of `robotic_rs` (`import robotic_rs as ry`): RAI's `robotic` API on a
+Rust core. The classes are in `_native.pyi`; `Config` adds the headless display calls
+(`_config.py`); the enums are in `_enums.py`."""
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _native as _native
+from . import test as test
+from ._config import Config as Config
+from ._enums import FS as FS
+from ._enums import JT as JT
+from ._enums import OT as OT
+from ._enums import ST as ST
+from ._enums import ArgWord as ArgWord
+from ._enums import ControlMode as ControlMode
+from ._enums import OptMethod as OptMethod
+from ._enums import SimulationEngine as SimulationEngine
+from ._enums import _left as _left
+from ._enums import _right as _right
+from ._native import KOMO as KOMO
+from ._native import NLP as NLP
+from ._native import NLP_Factory as NLP_Factory
+from ._native import NLP_Solver as NLP_Solver
+from ._native import Frame as Frame
+from ._native import FrameNotFoundError as FrameNotFoundError
+from ._native import ParseError as ParseError
+from ._native import RyError as RyError
+from ._native import SolverError as SolverError
+from ._native import SolverReturn as SolverReturn
+from ._native import rnd_seed as rnd_seed
+from ._native import rnd_seed_random as rnd_seed_random
+from ._native import solveKOMOsParallel as solveKOMOsParallel
+
+__version__: str
+__all__ = [
+    "FS",
+    "JT",
+    "OT",
+    "ST",
+    "ArgWord",
+    "Config",
+    "ControlMode",
+    "Frame",
+    "FrameNotFoundError",
+    "OptMethod",
+    "ParseError",
+    "RyError",
+    "SimulationEngine",
+    "SolverError",
+    "compiled",
+    "raiPath",
+    "setRaiPath",
+    "version",
+]
+
+def raiPath(rel: str = "") -> str:
+    """The model directory (trailing separator) + `rel`, by plain concatenation."""
+
+def setRaiPath(path: str) -> None:
+    """Redefines the model directory used by `raiPath`."""
+
+def params_add(params: dict[str, Any]) -> None: ...
+def params_get(key: str, default: Any = None) -> Any: ...
+def params_print() -> None: ...
+def params_clear() -> None: ...
+def get_params(key: str, default: Any = None) -> Any: ...
+def clear_params() -> None: ...
+def depthImage2PointCloud(depth: ArrayLike, fxycxy: ArrayLike) -> NDArray[np.float64]:
+    """H × W depth (metres) → H × W × 3 points: ((u − cx)/fx·d, (v − cy)/fy·d, d)."""
+
+def version() -> str: ...
+def compiled() -> str: ...
