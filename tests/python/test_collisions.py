@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 import pytest
 from conftest import assert_close, load_reference, rotation_from_quaternion
-from test_features import cores_intersect_in_rai, feature_config, parallel
+from test_features import cores_intersect_in_rai, feature_config, frame, parallel
 
 import robotic_rs as ry
 
@@ -180,7 +180,7 @@ def two_pandas() -> ry.Config:
     C = ry.Config()
     C.addFile(ry.raiPath("panda/panda.g"))
     C.addFile(ry.raiPath("panda/panda.g"), "r_")
-    C.getFrame("r_panda_base").setPosition([0, 0.5, 0])
+    frame(C, "r_panda_base").setPosition([0, 0.5, 0])
     return C
 
 
@@ -208,7 +208,7 @@ def test_two_pandas(two_pandas_ref: dict[str, Any]) -> None:
                     assert_close(y, e["y"], TOL, what)
                 continue
             assert_close(y, e["y"], TOL, what)
-            both_capsules = all(C.getFrame(f).getShapeType() == ry.ST.capsule for f in frames)
+            both_capsules = all(frame(C, f).getShapeType() == ry.ST.capsule for f in frames)
             if not (both_capsules and parallel(C, frames)):  # parallel capsules: a kink
                 assert_close(J, e["J"], TOL, f"{what}: J")
         C.computeCollisions()
@@ -261,7 +261,7 @@ def test_collisions_follow_pose_changes() -> None:
     C.setJointState([2.0])
     C.computeCollisions()
     assert C.getCollisions() == []
-    C.getFrame("B").setPosition([0.15, 0, 0])
+    frame(C, "B").setPosition([0.15, 0, 0])
     C.computeCollisions()
     assert as_dict(C.getCollisions()) == pytest.approx({("A", "B"): -0.05}, abs=1e-12)
     assert C.eval(ry.FS.accumulatedCollisions, [])[0] == pytest.approx([0.05], abs=1e-12)
@@ -269,7 +269,7 @@ def test_collisions_follow_pose_changes() -> None:
     assert C.eval(ry.FS.accumulatedCollisions, [])[0] == pytest.approx([0.3], abs=1e-12)
     assert C.coll_totalViolation() == pytest.approx(0.3, abs=1e-12)
     assert C.coll_totalViolation(True) == pytest.approx(0.15, abs=1e-12)
-    C.getFrame("B").setPosition([3.0, 0, 0])
+    frame(C, "B").setPosition([3.0, 0, 0])
     assert C.coll_totalViolation() == pytest.approx(0.1, abs=1e-12)
 
 
@@ -278,7 +278,7 @@ def test_collidable_marker_is_an_error(tmp_path: Any) -> None:
     as early as possible: at setContact, or (from a file) at the first collision query."""
     C = feature_config()
     with pytest.raises(ry.RyError, match="marker"):
-        C.getFrame("target").setContact(1)
+        frame(C, "target").setContact(1)
     C.computeCollisions()  # the refused flag left nothing behind
     g = tmp_path / "marker.g"
     g.write_text("A: { shape: sphere, size: [.1], contact: 1 }\nM: { shape: marker, size: [.1], contact: 1 }\n")

@@ -70,9 +70,15 @@ def C(ref: dict[str, Any]) -> ry.Config:
     return C
 
 
+def frame(C: ry.Config, name: str) -> ry.Frame:
+    f = C.getFrame(name)
+    assert f is not None, name
+    return f
+
+
 def radius(C: ry.Config, name: str) -> float:
     """The swept-sphere radius of a frame's shape (kinematics.md §5); 0 for cores without one."""
-    f = C.getFrame(name)
+    f = frame(C, name)
     st, size = f.getShapeType(), np.asarray(f.getSize(), dtype=float)
     if st == ry.ST.sphere:
         return float(size[0])
@@ -136,7 +142,7 @@ def test_recorded_features(C: ry.Config, ref: dict[str, Any], si: int) -> None:
                 counted["deeper"] += 1
             continue
         if fs in DISTANCE_FS:
-            compare_J = not (parallel(C, frames) and all(C.getFrame(f).getShapeType() == ry.ST.capsule for f in frames))
+            compare_J = not (parallel(C, frames) and all(frame(C, f).getShapeType() == ry.ST.capsule for f in frames))
             compare_case(C, case, what, compare_J=compare_J)
             counted["full" if compare_J else "value"] += 1
         elif rai_nd < 0:  # separated: values only
@@ -205,16 +211,9 @@ def finite_differences(C: ry.Config, fs: Any, frames: list[str], h: float = 1e-6
     return np.array(cols).T
 
 
-# Ours holds both witness points fixed on their frames; in states 4 and 5 the closest points
-# of the finger and box cores slide (vertex–face contact), where RAI's projected J is right.
-OPPOSE_XFAIL = pytest.mark.xfail(
-    reason="oppose J treats the witness points as fixed on their frames (wrong when they slide); "
-    "RAI's J matches finite differences",
-    strict=True,
-)
-
-
-@pytest.mark.parametrize("si", [0, 1, 2, 3, pytest.param(4, marks=OPPOSE_XFAIL), pytest.param(5, marks=OPPOSE_XFAIL)])
+# States 4 and 5 have the finger and box cores sliding (vertex–face contact): the Jacobian
+# must follow the witness points, not hold them fixed.
+@pytest.mark.parametrize("si", range(6))
 def test_oppose_jacobian(C: ry.Config, ref: dict[str, Any], si: int) -> None:
     state = ref["states"][si]
     C.setJointState(state["q"])
@@ -319,8 +318,8 @@ def test_spec_example_panda_gripper_b(ref: dict[str, Any]) -> None:
     rec = ref["spec_examples"]["panda_gripper_B"]
     C = panda_with_b()
     assert_close(C.getJointState(), rec["q"], 1e-12, "q")
-    assert_close(C.getFrame("B").getQuaternion(), rec["B_quaternion"], 1e-12, "q_B")
-    assert_close(C.getFrame("gripper").getQuaternion(), rec["gripper_quaternion"], 1e-9, "q_A (raw sign)")
+    assert_close(frame(C, "B").getQuaternion(), rec["B_quaternion"], 1e-12, "q_B")
+    assert_close(frame(C, "gripper").getQuaternion(), rec["gripper_quaternion"], 1e-9, "q_A (raw sign)")
     for case in rec["features"] + rec["scale_target_cases"]:
         compare_case(C, case, f"{case['fs']}{case['frames']} scale={case.get('scale')} target={case.get('target')}")
 

@@ -256,17 +256,6 @@ pub(crate) fn pair_query(c: &Config, a: FrameId, b: FrameId) -> Result<PairQuery
     Ok(ry_geo::pair_distance(&ca, &c.world_cached(a), &cb, &c.world_cached(b)))
 }
 
-/// The pair query on the cores (radii neglected), for `oppose`.
-pub(crate) fn pair_query_cores(c: &Config, a: FrameId, b: FrameId) -> Result<PairQuery> {
-    let mut q = pair_query(c, a, b)?;
-    let ra = collider_readonly(c, a)?.radius();
-    let rb = collider_readonly(c, b)?.radius();
-    q.p1 += q.normal * ra;
-    q.p2 -= q.normal * rb;
-    q.distance += ra + rb;
-    Ok(q)
-}
-
 fn collider_readonly(c: &Config, id: FrameId) -> Result<Arc<Collider>> {
     if let Some(Some((k, col))) = c.coll.colliders.get(id.0) {
         if let Some(s) = &c.frames[id.0].shape {
@@ -294,4 +283,83 @@ fn build_collider(s: &Shape) -> std::result::Result<Collider, String> {
         (None, None) => None,
     };
     Collider::new(s.kind, &s.size, mesh).map_err(|e| e.to_string())
+}
+
+/// Which vector of a pair query a feature reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum PairVector {
+    /// `p1 − p2` on the inflated surfaces.
+    Vector,
+    /// `p1 − p2` between the cores (radii neglected).
+    CoreVector,
+    /// The unit normal from B to A.
+    Normal,
+    /// The witness point on A.
+    P1,
+    /// The witness point on B.
+    P2,
+}
+
+fn pick(q: &PairQuery, which: PairVector, ra: f64, rb: f64) -> Vector3<f64> {
+    match which {
+        PairVector::Vector => q.p1 - q.p2,
+        PairVector::CoreVector => (q.p1 + q.normal * ra) - (q.p2 - q.normal * rb),
+        PairVector::Normal => q.normal,
+        PairVector::P1 => q.p1.coords,
+        PairVector::P2 => q.p2.coords,
+    }
+}
+
+/// A pair-query vector and its Jacobian (3 × n).
+///
+/// The witness points slide over the shapes as they move, and how depends on which
+/// features (vertex, edge, face) are in contact; rather than case analysis, the
+/// derivative with respect to a rigid motion of each frame (a 6-vector twist about its
+/// origin) is taken by central differences of the geometric query, which is cheap (12
+/// queries per frame) and exact to ~1e-9 where the geometry is smooth, then chained with
+/// the frames' position and angular Jacobians.
+pub(crate) fn pair_vector_jacobian(c: &Config, a: FrameId, b: FrameId, which: PairVector) -> Result<(Vector3<f64>, nalgebra::DMatrix<f64>)> {
+    let ca = collider_readonly(c, a)?;
+    let cb = collider_readonly(c, b)?;
+    let (xa, xb) = (c.world_cached(a), c.world_cached(b));
+    let (ra, rb) = (ca.radius(), cb.radius());
+    let q0 = ry_geo::pair_distance(&ca, &xa, &cb, &xb);
+    let value = pick(&q0, which, ra, rb);
+    let h = 1e-6;
+    let n = c.joint_dim();
+    let mut jac = nalgebra::DMatrix::zeros(3, n);
+    for (frame, is_a) in [(a, true), (b, false)] {
+        let base = if is_a { xa } else { xb };
+        // d value / d twist: 3 × 6, columns (v_x, v_y, v_z, w_x, w_y, w_z).
+        let mut d = nalgebra::Matrix3x6::<f64>::zeros();
+        for k in 0..6 {
+            let mut plus = base;
+            let mut minus = base;
+            let mut e = Vector3::zeros();
+            e[k % 3] = h;
+            if k < 3 {
+                plus.translation.vector += e;
+                minus.translation.vector -= e;
+            } else {
+                plus.rotation = nalgebra::UnitQuaternion::from_scaled_axis(e) * base.rotation;
+                minus.rotation = nalgebra::UnitQuaternion::from_scaled_axis(-e) * base.rotation;
+            }
+            let (qp, qm) = if is_a {
+                (ry_geo::pair_distance(&ca, &plus, &cb, &xb), ry_geo::pair_distance(&ca, &minus, &cb, &xb))
+            } else {
+                (ry_geo::pair_distance(&ca, &xa, &cb, &plus), ry_geo::pair_distance(&ca, &xa, &cb, &minus))
+            };
+            let col = (pick(&qp, which, ra, rb) - pick(&qm, which, ra, rb)) / (2.0 * h);
+            d.set_column(k, &col);
+        }
+        let mut jp = nalgebra::DMatrix::zeros(3, n);
+        let mut jw = nalgebra::DMatrix::zeros(3, n);
+        c.jacobian_into(frame, &base.translation.vector, Some(&mut jp), Some(&mut jw));
+        let mut twist = nalgebra::DMatrix::zeros(6, n);
+        twist.view_mut((0, 0), (3, n)).copy_from(&jp);
+        twist.view_mut((3, 0), (3, n)).copy_from(&jw);
+        let dd = nalgebra::DMatrix::from_fn(3, 6, |r, k| d[(r, k)]);
+        jac += dd * twist;
+    }
+    Ok((value, jac))
 }

@@ -834,7 +834,7 @@ impl Config {
 /// [`KinError::Shape`] or [`KinError::NotFinite`].
 pub fn check_vector(what: &str, v: &[f64], expected: usize) -> Result<()> {
     if v.len() != expected {
-        return Err(KinError::Shape { what: what.into(), expected: expected.to_string(), given: v.len() });
+        return Err(KinError::Shape { what: what.into(), expected: format!("{expected} values"), given: v.len() });
     }
     if let Some((index, &value)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
         return Err(KinError::NotFinite { what: what.into(), index, value });

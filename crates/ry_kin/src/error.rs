@@ -20,7 +20,7 @@ pub enum KinError {
         id: u64,
     },
     /// An array of the wrong length.
-    #[error("{what}: expected {expected} values, given {given}")]
+    #[error("{what}: expected {expected}, given {given}")]
     Shape {
         /// What the array is for.
         what: String,

@@ -529,8 +529,12 @@ impl QuaternionNormsFeature {
             .active
             .iter()
             .filter_map(|&i| {
-                let off = c.frames()[i].joint.as_ref()?.kind.quaternion_offset()?;
-                Some((i, off))
+                // RAI counts quatBall and free joints only (verified on 0.4.2).
+                let kind = &c.frames()[i].joint.as_ref()?.kind;
+                if !matches!(kind, crate::JointType::QuatBall | crate::JointType::Free) {
+                    return None;
+                }
+                Some((i, kind.quaternion_offset()?))
             })
             .collect()
     }
@@ -647,23 +651,16 @@ impl Feature for PairFeature {
                 let row = -(n.transpose() * jd);
                 j.row_mut(0).copy_from(&row);
             }
-            FeatureSymbol::PairCollisionVector => {
-                let v = n * q.distance;
+            other => {
+                let which = match other {
+                    FeatureSymbol::PairCollisionVector => collision::PairVector::Vector,
+                    FeatureSymbol::PairCollisionNormal => collision::PairVector::Normal,
+                    FeatureSymbol::PairCollisionP1 => collision::PairVector::P1,
+                    _ => collision::PairVector::P2,
+                };
+                let (v, jv) = collision::pair_vector_jacobian(c, a, b, which)?;
                 y[..3].copy_from_slice(v.as_slice());
-                let jd = jac_p(c, a, &q.p1.coords) - jac_p(c, b, &q.p2.coords);
-                let jv = n * (n.transpose() * jd);
                 j.copy_from(&jv);
-            }
-            FeatureSymbol::PairCollisionNormal => {
-                y[..3].copy_from_slice(n.as_slice());
-            }
-            FeatureSymbol::PairCollisionP1 => {
-                y[..3].copy_from_slice(q.p1.coords.as_slice());
-                j.copy_from(&jac_p(c, a, &q.p1.coords));
-            }
-            _ => {
-                y[..3].copy_from_slice(q.p2.coords.as_slice());
-                j.copy_from(&jac_p(c, b, &q.p2.coords));
             }
         }
         Ok(())
@@ -691,9 +688,9 @@ impl Feature for OpposeFeature {
         let mut total = Vector3::zeros();
         let mut jt = DMatrix::zeros(3, c.joint_dim());
         for &f in &self.frames[..2] {
-            let q = collision::pair_query_cores(c, f, o)?;
-            total += q.p1 - q.p2;
-            jt += jac_p(c, f, &q.p1.coords) - jac_p(c, o, &q.p2.coords);
+            let (v, jv) = collision::pair_vector_jacobian(c, f, o, collision::PairVector::CoreVector)?;
+            total += v;
+            jt += jv;
         }
         y[..3].copy_from_slice(total.as_slice());
         j.copy_from(&jt);
@@ -905,6 +902,9 @@ pub fn make_feature(symbol: i32, frames: Vec<FrameId>) -> Result<Box<dyn Feature
         }
         F::TransAccelerations | F::TransVelocities => {
             return Err(KinError::Unsupported(format!("{fs:?} is obsolete (as in RAI)")))
+        }
+        F::AlignXWithDiff | F::AlignYWithDiff => {
+            return Err(KinError::Unsupported(format!("{fs:?} is not provided by robotic_rs (a rarely used velocity-alignment feature)")))
         }
         other => {
             return Err(KinError::Unsupported(format!(

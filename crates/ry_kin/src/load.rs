@@ -295,6 +295,8 @@ pub(crate) fn interpret_frame<'a>(
             }
             None => j.q0.clone(),
         };
+        // Quaternion coordinates are kept as written (RAI normalizes them): the transform
+        // normalizes anyway, and keeping them lets write() → addFile() restore q exactly.
         j.q0.clone_from(&q);
         let keep_rel = attrs.get("q").is_none() && ["Q", "X", "pose"].iter().any(|k| attrs.get(k).is_some());
         config.state.q[i] = q;

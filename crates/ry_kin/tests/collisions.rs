@@ -2,6 +2,12 @@
 //! penetrating pairs only (margin 0), `total_violation`, freshness of proxies after state
 //! changes, the collidable-marker error, and the recorded pair values.
 
+#![expect(
+    clippy::unwrap_used,
+    clippy::panic,
+    reason = "test helpers outside #[test] fns: a failure is a test failure"
+)]
+
 use nalgebra::{Translation3, UnitQuaternion, Vector3};
 use ry_kin::features::{eval, make_feature, Evaluation, FeatureSymbol, Scale};
 use ry_kin::{Config, FrameId, KinError, Pose};
@@ -9,12 +15,15 @@ use std::collections::BTreeSet;
 use std::path::PathBuf;
 
 fn model(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../models").join(rel)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../models")
+        .join(rel)
 }
 
 fn load(text: &str) -> Config {
     let mut c = Config::new();
-    c.add_str(text, None, "").unwrap_or_else(|e| panic!("{e}\n{text}"));
+    c.add_str(text, None, "")
+        .unwrap_or_else(|e| panic!("{e}\n{text}"));
     c
 }
 
@@ -34,7 +43,16 @@ fn pair_names(c: &Config, pairs: &[(FrameId, FrameId)]) -> BTreeSet<(String, Str
 }
 
 fn set_of(pairs: &[(&str, &str)]) -> BTreeSet<(String, String)> {
-    pairs.iter().map(|(a, b)| if a < b { ((*a).to_string(), (*b).to_string()) } else { ((*b).to_string(), (*a).to_string()) }).collect()
+    pairs
+        .iter()
+        .map(|(a, b)| {
+            if a < b {
+                ((*a).to_string(), (*b).to_string())
+            } else {
+                ((*b).to_string(), (*a).to_string())
+            }
+        })
+        .collect()
 }
 
 fn feature(c: &mut Config, sym: FeatureSymbol, frames: &[&str]) -> Evaluation {
@@ -67,15 +85,26 @@ s3 (j3): {{ Q: "t(0 0 1)", shape: sphere, size: [.1], contact: {f3} }}
 
 #[test]
 fn contact_flag_table() {
-    let all = [("base", "s1"), ("base", "s2"), ("base", "s3"), ("s1", "s2"), ("s1", "s3"), ("s2", "s3")];
+    let all = [
+        ("base", "s1"),
+        ("base", "s2"),
+        ("base", "s3"),
+        ("s1", "s2"),
+        ("s1", "s3"),
+        ("s2", "s3"),
+    ];
     let except = |x: (&str, &str)| all.iter().copied().filter(|p| *p != x).collect::<Vec<_>>();
-    let rows: Vec<([i32; 4], Vec<(&str, &str)>)> = vec![
+    type Row<'a> = ([i32; 4], Vec<(&'a str, &'a str)>);
+    let rows: Vec<Row<'_>> = vec![
         ([1, 1, 1, 1], all.to_vec()),
         ([-1, -1, -1, -1], vec![("base", "s3"), ("s1", "s3")]),
         ([-2, -2, -2, -2], vec![]),
         ([-3, -3, -3, -3], vec![]),
         ([1, -1, 1, 1], except(("base", "s1"))),
-        ([1, 1, -1, 1], vec![("base", "s1"), ("base", "s3"), ("s1", "s3"), ("s2", "s3")]),
+        (
+            [1, 1, -1, 1],
+            vec![("base", "s1"), ("base", "s3"), ("s1", "s3"), ("s2", "s3")],
+        ),
         ([1, 1, 1, -2], vec![("base", "s1"), ("base", "s2"), ("s1", "s2")]),
         ([1, 1, 1, -1], except(("s2", "s3"))),
         ([-2, 1, 1, 1], all.to_vec()),
@@ -105,7 +134,10 @@ j (world): { joint: hingeZ }
 c (j): { Q: "t(.1 0 0)", shape: sphere, size: [.1], contact: 1 }
 "#,
     );
-    assert_eq!(pair_names(&c, &c.collidable_pairs()), set_of(&[("a", "c"), ("b", "c")]));
+    assert_eq!(
+        pair_names(&c, &c.collidable_pairs()),
+        set_of(&[("a", "c"), ("b", "c")])
+    );
     c.compute_proxies(0.0).unwrap();
     assert_eq!(proxy_set(&c), set_of(&[("a", "c"), ("b", "c")]));
 }
@@ -132,7 +164,10 @@ fn proxies_only_for_penetrating_pairs_at_margin_zero() {
     let mut c = two_spheres(-0.01);
     c.compute_proxies(0.0).unwrap();
     let p = &c.proxies()[0];
-    assert_eq!((c.frames()[p.a.0].name.as_str(), c.frames()[p.b.0].name.as_str()), ("A", "B"));
+    assert_eq!(
+        (c.frames()[p.a.0].name.as_str(), c.frames()[p.b.0].name.as_str()),
+        ("A", "B")
+    );
     assert!((p.distance + 0.01).abs() < 1e-12);
     assert!((p.normal - Vector3::new(-1.0, 0.0, 0.0)).norm() < 1e-12);
     assert!((p.p1.coords - Vector3::new(0.1, 0.0, 0.0)).norm() < 1e-12);
@@ -223,15 +258,22 @@ B (jb): { shape: sphere, size: [.1], contact: 1 }
 
 #[test]
 fn collidable_marker_is_an_error() {
-    let mut c = load("A: { shape: sphere, size: [.1], contact: 1 }\nM: { shape: marker, size: [.1], contact: 1 }\n");
-    for r in [c.compute_proxies(0.0), c.total_violation(false).map(|_| ()), c.ensure_proxies()] {
+    let mut c =
+        load("A: { shape: sphere, size: [.1], contact: 1 }\nM: { shape: marker, size: [.1], contact: 1 }\n");
+    for r in [
+        c.compute_proxies(0.0),
+        c.total_violation(false).map(|_| ()),
+        c.ensure_proxies(),
+    ] {
         match r {
             Err(e @ KinError::Invalid { .. }) => assert!(e.to_string().contains("marker"), "{e}"),
             other => panic!("expected the marker error, got {other:?}"),
         }
     }
     // A marker without contact is a point for pair features and fine.
-    let mut c = load("A: { shape: sphere, size: [.1], contact: 1 }\nM: { X: \"t(.3 0 0)\", shape: marker, size: [.1] }\n");
+    let mut c = load(
+        "A: { shape: sphere, size: [.1], contact: 1 }\nM: { X: \"t(.3 0 0)\", shape: marker, size: [.1] }\n",
+    );
     c.compute_proxies(0.0).unwrap();
     let d = feature(&mut c, FeatureSymbol::NegDistance, &["M", "A"]);
     assert!((d.y[0] + 0.2).abs() < 1e-12);
@@ -253,35 +295,95 @@ cyl: { shape: cylinder, size: [.4 .05] }
     );
     let close = |a: &[f64], e: &[f64], what: &str| {
         assert_eq!(a.len(), e.len(), "{what}");
-        assert!(a.iter().zip(e).all(|(x, y)| (x - y).abs() < 1e-9), "{what}: {a:?} vs {e:?}");
+        assert!(
+            a.iter().zip(e).all(|(x, y)| (x - y).abs() < 1e-9),
+            "{what}: {a:?} vs {e:?}"
+        );
     };
     let sb = ["s", "box"];
     c.set_joint_state(&[0.3, 0.0, 0.0]).unwrap();
-    close(&feature(&mut c, FeatureSymbol::NegDistance, &sb).y, &[-0.05], "negDistance");
-    close(&feature(&mut c, FeatureSymbol::PairCollisionNegScalar, &sb).y, &[-0.05], "negScalar");
-    close(&feature(&mut c, FeatureSymbol::PairCollisionVector, &sb).y, &[0.05, 0.0, 0.0], "vector");
-    close(&feature(&mut c, FeatureSymbol::PairCollisionNormal, &sb).y, &[1.0, 0.0, 0.0], "normal");
-    close(&feature(&mut c, FeatureSymbol::PairCollisionP1, &sb).y, &[0.25, 0.0, 0.0], "p1");
-    close(&feature(&mut c, FeatureSymbol::PairCollisionP2, &sb).y, &[0.2, 0.0, 0.0], "p2");
+    close(
+        &feature(&mut c, FeatureSymbol::NegDistance, &sb).y,
+        &[-0.05],
+        "negDistance",
+    );
+    close(
+        &feature(&mut c, FeatureSymbol::PairCollisionNegScalar, &sb).y,
+        &[-0.05],
+        "negScalar",
+    );
+    close(
+        &feature(&mut c, FeatureSymbol::PairCollisionVector, &sb).y,
+        &[0.05, 0.0, 0.0],
+        "vector",
+    );
+    close(
+        &feature(&mut c, FeatureSymbol::PairCollisionNormal, &sb).y,
+        &[1.0, 0.0, 0.0],
+        "normal",
+    );
+    close(
+        &feature(&mut c, FeatureSymbol::PairCollisionP1, &sb).y,
+        &[0.25, 0.0, 0.0],
+        "p1",
+    );
+    close(
+        &feature(&mut c, FeatureSymbol::PairCollisionP2, &sb).y,
+        &[0.2, 0.0, 0.0],
+        "p2",
+    );
     // Separated: the J of negDistance is −nᵀ J_p(s) = −e_xᵀ.
-    close(feature(&mut c, FeatureSymbol::NegDistance, &sb).j.as_slice(), &[-1.0, 0.0, 0.0], "J");
-    let q = c.pair_distance(c.get("s").unwrap(), c.get("box").unwrap()).unwrap();
+    close(
+        feature(&mut c, FeatureSymbol::NegDistance, &sb).j.as_slice(),
+        &[-1.0, 0.0, 0.0],
+        "J",
+    );
+    let q = c
+        .pair_distance(c.get("s").unwrap(), c.get("box").unwrap())
+        .unwrap();
     assert!((q.distance - 0.05).abs() < 1e-12);
 
     c.set_joint_state(&[0.0, 0.0, 0.3]).unwrap();
-    close(&feature(&mut c, FeatureSymbol::NegDistance, &sb).y, &[-0.2], "above");
+    close(
+        &feature(&mut c, FeatureSymbol::NegDistance, &sb).y,
+        &[-0.2],
+        "above",
+    );
 
     c.set_joint_state(&[0.05, 0.02, 0.01]).unwrap();
-    close(&feature(&mut c, FeatureSymbol::InsideBox, &sb).y, &[-0.14, -0.07, -0.03, -0.24, -0.11, -0.05], "insideBox");
-    close(&feature(&mut c, FeatureSymbol::AboveBox, &sb).y, &[-0.13, -0.06, -0.23, -0.1], "aboveBox");
+    close(
+        &feature(&mut c, FeatureSymbol::InsideBox, &sb).y,
+        &[-0.14, -0.07, -0.03, -0.24, -0.11, -0.05],
+        "insideBox",
+    );
+    close(
+        &feature(&mut c, FeatureSymbol::AboveBox, &sb).y,
+        &[-0.13, -0.06, -0.23, -0.1],
+        "aboveBox",
+    );
 
     c.set_joint_state(&[0.5, 0.0, 0.0]).unwrap();
-    close(&feature(&mut c, FeatureSymbol::NegDistance, &["s", "cap"]).y, &[-0.4], "capsule");
-    close(&feature(&mut c, FeatureSymbol::NegDistance, &["s", "cyl"]).y, &[-0.4], "cylinder");
+    close(
+        &feature(&mut c, FeatureSymbol::NegDistance, &["s", "cap"]).y,
+        &[-0.4],
+        "capsule",
+    );
+    close(
+        &feature(&mut c, FeatureSymbol::NegDistance, &["s", "cyl"]).y,
+        &[-0.4],
+        "cylinder",
+    );
 
     // insideBox / aboveBox need an ssBox as the second frame.
-    let f = make_feature(FeatureSymbol::InsideBox as i32, vec![c.get("s").unwrap(), c.get("cap").unwrap()]).unwrap();
-    assert!(matches!(eval(&mut c, f.as_ref(), &[], &Scale::None), Err(KinError::Invalid { .. })));
+    let f = make_feature(
+        FeatureSymbol::InsideBox as i32,
+        vec![c.get("s").unwrap(), c.get("cap").unwrap()],
+    )
+    .unwrap();
+    assert!(matches!(
+        eval(&mut c, f.as_ref(), &[], &Scale::None),
+        Err(KinError::Invalid { .. })
+    ));
 }
 
 /// A capsule with itself: the full penetration through it, 2r (features.md §2.3: 0.14 for
@@ -290,7 +392,11 @@ cyl: { shape: cylinder, size: [.4 .05] }
 fn capsule_with_itself() {
     let mut c = Config::new();
     c.add_file(&model("panda/panda.g"), "").unwrap();
-    let e = feature(&mut c, FeatureSymbol::NegDistance, &["panda_coll7", "panda_coll7"]);
+    let e = feature(
+        &mut c,
+        FeatureSymbol::NegDistance,
+        &["panda_coll7", "panda_coll7"],
+    );
     assert!((e.y[0] - 0.14).abs() < 1e-12, "{e:?}");
 }
 
@@ -302,10 +408,21 @@ fn two_pandas_tutorial_values() {
     c.add_file(&model("panda/panda.g"), "").unwrap();
     c.add_file(&model("panda/panda.g"), "r_").unwrap();
     let base = c.get("r_panda_base").unwrap();
-    c.set_world(base, Pose::from_parts(Translation3::new(0.0, 0.5, 0.0), UnitQuaternion::identity())).unwrap();
-    let joints: Vec<FrameId> = ["panda_joint1", "panda_joint2", "r_panda_joint1", "r_panda_joint2"].iter().map(|n| c.get(n).unwrap()).collect();
+    c.set_world(
+        base,
+        Pose::from_parts(Translation3::new(0.0, 0.5, 0.0), UnitQuaternion::identity()),
+    )
+    .unwrap();
+    let joints: Vec<FrameId> = ["panda_joint1", "panda_joint2", "r_panda_joint1", "r_panda_joint2"]
+        .iter()
+        .map(|n| c.get(n).unwrap())
+        .collect();
     c.set_joint_state_of(&[1.0, -0.8, -1.0, -0.8], &joints).unwrap();
-    for (pair, expected) in [(["palm", "r_palm"], 0.13987), (["panda_coll7", "r_panda_coll7"], 0.08287), (["panda_coll6", "r_panda_coll6"], -0.05097)] {
+    for (pair, expected) in [
+        (["palm", "r_palm"], 0.13987),
+        (["panda_coll7", "r_panda_coll7"], 0.08287),
+        (["panda_coll6", "r_panda_coll6"], -0.05097),
+    ] {
         let y = feature(&mut c, FeatureSymbol::NegDistance, &pair).y[0];
         assert!((y - expected).abs() < 1e-5, "{pair:?}: {y}");
     }

@@ -10,6 +10,12 @@
 //! Where a feature is not smooth or its Jacobian is documented as approximate, the check is
 //! skipped or loosened, each with its reason next to it (see `Check`).
 
+#![expect(
+    clippy::unwrap_used,
+    clippy::panic,
+    reason = "test helpers outside #[test] fns: a failure is a test failure"
+)]
+
 use nalgebra::{DMatrix, Quaternion, UnitQuaternion, Vector3};
 use ry_kin::features::{eval, make_feature, Evaluation, Feature, FeatureSymbol, Scale};
 use ry_kin::{Config, FrameId, JointType, KinError, Pose};
@@ -19,15 +25,14 @@ use std::path::PathBuf;
 /// Finite-difference step. Central differences: truncation O(h²) ≈ 1e-12, round-off
 /// ≈ ε·|y|/h ≈ 1e-10, so 1e-6 relative leaves ample margin.
 const H: f64 = 1e-6;
-/// Relative Jacobian error accepted where the feature is smooth.
+/// Relative Jacobian error accepted where the feature is smooth. This holds for the pairs
+/// whose distance comes from GJK (box cores against segments or boxes) too.
 const TOL: f64 = 1e-6;
-/// Pairs whose distance comes from GJK (no closed form in ry_geo: box or cylinder cores
-/// against segments or boxes). GJK stops at a relative tolerance of ~1e-10 on the distance,
-/// which the 1/(2h) of the difference quotient turns into ~1e-4 noise on the derivative.
-const TOL_GJK: f64 = 1e-3;
 
 fn model(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../models").join(rel)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../models")
+        .join(rel)
 }
 
 /// A 64-bit LCG (Knuth's MMIX constants): deterministic, no dependency.
@@ -35,7 +40,10 @@ struct Lcg(u64);
 
 impl Lcg {
     fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        self.0 = self
+            .0
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
         self.0
     }
     fn unit(&mut self) -> f64 {
@@ -58,7 +66,10 @@ fn ev(c: &mut Config, f: &dyn Feature) -> Evaluation {
 fn jacobians(c: &mut Config, fs: &[&dyn Feature]) -> (Vec<Evaluation>, Vec<DMatrix<f64>>) {
     let q0 = c.joint_state();
     let analytic: Vec<Evaluation> = fs.iter().map(|f| ev(c, *f)).collect();
-    let mut fd: Vec<DMatrix<f64>> = analytic.iter().map(|e| DMatrix::zeros(e.y.len(), q0.len())).collect();
+    let mut fd: Vec<DMatrix<f64>> = analytic
+        .iter()
+        .map(|e| DMatrix::zeros(e.y.len(), q0.len()))
+        .collect();
     for i in 0..q0.len() {
         let mut q = q0.clone();
         q[i] = q0[i] + H;
@@ -69,7 +80,12 @@ fn jacobians(c: &mut Config, fs: &[&dyn Feature]) -> (Vec<Evaluation>, Vec<DMatr
         let ym: Vec<Vec<f64>> = fs.iter().map(|f| ev(c, *f).y).collect();
         for (k, j) in fd.iter_mut().enumerate() {
             let d = j.nrows();
-            assert_eq!((yp[k].len(), ym[k].len()), (d, d), "{}: dimension changed under perturbation", fs[k].name(c));
+            assert_eq!(
+                (yp[k].len(), ym[k].len()),
+                (d, d),
+                "{}: dimension changed under perturbation",
+                fs[k].name(c)
+            );
             for r in 0..d {
                 j[(r, i)] = (yp[k][r] - ym[k][r]) / (2.0 * H);
             }
@@ -82,7 +98,12 @@ fn jacobians(c: &mut Config, fs: &[&dyn Feature]) -> (Vec<Evaluation>, Vec<DMatr
 /// `max |J − J_fd| ≤ tol · max(1, max |J|)`; returns the relative error.
 fn compare(c: &Config, f: &dyn Feature, e: &Evaluation, jfd: &DMatrix<f64>, tol: f64) -> f64 {
     let n = c.joint_dim();
-    assert_eq!((e.j.nrows(), e.j.ncols()), (e.y.len(), n), "{}: J shape", f.name(c));
+    assert_eq!(
+        (e.j.nrows(), e.j.ncols()),
+        (e.y.len(), n),
+        "{}: J shape",
+        f.name(c)
+    );
     let scale = e.j.amax().max(1.0);
     let mut worst = (0.0, 0, 0);
     for r in 0..e.j.nrows() {
@@ -115,7 +136,10 @@ fn check_feature(c: &mut Config, f: &dyn Feature, tol: f64) -> f64 {
 }
 
 fn ids(c: &Config, names: &[&str]) -> Vec<FrameId> {
-    names.iter().map(|n| c.get(n).unwrap_or_else(|e| panic!("{e}"))).collect()
+    names
+        .iter()
+        .map(|n| c.get(n).unwrap_or_else(|e| panic!("{e}")))
+        .collect()
 }
 
 /// How a case is checked.
@@ -140,8 +164,8 @@ enum Check {
 struct Scene {
     one: Vec<&'static str>,
     two: Vec<[&'static str; 2]>,
-    /// Pairs for the collision family, with the tolerance their geometry allows.
-    pairs: Vec<([&'static str; 2], f64)>,
+    /// Pairs for the collision family: closed-form geometries and GJK ones (box cores).
+    pairs: Vec<[&'static str; 2]>,
     /// (A, B) with B an ssBox.
     boxes: Vec<[&'static str; 2]>,
     /// (F1, F2, O) whose cores are points (spheres, markers): there the witness points are
@@ -150,8 +174,6 @@ struct Scene {
     oppose: Vec<[&'static str; 3]>,
     /// Joint frames for `qItself` with an explicit list.
     joints: Vec<&'static str>,
-    /// Tolerance for accumulatedCollisions (GJK pairs among the colliding shapes).
-    acc_tol: f64,
 }
 
 /// The symbols `make_feature` refuses (not provided, as documented in features.md §2.4);
@@ -183,13 +205,19 @@ fn refused() -> BTreeSet<i32> {
 /// covers them all at a fraction of the cost.
 fn cases(v: i32, sc: &Scene, k: usize) -> Vec<(Vec<&'static str>, Check)> {
     use FeatureSymbol as F;
-    let Some(sym) = FeatureSymbol::from_value(v) else { return vec![(vec![], Check::Full(TOL))] };
+    let Some(sym) = FeatureSymbol::from_value(v) else {
+        return vec![(vec![], Check::Full(TOL))];
+    };
     let full = Check::Full(TOL);
     let one = || vec![(vec![sc.one[k % sc.one.len()]], full)];
     let two = || vec![(sc.two[k % sc.two.len()].to_vec(), full)];
     // Two pairs per state: the pair list is the longest.
-    let pairs = [sc.pairs[(2 * k) % sc.pairs.len()], sc.pairs[(2 * k + 1) % sc.pairs.len()]];
-    let pair_cases = |check: &dyn Fn(f64) -> Check| pairs.iter().map(|(p, tol)| (p.to_vec(), check(*tol))).collect::<Vec<_>>();
+    let pairs = [
+        sc.pairs[(2 * k) % sc.pairs.len()],
+        sc.pairs[(2 * k + 1) % sc.pairs.len()],
+    ];
+    let pair_cases =
+        |check: &dyn Fn(f64) -> Check| pairs.iter().map(|p| (p.to_vec(), check(TOL))).collect::<Vec<_>>();
     match sym {
         F::Position | F::Quaternion | F::Pose | F::VectorX | F::VectorY | F::VectorZ => one(),
         // Order-1 features: constructed with one frame, evaluated only in KOMO.
@@ -222,7 +250,7 @@ fn cases(v: i32, sc: &Scene, k: usize) -> Vec<(Vec<&'static str>, Check)> {
         F::InsideBox | F::AboveBox => vec![(sc.boxes[k % sc.boxes.len()].to_vec(), full)],
         F::Oppose | F::OpposeCentral => vec![(sc.oppose[k % sc.oppose.len()].to_vec(), full)],
         F::QItself => vec![(vec![], full), (sc.joints.clone(), full)],
-        F::AccumulatedCollisions => vec![(vec![], Check::Full(sc.acc_tol))],
+        F::AccumulatedCollisions => vec![(vec![], full)],
         F::JointLimits | F::QQuaternionNorms => vec![(vec![], full)],
         _ => vec![(sc.one.iter().take(1).copied().collect(), full)],
     }
@@ -256,34 +284,56 @@ fn check_all_features(c: &mut Config, sc: &Scene, k: usize, tally: &mut Tally) {
             let f = match make_feature(v, frames) {
                 Ok(f) => f,
                 Err(e) => {
-                    assert!(refused().contains(&v), "FS {v} refused with frames {names:?}: {e}");
+                    assert!(
+                        refused().contains(&v),
+                        "FS {v} refused with frames {names:?}: {e}"
+                    );
                     continue;
                 }
             };
-            assert!(!refused().contains(&v), "FS {v} is listed as refused but constructs");
+            assert!(
+                !refused().contains(&v),
+                "FS {v} is listed as refused but constructs"
+            );
             tally.checked.insert(v);
             if f.min_order() > 0 {
                 // A velocity: no value on a single configuration (KOMO evaluates it).
-                assert!(eval(c, f.as_ref(), &[], &Scale::None).is_err(), "{} evaluated at order 0", f.name(c));
+                assert!(
+                    eval(c, f.as_ref(), &[], &Scale::None).is_err(),
+                    "{} evaluated at order 0",
+                    f.name(c)
+                );
                 continue;
             }
             match check {
                 Check::Full(tol) => {
                     if !quaternion_diff_near_switch(c, v, &names) {
-                        jobs.push(Job { f, tol, normal_only: false });
+                        jobs.push(Job {
+                            f,
+                            tol,
+                            normal_only: false,
+                        });
                     }
                 }
                 Check::Separated(tol) => {
                     if ev(c, f.as_ref()).y[0] >= 0.0 {
                         tally.skipped_penetrating += 1;
                     } else {
-                        jobs.push(Job { f, tol, normal_only: false });
+                        jobs.push(Job {
+                            f,
+                            tol,
+                            normal_only: false,
+                        });
                     }
                 }
                 Check::NormalComponent => {
                     let dist = make_feature(FeatureSymbol::NegDistance as i32, ids(c, &names)).unwrap();
                     if ev(c, dist.as_ref()).y[0] < 0.0 {
-                        jobs.push(Job { f, tol: TOL_GJK, normal_only: true });
+                        jobs.push(Job {
+                            f,
+                            tol: TOL,
+                            normal_only: true,
+                        });
                     }
                 }
                 Check::ValueOnly => {
@@ -347,31 +397,48 @@ fing (panda_joint5): { Q: "t(0 .1 0)", shape: sphere, size: [.03] }
     .unwrap();
     let sc = Scene {
         one: vec!["gripper", "panda_coll7", "finger1", "panda_joint3"],
-        two: vec![["gripper", "B"], ["panda_coll3", "gripper"], ["finger1", "palm"], ["B", "panda_coll5"]],
+        two: vec![
+            ["gripper", "B"],
+            ["panda_coll3", "gripper"],
+            ["finger1", "palm"],
+            ["B", "panda_coll5"],
+        ],
         pairs: vec![
-            (["panda_coll7", "obst"], TOL),     // segment – point
-            (["panda_coll7", "obst_cap"], TOL), // segment – segment
-            (["gripper", "obst_cap"], TOL),     // point – segment
-            (["palm", "obst"], TOL),            // segment – point
-            (["finger1", "obst"], TOL),         // box – point
-            (["obst", "fing"], TOL),            // point – point
-            (["gripper", "B"], TOL),            // point – box (may be inside: then skipped)
-            (["finger1", "obst_cap"], TOL_GJK), // box – segment: GJK
-            (["panda_coll6", "obst_box"], TOL_GJK),
+            ["panda_coll7", "obst"],     // segment – point
+            ["panda_coll7", "obst_cap"], // segment – segment
+            ["gripper", "obst_cap"],     // point – segment
+            ["palm", "obst"],            // segment – point
+            ["finger1", "obst"],         // box – point
+            ["obst", "fing"],            // point – point
+            ["gripper", "B"],            // point – box (may be inside: then skipped)
+            ["finger1", "obst_cap"],     // box – segment: GJK
+            ["panda_coll6", "obst_box"],
         ],
         boxes: vec![["gripper", "B"], ["fing", "B"], ["panda_coll7", "obst_box"]],
         oppose: vec![["gripper", "fing", "obst"], ["fing", "gripper", "obst"]],
-        joints: vec!["panda_joint2", "panda_joint5", "panda_finger_joint1", "panda_finger_joint2", "panda_joint1"],
-        // Self-collisions of the capsules are closed form; fingers (ssBox) against capsules go
-        // through GJK/EPA.
-        acc_tol: TOL_GJK,
+        joints: vec![
+            "panda_joint2",
+            "panda_joint5",
+            "panda_finger_joint1",
+            "panda_finger_joint2",
+            "panda_joint1",
+        ],
     };
     (c, sc)
 }
 
 fn random_q_in_limits(c: &Config, rng: &mut Lcg) -> Vec<f64> {
     let (lo, hi) = c.joint_limits();
-    lo.iter().zip(&hi).map(|(l, h)| if h > l { rng.range(*l, *h) } else { rng.range(-3.0, 3.0) }).collect()
+    lo.iter()
+        .zip(&hi)
+        .map(|(l, h)| {
+            if h > l {
+                rng.range(*l, *h)
+            } else {
+                rng.range(-3.0, 3.0)
+            }
+        })
+        .collect()
 }
 
 #[test]
@@ -388,10 +455,21 @@ fn panda_jacobians_match_finite_differences() {
     }
     let all: BTreeSet<i32> = (0..=52).collect();
     let expected: BTreeSet<i32> = all.difference(&refused()).copied().collect();
-    assert_eq!(tally.checked, expected, "every constructible feature was evaluated");
+    assert_eq!(
+        tally.checked, expected,
+        "every constructible feature was evaluated"
+    );
     // 21 states × ≈ 37 smooth symbols: a silent skip would show here.
-    assert!(tally.full_checks > 21 * 35, "only {} full checks", tally.full_checks);
-    assert!(tally.skipped_penetrating <= 8, "{} pair checks skipped as penetrating", tally.skipped_penetrating);
+    assert!(
+        tally.full_checks > 21 * 35,
+        "only {} full checks",
+        tally.full_checks
+    );
+    assert!(
+        tally.skipped_penetrating <= 8,
+        "{} pair checks skipped as penetrating",
+        tally.skipped_penetrating
+    );
 }
 
 // ------------------------------------------------------------------------------ random trees
@@ -406,26 +484,86 @@ struct JointSpec {
 
 /// Every joint type of kinematics.md §3, generic codes, joint_scale ≠ 1 and limits.
 const JOINTS: &[JointSpec] = &[
-    JointSpec { kind: "hingeX", extra: "limits: [-2, 2]" },
-    JointSpec { kind: "hingeY", extra: "joint_scale: .7" },
-    JointSpec { kind: "hingeZ", extra: "" },
-    JointSpec { kind: "hinge", extra: "axis: [.3 -.5 .8]" },
-    JointSpec { kind: "hinge", extra: "axis: [1 1 0], joint_scale: -1.3" },
-    JointSpec { kind: "transX", extra: "limits: [-.3, .3]" },
-    JointSpec { kind: "transY", extra: "joint_scale: 2" },
-    JointSpec { kind: "transZ", extra: "" },
-    JointSpec { kind: "transXY", extra: "" },
-    JointSpec { kind: "trans3", extra: "limits: [-.5 -.5 -.5 .5 .5 .5]" },
-    JointSpec { kind: "transXYPhi", extra: "" },
-    JointSpec { kind: "transYPhi", extra: "joint_scale: -.8" },
-    JointSpec { kind: "phiTransXY", extra: "" },
-    JointSpec { kind: "universal", extra: "limits: [-1 -1 1 1]" },
-    JointSpec { kind: "quatBall", extra: "" },
-    JointSpec { kind: "XBall", extra: "" },
-    JointSpec { kind: "free", extra: "" },
-    JointSpec { kind: "circleZ", extra: "" },
-    JointSpec { kind: "_xcYa", extra: "" },
-    JointSpec { kind: "_bzwwww", extra: "" },
+    JointSpec {
+        kind: "hingeX",
+        extra: "limits: [-2, 2]",
+    },
+    JointSpec {
+        kind: "hingeY",
+        extra: "joint_scale: .7",
+    },
+    JointSpec {
+        kind: "hingeZ",
+        extra: "",
+    },
+    JointSpec {
+        kind: "hinge",
+        extra: "axis: [.3 -.5 .8]",
+    },
+    JointSpec {
+        kind: "hinge",
+        extra: "axis: [1 1 0], joint_scale: -1.3",
+    },
+    JointSpec {
+        kind: "transX",
+        extra: "limits: [-.3, .3]",
+    },
+    JointSpec {
+        kind: "transY",
+        extra: "joint_scale: 2",
+    },
+    JointSpec {
+        kind: "transZ",
+        extra: "",
+    },
+    JointSpec {
+        kind: "transXY",
+        extra: "",
+    },
+    JointSpec {
+        kind: "trans3",
+        extra: "limits: [-.5 -.5 -.5 .5 .5 .5]",
+    },
+    JointSpec {
+        kind: "transXYPhi",
+        extra: "",
+    },
+    JointSpec {
+        kind: "transYPhi",
+        extra: "joint_scale: -.8",
+    },
+    JointSpec {
+        kind: "phiTransXY",
+        extra: "",
+    },
+    JointSpec {
+        kind: "universal",
+        extra: "limits: [-1 -1 1 1]",
+    },
+    JointSpec {
+        kind: "quatBall",
+        extra: "",
+    },
+    JointSpec {
+        kind: "XBall",
+        extra: "",
+    },
+    JointSpec {
+        kind: "free",
+        extra: "",
+    },
+    JointSpec {
+        kind: "circleZ",
+        extra: "",
+    },
+    JointSpec {
+        kind: "_xcYa",
+        extra: "",
+    },
+    JointSpec {
+        kind: "_bzwwww",
+        extra: "",
+    },
 ];
 
 /// Three chains 10 m apart (so that pairs across chains never touch), each a sequence of
@@ -500,7 +638,12 @@ fn random_tree_q(c: &Config, rng: &mut Lcg) -> Vec<f64> {
             v = vec![r * a.cos(), r * a.sin()];
         }
         if let Some(o) = quat {
-            let raw = Quaternion::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+            let raw = Quaternion::new(
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+            );
             let u = raw.normalize() * rng.range(0.7, 1.3);
             v[o..o + 4].copy_from_slice(&[u.w, u.i, u.j, u.k]);
         }
@@ -512,20 +655,25 @@ fn random_tree_q(c: &Config, rng: &mut Lcg) -> Vec<f64> {
 fn tree_scene() -> Scene {
     Scene {
         one: vec!["A", "A_mark", "B", "M", "A_mid"],
-        two: vec![["A", "B"], ["A_cap", "C_cap"], ["A_mid", "A"], ["B", "A_mark"], ["M", "C"]],
+        two: vec![
+            ["A", "B"],
+            ["A_cap", "C_cap"],
+            ["A_mid", "A"],
+            ["B", "A_mark"],
+            ["M", "C"],
+        ],
         pairs: vec![
-            (["A", "B"], TOL),         // point – box
-            (["A_cap", "C_cap"], TOL), // segment – segment
-            (["A", "C"], TOL),         // point – point
-            (["A_mark", "C_cap"], TOL), // point – segment
-            (["B_sph", "M"], TOL),
-            (["A_mid", "A_cap"], TOL), // same chain: may penetrate (then skipped)
-            (["A_cap", "B"], TOL_GJK), // segment – box: GJK
+            ["A", "B"],          // point – box
+            ["A_cap", "C_cap"],  // segment – segment
+            ["A", "C"],          // point – point
+            ["A_mark", "C_cap"], // point – segment
+            ["B_sph", "M"],
+            ["A_mid", "A_cap"], // same chain: may penetrate (then skipped)
+            ["A_cap", "B"],     // segment – box: GJK
         ],
         boxes: vec![["A", "B"], ["C", "B"], ["A_mark", "B"], ["B_sph", "B"]],
         oppose: vec![["A", "A_mid", "C"], ["A_mark", "C", "B_sph"], ["M", "A", "A_mid"]],
         joints: vec!["j0_0", "m", "j2_1", "j1_0"],
-        acc_tol: TOL,
     }
 }
 
@@ -539,13 +687,22 @@ fn check_random_trees(seeds: std::ops::Range<u64>, states: usize, k0: usize) {
         let mut rng = Lcg(seed * 7919 + 17);
         let text = random_tree(&mut rng);
         let mut c = Config::new();
-        c.add_str(&text, None, "").unwrap_or_else(|e| panic!("{e}\n{text}"));
+        c.add_str(&text, None, "")
+            .unwrap_or_else(|e| panic!("{e}\n{text}"));
         // Every joint type is present and the mimic adds no dof.
-        let kinds: BTreeSet<String> = c.frames().iter().filter_map(|f| f.joint.as_ref()).map(|j| j.kind.name()).collect();
+        let kinds: BTreeSet<String> = c
+            .frames()
+            .iter()
+            .filter_map(|f| f.joint.as_ref())
+            .map(|j| j.kind.name())
+            .collect();
         for spec in JOINTS {
             assert!(kinds.contains(spec.kind), "{} missing", spec.kind);
         }
-        let dofs: usize = JOINTS.iter().map(|s| JointType::from_name(s.kind).unwrap().dim()).sum();
+        let dofs: usize = JOINTS
+            .iter()
+            .map(|s| JointType::from_name(s.kind).unwrap().dim())
+            .sum();
         assert_eq!(c.joint_dim(), dofs);
         for _ in 0..states {
             let q = random_tree_q(&c, &mut rng);
@@ -576,7 +733,12 @@ fn random_trees_every_joint_type_b() {
 #[test]
 fn quaternion_joints_use_raw_coordinates() {
     let mut c = Config::new();
-    c.add_str("w: {}\na (w): { joint: quatBall }\nb (a): { Q: \"t(.3 .1 0)\", shape: sphere, size: [.1] }\n", None, "").unwrap();
+    c.add_str(
+        "w: {}\na (w): { joint: quatBall }\nb (a): { Q: \"t(.3 .1 0)\", shape: sphere, size: [.1] }\n",
+        None,
+        "",
+    )
+    .unwrap();
     let qn = make_feature(FeatureSymbol::QQuaternionNorms as i32, vec![]).unwrap();
     let pos = make_feature(FeatureSymbol::Position as i32, ids(&c, &["b"])).unwrap();
     c.set_joint_state(&[0.5, 0.5, -0.5, 1.0]).unwrap();
@@ -586,9 +748,12 @@ fn quaternion_joints_use_raw_coordinates() {
     let p1 = ev(&mut c, pos.as_ref()).y;
     c.set_joint_state(&[1.0, 1.0, -1.0, 2.0]).unwrap();
     let p2 = ev(&mut c, pos.as_ref());
-    for k in 0..3 {
-        assert!((p1[k] - p2.y[k]).abs() < 1e-15);
-    }
+    assert_vec(
+        &p2.y,
+        &p1,
+        1e-15,
+        "position after scaling the quaternion coordinates",
+    );
     // Along the radial direction q the position is constant: J q = 0.
     let q = nalgebra::DVector::from_vec(vec![1.0, 1.0, -1.0, 2.0]);
     assert!((&p2.j * q).amax() < 1e-12);
@@ -600,14 +765,25 @@ fn quaternion_joints_use_raw_coordinates() {
 fn panda_with_b() -> Config {
     let mut c = Config::new();
     c.add_file(&model("panda/panda.g"), "").unwrap();
-    c.add_str("B: { shape: ssBox, size: [.2 .3 .1 .02] }", None, "").unwrap();
+    c.add_str("B: { shape: ssBox, size: [.2 .3 .1 .02] }", None, "")
+        .unwrap();
     let b = c.get("B").unwrap();
     let rot = UnitQuaternion::from_quaternion(Quaternion::new(1.0, 0.2, 0.3, 0.1));
-    c.set_world(b, Pose::from_parts(nalgebra::Translation3::new(0.4, 0.1, 0.5), rot)).unwrap();
+    c.set_world(
+        b,
+        Pose::from_parts(nalgebra::Translation3::new(0.4, 0.1, 0.5), rot),
+    )
+    .unwrap();
     c
 }
 
-fn eval_sym(c: &mut Config, sym: FeatureSymbol, frames: &[&str], target: &[f64], scale: &Scale) -> Result<Evaluation, KinError> {
+fn eval_sym(
+    c: &mut Config,
+    sym: FeatureSymbol,
+    frames: &[&str],
+    target: &[f64],
+    scale: &Scale,
+) -> Result<Evaluation, KinError> {
     let f = make_feature(sym as i32, ids(c, frames))?;
     eval(c, f.as_ref(), target, scale)
 }
@@ -627,24 +803,84 @@ fn worked_values_of_pose_features() {
     let none = Scale::None;
     let mut v = |s: F, fr: &[&str], t: &[f64]| eval_sym(&mut c, s, fr, t, &none).unwrap().y;
     let ab = ["gripper", "B"];
-    assert_vec(&v(F::Quaternion, &["B"], &[]), &[0.93659, 0.18732, 0.28098, 0.09366], 1e-5, "q_B");
-    assert_vec(&v(F::Quaternion, &["gripper"], &[]), &[-0.95906, -0.03518, 0.24489, 0.13779], 1e-5, "q_A");
-    assert_vec(&v(F::PositionDiff, &ab, &[]), &[0.07625, -0.1, 0.11678], 1e-5, "positionDiff");
-    assert_vec(&v(F::PositionRel, &ab, &[]), &[-0.02256, -0.04946, 0.16278], 1e-5, "positionRel");
-    assert_vec(&v(F::QuaternionDiff, &ab, &[]), &[-0.02248, 0.15213, 0.52587, 0.23145], 1e-5, "quaternionDiff");
-    assert_vec(&v(F::QuaternionRel, &ab, &[]), &[0.82312, -0.13091, -0.52794, -0.16312], 1e-5, "quaternionRel");
-    assert_vec(&v(F::VectorX, &["gripper"], &[]), &[0.84208, -0.28154, 0.46003], 1e-5, "vectorX");
-    assert_vec(&v(F::VectorZRel, &ab, &[]), &[-0.82641, 0.38776, 0.40828], 1e-5, "vectorZRel");
-    assert_vec(&v(F::ScalarProductXY, &ab, &[]), &[-0.13031], 1e-5, "scalarProductXY");
-    assert_vec(&v(F::ScalarProductZZ, &ab, &[]), &[0.40828], 1e-5, "scalarProductZZ");
+    assert_vec(
+        &v(F::Quaternion, &["B"], &[]),
+        &[0.93659, 0.18732, 0.28098, 0.09366],
+        1e-5,
+        "q_B",
+    );
+    assert_vec(
+        &v(F::Quaternion, &["gripper"], &[]),
+        &[-0.95906, -0.03518, 0.24489, 0.13779],
+        1e-5,
+        "q_A",
+    );
+    assert_vec(
+        &v(F::PositionDiff, &ab, &[]),
+        &[0.07625, -0.1, 0.11678],
+        1e-5,
+        "positionDiff",
+    );
+    assert_vec(
+        &v(F::PositionRel, &ab, &[]),
+        &[-0.02256, -0.04946, 0.16278],
+        1e-5,
+        "positionRel",
+    );
+    assert_vec(
+        &v(F::QuaternionDiff, &ab, &[]),
+        &[-0.02248, 0.15213, 0.52587, 0.23145],
+        1e-5,
+        "quaternionDiff",
+    );
+    assert_vec(
+        &v(F::QuaternionRel, &ab, &[]),
+        &[0.82312, -0.13091, -0.52794, -0.16312],
+        1e-5,
+        "quaternionRel",
+    );
+    assert_vec(
+        &v(F::VectorX, &["gripper"], &[]),
+        &[0.84208, -0.28154, 0.46003],
+        1e-5,
+        "vectorX",
+    );
+    assert_vec(
+        &v(F::VectorZRel, &ab, &[]),
+        &[-0.82641, 0.38776, 0.40828],
+        1e-5,
+        "vectorZRel",
+    );
+    assert_vec(
+        &v(F::ScalarProductXY, &ab, &[]),
+        &[-0.13031],
+        1e-5,
+        "scalarProductXY",
+    );
+    assert_vec(
+        &v(F::ScalarProductZZ, &ab, &[]),
+        &[0.40828],
+        1e-5,
+        "scalarProductZZ",
+    );
     assert_vec(&v(F::GazeAt, &ab, &[]), &[-0.02256, -0.04946], 1e-5, "gazeAt");
     // Quaternion targets: quaternion flips to the target's hemisphere, pose does not.
-    assert_vec(&v(F::Quaternion, &["gripper"], &[1., 0., 0., 0.]), &[-0.04094, 0.03518, -0.24489, -0.13779], 1e-5, "flip");
+    assert_vec(
+        &v(F::Quaternion, &["gripper"], &[1., 0., 0., 0.]),
+        &[-0.04094, 0.03518, -0.24489, -0.13779],
+        1e-5,
+        "flip",
+    );
     let pose = v(F::Pose, &["gripper"], &[0., 0., 0., 1., 0., 0., 0.]);
     assert!((pose[3] + 1.95906).abs() < 1e-5, "{pose:?}");
     // jointLimits at home: (lo − q, q − hi) per joint (§2.2).
     let lim = v(F::JointLimits, &[], &[]);
-    assert_vec(&lim[..4], &[-2.8973, -2.8973, -1.2628, -2.2628], 1e-12, "jointLimits");
+    assert_vec(
+        &lim[..4],
+        &[-2.8973, -2.8973, -1.2628, -2.2628],
+        1e-12,
+        "jointLimits",
+    );
     assert_eq!(lim.len(), 14);
 }
 
@@ -656,7 +892,11 @@ fn value_identities_on_random_states() {
     use FeatureSymbol as F;
     let mut c = panda_with_b();
     let mut rng = Lcg(99);
-    let pairs = [["gripper", "B"], ["panda_coll3", "gripper"], ["finger1", "panda_joint6"]];
+    let pairs = [
+        ["gripper", "B"],
+        ["panda_coll3", "gripper"],
+        ["finger1", "panda_joint6"],
+    ];
     let none = Scale::None;
     let mut flips = 0;
     for _ in 0..20 {
@@ -667,11 +907,25 @@ fn value_identities_on_random_states() {
             let (xa, xb) = (c.world(f[0]).unwrap(), c.world(f[1]).unwrap());
             let rbt = xb.rotation.inverse();
             let rel = rbt * (xa.translation.vector - xb.translation.vector);
-            assert_vec(&eval_sym(&mut c, F::PositionRel, p, &[], &none).unwrap().y, rel.as_slice(), 1e-12, "positionRel");
+            assert_vec(
+                &eval_sym(&mut c, F::PositionRel, p, &[], &none).unwrap().y,
+                rel.as_slice(),
+                1e-12,
+                "positionRel",
+            );
             let zrel = rbt * (xa.rotation * Vector3::z());
-            assert_vec(&eval_sym(&mut c, F::VectorZRel, p, &[], &none).unwrap().y, zrel.as_slice(), 1e-12, "vectorZRel");
+            assert_vec(
+                &eval_sym(&mut c, F::VectorZRel, p, &[], &none).unwrap().y,
+                zrel.as_slice(),
+                1e-12,
+                "vectorZRel",
+            );
             let (qa, qb) = (xa.rotation.into_inner(), xb.rotation.into_inner());
-            let sigma = if qa.coords.dot(&qb.coords) >= 0.0 { 1.0 } else { -1.0 };
+            let sigma = if qa.coords.dot(&qb.coords) >= 0.0 {
+                1.0
+            } else {
+                -1.0
+            };
             flips += usize::from(sigma < 0.0);
             let d = qa - qb * sigma;
             let y = eval_sym(&mut c, F::QuaternionDiff, p, &[], &none).unwrap().y;
@@ -682,7 +936,12 @@ fn value_identities_on_random_states() {
             let y = eval_sym(&mut c, F::QuaternionRel, p, &[], &none).unwrap().y;
             assert_vec(&y, &[r.w, r.i, r.j, r.k], 1e-12, "quaternionRel");
             let sp = (xa.rotation * Vector3::y()).dot(&(xb.rotation * Vector3::z()));
-            assert_vec(&eval_sym(&mut c, F::ScalarProductYZ, p, &[], &none).unwrap().y, &[sp], 1e-12, "scalarProductYZ");
+            assert_vec(
+                &eval_sym(&mut c, F::ScalarProductYZ, p, &[], &none).unwrap().y,
+                &[sp],
+                1e-12,
+                "scalarProductYZ",
+            );
         }
     }
     assert!(flips > 0, "no state exercised σ = −1");
@@ -694,8 +953,21 @@ fn quaternion_rel_with_unrotated_b() {
     let mut c = panda_with_b();
     c.add_str("U: { X: \"t(1 0 0)\" }", None, "").unwrap();
     let qa = c.world(c.get("gripper").unwrap()).unwrap().rotation.into_inner();
-    let y = eval_sym(&mut c, FeatureSymbol::QuaternionRel, &["gripper", "U"], &[], &Scale::None).unwrap().y;
-    assert_vec(&y, &[qa.w, qa.i, qa.j, qa.k], 1e-15, "quaternionRel(A, unrotated)");
+    let y = eval_sym(
+        &mut c,
+        FeatureSymbol::QuaternionRel,
+        &["gripper", "U"],
+        &[],
+        &Scale::None,
+    )
+    .unwrap()
+    .y;
+    assert_vec(
+        &y,
+        &[qa.w, qa.i, qa.j, qa.k],
+        1e-15,
+        "quaternionRel(A, unrotated)",
+    );
 }
 
 /// features.md §1: target first, then scale (number / vector / matrix); wrong shapes fail.
@@ -720,7 +992,10 @@ fn scale_and_target_examples() {
         assert!((e.j[(2, k)] - 3.0 * base.j[(2, k)]).abs() < 1e-15);
     }
 
-    let m = Scale::Matrix { rows: 2, data: vec![1., 0., 0., 0., 0., 1.] };
+    let m = Scale::Matrix {
+        rows: 2,
+        data: vec![1., 0., 0., 0., 0., 1.],
+    };
     let e = eval_sym(&mut c, F::Position, &g, &[], &m).unwrap();
     assert_vec(&e.y, &[0.4763, 0.6168], 1e-4, "matrix scale");
     assert_eq!((e.j.nrows(), e.j.ncols()), (2, 7));
@@ -731,7 +1006,10 @@ fn scale_and_target_examples() {
     assert_eq!(e.j, base.j);
 
     // Target before scale: S(y − t), not S y − t.
-    let m = Scale::Matrix { rows: 1, data: vec![1., 1., 1.] };
+    let m = Scale::Matrix {
+        rows: 1,
+        data: vec![1., 1., 1.],
+    };
     let e = eval_sym(&mut c, F::Position, &g, &[0.1, 0.2, 0.3], &m).unwrap();
     assert!((e.y[0] - (base.y.iter().sum::<f64>() - 0.6)).abs() < 1e-14);
 
@@ -744,7 +1022,13 @@ fn scale_and_target_examples() {
 
     for (t, s) in [
         (vec![], Scale::Vector(vec![1., 2.])),
-        (vec![], Scale::Matrix { rows: 2, data: vec![1., 0., 0., 1.] }),
+        (
+            vec![],
+            Scale::Matrix {
+                rows: 2,
+                data: vec![1., 0., 0., 1.],
+            },
+        ),
         (vec![1., 2.], Scale::None),
     ] {
         match eval_sym(&mut c, F::Position, &g, &t, &s) {
@@ -758,14 +1042,21 @@ fn scale_and_target_examples() {
 #[test]
 fn wrong_frame_counts() {
     let c = panda_with_b();
-    for (sym, n) in [(FeatureSymbol::Position, 2), (FeatureSymbol::PositionDiff, 1), (FeatureSymbol::Oppose, 2), (FeatureSymbol::NegDistance, 3)] {
+    for (sym, n) in [
+        (FeatureSymbol::Position, 2),
+        (FeatureSymbol::PositionDiff, 1),
+        (FeatureSymbol::Oppose, 2),
+        (FeatureSymbol::NegDistance, 3),
+    ] {
         let frames = ids(&c, &["gripper", "B", "panda_coll7"])[..n].to_vec();
         match make_feature(sym as i32, frames) {
             Err(KinError::Shape { given, .. }) => assert_eq!(given, n),
             other => panic!("{sym:?} with {n} frames: {other:?}"),
         }
     }
-    let err = make_feature(FeatureSymbol::StandingAbove as i32, vec![]).err().unwrap();
+    let err = make_feature(FeatureSymbol::StandingAbove as i32, vec![])
+        .err()
+        .unwrap();
     assert!(err.to_string().contains("standingAbove"), "{err}");
 }
 

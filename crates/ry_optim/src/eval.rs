@@ -69,10 +69,18 @@ impl<'a> Problem<'a> {
             hi = vec![-1.0; n];
         }
         if lo.len() != n {
-            return Err(OptimError::DimensionMismatch { what: "bounds (lower)", expected: n, got: lo.len() });
+            return Err(OptimError::DimensionMismatch {
+                what: "bounds (lower)",
+                expected: n,
+                got: lo.len(),
+            });
         }
         if hi.len() != n {
-            return Err(OptimError::DimensionMismatch { what: "bounds (upper)", expected: n, got: hi.len() });
+            return Err(OptimError::DimensionMismatch {
+                what: "bounds (upper)",
+                expected: n,
+                got: hi.len(),
+            });
         }
         // NaN bounds compare false and so count as unbounded.
         let bounded = lo.iter().zip(&hi).map(|(l, h)| l <= h).collect();
@@ -115,7 +123,11 @@ impl<'a> Problem<'a> {
     pub(crate) fn initialization(&mut self) -> Result<Vec<f64>, OptimError> {
         let x = self.nlp.initialization();
         if x.len() != self.n {
-            return Err(OptimError::DimensionMismatch { what: "initialization", expected: self.n, got: x.len() });
+            return Err(OptimError::DimensionMismatch {
+                what: "initialization",
+                expected: self.n,
+                got: x.len(),
+            });
         }
         Ok(x)
     }
@@ -129,7 +141,11 @@ impl<'a> Problem<'a> {
         self.nlp.evaluate(x, &mut self.phi_buf, &mut self.jac_buf)?;
         self.evals += 1;
         if self.phi_buf.len() != m {
-            return Err(OptimError::DimensionMismatch { what: "phi", expected: m, got: self.phi_buf.len() });
+            return Err(OptimError::DimensionMismatch {
+                what: "phi",
+                expected: m,
+                got: self.phi_buf.len(),
+            });
         }
         if self.finite_difference > 0.0 {
             self.finite_difference_jacobian(x)?;
@@ -138,7 +154,8 @@ impl<'a> Problem<'a> {
         out.x.extend_from_slice(x);
         out.phi.clear();
         out.phi.extend_from_slice(&self.phi_buf);
-        out.jac.assign_triplets("Jacobian", m, n, &self.jac_buf.triplets)?;
+        out.jac
+            .assign_triplets("Jacobian", m, n, &self.jac_buf.triplets)?;
         out.finite = self.phi_buf.iter().all(|v| v.is_finite()) && out.jac.first_non_finite().is_none();
         out.f_hess = None;
         if self.has_f {
@@ -146,7 +163,13 @@ impl<'a> Problem<'a> {
                 let mut upper = Vec::with_capacity(h.triplets.len());
                 for &(r, c, v) in &h.triplets {
                     if r >= n || c >= n {
-                        return Err(OptimError::SparseIndex { what: "f-Hessian", row: r, col: c, rows: n, cols: n });
+                        return Err(OptimError::SparseIndex {
+                            what: "f-Hessian",
+                            row: r,
+                            col: c,
+                            rows: n,
+                            cols: n,
+                        });
                     }
                     // Row of the by-column CSR = column index; entry of (H + Hᵀ)/2.
                     let w = if r == c { v } else { 0.5 * v };
@@ -186,7 +209,11 @@ impl<'a> Problem<'a> {
             self.nlp.evaluate(&self.fd_x, &mut self.fd_phi, &mut scratch)?;
             self.fd_x[j] = xj;
             if self.fd_phi.len() != m {
-                return Err(OptimError::DimensionMismatch { what: "phi", expected: m, got: self.fd_phi.len() });
+                return Err(OptimError::DimensionMismatch {
+                    what: "phi",
+                    expected: m,
+                    got: self.fd_phi.len(),
+                });
             }
             for (i, (&p1, &p0)) in self.fd_phi.iter().zip(&self.phi_buf).enumerate() {
                 let d = (p1 - p0) / eps;

@@ -18,9 +18,12 @@
 //! - [`format_g`]: numbers printed like C++ iostreams, for RAI-identical output.
 //!
 //! Which method to use: [`Method::Sqp`] reaches tight constraint errors (`<= 1e-3`
-//! summed) in a few evaluations and handles infeasible linearizations, so it is the
-//! recommended default for users; [`Method::AugmentedLag`] stays the default of
-//! [`SolverOptions`] because it is RAI's, and reproduces RAI's iterates.
+//! summed) in few evaluations (textbook problem 3, 7-dof IK 7, a 40-slice path 12
+//! evaluations, against 9 / 8 / 244 for the augmented Lagrangian), handles infeasible
+//! linearizations, and reports infeasible problems quickly; it is the recommended
+//! default for users. [`Method::AugmentedLag`] stays the default of [`SolverOptions`]
+//! because it is RAI's, and reproduces RAI's iterates (the textbook problem to 6 digits
+//! and 9 evaluations).
 //!
 //! Everything is deterministic (no randomness, no hashing) and `Send`; a solve never
 //! panics on user input: malformed problems give [`OptimError`], NaN evaluations are
@@ -41,6 +44,8 @@ mod sqp;
 
 pub use error::OptimError;
 pub use fmt::{format_g, format_g_precision};
-pub use nlp::{check_jacobian, summarize_errors, JacobianCheck, Nlp, ObjectiveType, SparseJacobian, SparseMatrix};
+pub use nlp::{
+    check_jacobian, summarize_errors, JacobianCheck, Nlp, ObjectiveType, SparseJacobian, SparseMatrix,
+};
 pub use options::{Method, QpBackend, SolverOptions, DENSE_QP_MAX_ROWS, DENSE_QP_MAX_VARS};
 pub use solver::{Solver, SolverReturn, StopReason};

@@ -32,7 +32,13 @@ impl Csr {
         self.ptr.resize(rows + 1, 0);
         for &(r, c, _) in triplets {
             if r >= rows || c >= cols {
-                return Err(OptimError::SparseIndex { what, row: r, col: c, rows, cols });
+                return Err(OptimError::SparseIndex {
+                    what,
+                    row: r,
+                    col: c,
+                    rows,
+                    cols,
+                });
             }
             self.ptr[r + 1] += 1;
         }
@@ -171,6 +177,88 @@ pub(crate) struct SymUpper {
 }
 
 impl SymUpper {
+    /// Two matrices on one pattern: `self = Σ_r a_r J_rᵀ J_r + H` and the returned values
+    /// of `Σ_r b_r J_rᵀ J_r + diag(diag_b)` (in the order of `self.val`).
+    pub(crate) fn assign_split(
+        &mut self,
+        jac: &Csr,
+        jt: &Csr,
+        a: &[f64],
+        b: &[f64],
+        h_by_col: Option<&Csr>,
+        diag_b: &[f64],
+    ) -> Vec<f64> {
+        let n = jac.cols;
+        self.n = n;
+        self.colptr.clear();
+        self.colptr.push(0);
+        self.rowidx.clear();
+        self.val.clear();
+        let mut val_b = Vec::new();
+        self.acc.clear();
+        self.acc.resize(n, 0.0);
+        let mut acc_b = vec![0.0; n];
+        self.mark.clear();
+        self.mark.resize(n, usize::MAX);
+        for j in 0..n {
+            self.pattern.clear();
+            let (rows_j, vals_j) = jt.row(j);
+            for (&r, &a_rj) in rows_j.iter().zip(vals_j) {
+                let wa = a.get(r).copied().unwrap_or(0.0);
+                let wb = b.get(r).copied().unwrap_or(0.0);
+                if wa == 0.0 && wb == 0.0 {
+                    continue;
+                }
+                let (cols_r, vals_r) = jac.row(r);
+                for (&k, &a_rk) in cols_r.iter().zip(vals_r) {
+                    if k > j {
+                        break;
+                    }
+                    if self.mark[k] != j {
+                        self.mark[k] = j;
+                        self.acc[k] = 0.0;
+                        acc_b[k] = 0.0;
+                        self.pattern.push(k);
+                    }
+                    self.acc[k] += wa * a_rj * a_rk;
+                    acc_b[k] += wb * a_rj * a_rk;
+                }
+            }
+            if let Some(h) = h_by_col {
+                if j < h.rows {
+                    let (ks, vs) = h.row(j);
+                    for (&k, &v) in ks.iter().zip(vs) {
+                        if k > j {
+                            continue;
+                        }
+                        if self.mark[k] != j {
+                            self.mark[k] = j;
+                            self.acc[k] = 0.0;
+                            acc_b[k] = 0.0;
+                            self.pattern.push(k);
+                        }
+                        self.acc[k] += v;
+                    }
+                }
+            }
+            if self.mark[j] != j {
+                self.mark[j] = j;
+                self.acc[j] = 0.0;
+                acc_b[j] = 0.0;
+                self.pattern.push(j);
+            }
+            acc_b[j] += diag_b.get(j).copied().unwrap_or(0.0);
+            self.pattern.sort_unstable();
+            for &k in &self.pattern {
+                self.rowidx.push(k);
+                self.val.push(self.acc[k]);
+                val_b.push(acc_b[k]);
+            }
+            self.colptr.push(self.rowidx.len());
+        }
+        val_b
+    }
+
     /// Sets `self = Σ_r weight_r J_rᵀ J_r + H + diag(diag)`, where `jt` is `J` transposed
     /// (as produced by [`Csr::transpose_into`]), rows with weight 0 are skipped, and
     /// `h_by_col` (optional) holds the upper triangle of `H` with one CSR row per column.
@@ -250,37 +338,6 @@ impl SymUpper {
         self.colptr[j + 1] - 1
     }
 
-    /// Adds the full symmetric matrix into the dense row-major `out` (`n x n`).
-    pub(crate) fn add_to_dense(&self, out: &mut [f64]) {
-        let n = self.n;
-        for j in 0..n {
-            for p in self.colptr[j]..self.colptr[j + 1] {
-                let i = self.rowidx[p];
-                out[i * n + j] += self.val[p];
-                if i != j {
-                    out[j * n + i] += self.val[p];
-                }
-            }
-        }
-    }
-
-    /// Sets `self` to the upper triangle of the dense symmetric row-major `a` (`n x n`),
-    /// every entry stored.
-    pub(crate) fn assign_dense(&mut self, n: usize, a: &[f64]) {
-        self.n = n;
-        self.colptr.clear();
-        self.colptr.push(0);
-        self.rowidx.clear();
-        self.val.clear();
-        for j in 0..n {
-            for i in 0..=j {
-                self.rowidx.push(i);
-                self.val.push(a[i * n + j]);
-            }
-            self.colptr.push(self.rowidx.len());
-        }
-    }
-
     /// Appends `extra` columns whose only (structural) entry is a zero diagonal.
     pub(crate) fn extend_zero_diag(&mut self, extra: usize) {
         for _ in 0..extra {
@@ -293,23 +350,9 @@ impl SymUpper {
 
     /// Largest diagonal entry (0 for `n = 0`).
     pub(crate) fn max_diag(&self) -> f64 {
-        (0..self.n).map(|j| self.val[self.diag_pos(j)]).fold(0.0, f64::max)
-    }
-
-    /// Smallest Gershgorin lower bound on the eigenvalues, `min_i (H_ii - Σ_{j≠i} |H_ij|)`.
-    pub(crate) fn gershgorin_min(&self) -> f64 {
-        let mut off = vec![0.0; self.n];
-        for j in 0..self.n {
-            for p in self.colptr[j]..self.colptr[j + 1] {
-                let i = self.rowidx[p];
-                if i != j {
-                    let a = self.val[p].abs();
-                    off[i] += a;
-                    off[j] += a;
-                }
-            }
-        }
-        (0..self.n).map(|j| self.val[self.diag_pos(j)] - off[j]).fold(f64::INFINITY, f64::min)
+        (0..self.n)
+            .map(|j| self.val[self.diag_pos(j)])
+            .fold(0.0, f64::max)
     }
 
     /// `out = self · v` (the full symmetric product).
@@ -407,7 +450,9 @@ impl Skyline {
 
     /// Largest diagonal entry.
     pub(crate) fn max_diag(&self) -> f64 {
-        (0..self.n).map(|i| self.data[self.start[i] + i - self.first[i]]).fold(0.0, f64::max)
+        (0..self.n)
+            .map(|i| self.data[self.start[i] + i - self.first[i]])
+            .fold(0.0, f64::max)
     }
 
     /// In-place Cholesky `A = L Lᵀ`; false (and a partly overwritten matrix) if a pivot
@@ -478,7 +523,8 @@ mod tests {
     #[test]
     fn csr_sums_duplicates_and_sorts() {
         let mut j = Csr::default();
-        j.assign_triplets("J", 2, 3, &[(1, 2, 1.0), (0, 1, 2.0), (1, 0, 3.0), (1, 2, 4.0)]).unwrap();
+        j.assign_triplets("J", 2, 3, &[(1, 2, 1.0), (0, 1, 2.0), (1, 0, 3.0), (1, 2, 4.0)])
+            .unwrap();
         assert_eq!(j.row(0), (&[1][..], &[2.0][..]));
         assert_eq!(j.row(1), (&[0, 2][..], &[3.0, 5.0][..]));
         assert!(j.assign_triplets("J", 2, 3, &[(2, 0, 1.0)]).is_err());
@@ -487,7 +533,14 @@ mod tests {
     #[test]
     fn gauss_newton_and_cholesky_match_dense() {
         // J = [[1, 2, 0], [0, 1, 3], [4, 0, 1]], weights 2, 1, 0.5, diag 0.1
-        let trip = [(0, 0, 1.0), (0, 1, 2.0), (1, 1, 1.0), (1, 2, 3.0), (2, 0, 4.0), (2, 2, 1.0)];
+        let trip = [
+            (0, 0, 1.0),
+            (0, 1, 2.0),
+            (1, 1, 1.0),
+            (1, 2, 3.0),
+            (2, 0, 4.0),
+            (2, 2, 1.0),
+        ];
         let mut j = Csr::default();
         j.assign_triplets("J", 3, 3, &trip).unwrap();
         let mut jt = Csr::default();
@@ -509,7 +562,9 @@ mod tests {
         s.assign_sym_upper(&h);
         assert!(s.factor());
         let x_true = [1.0, -2.0, 0.5];
-        let mut b: Vec<f64> = (0..3).map(|r| (0..3).map(|c| dense(r, c) * x_true[c]).sum()).collect();
+        let mut b: Vec<f64> = (0..3)
+            .map(|r| (0..3).map(|c| dense(r, c) * x_true[c]).sum())
+            .collect();
         s.solve(&mut b);
         for k in 0..3 {
             assert!((b[k] - x_true[k]).abs() < 1e-10);

@@ -46,7 +46,9 @@ impl ObjectiveType {
     /// The type with RAI value `value` (`f` 0 … `none` 6).
     #[must_use]
     pub fn from_value(value: i64) -> Option<Self> {
-        usize::try_from(value).ok().and_then(|i| Self::ALL.get(i).copied())
+        usize::try_from(value)
+            .ok()
+            .and_then(|i| Self::ALL.get(i).copied())
     }
 
     /// RAI's value of this type.
@@ -72,7 +74,10 @@ impl ObjectiveType {
     /// True for the three inequality types.
     #[must_use]
     pub fn is_inequality(self) -> bool {
-        matches!(self, ObjectiveType::Ineq | ObjectiveType::IneqB | ObjectiveType::IneqP)
+        matches!(
+            self,
+            ObjectiveType::Ineq | ObjectiveType::IneqB | ObjectiveType::IneqP
+        )
     }
 
     /// True for equalities and inequalities.
@@ -105,7 +110,11 @@ impl SparseMatrix {
     /// An empty (all-zero) `rows x cols` matrix.
     #[must_use]
     pub fn new(rows: usize, cols: usize) -> Self {
-        Self { rows, cols, triplets: Vec::new() }
+        Self {
+            rows,
+            cols,
+            triplets: Vec::new(),
+        }
     }
 
     /// Removes all entries and sets the shape.
@@ -128,7 +137,8 @@ impl SparseMatrix {
         }
         for (k, &v) in values.iter().enumerate() {
             if v != 0.0 {
-                self.triplets.push((row0 + k / block_cols, col0 + k % block_cols, v));
+                self.triplets
+                    .push((row0 + k / block_cols, col0 + k % block_cols, v));
             }
         }
     }
@@ -198,7 +208,8 @@ pub trait Nlp: Send {
     ///
     /// # Errors
     /// Whatever the problem needs to report, typically as [`OptimError::Evaluation`].
-    fn evaluate(&mut self, x: &[f64], phi: &mut Vec<f64>, jac: &mut SparseJacobian) -> Result<(), OptimError>;
+    fn evaluate(&mut self, x: &[f64], phi: &mut Vec<f64>, jac: &mut SparseJacobian)
+        -> Result<(), OptimError>;
 
     /// The default start point (KOMO: the current path plus a little noise).
     fn initialization(&mut self) -> Vec<f64>;
@@ -259,7 +270,11 @@ pub fn check_jacobian(nlp: &mut dyn Nlp, x: &[f64], tolerance: f64) -> Result<Ja
     let n = nlp.dimension();
     let m = nlp.feature_types().len();
     if x.len() != n {
-        return Err(OptimError::DimensionMismatch { what: "x", expected: n, got: x.len() });
+        return Err(OptimError::DimensionMismatch {
+            what: "x",
+            expected: n,
+            got: x.len(),
+        });
     }
     let mut phi = Vec::with_capacity(m);
     let mut jac = SparseMatrix::new(m, n);
@@ -268,7 +283,11 @@ pub fn check_jacobian(nlp: &mut dyn Nlp, x: &[f64], tolerance: f64) -> Result<Ja
         jac.reset(m, n);
         nlp.evaluate(x, phi, jac)?;
         if phi.len() != m {
-            return Err(OptimError::DimensionMismatch { what: "phi", expected: m, got: phi.len() });
+            return Err(OptimError::DimensionMismatch {
+                what: "phi",
+                expected: m,
+                got: phi.len(),
+            });
         }
         Ok::<(), OptimError>(())
     };
@@ -279,7 +298,14 @@ pub fn check_jacobian(nlp: &mut dyn Nlp, x: &[f64], tolerance: f64) -> Result<Ja
     let mut xp = x.to_vec();
     let mut phi_p = Vec::with_capacity(m);
     let mut phi_m = Vec::with_capacity(m);
-    let mut best = JacobianCheck { max_error: 0.0, row: 0, col: 0, analytic: 0.0, numeric: 0.0, passed: true };
+    let mut best = JacobianCheck {
+        max_error: 0.0,
+        row: 0,
+        col: 0,
+        analytic: 0.0,
+        numeric: 0.0,
+        passed: true,
+    };
     for j in 0..n {
         let xj = x[j];
         xp[j] = xj + EPS;
@@ -292,7 +318,14 @@ pub fn check_jacobian(nlp: &mut dyn Nlp, x: &[f64], tolerance: f64) -> Result<Ja
             let a = analytic[i * n + j];
             let e = (a - numeric).abs();
             if e > best.max_error || e.is_nan() {
-                best = JacobianCheck { max_error: e, row: i, col: j, analytic: a, numeric, passed: true };
+                best = JacobianCheck {
+                    max_error: e,
+                    row: i,
+                    col: j,
+                    analytic: a,
+                    numeric,
+                    passed: true,
+                };
             }
         }
     }

@@ -170,10 +170,12 @@ pub struct SolverOptions {
     /// Printing: 0 silent, 1 one line per outer iteration, 2 per inner step, more: details.
     pub verbose: i32,
     /// Step-size tolerance on `max |Δx|` (RAI `stopTolerance`). Sqp: converged when the
-    /// QP step is below `0.1 * stop_tolerance` and the constraints are within
+    /// QP step is below `0.01 * stop_tolerance` and the constraints are within
     /// `constraint_tolerance`.
     pub stop_tolerance: f64,
-    /// Tolerance on the decrease of the objective per step (RAI `stopFTolerance`).
+    /// Tolerance on the decrease of the objective per step (RAI `stopFTolerance`); Sqp
+    /// stops after more than `stop_tiny_steps` feasible steps each improving its merit
+    /// by less.
     pub stop_f_tolerance: f64,
     /// If `> 0`, the penalty methods also require `ineq + eq < stop_g_tolerance` to stop.
     pub stop_g_tolerance: f64,
@@ -191,14 +193,15 @@ pub struct SolverOptions {
     pub step_init: f64,
     /// Unused (RAI `stepMin`).
     pub step_min: f64,
-    /// Newton: largest `max |Δx|` per step. Sqp: five times this bounds `max |Δx|`.
+    /// Newton: largest `max |Δx|` per step. Sqp: the ℓ∞ trust radius starts at twice
+    /// this and never exceeds ten times it (`<= 0`: no trust region).
     pub step_max: f64,
     /// Factor on the step size after an accepted step.
     pub step_inc: f64,
     /// Factor on the step size after a rejected trial.
     pub step_dec: f64,
-    /// Levenberg-Marquardt damping added to the Hessian diagonal (Newton: fixed;
-    /// Sqp: `1e-3 * damping` is the initial damping relative to the Hessian scale).
+    /// Levenberg-Marquardt damping added to the Hessian diagonal of the Newton steps
+    /// (Sqp controls its steps by a trust region and ignores it).
     pub damping: f64,
     /// Sufficient-decrease (Armijo) constant of the line search.
     pub wolfe: f64,
@@ -271,12 +274,18 @@ impl SolverOptions {
     /// The defaults with `verbose = 0` (RAI's `NLP_Solver(problem)` constructor).
     #[must_use]
     pub fn quiet() -> Self {
-        Self { verbose: 0, ..Self::default() }
+        Self {
+            verbose: 0,
+            ..Self::default()
+        }
     }
 
     /// The defaults with another method.
     #[must_use]
     pub fn with_method(method: Method) -> Self {
-        Self { method, ..Self::default() }
+        Self {
+            method,
+            ..Self::default()
+        }
     }
 }

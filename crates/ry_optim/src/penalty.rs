@@ -73,7 +73,13 @@ impl Lagrangian {
 
     /// Gradient coefficients `c` (`∇L = Jᵀc`) and Gauss-Newton weights `w`
     /// (`∇²L ≈ Jᵀ diag(w) J + H_f`).
-    pub(crate) fn coefficients(&self, types: &[ObjectiveType], phi: &[f64], c: &mut Vec<f64>, w: &mut Vec<f64>) {
+    pub(crate) fn coefficients(
+        &self,
+        types: &[ObjectiveType],
+        phi: &[f64],
+        c: &mut Vec<f64>,
+        w: &mut Vec<f64>,
+    ) {
         c.clear();
         w.clear();
         for (i, (&t, &p)) in types.iter().zip(phi).enumerate() {
@@ -189,7 +195,13 @@ impl Newton {
         self.g.iter_mut().for_each(|v| *v = 0.0);
         self.pt.jac.add_transpose_times(&self.coeff, &mut self.g);
         self.pt.jac.transpose_into(&mut self.jt);
-        self.h.assign_gauss_newton(&self.pt.jac, &self.jt, &self.weight, self.pt.f_hess.as_ref(), &self.zeros);
+        self.h.assign_gauss_newton(
+            &self.pt.jac,
+            &self.jt,
+            &self.weight,
+            self.pt.f_hess.as_ref(),
+            &self.zeros,
+        );
     }
 
     /// One Newton step with line search (RAI's `OptNewton::step`).
@@ -266,14 +278,21 @@ impl Newton {
                 prob.clip(&mut self.y);
             }
             let finite = prob.evaluate(&self.y, &mut self.trial)?;
-            let fy = if finite { lag.value(&prob.types, &self.trial.phi) } else { f64::NAN };
+            let fy = if finite {
+                lag.value(&prob.types, &self.trial.phi)
+            } else {
+                f64::NAN
+            };
             let mut dir = 0.0;
             for i in 0..n {
                 dir += (self.y[i] - self.pt.x[i]) * self.g[i];
             }
             let wolfe = fy <= self.fx + opts.wolfe * dir;
             if opts.verbose > 2 {
-                println!("--newton-- alpha: {} evals: {} f(y): {fy}", self.alpha, prob.evals);
+                println!(
+                    "--newton-- alpha: {} evals: {} f(y): {fy}",
+                    self.alpha, prob.evals
+                );
             }
             if !fy.is_nan() && wolfe {
                 // The relative test (not RAI's) ends inner loops that crawl on a huge
@@ -285,7 +304,11 @@ impl Newton {
                 } else {
                     self.num_tiny_f = 0;
                 }
-                let moved = self.y.iter().zip(&self.pt.x).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+                let moved = self
+                    .y
+                    .iter()
+                    .zip(&self.pt.x)
+                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
                 if moved < 1e-2 * self.stop_tolerance {
                     self.num_tiny_x += 1;
                 } else {
@@ -343,7 +366,12 @@ pub(crate) fn solve(
         return Err(OptimError::NotUnconstrained { count: n_constraints });
     }
     let use_lb = method == Method::LogBarrier;
-    let mut lag = Lagrangian { mu: opts.mu_init, mu_lb: opts.mu_lb_init, lambda: vec![0.0; m], use_lb };
+    let mut lag = Lagrangian {
+        mu: opts.mu_init,
+        mu_lb: opts.mu_lb_init,
+        lambda: vec![0.0; m],
+        use_lb,
+    };
     if let Some(d) = dual0 {
         if d.len() == m {
             lag.lambda.copy_from_slice(d);
@@ -394,8 +422,17 @@ pub(crate) fn solve(
             continue;
         }
         let errs = newton.pt.errs;
-        let step = newton.pt.x.iter().zip(&x_before).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-        num_bad = if crit > NewtonStop::DeltaConverge { num_bad + 1 } else { 0 };
+        let step = newton
+            .pt
+            .x
+            .iter()
+            .zip(&x_before)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        num_bad = if crit > NewtonStop::DeltaConverge {
+            num_bad + 1
+        } else {
+            0
+        };
         if opts.verbose > 0 {
             println!(
                 "==nlp== it: {outer:4}  evals: {:4}  A(x): {:.6e}  f: {:.6e}  g: {:.6e}  h: {:.6e}  |x-x'|: {:.4e}  stop: {crit:?}",
@@ -408,7 +445,11 @@ pub(crate) fn solve(
             );
         }
         if single {
-            break if crit == NewtonStop::CritEvals { StopReason::MaxEvals } else { StopReason::Converged };
+            break if crit == NewtonStop::CritEvals {
+                StopReason::MaxEvals
+            } else {
+                StopReason::Converged
+            };
         }
         if outer >= 1 && step < opts.stop_tolerance {
             let g_ok = opts.stop_g_tolerance < 0.0 || errs[2] + errs[3] < opts.stop_g_tolerance;
@@ -450,7 +491,11 @@ pub(crate) fn solve(
         newton.stop_tolerance = refine * opts.stop_tolerance;
         newton.stop_f_tolerance = refine * opts.stop_f_tolerance;
     };
-    let dual = if method == Method::AugmentedLag { lag.lambda } else { vec![0.0; m] };
+    let dual = if method == Method::AugmentedLag {
+        lag.lambda
+    } else {
+        vec![0.0; m]
+    };
     Ok(MethodOutcome {
         point: newton.pt,
         dual,
@@ -461,7 +506,13 @@ pub(crate) fn solve(
 }
 
 /// RAI's `aulaUpdate`: multipliers (augmented Lagrangian only), then the penalty weights.
-fn update_multipliers(lag: &mut Lagrangian, prob: &Problem, phi: &[f64], opts: &SolverOptions, method: Method) {
+fn update_multipliers(
+    lag: &mut Lagrangian,
+    prob: &Problem,
+    phi: &[f64],
+    opts: &SolverOptions,
+    method: Method,
+) {
     if method == Method::AugmentedLag {
         for (i, (&t, &p)) in prob.types.iter().zip(phi).enumerate() {
             if let Some(l) = lag.lambda.get_mut(i) {
@@ -496,10 +547,19 @@ fn barrier_violation(types: &[ObjectiveType], phi: &[f64], use_lb: bool) -> Opti
 /// The error for a start point whose evaluation is not finite.
 pub(crate) fn non_finite_at_start(pt: &Point) -> OptimError {
     if let Some(i) = pt.phi.iter().position(|v| !v.is_finite()) {
-        return OptimError::NonFinite { what: "phi", index: i };
+        return OptimError::NonFinite {
+            what: "phi",
+            index: i,
+        };
     }
     if let Some(i) = pt.jac.first_non_finite() {
-        return OptimError::NonFinite { what: "Jacobian", index: i };
+        return OptimError::NonFinite {
+            what: "Jacobian",
+            index: i,
+        };
     }
-    OptimError::NonFinite { what: "f-Hessian", index: 0 }
+    OptimError::NonFinite {
+        what: "f-Hessian",
+        index: 0,
+    }
 }

@@ -145,7 +145,13 @@ impl Solver {
     /// A solver with the given options; tracing of `x` and of the error sums is on.
     #[must_use]
     pub fn new(options: SolverOptions) -> Self {
-        Self { options, trace_x: Vec::new(), trace_errs: Vec::new(), tracing_x: true, tracing_errs: true }
+        Self {
+            options,
+            trace_x: Vec::new(),
+            trace_errs: Vec::new(),
+            tracing_x: true,
+            tracing_errs: true,
+        }
     }
 
     /// The options.
@@ -225,10 +231,17 @@ impl Solver {
             None => prob.initialization()?,
         };
         if x0.len() != prob.n {
-            return Err(OptimError::DimensionMismatch { what: "start point", expected: prob.n, got: x0.len() });
+            return Err(OptimError::DimensionMismatch {
+                what: "start point",
+                expected: prob.n,
+                got: x0.len(),
+            });
         }
         if let Some(i) = x0.iter().position(|v| !v.is_finite()) {
-            return Err(OptimError::NonFinite { what: "start point", index: i });
+            return Err(OptimError::NonFinite {
+                what: "start point",
+                index: i,
+            });
         }
         let outcome = if prob.n == 0 {
             trivial(&mut prob, &x0)?
@@ -269,7 +282,13 @@ fn trivial(prob: &mut Problem, x0: &[f64]) -> Result<MethodOutcome, OptimError> 
     if !prob.evaluate(x0, &mut pt)? {
         return Err(penalty::non_finite_at_start(&pt));
     }
-    Ok(MethodOutcome { point: pt, dual: vec![0.0; prob.m], done: true, stop: StopReason::Trivial, iterations: 0 })
+    Ok(MethodOutcome {
+        point: pt,
+        dual: vec![0.0; prob.m],
+        done: true,
+        stop: StopReason::Trivial,
+        iterations: 0,
+    })
 }
 
 fn check_options(o: &SolverOptions) -> Result<(), OptimError> {

@@ -1,6 +1,6 @@
 //! [`Method::Sqp`](crate::Method::Sqp): sequential quadratic programming with a
 //! Gauss-Newton model and an elastic (ℓ1) QP, globalized by a trust region and an
-//! ℓ1-merit line search.
+//! ℓ1-merit line search with second-order correction.
 //!
 //! At an iterate `x` with features `φ`, Jacobian `J`, the step `d` solves
 //!
@@ -11,22 +11,32 @@
 //!         max(lo - x, -r) <= d <= min(hi - x, r)      (bounds, trust region)
 //! ```
 //!
-//! with `g = ∇(f + sos)` and `B = 2 J_sosᵀ J_sos + H_f + S`, where `S` (problems with at
-//! most [`DENSE_QP_MAX_VARS`] variables) is a structured secant estimate of the
-//! curvature Gauss-Newton misses (multipliers times constraint curvature, second
-//! derivatives of sos residuals; NL2SOL-style), so that weakly weighted costs next to
-//! curved constraints (IK) still converge superlinearly. If `B` is not positive
-//! definite it is convexified first by `σ Σ_active ∇c_iᵀ∇c_i` (which leaves the QP
-//! solution on the linearized constraints unchanged), then by a multiple of `I`.
+//! with `g = ∇(f + sos)` and `B = 2 J_sosᵀ J_sos + H_f + S`. `S` is a structured secant
+//! estimate (NL2SOL-style PSB updates) of the curvature Gauss-Newton misses, chiefly
+//! multipliers times constraint curvature; it is block diagonal over the groups of
+//! variables that constraint features couple (blocks of at most 40 variables), so it
+//! stays sparse on KOMO paths. Without it, weakly weighted costs next to curved
+//! constraints (IK, waypoints) converge only linearly. If `B` is not positive definite
+//! it is convexified by `σ Σ_active ∇c_iᵀ∇c_i` plus the matching linear term (the
+//! augmented-Lagrangian term `σ|c + ∇c d|²`, zero on the linearized constraints), and
+//! only if that fails by `δI` (then the secant estimate is restarted).
+//!
+//! Solving the QP: first an exact active-set shortcut (the previous QP's active
+//! inequalities and bounds as equalities; sparse Cholesky of `B` plus a dense Schur
+//! complement; accepted only if primal and dual feasible, or scaled back into the trust
+//! region); otherwise the QP engine ([`QpBackend`](crate::QpBackend): Clarabel, or the
+//! dense interior point for small QPs).
 //!
 //! The QP is always feasible, so inconsistent linearizations (unreachable targets, rank
 //! loss at singularities) need no special mode: the step then reduces the linearized
 //! violation as far as the trust region allows. `ν` is raised while that removes
 //! linearized violation a feasibility QP shows to be removable (Byrd-Nocedal-Waltz
-//! steering) and lowered towards the multipliers once `x` is feasible. `β` (relative
-//! damping) and `r` (starting at `2 · step_max`, at most `10 · step_max`) follow the
-//! ratio of actual to predicted merit reduction. The line search backtracks on
-//! `F + ν V` (`V` = ℓ1 violation) with the Armijo constant `wolfe`.
+//! steering) and follows the multipliers down once `x` is feasible. The trust radius
+//! `r` starts at `2 · step_max`, is at most `10 · step_max`, and follows the ratio of
+//! actual to predicted merit reduction. The line search backtracks on `F + ν V`
+//! (`V` = ℓ1 violation) with the Armijo constant `wolfe`; a rejected full step first
+//! gets a second-order correction (least-norm step removing `c(x + d)`), against the
+//! Maratos effect.
 //!
 //! Convergence: `max |d| <= 0.01 · stop_tolerance` with `eq` and `ineq` within
 //! `constraint_tolerance` (`1e-3` if that is not positive); the other stopping rules
@@ -35,7 +45,6 @@
 use crate::eval::{Point, Problem};
 use crate::linalg::{abs_max, dot, Csr, Skyline, SymUpper};
 use crate::nlp::ObjectiveType;
-use crate::options::DENSE_QP_MAX_VARS;
 use crate::penalty::non_finite_at_start;
 use crate::qp::{Qp, QpEngine, QpSolution, QpStatus};
 use crate::solver::{MethodOutcome, StopReason};
@@ -50,6 +59,8 @@ const BETA_REL_INIT: f64 = 1e-8;
 const BETA_REL_MAX: f64 = 1e8;
 const BETA_FLOOR: f64 = 1e-6;
 const CAP_MIN: f64 = 1e-8;
+/// Largest block of the secant estimate.
+const BLOCK_MAX: usize = 40;
 /// Most equality rows for which the equality-only step forms a dense Schur complement.
 const EQP_MAX_ROWS: usize = 200;
 
@@ -82,7 +93,7 @@ struct Sqp {
     cap_max: f64,
     tol_c: f64,
     dual: Vec<f64>,
-    secant: Option<Secant>,
+    secant: BlockSecant,
     /// Coordinate and "is a variable bound (not only the trust region)" of each box row.
     box_rows: Vec<(usize, i8, bool)>,
     /// Bounds active in the last QP: -1 lower, +1 upper, 0 none.
@@ -122,7 +133,11 @@ impl Sqp {
                 _ => {}
             }
         }
-        let tol_c = if opts.constraint_tolerance > 0.0 { opts.constraint_tolerance } else { 1e-3 };
+        let tol_c = if opts.constraint_tolerance > 0.0 {
+            opts.constraint_tolerance
+        } else {
+            1e-3
+        };
         Self {
             n: prob.n,
             backend: opts.qp_backend,
@@ -142,12 +157,19 @@ impl Sqp {
             zeros: vec![0.0; prob.n],
             nu: 1.0,
             beta_rel: BETA_REL_INIT,
-            cap: if opts.step_max > 0.0 { 2.0 * opts.step_max } else { f64::INFINITY },
-            cap_max: if opts.step_max > 0.0 { 10.0 * opts.step_max } else { f64::INFINITY },
+            cap: if opts.step_max > 0.0 {
+                2.0 * opts.step_max
+            } else {
+                f64::INFINITY
+            },
+            cap_max: if opts.step_max > 0.0 {
+                10.0 * opts.step_max
+            } else {
+                f64::INFINITY
+            },
             tol_c,
             dual: vec![0.0; prob.m],
-            secant: (prob.n <= DENSE_QP_MAX_VARS)
-                .then(|| Secant { n: prob.n, s: vec![0.0; prob.n * prob.n], pending: None }),
+            secant: BlockSecant::default(),
             box_rows: Vec::new(),
             bound_active: vec![0; prob.n],
             sigma_bounds: Vec::new(),
@@ -177,62 +199,46 @@ impl Sqp {
             .collect();
         pt.jac.add_transpose_times(&coeff, &mut self.grad);
         pt.jac.transpose_into(&mut self.jt);
-        self.hess.assign_gauss_newton(&pt.jac, &self.jt, &self.weight, pt.f_hess.as_ref(), &self.zeros);
 
-        self.grad_qp.clone_from(&self.grad);
-        let Some(sec) = self.secant.as_mut() else {
-            // Large problems: Gauss-Newton only, shifted if an f-Hessian is indefinite.
-            self.hess_qp.clone_from(&self.hess);
-            if pt.f_hess.is_some() {
-                let g = self.hess.gershgorin_min();
-                if g < 0.0 {
-                    for j in 0..n {
-                        let pos = self.hess_qp.diag_pos(j);
-                        self.hess_qp.val[pos] -= g;
-                    }
-                }
-            }
-            return;
-        };
-        if let Some((s, y_l)) = sec.pending.take() {
+        let constraint_rows: Vec<usize> = self.eq_rows.iter().chain(&self.in_rows).copied().collect();
+        self.secant.sync_blocks(&pt.jac, &constraint_rows, n);
+        if let Some((s, y_l)) = self.secant.pending.take() {
             // The curvature B_GN(x+) does not explain is what S must learn.
+            self.hess
+                .assign_gauss_newton(&pt.jac, &self.jt, &self.weight, pt.f_hess.as_ref(), &self.zeros);
             let mut bs = vec![0.0; n];
             self.hess.mul(&s, &mut bs);
             let y_sharp: Vec<f64> = y_l.iter().zip(&bs).map(|(a, b)| a - b).collect();
-            sec.update(&s, &y_sharp);
+            self.secant.update(&s, &y_sharp);
         }
-        let mut gn = vec![0.0; n * n];
-        self.hess.add_to_dense(&mut gn);
-        let mut model: Vec<f64> = gn.iter().zip(&sec.s).map(|(a, b)| a + b).collect();
         // Active bound per coordinate: from the last QP, or by proximity.
         let at_bound: Vec<Option<f64>> = (0..n)
             .map(|i| {
                 if !prob.bounded[i] {
                     None
-                } else if self.bound_active[i] < 0 || pt.x[i] <= prob.lo[i] + 1e-6 * (1.0 + prob.lo[i].abs()) {
+                } else if self.bound_active[i] < 0 || pt.x[i] <= prob.lo[i] + 1e-6 * (1.0 + prob.lo[i].abs())
+                {
                     Some(prob.lo[i])
-                } else if self.bound_active[i] > 0 || pt.x[i] >= prob.hi[i] - 1e-6 * (1.0 + prob.hi[i].abs()) {
+                } else if self.bound_active[i] > 0 || pt.x[i] >= prob.hi[i] - 1e-6 * (1.0 + prob.hi[i].abs())
+                {
                     Some(prob.hi[i])
                 } else {
                     None
                 }
             })
             .collect();
-        let (mut convex, mut shifted) = self.convexify(pt, &model, &at_bound);
-        if shifted {
+        let mut extra = self.secant.with_f_hessian(n, pt.f_hess.as_ref());
+        self.hess
+            .assign_gauss_newton(&pt.jac, &self.jt, &self.weight, extra.as_ref(), &self.zeros);
+        if self.convexify(pt, extra.as_ref(), &at_bound) && !self.secant.is_zero() {
             // The model is indefinite on the active constraints' null space. A secant
             // estimate that causes this is distrusted: restart it from zero.
-            if let Some(sec) = self.secant.as_mut() {
-                if sec.s.iter().any(|&v| v != 0.0) {
-                    sec.s.iter_mut().for_each(|v| *v = 0.0);
-                    model = gn;
-                    (convex, shifted) = self.convexify(pt, &model, &at_bound);
-                }
-            }
+            self.secant.reset();
+            extra = self.secant.with_f_hessian(n, pt.f_hess.as_ref());
+            self.hess
+                .assign_gauss_newton(&pt.jac, &self.jt, &self.weight, extra.as_ref(), &self.zeros);
+            self.convexify(pt, extra.as_ref(), &at_bound);
         }
-        let _ = shifted;
-        self.hess.assign_dense(n, &model);
-        self.hess_qp.assign_dense(n, &convex);
         // The linear part of σ|c + ∇c d|².
         self.grad_qp.clone_from(&self.grad);
         if self.sigma > 0.0 {
@@ -247,31 +253,33 @@ impl Sqp {
         }
     }
 
-    /// `model` made positive definite: first `+ σ Σ ∇c_iᵀ∇c_i` over the equalities and
-    /// the inequalities that are violated or have a positive multiplier (the QP then also
+    /// True if `a + 1e-12·scale·I` has a Cholesky factorization.
+    fn is_pd(sky: &mut Skyline, a: &SymUpper, scale: f64) -> bool {
+        sky.assign_sym_upper(a);
+        sky.add_diag(1e-12 * scale);
+        sky.factor()
+    }
+
+    /// Sets `hess_qp` to the model `hess` made positive definite: first
+    /// `+ σ Σ ∇c_iᵀ∇c_i` over the equalities and the inequalities that are violated or
+    /// have a positive multiplier, plus the bound-active coordinates (the QP then also
     /// gets `+ σ Σ c_i ∇c_i` in its linear term, so that it adds the augmented-Lagrangian
     /// term `σ |c + ∇c d|²`, zero on the linearized constraints), then `+ δ I`.
-    fn convexify(&mut self, pt: &Point, model: &[f64], at_bound: &[Option<f64>]) -> (Vec<f64>, bool) {
+    /// Returns true if the `δ` shift was needed.
+    fn convexify(&mut self, pt: &Point, extra: Option<&Csr>, at_bound: &[Option<f64>]) -> bool {
         self.sigma = 0.0;
         self.sigma_rows.clear();
         self.sigma_bounds.clear();
         let n = self.n;
-        let scale = (0..n).map(|i| model[i * n + i].abs()).fold(1e-12, f64::max);
-        let mut sky = Skyline::default();
-        let is_pd = |a: &[f64], sky: &mut Skyline| {
-            sky.dense(n);
-            for i in 0..n {
-                for j in 0..=i {
-                    *sky.at(i, j) = a[i * n + j];
-                }
-            }
-            sky.add_diag(1e-12 * scale);
-            sky.factor()
-        };
-        if is_pd(model, &mut sky) {
-            return (model.to_vec(), false);
+        let scale = (0..n)
+            .map(|j| self.hess.val[self.hess.diag_pos(j)].abs())
+            .fold(1e-12, f64::max);
+        let mut sky = std::mem::take(&mut self.sky);
+        if Self::is_pd(&mut sky, &self.hess, scale) {
+            self.hess_qp.clone_from(&self.hess);
+            self.sky = sky;
+            return false;
         }
-        let mut c = vec![0.0; n * n];
         let active: Vec<usize> = self
             .eq_rows
             .iter()
@@ -280,56 +288,67 @@ impl Sqp {
             }))
             .copied()
             .collect();
+        let mut c_diag = vec![0.0; n];
         for &r in &active {
             let (idx, val) = pt.jac.row(r);
             for (&i, &a) in idx.iter().zip(val) {
-                for (&j, &b) in idx.iter().zip(val) {
-                    c[i * n + j] += a * b;
-                }
+                c_diag[i] += a * a;
             }
         }
-        let c_scale = (0..n).map(|i| c[i * n + i]).fold(0.0, f64::max).max(1.0);
+        let c_scale = c_diag.iter().copied().fold(0.0, f64::max).max(1.0);
         // Coordinates at a bound are active constraints too: + c_scale (x_i + d_i − b_i)².
         let bound_terms: Vec<(usize, f64, f64)> = at_bound
             .iter()
             .enumerate()
             .filter_map(|(i, b)| b.map(|b| (i, pt.x[i] - b, c_scale)))
             .collect();
-        for &(i, _, w) in &bound_terms {
-            c[i * n + i] += w;
-        }
-        let mut a = model.to_vec();
+        self.hess_qp.clone_from(&self.hess);
         if !active.is_empty() || !bound_terms.is_empty() {
+            let mut w_c = vec![0.0; self.weight.len()];
+            for &r in &active {
+                w_c[r] = 1.0;
+            }
+            let mut diag_c = vec![0.0; n];
+            for &(i, _, w) in &bound_terms {
+                diag_c[i] = w;
+            }
+            let mut base = SymUpper::default();
+            let c_vals = base.assign_split(&pt.jac, &self.jt, &self.weight, &w_c, extra, &diag_c);
             let mut sigma = 1e-2 * scale / c_scale;
+            self.hess_qp.clone_from(&base);
             for _ in 0..8 {
-                for (ai, (&mi, &ci)) in a.iter_mut().zip(model.iter().zip(&c)) {
-                    *ai = mi + sigma * ci;
+                for ((v, b), c) in self.hess_qp.val.iter_mut().zip(&base.val).zip(&c_vals) {
+                    *v = b + sigma * c;
                 }
-                if is_pd(&a, &mut sky) {
-                    self.sigma = sigma;
+                self.sigma = sigma;
+                if Self::is_pd(&mut sky, &self.hess_qp, scale) {
                     self.sigma_rows = active;
                     self.sigma_bounds = bound_terms;
-                    return (a, false);
+                    self.sky = sky;
+                    return false;
                 }
                 sigma *= 10.0;
             }
-            self.sigma = sigma / 10.0;
             self.sigma_rows = active;
             self.sigma_bounds = bound_terms;
         }
         // Still indefinite on the constraints' null space: shift the diagonal.
+        let base: Vec<f64> = (0..n)
+            .map(|j| self.hess_qp.val[self.hess_qp.diag_pos(j)])
+            .collect();
         let mut delta = 1e-8 * scale;
-        let base = a.clone();
         for _ in 0..30 {
-            for i in 0..n {
-                a[i * n + i] = base[i * n + i] + delta;
+            for (j, b) in base.iter().enumerate() {
+                let pos = self.hess_qp.diag_pos(j);
+                self.hess_qp.val[pos] = b + delta;
             }
-            if is_pd(&a, &mut sky) {
+            if Self::is_pd(&mut sky, &self.hess_qp, scale) {
                 break;
             }
             delta *= 4.0;
         }
-        (a, true)
+        self.sky = sky;
+        true
     }
 
     /// `∇_x (f + sos + Σ λ_i φ_i)` at `pt` for the multipliers `dual`.
@@ -354,16 +373,14 @@ impl Sqp {
     /// Records the secant pair of the accepted step `from → to` (multipliers of the QP
     /// that produced it).
     fn record_step(&mut self, prob: &Problem, from: &Point, to: &Point) {
-        if self.secant.is_none() {
+        if self.secant.blocks.is_empty() {
             return;
         }
         let s: Vec<f64> = to.x.iter().zip(&from.x).map(|(a, b)| a - b).collect();
         let g1 = Self::lagrangian_gradient(prob, to, &self.dual);
         let g0 = Self::lagrangian_gradient(prob, from, &self.dual);
         let y: Vec<f64> = g1.iter().zip(&g0).map(|(a, b)| a - b).collect();
-        if let Some(sec) = self.secant.as_mut() {
-            sec.pending = Some((s, y));
-        }
+        self.secant.pending = Some((s, y));
     }
 
     /// Assembles the elastic QP at `pt` with penalty `nu` and damping `diag_add`; with
@@ -590,35 +607,29 @@ impl Sqp {
                 }
             }
         }
-        // Every other inequality must hold strictly.
-        let fixed: Vec<bool> = {
-            let mut f = vec![false; n];
-            for wk in work.iter().filter(|wk| wk.0 == 2) {
-                f[wk.1] = true;
-            }
-            f
-        };
+        // Every other bound and inequality must hold strictly.
+        let mut fixed = vec![false; n];
+        for wk in work.iter().filter(|wk| wk.0 == 2) {
+            fixed[wk.1] = true;
+        }
         for (i, &di) in d.iter().enumerate() {
-            if fixed[i] {
-                continue;
-            }
-            let (mut below, mut above) = (self.cap, self.cap);
-            if prob.bounded[i] {
-                below = below.min((pt.x[i] - prob.lo[i]).max(0.0));
-                above = above.min((prob.hi[i] - pt.x[i]).max(0.0));
-            }
-            if !(di > -below && di < above) {
+            if !fixed[i] && prob.bounded[i] && !(di > prob.lo[i] - pt.x[i] && di < prob.hi[i] - pt.x[i]) {
                 return None;
             }
-        }
-        if self.cap.is_finite() && abs_max(&d) > self.cap {
-            return None;
         }
         for &r in &self.in_rows {
             let g = pt.phi[r] + pt.jac.row_dot(r, &d);
             if self.dual[r] <= 0.0 && (g.is_nan() || g >= 0.0) {
                 return None;
             }
+        }
+        // Beyond the trust region the step is scaled back (as RAI's Newton steps are):
+        // no longer the QP's solution, but a descent direction of the merit for ν > |λ|,
+        // and feasible for the bounds since d = 0 is.
+        let dmax = abs_max(&d);
+        if dmax > self.cap {
+            let s = self.cap / dmax;
+            d.iter_mut().for_each(|v| *v *= s);
         }
         // The elastic QP has this solution iff |λ| <= ν; raise ν where needed.
         if lambda_max >= self.nu {
@@ -642,7 +653,13 @@ impl Sqp {
         let v_lin = self.linear_violation(pt, &d);
         let gd = dot(&self.grad, &d);
         let dbd = self.hess.quad(&d);
-        Some(Step { d, v_lin, gd, dbd, lambda_max })
+        Some(Step {
+            d,
+            v_lin,
+            gd,
+            dbd,
+            lambda_max,
+        })
     }
 
     /// Second-order correction for the trial point `trial = x + d`: the least-norm
@@ -655,7 +672,12 @@ impl Sqp {
             .eq_rows
             .iter()
             .copied()
-            .chain(self.in_rows.iter().copied().filter(|&r| trial.phi[r] > 0.0 || self.dual[r] > 0.0))
+            .chain(
+                self.in_rows
+                    .iter()
+                    .copied()
+                    .filter(|&r| trial.phi[r] > 0.0 || self.dual[r] > 0.0),
+            )
             .collect();
         let mw = rows.len();
         if mw == 0 || mw > EQP_MAX_ROWS {
@@ -708,7 +730,10 @@ impl Sqp {
         let scale = self.hess_qp.max_diag().max(BETA_FLOOR);
         let v = pt.violation();
         let shortcut = self.backend == QpBackend::Auto;
-        if let Some(step) = shortcut.then(|| self.try_equality_step(prob, pt, self.beta_rel * scale)).flatten() {
+        if let Some(step) = shortcut
+            .then(|| self.try_equality_step(prob, pt, self.beta_rel * scale))
+            .flatten()
+        {
             self.eqp_steps += 1;
             return Some(step);
         }
@@ -777,43 +802,152 @@ impl Sqp {
             }
             let gd = dot(&self.grad, &d);
             let dbd = self.hess.quad(&d);
-            return Some(Step { d, v_lin, gd, dbd, lambda_max });
+            return Some(Step {
+                d,
+                v_lin,
+                gd,
+                dbd,
+                lambda_max,
+            });
         }
     }
 }
 
-/// Structured secant estimate `S ≈ ∇²L − B_GN` (NL2SOL): PSB updates with
-/// Dennis-Welsch sizing, dense.
-struct Secant {
-    n: usize,
+/// One dense block of the secant estimate, over the variables `vars` (sorted).
+struct Block {
+    vars: Vec<usize>,
     s: Vec<f64>,
+}
+
+/// Structured secant estimate `S ≈ ∇²L − B_GN` of the curvature Gauss-Newton misses
+/// (NL2SOL-style: PSB updates with Dennis-Welsch sizing). `S` is block diagonal over the
+/// connected groups of variables that constraint features couple (a KOMO waypoint
+/// constraint couples the dofs of one slice), since multipliers times constraint
+/// curvature live there; blocks larger than [`BLOCK_MAX`] variables get none.
+#[derive(Default)]
+struct BlockSecant {
+    blocks: Vec<Block>,
     pending: Option<(Vec<f64>, Vec<f64>)>,
 }
 
-impl Secant {
-    fn update(&mut self, s: &[f64], y: &[f64]) {
-        let n = self.n;
-        let ss = dot(s, s);
-        if ss <= 1e-24 || !y.iter().all(|v| v.is_finite()) {
-            return;
-        }
-        let mut ms = vec![0.0; n];
-        for (i, m) in ms.iter_mut().enumerate() {
-            *m = (0..n).map(|j| self.s[i * n + j] * s[j]).sum();
-        }
-        let sms = dot(s, &ms);
-        if sms != 0.0 {
-            // Shrink S when the observed curvature along s is smaller than S predicts.
-            let tau = (dot(s, y).abs() / sms.abs()).min(1.0);
-            self.s.iter_mut().for_each(|v| *v *= tau);
-            ms.iter_mut().for_each(|v| *v *= tau);
-        }
-        let r: Vec<f64> = y.iter().zip(&ms).map(|(a, b)| a - b).collect();
-        let rs = dot(&r, s);
-        for i in 0..n {
-            for j in 0..n {
-                self.s[i * n + j] += (r[i] * s[j] + s[i] * r[j]) / ss - rs * s[i] * s[j] / (ss * ss);
+impl BlockSecant {
+    /// Recomputes the blocks from the constraint rows' sparsity; blocks whose variable
+    /// set is unchanged keep their estimate.
+    fn sync_blocks(&mut self, jac: &Csr, rows: &[usize], n: usize) {
+        let mut parent: Vec<usize> = (0..n).collect();
+        fn root(parent: &mut [usize], mut i: usize) -> usize {
+            while parent[i] != i {
+                parent[i] = parent[parent[i]];
+                i = parent[i];
             }
+            i
+        }
+        let mut used = vec![false; n];
+        for &r in rows {
+            let (idx, _) = jac.row(r);
+            if let Some(&first) = idx.first() {
+                used[first] = true;
+                for &c in &idx[1..] {
+                    used[c] = true;
+                    let (a, b) = (root(&mut parent, first), root(&mut parent, c));
+                    if a != b {
+                        parent[a.max(b)] = a.min(b);
+                    }
+                }
+            }
+        }
+        let mut groups: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (i, &u) in used.iter().enumerate() {
+            if u {
+                let r = root(&mut parent, i);
+                groups[r].push(i);
+            }
+        }
+        let mut old = std::mem::take(&mut self.blocks);
+        for vars in groups
+            .into_iter()
+            .filter(|g| !g.is_empty() && g.len() <= BLOCK_MAX)
+        {
+            let b = vars.len();
+            let s = match old.iter().position(|o| o.vars == vars) {
+                Some(k) => old.swap_remove(k).s,
+                None => vec![0.0; b * b],
+            };
+            self.blocks.push(Block { vars, s });
+        }
+    }
+
+    fn is_zero(&self) -> bool {
+        self.blocks.iter().all(|b| b.s.iter().all(|&v| v == 0.0))
+    }
+
+    fn reset(&mut self) {
+        for b in &mut self.blocks {
+            b.s.iter_mut().for_each(|v| *v = 0.0);
+        }
+    }
+
+    /// The upper triangle of `S + H_f` as one CSR row per column (the layout
+    /// [`SymUpper::assign_gauss_newton`] takes), or `None` if both are zero.
+    fn with_f_hessian(&self, n: usize, f_hess: Option<&Csr>) -> Option<Csr> {
+        let mut trip = Vec::new();
+        if let Some(h) = f_hess {
+            for j in 0..h.rows {
+                let (idx, val) = h.row(j);
+                trip.extend(idx.iter().zip(val).map(|(&i, &v)| (j, i, v)));
+            }
+        }
+        for blk in &self.blocks {
+            let b = blk.vars.len();
+            for (q, &j) in blk.vars.iter().enumerate() {
+                for (p, &i) in blk.vars.iter().enumerate().take(q + 1) {
+                    let v = blk.s[p * b + q];
+                    if v != 0.0 {
+                        trip.push((j, i, v));
+                    }
+                }
+            }
+        }
+        if trip.is_empty() {
+            return None;
+        }
+        let mut csr = Csr::default();
+        csr.assign_triplets("secant", n, n, &trip).ok()?;
+        Some(csr)
+    }
+
+    fn update(&mut self, s: &[f64], y: &[f64]) {
+        for blk in &mut self.blocks {
+            let sb: Vec<f64> = blk.vars.iter().map(|&i| s[i]).collect();
+            let yb: Vec<f64> = blk.vars.iter().map(|&i| y[i]).collect();
+            psb_update(&mut blk.s, &sb, &yb);
+        }
+    }
+}
+
+/// PSB update of the dense symmetric `m` (`n x n`) towards `m s = y`, after shrinking
+/// `m` when the observed curvature along `s` is smaller than it predicts.
+fn psb_update(m: &mut [f64], s: &[f64], y: &[f64]) {
+    let n = s.len();
+    let ss = dot(s, s);
+    if ss <= 1e-24 || !y.iter().all(|v| v.is_finite()) {
+        return;
+    }
+    let mut ms = vec![0.0; n];
+    for (i, v) in ms.iter_mut().enumerate() {
+        *v = dot(&m[i * n..(i + 1) * n], s);
+    }
+    let sms = dot(s, &ms);
+    if sms != 0.0 {
+        let tau = (dot(s, y).abs() / sms.abs()).min(1.0);
+        m.iter_mut().for_each(|v| *v *= tau);
+        ms.iter_mut().for_each(|v| *v *= tau);
+    }
+    let r: Vec<f64> = y.iter().zip(&ms).map(|(a, b)| a - b).collect();
+    let rs = dot(&r, s);
+    for i in 0..n {
+        for j in 0..n {
+            m[i * n + j] += (r[i] * s[j] + s[i] * r[j]) / ss - rs * s[i] * s[j] / (ss * ss);
         }
     }
 }
@@ -888,7 +1022,11 @@ pub(crate) fn solve(
             );
         }
         if dmax <= x_tol {
-            break if sqp.feasible(&pt) { StopReason::Converged } else { StopReason::LocallyInfeasible };
+            break if sqp.feasible(&pt) {
+                StopReason::Converged
+            } else {
+                StopReason::LocallyInfeasible
+            };
         }
         let slope = step.gd + sqp.nu * (step.v_lin - v);
         let pred = -(step.gd + 0.5 * step.dbd) + sqp.nu * (v - step.v_lin);
@@ -897,7 +1035,11 @@ pub(crate) fn solve(
             sqp.beta_rel = (sqp.beta_rel * 100.0).min(BETA_REL_MAX);
             failures += 1;
             if failures > 3 {
-                break if sqp.feasible(&pt) { StopReason::Converged } else { StopReason::QpFailed };
+                break if sqp.feasible(&pt) {
+                    StopReason::Converged
+                } else {
+                    StopReason::QpFailed
+                };
             }
             continue;
         }
@@ -918,7 +1060,11 @@ pub(crate) fn solve(
             }
             prob.clip(&mut y);
             let finite = prob.evaluate(&y, &mut trial)?;
-            merit_y = if finite { trial.cost() + sqp.nu * trial.violation() } else { f64::NAN };
+            merit_y = if finite {
+                trial.cost() + sqp.nu * trial.violation()
+            } else {
+                f64::NAN
+            };
             if merit_y <= merit + opts.wolfe * alpha * slope {
                 accepted = true;
                 break;
@@ -932,7 +1078,11 @@ pub(crate) fn solve(
                     }
                     prob.clip(&mut y);
                     let finite = prob.evaluate(&y, &mut trial)?;
-                    merit_y = if finite { trial.cost() + sqp.nu * trial.violation() } else { f64::NAN };
+                    merit_y = if finite {
+                        trial.cost() + sqp.nu * trial.violation()
+                    } else {
+                        f64::NAN
+                    };
                     if merit_y <= merit + opts.wolfe * slope {
                         sqp.soc_steps += 1;
                         accepted = true;
@@ -987,10 +1137,16 @@ pub(crate) fn solve(
         }
         std::mem::swap(&mut pt, &mut trial);
         let feasible = sqp.feasible(&pt);
-        if feasible && 100.0 * step.lambda_max < sqp.nu {
-            sqp.nu = (10.0 * step.lambda_max).max(NU_MIN);
+        // A penalty far above the multipliers only makes the merit reject good steps
+        // (Maratos); once feasible it follows the multipliers down.
+        if feasible && 4.0 * step.lambda_max < sqp.nu {
+            sqp.nu = (2.0 * step.lambda_max).max(NU_MIN);
         }
-        tiny_x = if moved < 1e-2 * opts.stop_tolerance { tiny_x + 1 } else { 0 };
+        tiny_x = if moved < 1e-2 * opts.stop_tolerance {
+            tiny_x + 1
+        } else {
+            0
+        };
         // Without feasibility, only a merit decrease at rounding level counts as tiny.
         let tiny_decrease = (feasible && opts.stop_f_tolerance > 0.0 && decrease < opts.stop_f_tolerance)
             || decrease <= 1e-12 * merit.abs();
@@ -1009,6 +1165,15 @@ pub(crate) fn solve(
             sqp.soc_steps, sqp.eqp_steps, sqp.engine.dense_failures, sqp.engine.secs
         );
     }
-    let done = !matches!(stop, StopReason::MaxEvals | StopReason::MaxIterations | StopReason::QpFailed);
-    Ok(MethodOutcome { point: pt, dual: sqp.dual, done, stop, iterations })
+    let done = !matches!(
+        stop,
+        StopReason::MaxEvals | StopReason::MaxIterations | StopReason::QpFailed
+    );
+    Ok(MethodOutcome {
+        point: pt,
+        dual: sqp.dual,
+        done,
+        stop,
+        iterations,
+    })
 }

@@ -7,7 +7,11 @@ use common::*;
 use ry_optim::{Method, Nlp, QpBackend, Solver, SolverOptions, SolverReturn, StopReason};
 
 fn opts(method: Method) -> SolverOptions {
-    SolverOptions { verbose: 0, method, ..SolverOptions::default() }
+    SolverOptions {
+        verbose: 0,
+        method,
+        ..SolverOptions::default()
+    }
 }
 
 #[expect(clippy::expect_used, reason = "test helper: a solver error fails the test")]
@@ -26,8 +30,17 @@ fn ik_reachable_target() {
     let target = Arm::target(&OFFSET);
     for qp in [QpBackend::Auto, QpBackend::Dense, QpBackend::Clarabel] {
         let mut ik = ArmIk::new(target);
-        let r = solve(&mut ik, SolverOptions { qp_backend: qp, ..opts(Method::Sqp) });
-        assert!(r.feasible && r.done && r.stop_reason == StopReason::Converged, "{qp:?} {r}");
+        let r = solve(
+            &mut ik,
+            SolverOptions {
+                qp_backend: qp,
+                ..opts(Method::Sqp)
+            },
+        );
+        assert!(
+            r.feasible && r.done && r.stop_reason == StopReason::Converged,
+            "{qp:?} {r}"
+        );
         assert!(r.eq <= 1e-3, "{r}");
         assert!(dist(Arm::fk(&r.x).0, target) < 1e-5, "{:?}", Arm::fk(&r.x).0);
         assert!(r.evals <= 10, "{qp:?} {r}");
@@ -53,25 +66,53 @@ fn ik_reachable_target() {
 #[test]
 fn ik_backends_agree() {
     let target = Arm::target(&OFFSET);
-    let a = solve(&mut ArmIk::new(target), SolverOptions { qp_backend: QpBackend::Dense, ..opts(Method::Sqp) });
-    let b = solve(&mut ArmIk::new(target), SolverOptions { qp_backend: QpBackend::Clarabel, ..opts(Method::Sqp) });
+    let a = solve(
+        &mut ArmIk::new(target),
+        SolverOptions {
+            qp_backend: QpBackend::Dense,
+            ..opts(Method::Sqp)
+        },
+    );
+    let b = solve(
+        &mut ArmIk::new(target),
+        SolverOptions {
+            qp_backend: QpBackend::Clarabel,
+            ..opts(Method::Sqp)
+        },
+    );
     // Same optimum (x agrees to the stopping precision; the cost is nearly flat along
     // the chain's redundant z-rotations).
     for (x, y) in a.x.iter().zip(&b.x) {
         assert!((x - y).abs() < 5e-4, "{:?} vs {:?}", a.x, b.x);
     }
-    assert!((a.sos - b.sos).abs() < 1e-8 && a.eq <= 1e-5 && b.eq <= 1e-5, "{a}\n{b}");
+    assert!(
+        (a.sos - b.sos).abs() < 1e-8 && a.eq <= 1e-5 && b.eq <= 1e-5,
+        "{a}\n{b}"
+    );
 }
 
 #[test]
 fn ik_with_active_inequality() {
     // q[1] <= -0.3 is violated by the unconstrained IK solution (q[1] ≈ -0.197).
     for qp in [QpBackend::Dense, QpBackend::Clarabel] {
-        let mut ik = ArmIk { q1_max: Some(-0.3), ..ArmIk::new(Arm::target(&OFFSET)) };
-        let r = solve(&mut ik, SolverOptions { qp_backend: qp, ..opts(Method::Sqp) });
+        let mut ik = ArmIk {
+            q1_max: Some(-0.3),
+            ..ArmIk::new(Arm::target(&OFFSET))
+        };
+        let r = solve(
+            &mut ik,
+            SolverOptions {
+                qp_backend: qp,
+                ..opts(Method::Sqp)
+            },
+        );
         assert!(r.feasible && r.ineq <= 1e-6 && r.eq <= 1e-3, "{r}");
         assert!((r.x[1] + 0.3).abs() < 1e-6, "{:?}", r.x);
-        assert!(r.dual[18] > 0.0, "active inequality has a positive multiplier: {:?}", r.dual);
+        assert!(
+            r.dual[18] > 0.0,
+            "active inequality has a positive multiplier: {:?}",
+            r.dual
+        );
     }
 }
 
@@ -90,14 +131,21 @@ fn ik_unreachable_target_is_infeasible_and_terminates() {
     let r = solve(&mut ArmIk::new(target), opts(Method::Sqp));
     assert!(r.done && r.evals < 200, "{r}");
     // Fully stretched towards the target: the chain reaches out ~2.1 m from its base.
-    assert!(dist(Arm::fk(&r.x).0, [0.0, 0.0, 0.2]) > 1.9, "{:?}", Arm::fk(&r.x).0);
+    assert!(
+        dist(Arm::fk(&r.x).0, [0.0, 0.0, 0.2]) > 1.9,
+        "{:?}",
+        Arm::fk(&r.x).0
+    );
 }
 
 #[test]
 fn ik_target_inside_obstacle_is_infeasible() {
     // The collision-like equality (penetration = 0) contradicts reaching the target.
     let t = Arm::target(&OFFSET);
-    let mut ik = ArmIk { obstacle: [t[0] + 0.05, t[1], t[2]], ..ArmIk::new(t) };
+    let mut ik = ArmIk {
+        obstacle: [t[0] + 0.05, t[1], t[2]],
+        ..ArmIk::new(t)
+    };
     let r = solve(&mut ik, opts(Method::Sqp));
     assert!(!r.feasible && r.done, "{r}");
     assert!(r.evals < 100, "{r}");
@@ -126,7 +174,9 @@ fn warm_start_converges_immediately() {
     let mut ik = ArmIk::new(Arm::target(&OFFSET));
     let mut s = Solver::new(opts(Method::Sqp));
     let first = s.solve(&mut ik, None).unwrap();
-    let again = s.solve_with_dual(&mut ik, Some(&first.x), Some(&first.dual)).unwrap();
+    let again = s
+        .solve_with_dual(&mut ik, Some(&first.x), Some(&first.dual))
+        .unwrap();
     assert!(again.feasible && again.evals <= 2, "{again}");
     // The first solve stops once its step is below 0.01 · stop_tolerance; the cost is
     // nearly flat along the chain's redundant z-rotations.

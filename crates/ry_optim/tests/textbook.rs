@@ -9,7 +9,11 @@ use ry_optim::{
 };
 
 fn opts(method: Method) -> SolverOptions {
-    SolverOptions { verbose: 0, method, ..SolverOptions::default() }
+    SolverOptions {
+        verbose: 0,
+        method,
+        ..SolverOptions::default()
+    }
 }
 
 #[expect(clippy::expect_used, reason = "test helper: a solver error fails the test")]
@@ -27,7 +31,13 @@ const ALL_QP: [QpBackend; 2] = [QpBackend::Dense, QpBackend::Clarabel];
 #[test]
 fn textbook_sqp_exact() {
     for qp in ALL_QP {
-        let r = solve(&mut textbook(), SolverOptions { qp_backend: qp, ..opts(Method::Sqp) });
+        let r = solve(
+            &mut textbook(),
+            SolverOptions {
+                qp_backend: qp,
+                ..opts(Method::Sqp)
+            },
+        );
         assert!(r.feasible && r.done, "{r} {qp:?}");
         assert!(r.eq <= 1e-3 && r.ineq <= 1e-3, "{r}");
         assert!(close(&r.x, &[0.6, 0.4], 1e-3), "{:?}", r.x);
@@ -45,9 +55,16 @@ fn textbook_augmented_lagrangian_reproduces_rai() {
     // sos 0.519167, dual [0, 0, 1.014641, −0.20278].
     assert!(close(&r.x, &[0.600326, 0.400476], 2e-4), "{:?} {r}", r.x);
     assert_eq!(r.evals, 9, "{r}");
-    assert!((r.eq - 1.5e-4).abs() < 5e-5 && (r.ineq - 8.0e-4).abs() < 5e-5, "{r}");
+    assert!(
+        (r.eq - 1.5e-4).abs() < 5e-5 && (r.ineq - 8.0e-4).abs() < 5e-5,
+        "{r}"
+    );
     assert!((r.sos - 0.519167).abs() < 1e-4, "{r}");
-    assert!(close(&r.dual, &[0.0, 0.0, 1.014641, -0.20278], 1e-3), "{:?}", r.dual);
+    assert!(
+        close(&r.dual, &[0.0, 0.0, 1.014641, -0.20278], 1e-3),
+        "{:?}",
+        r.dual
+    );
     assert!(r.feasible && r.eq <= 1e-3 && r.ineq <= 1e-3);
     assert!(close(&r.x, &[0.6, 0.4], 1e-3));
 }
@@ -66,13 +83,29 @@ fn textbook_penalty_variants() {
     // RAI's own stopping rules reproduce RAI's iterates.
     let sp_rai = solve(
         &mut textbook(),
-        SolverOptions { constraint_tolerance: -1.0, ..opts(Method::SquaredPenalty) },
+        SolverOptions {
+            constraint_tolerance: -1.0,
+            ..opts(Method::SquaredPenalty)
+        },
     );
-    assert!(close(&sp_rai.x, &[0.601607, 0.40241], 3e-4), "{:?} {sp_rai}", sp_rai.x);
+    assert!(
+        close(&sp_rai.x, &[0.601607, 0.40241], 3e-4),
+        "{:?} {sp_rai}",
+        sp_rai.x
+    );
     assert_eq!(sp_rai.evals, 10);
-    let lb_rai =
-        solve(&mut textbook(), SolverOptions { constraint_tolerance: -1.0, ..opts(Method::LogBarrier) });
-    assert!(close(&lb_rai.x, &[0.595146, 0.403947], 3e-4), "{:?} {lb_rai}", lb_rai.x);
+    let lb_rai = solve(
+        &mut textbook(),
+        SolverOptions {
+            constraint_tolerance: -1.0,
+            ..opts(Method::LogBarrier)
+        },
+    );
+    assert!(
+        close(&lb_rai.x, &[0.595146, 0.403947], 3e-4),
+        "{:?} {lb_rai}",
+        lb_rai.x
+    );
     assert_eq!(lb_rai.evals, 18);
 }
 
@@ -103,7 +136,13 @@ fn equality_only() {
 fn hs071() {
     let x_star = [1.0, 4.74299963, 3.82114998, 1.37940829];
     for qp in ALL_QP {
-        let r = solve(&mut common::hs071(), SolverOptions { qp_backend: qp, ..opts(Method::Sqp) });
+        let r = solve(
+            &mut common::hs071(),
+            SolverOptions {
+                qp_backend: qp,
+                ..opts(Method::Sqp)
+            },
+        );
         assert!(r.feasible && r.eq <= 1e-3 && r.ineq <= 1e-3, "{r}");
         assert!(close(&r.x, &x_star, 5e-3), "{:?} {r}", r.x);
         assert!((r.f - 17.0140173).abs() < 1e-2, "{r}");
@@ -163,7 +202,10 @@ fn deterministic() {
         for mk in [textbook as fn() -> Boxed, common::hs071, nonsmooth_collision] {
             let a = solve(&mut mk(), opts(m));
             let b = solve(&mut mk(), opts(m));
-            assert_eq!(a.x.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), b.x.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+            assert_eq!(
+                a.x.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                b.x.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+            );
             assert_eq!(a.evals, b.evals);
             assert_eq!(a.dual, b.dual);
         }
@@ -177,7 +219,10 @@ fn newton_rejects_constraints() {
     assert!(matches!(e, OptimError::NotUnconstrained { count: 2 }), "{e}");
     assert!(e.to_string().contains("this must be an unconstrained problem!"));
     let mut s = Solver::new(opts(Method::Ipopt));
-    assert!(matches!(s.solve(textbook().as_mut(), None), Err(OptimError::MethodNotAvailable { .. })));
+    assert!(matches!(
+        s.solve(textbook().as_mut(), None),
+        Err(OptimError::MethodNotAvailable { .. })
+    ));
 }
 
 #[test]
@@ -212,7 +257,10 @@ fn traces_and_summaries() {
     // At (0, 0): sos 2, ineq max(0, −1) = 0, eq |−0.2|.
     assert_eq!(s.trace_errs()[0], [0.0, 2.0, 0.0, 0.2]);
     use ObjectiveType as T;
-    let e = summarize_errors(&[T::F, T::Sos, T::Ineq, T::Eq, T::IneqB, T::None, T::Ineq], &[2.0, 3.0, 0.5, -0.25, 1.0, 7.0, -4.0]);
+    let e = summarize_errors(
+        &[T::F, T::Sos, T::Ineq, T::Eq, T::IneqB, T::None, T::Ineq],
+        &[2.0, 3.0, 0.5, -0.25, 1.0, 7.0, -4.0],
+    );
     assert_eq!(e, [2.0, 9.0, 1.5, 0.25]);
     s.clear_tracing();
     assert!(s.trace_x().is_empty());
@@ -222,7 +270,10 @@ fn traces_and_summaries() {
 fn jacobians_check() {
     let c = check_jacobian(common::hs071().as_mut(), &[1.5, 4.0, 3.5, 1.2], 1e-5).unwrap();
     assert!(c.passed, "{c:?}");
-    let mut arm = ArmIk { obstacle: [0.1, 0.0, 0.5], ..ArmIk::new([0.3, 0.2, 0.8]) };
+    let mut arm = ArmIk {
+        obstacle: [0.1, 0.0, 0.5],
+        ..ArmIk::new([0.3, 0.2, 0.8])
+    };
     let c = check_jacobian(&mut arm, &Arm::home(), 1e-5).unwrap();
     assert!(c.passed, "{c:?}");
     let mut path = ArmPath::new(8);
@@ -268,7 +319,9 @@ fn nan_evaluations_are_rejected_not_fatal() {
         assert!((r.x[0] - 1.0).abs() < 1e-2, "{m:?} {:?}", r.x);
     }
     let mut p = mk();
-    let e = Solver::new(opts(Method::Sqp)).solve(&mut p, Some(&[-1.0])).unwrap_err();
+    let e = Solver::new(opts(Method::Sqp))
+        .solve(&mut p, Some(&[-1.0]))
+        .unwrap_err();
     assert!(matches!(e, OptimError::NonFinite { what: "phi", .. }));
 }
 
@@ -284,9 +337,27 @@ fn malformed_problems_are_errors() {
         hess: None,
     };
     let e = Solver::new(opts(Method::Sqp)).solve(&mut p, None).unwrap_err();
-    assert!(matches!(e, OptimError::DimensionMismatch { what: "phi", expected: 3, got: 2 }), "{e}");
-    let e = Solver::new(opts(Method::Sqp)).solve(textbook().as_mut(), Some(&[1.0])).unwrap_err();
-    assert!(matches!(e, OptimError::DimensionMismatch { what: "start point", .. }));
+    assert!(
+        matches!(
+            e,
+            OptimError::DimensionMismatch {
+                what: "phi",
+                expected: 3,
+                got: 2
+            }
+        ),
+        "{e}"
+    );
+    let e = Solver::new(opts(Method::Sqp))
+        .solve(textbook().as_mut(), Some(&[1.0]))
+        .unwrap_err();
+    assert!(matches!(
+        e,
+        OptimError::DimensionMismatch {
+            what: "start point",
+            ..
+        }
+    ));
 }
 
 #[test]
@@ -301,11 +372,82 @@ fn solver_and_problem_are_send() {
             std::thread::spawn(move || {
                 let off = [0.3, 0.2 * k as f64, -0.2, 0.3, 0.1, -0.2, 0.0];
                 let mut ik = ArmIk::new(Arm::target(&off));
-                Solver::new(opts(Method::Sqp)).solve(&mut ik, None).map(|r| r.feasible)
+                Solver::new(opts(Method::Sqp))
+                    .solve(&mut ik, None)
+                    .map(|r| r.feasible)
             })
         })
         .collect();
     for h in handles {
         assert!(h.join().unwrap().unwrap());
     }
+}
+
+#[test]
+fn finite_difference_jacobians() {
+    // A problem whose analytic Jacobian is wrong (zero) still solves with
+    // finite_difference > 0.
+    let mk = || Closure {
+        n: 2,
+        lo: vec![-2.0; 2],
+        hi: vec![2.0; 2],
+        types: vec![
+            ObjectiveType::Sos,
+            ObjectiveType::Sos,
+            ObjectiveType::Ineq,
+            ObjectiveType::Eq,
+        ],
+        x0: vec![0.0, 0.0],
+        eval: |x: &[f64]| {
+            (
+                vec![x[0] - 1.0, x[1] - 1.0, x[0] + x[1] - 1.0, x[0] - x[1] - 0.2],
+                vec![0.0; 8],
+            )
+        },
+        hess: None,
+    };
+    for m in [Method::Sqp, Method::AugmentedLag] {
+        let mut p = mk();
+        let r = Solver::new(SolverOptions {
+            finite_difference: 1e-7,
+            ..opts(m)
+        })
+        .solve(&mut p, None)
+        .unwrap();
+        assert!(close(&r.x, &[0.6, 0.4], 2e-3), "{m:?} {:?}", r.x);
+    }
+}
+
+#[test]
+fn log_barrier_needs_strictly_feasible_start() {
+    let e = Solver::new(opts(Method::LogBarrier))
+        .solve(textbook().as_mut(), Some(&[1.0, 1.0]))
+        .unwrap_err();
+    assert!(matches!(e, OptimError::InfeasibleStart { index: 2, .. }), "{e}");
+}
+
+#[test]
+fn verbose_output_and_zero_dimension() {
+    for m in [Method::Sqp, Method::AugmentedLag] {
+        let r = solve(
+            &mut textbook(),
+            SolverOptions {
+                verbose: 3,
+                ..opts(m)
+            },
+        );
+        assert!(r.feasible);
+    }
+    let mut empty = Closure {
+        n: 0,
+        lo: vec![],
+        hi: vec![],
+        types: vec![ObjectiveType::F],
+        x0: vec![],
+        eval: |_: &[f64]| (vec![3.0], vec![]),
+        hess: None,
+    };
+    let r = Solver::new(opts(Method::Sqp)).solve(&mut empty, None).unwrap();
+    assert_eq!((r.f, r.evals, r.stop_reason), (3.0, 1, StopReason::Trivial));
+    assert!(r.to_string().ends_with("f: 3, x-dim: [0] }"), "{r}");
 }

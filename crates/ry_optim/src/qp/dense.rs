@@ -79,7 +79,11 @@ impl DenseIpm {
                 *z = -self.c * q;
             }
             self.kkt.solve(&mut sol.z);
-            return if sol.z.iter().all(|v| v.is_finite()) { QpStatus::Solved } else { QpStatus::Failed };
+            return if sol.z.iter().all(|v| v.is_finite()) {
+                QpStatus::Solved
+            } else {
+                QpStatus::Failed
+            };
         }
 
         // Start (as CVXOPT): the solution of the KKT system with unit weights,
@@ -158,8 +162,11 @@ impl DenseIpm {
                 self.rc[i] = self.s[i] * sol.lambda[i] + ds[i] * dl[i] - sigma * mu;
             }
             (self.dz_aff, self.ds_aff, self.dl_aff) = (dz, ds, dl);
-            let (mut dz, mut ds, mut dl) =
-                (std::mem::take(&mut self.dz), std::mem::take(&mut self.ds), std::mem::take(&mut self.dl));
+            let (mut dz, mut ds, mut dl) = (
+                std::mem::take(&mut self.dz),
+                std::mem::take(&mut self.ds),
+                std::mem::take(&mut self.dl),
+            );
             self.direction(qp, sol, &mut dz, &mut ds, &mut dl);
             let a_max = max_step(&self.s, &ds).min(max_step(&sol.lambda, &dl));
             let alpha = (0.99 * a_max).min(1.0);

@@ -64,7 +64,10 @@ pub(crate) struct QpEngine {
 
 impl QpEngine {
     pub(crate) fn new(backend: QpBackend) -> Self {
-        Self { backend, ..Self::default() }
+        Self {
+            backend,
+            ..Self::default()
+        }
     }
 
     /// Solves `qp` into `sol`; on a failure of the dense engine, Clarabel retries.

@@ -35,7 +35,12 @@ impl<E: Eval> Nlp for Closure<E> {
     fn feature_types(&self) -> Vec<ObjectiveType> {
         self.types.clone()
     }
-    fn evaluate(&mut self, x: &[f64], phi: &mut Vec<f64>, jac: &mut SparseJacobian) -> Result<(), OptimError> {
+    fn evaluate(
+        &mut self,
+        x: &[f64],
+        phi: &mut Vec<f64>,
+        jac: &mut SparseJacobian,
+    ) -> Result<(), OptimError> {
         let (p, j) = (self.eval)(x);
         phi.extend_from_slice(&p);
         jac.push_dense_block(0, 0, self.n, &j);
@@ -92,7 +97,12 @@ pub(crate) fn equality_only() -> Boxed {
         hi: vec![-1.0; 2],
         types: vec![Sos, Sos, Eq],
         x0: vec![3.0, -2.0],
-        eval: |x: &[f64]| (vec![x[0], x[1], x[0] + 2.0 * x[1] - 1.0], vec![1.0, 0.0, 0.0, 1.0, 1.0, 2.0]),
+        eval: |x: &[f64]| {
+            (
+                vec![x[0], x[1], x[0] + 2.0 * x[1] - 1.0],
+                vec![1.0, 0.0, 0.0, 1.0, 1.0, 2.0],
+            )
+        },
         hess: None,
     })
 }
@@ -132,7 +142,12 @@ pub(crate) fn hs071() -> Boxed {
             let f = x1 * x4 * (x1 + x2 + x3) + x3;
             let g = 25.0 - x1 * x2 * x3 * x4;
             let h = x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 - 40.0;
-            let jf = [x4 * (2.0 * x1 + x2 + x3), x1 * x4, x1 * x4 + 1.0, x1 * (x1 + x2 + x3)];
+            let jf = [
+                x4 * (2.0 * x1 + x2 + x3),
+                x1 * x4,
+                x1 * x4 + 1.0,
+                x1 * (x1 + x2 + x3),
+            ];
             let jg = [-x2 * x3 * x4, -x1 * x3 * x4, -x1 * x2 * x4, -x1 * x2 * x3];
             let jh = [2.0 * x1, 2.0 * x2, 2.0 * x3, 2.0 * x4];
             (vec![f, g, h], [jf, jg, jh].concat())
@@ -149,7 +164,12 @@ pub(crate) fn rosenbrock() -> Boxed {
         hi: vec![],
         types: vec![Sos, Sos],
         x0: vec![-1.2, 1.0],
-        eval: |x: &[f64]| (vec![10.0 * (x[1] - x[0] * x[0]), 1.0 - x[0]], vec![-20.0 * x[0], 10.0, -1.0, 0.0]),
+        eval: |x: &[f64]| {
+            (
+                vec![10.0 * (x[1] - x[0] * x[0]), 1.0 - x[0]],
+                vec![-20.0 * x[0], 10.0, -1.0, 0.0],
+            )
+        },
         hess: None,
     })
 }
@@ -182,7 +202,10 @@ pub(crate) fn nonsmooth_collision() -> Boxed {
             let r = (dx * dx + dy * dy).sqrt().max(1e-12);
             let pen = (1.5 - r).max(0.0);
             let j = if pen > 0.0 { [-dx / r, -dy / r] } else { [0.0, 0.0] };
-            (vec![x[0] - 2.0, x[1] - 2.0, pen], vec![1.0, 0.0, 0.0, 1.0, j[0], j[1]])
+            (
+                vec![x[0] - 2.0, x[1] - 2.0, pen],
+                vec![1.0, 0.0, 0.0, 1.0, j[0], j[1]],
+            )
         },
         hess: None,
     })
@@ -239,7 +262,11 @@ impl Arm {
         for i in 0..Self::N {
             let (a, o) = (axes[i], origins[i]);
             let d = [pos[0] - o[0], pos[1] - o[1], pos[2] - o[2]];
-            let c = [a[1] * d[2] - a[2] * d[1], a[2] * d[0] - a[0] * d[2], a[0] * d[1] - a[1] * d[0]];
+            let c = [
+                a[1] * d[2] - a[2] * d[1],
+                a[2] * d[0] - a[0] * d[2],
+                a[0] * d[1] - a[1] * d[0],
+            ];
             for r in 0..3 {
                 jac[r * 7 + i] = c[r];
             }
@@ -271,7 +298,12 @@ pub(crate) struct ArmIk {
 
 impl ArmIk {
     pub(crate) fn new(target: [f64; 3]) -> Self {
-        Self { target, obstacle: [2.0; 3], q0: Arm::home(), q1_max: None }
+        Self {
+            target,
+            obstacle: [2.0; 3],
+            q0: Arm::home(),
+            q1_max: None,
+        }
     }
 }
 
@@ -294,7 +326,12 @@ impl Nlp for ArmIk {
         }
         t
     }
-    fn evaluate(&mut self, q: &[f64], phi: &mut Vec<f64>, jac: &mut SparseJacobian) -> Result<(), OptimError> {
+    fn evaluate(
+        &mut self,
+        q: &[f64],
+        phi: &mut Vec<f64>,
+        jac: &mut SparseJacobian,
+    ) -> Result<(), OptimError> {
         let home = Arm::home();
         for i in 0..7 {
             phi.push(0.1 * (q[i] - self.q0[i]));
@@ -311,7 +348,11 @@ impl Nlp for ArmIk {
                 jac.push(14 + r, c, 10.0 * j[r * 7 + c]);
             }
         }
-        let d = [p[0] - self.obstacle[0], p[1] - self.obstacle[1], p[2] - self.obstacle[2]];
+        let d = [
+            p[0] - self.obstacle[0],
+            p[1] - self.obstacle[1],
+            p[2] - self.obstacle[2],
+        ];
         let dist = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt().max(1e-12);
         let pen = (0.15 - dist).max(0.0);
         phi.push(pen);
@@ -375,7 +416,12 @@ impl Nlp for ArmPath {
         ty.extend(vec![Eq; self.waypoints.len() * 3 + 7]);
         ty
     }
-    fn evaluate(&mut self, x: &[f64], phi: &mut Vec<f64>, jac: &mut SparseJacobian) -> Result<(), OptimError> {
+    fn evaluate(
+        &mut self,
+        x: &[f64],
+        phi: &mut Vec<f64>,
+        jac: &mut SparseJacobian,
+    ) -> Result<(), OptimError> {
         let (t, n) = (self.t, 7);
         let home = Arm::home();
         let q = |s: isize| -> &[f64] {
