@@ -737,41 +737,55 @@ impl Config {
         let mut jp = jp;
         let mut jw = jw;
         let mut twists = Vec::new();
+        let mut add = |c: usize, v: Vector3<f64>, w: Vector3<f64>, origin: &Vector3<f64>| {
+            if let Some(jp) = jp.as_deref_mut() {
+                if c < jp.ncols() {
+                    let dp = v + w.cross(&(p - origin));
+                    let mut col = jp.column_mut(c);
+                    col[0] += dp.x;
+                    col[1] += dp.y;
+                    col[2] += dp.z;
+                }
+            }
+            if let Some(jw) = jw.as_deref_mut() {
+                if c < jw.ncols() {
+                    let mut col = jw.column_mut(c);
+                    col[0] += w.x;
+                    col[1] += w.y;
+                    col[2] += w.z;
+                }
+            }
+        };
         for (i, col) in self.chain(id.0) {
             let f = &self.frames[i];
             let (Some(j), Some(parent)) = (&f.joint, f.parent) else { continue };
-            let parent_rot = self.state.world[parent.0].rotation;
+            let parent_rot = &self.state.world[parent.0].rotation;
             let origin = self.state.world[i].translation.vector;
-            let mut jj_scale = 1.0;
-            let joint_for_twist;
-            let (jref, q) = if let Some(src) = j.mimic {
-                // A mimic moves with its source's coordinates: T_mimic(q) = T(s_m·s_src·q).
-                let src_scale = self.frames.get(src.0).and_then(|s| s.joint.as_ref()).map_or(1.0, |s| s.scale);
-                jj_scale = 1.0;
-                let mut jc = j.clone();
-                jc.scale = j.scale * src_scale;
-                joint_for_twist = jc;
-                (&joint_for_twist, &self.state.q[i])
-            } else {
-                (j, &self.state.q[i])
+            // A mimic moves with its source's coordinates: T_mimic(q) = T(s_m·s_src·q).
+            let scale = match j.mimic {
+                Some(src) => j.scale * self.frames.get(src.0).and_then(|s| s.joint.as_ref()).map_or(1.0, |s| s.scale),
+                None => j.scale,
             };
-            jref.local_twists(q, &mut twists);
-            for (k, (v, w)) in twists.iter().enumerate() {
-                let c = col + k;
-                let w_world = parent_rot * w * jj_scale;
-                if let Some(jp) = jp.as_deref_mut() {
-                    let dp = parent_rot * v * jj_scale + w_world.cross(&(p - origin));
-                    if c < jp.ncols() {
-                        for r in 0..3 {
-                            jp[(r, c)] += dp[r];
-                        }
+            // 1-dof joints (nearly every robot joint) without the general twist machinery.
+            let axis = |a: Vector3<f64>| parent_rot * a * scale;
+            match j.kind {
+                JointType::HingeX => add(col, Vector3::zeros(), axis(Vector3::x()), &origin),
+                JointType::HingeY => add(col, Vector3::zeros(), axis(Vector3::y()), &origin),
+                JointType::HingeZ => add(col, Vector3::zeros(), axis(Vector3::z()), &origin),
+                JointType::Hinge => add(col, Vector3::zeros(), axis(j.axis), &origin),
+                JointType::TransX => add(col, axis(Vector3::x()), Vector3::zeros(), &origin),
+                JointType::TransY => add(col, axis(Vector3::y()), Vector3::zeros(), &origin),
+                JointType::TransZ => add(col, axis(Vector3::z()), Vector3::zeros(), &origin),
+                _ => {
+                    if j.mimic.is_some() {
+                        let mut jc = j.clone();
+                        jc.scale = scale;
+                        jc.local_twists(&self.state.q[i], &mut twists);
+                    } else {
+                        j.local_twists(&self.state.q[i], &mut twists);
                     }
-                }
-                if let Some(jw) = jw.as_deref_mut() {
-                    if c < jw.ncols() {
-                        for r in 0..3 {
-                            jw[(r, c)] += w_world[r];
-                        }
+                    for (k, (v, w)) in twists.iter().enumerate() {
+                        add(col + k, parent_rot * v, parent_rot * w, &origin);
                     }
                 }
             }

@@ -18,12 +18,13 @@
 //! - [`format_g`]: numbers printed like C++ iostreams, for RAI-identical output.
 //!
 //! Which method to use: [`Method::Sqp`] reaches tight constraint errors (`<= 1e-3`
-//! summed) in few evaluations (textbook problem 3, 7-dof IK 7, a 40-slice path 12
-//! evaluations, against 9 / 8 / 244 for the augmented Lagrangian), handles infeasible
-//! linearizations, and reports infeasible problems quickly; it is the recommended
-//! default for users. [`Method::AugmentedLag`] stays the default of [`SolverOptions`]
-//! because it is RAI's, and reproduces RAI's iterates (the textbook problem to 6 digits
-//! and 9 evaluations).
+//! summed, typically `1e-6`) in few evaluations and reports infeasible problems quickly.
+//! Measured: the spec's textbook problem 3 evaluations (augmented Lagrangian: 9), the
+//! seed tutorial's panda IK 5 (RAI: 6, with `eq` 0.0018), komo_1_intro's 40-slice path
+//! 12 (RAI: 25), an unreachable IK target 59 (the augmented Lagrangian runs into
+//! `stop_evals`). It is the recommended default for users. [`Method::AugmentedLag`]
+//! stays the default of [`SolverOptions`] because it is RAI's, and reproduces RAI's
+//! iterates (the textbook problem to 6 digits, in 9 evaluations).
 //!
 //! Everything is deterministic (no randomness, no hashing) and `Send`; a solve never
 //! panics on user input: malformed problems give [`OptimError`], NaN evaluations are

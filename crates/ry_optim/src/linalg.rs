@@ -461,28 +461,53 @@ impl Skyline {
         for i in 0..self.n {
             let fi = self.first[i];
             let si = self.start[i];
+            // Rows before i are final; row i is computed in place.
+            let (done, rest) = self.data.split_at_mut(si);
+            let row_i = &mut rest[..=i - fi];
             for j in fi..i {
                 let fj = self.first[j];
                 let sj = self.start[j];
                 let k0 = fi.max(fj);
-                let mut s = self.data[si + j - fi];
-                for k in k0..j {
-                    s -= self.data[si + k - fi] * self.data[sj + k - fj];
-                }
-                let ljj = self.data[sj + j - fj];
-                self.data[si + j - fi] = s / ljj;
+                let row_j = &done[sj..=sj + j - fj];
+                let s: f64 = row_i[k0 - fi..j - fi]
+                    .iter()
+                    .zip(&row_j[k0 - fj..j - fj])
+                    .map(|(a, b)| a * b)
+                    .sum();
+                row_i[j - fi] = (row_i[j - fi] - s) / row_j[j - fj];
             }
-            let mut d = self.data[si + i - fi];
-            for k in fi..i {
-                let l = self.data[si + k - fi];
-                d -= l * l;
-            }
+            let (lower, diag) = row_i.split_at_mut(i - fi);
+            let d = diag[0] - lower.iter().map(|l| l * l).sum::<f64>();
             if !(d > 0.0 && d.is_finite()) {
                 return false;
             }
-            self.data[si + i - fi] = d.sqrt();
+            diag[0] = d.sqrt();
         }
         true
+    }
+
+    /// Solves `L x = b` in place, for a `b` that is zero before index `start`.
+    pub(crate) fn forward(&self, b: &mut [f64], start: usize) {
+        for i in start..self.n {
+            let fi = self.first[i].max(start);
+            let si = self.start[i] + (fi - self.first[i]);
+            let row = &self.data[si..si + i - fi];
+            let s: f64 = row.iter().zip(&b[fi..i]).map(|(l, x)| l * x).sum();
+            b[i] = (b[i] - s) / self.data[self.start[i] + i - self.first[i]];
+        }
+    }
+
+    /// Solves `Lᵀ x = b` in place.
+    pub(crate) fn backward(&self, b: &mut [f64]) {
+        for i in (0..self.n).rev() {
+            let fi = self.first[i];
+            let si = self.start[i];
+            let xi = b[i] / self.data[si + i - fi];
+            b[i] = xi;
+            for (bk, l) in b[fi..i].iter_mut().zip(&self.data[si..si + i - fi]) {
+                *bk -= l * xi;
+            }
+        }
     }
 
     /// Solves `L Lᵀ x = b` in place after a successful [`factor`](Self::factor).

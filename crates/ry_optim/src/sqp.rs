@@ -523,27 +523,32 @@ impl Sqp {
         }
         let mut y: Vec<f64> = self.grad_qp.iter().map(|g| -g).collect();
         self.sky.solve(&mut y);
-        // W = P⁻¹ Aᵀ, one column per working row.
-        let mut w = vec![0.0; n * mw];
+        // With P = L Lᵀ: V = L⁻¹ Aᵀ (forward solves from each row's first non-zero), the
+        // Schur complement A P⁻¹ Aᵀ = Vᵀ V, and P⁻¹ Aᵀ λ = L⁻ᵀ (V λ).
+        let mut v = vec![0.0; n * mw];
+        let mut first = vec![0usize; mw];
         for (k, wk) in work.iter().enumerate() {
-            let col = &mut w[k * n..(k + 1) * n];
+            let col = &mut v[k * n..(k + 1) * n];
             if wk.0 == 2 {
                 col[wk.1] = 1.0;
+                first[k] = wk.1;
             } else {
                 let (idx, val) = pt.jac.row(wk.1);
                 for (&c, &a) in idx.iter().zip(val) {
                     col[c] = a;
                 }
+                first[k] = idx.first().copied().unwrap_or(n);
             }
-            self.sky.solve(col);
+            self.sky.forward(col, first[k]);
         }
         let mut lambda = vec![0.0; mw];
         let mut schur = Skyline::default();
         if mw > 0 {
             schur.dense(mw);
-            for (k, wk) in work.iter().enumerate() {
+            for k in 0..mw {
                 for l in 0..=k {
-                    *schur.at(k, l) = row_dot(wk, &w[l * n..(l + 1) * n]);
+                    let f = first[k].max(first[l]);
+                    *schur.at(k, l) = dot(&v[k * n + f..(k + 1) * n], &v[l * n + f..(l + 1) * n]);
                 }
             }
             // A nearly singular Schur complement means an inconsistent or degenerate
@@ -561,12 +566,24 @@ impl Sqp {
                 return None;
             }
         }
-        let mut d = y;
-        for (k, &l) in lambda.iter().enumerate() {
-            for (di, wi) in d.iter_mut().zip(&w[k * n..(k + 1) * n]) {
-                *di -= l * wi;
+        // d -= P⁻¹ Aᵀ c for multiplier increments c.
+        let sky = &self.sky;
+        let subtract = |d: &mut [f64], c: &[f64]| {
+            let mut u = vec![0.0; n];
+            for (k, &ck) in c.iter().enumerate() {
+                if ck != 0.0 {
+                    for (ui, vi) in u.iter_mut().zip(&v[k * n..(k + 1) * n]).skip(first[k]) {
+                        *ui += ck * vi;
+                    }
+                }
             }
-        }
+            sky.backward(&mut u);
+            for (di, ui) in d.iter_mut().zip(&u) {
+                *di -= ui;
+            }
+        };
+        let mut d = y;
+        subtract(&mut d, &lambda);
         // Iterative refinement of the working rows' residual (the Schur complement of an
         // ill-conditioned P loses digits).
         let mut residual: f64 = 0.0;
@@ -577,12 +594,10 @@ impl Sqp {
                 break;
             }
             schur.solve(&mut r);
-            for (k, &dl) in r.iter().enumerate() {
-                lambda[k] += dl;
-                for (di, wi) in d.iter_mut().zip(&w[k * n..(k + 1) * n]) {
-                    *di -= dl * wi;
-                }
+            for (l, dl) in lambda.iter_mut().zip(&r) {
+                *l += dl;
             }
+            subtract(&mut d, &r);
         }
         let scale = 1.0 + pt.errs[2] + pt.errs[3] + abs_max(&d);
         if residual.is_nan() || residual > 1e-9 * scale {
@@ -607,6 +622,14 @@ impl Sqp {
                 }
             }
         }
+        // Beyond the trust region the step is scaled back (as RAI's Newton steps are):
+        // then no longer the QP's solution, but still a descent direction of the merit
+        // for ν > |λ|.
+        let dmax = abs_max(&d);
+        if dmax > self.cap {
+            let s = self.cap / dmax;
+            d.iter_mut().for_each(|v| *v *= s);
+        }
         // Every other bound and inequality must hold strictly.
         let mut fixed = vec![false; n];
         for wk in work.iter().filter(|wk| wk.0 == 2) {
@@ -622,14 +645,6 @@ impl Sqp {
             if self.dual[r] <= 0.0 && (g.is_nan() || g >= 0.0) {
                 return None;
             }
-        }
-        // Beyond the trust region the step is scaled back (as RAI's Newton steps are):
-        // no longer the QP's solution, but a descent direction of the merit for ν > |λ|,
-        // and feasible for the bounds since d = 0 is.
-        let dmax = abs_max(&d);
-        if dmax > self.cap {
-            let s = self.cap / dmax;
-            d.iter_mut().for_each(|v| *v *= s);
         }
         // The elastic QP has this solution iff |λ| <= ν; raise ν where needed.
         if lambda_max >= self.nu {
