@@ -343,8 +343,8 @@ def check_file(name: str, rows: list[dict]) -> tuple[list[str], float]:
         if dev > POSE_TOL:
             errs.append(f"{tag}: pose {np.round(np.concatenate([p, q]), 10)} != {want} (dev {dev:.2e})")
         if row["shape"] == "mesh":
-            if "shape" in a or "mesh" in a:
-                errs.append(f"{tag}: mesh frame must carry no shape yet")
+            if "mesh" not in a:
+                errs.append(f"{tag}: mesh frame must carry its visual mesh")
         else:
             if (a.get("shape") or "") != row["shape"]:
                 errs.append(f"{tag}: shape {a.get('shape')} != {row['shape']!r}")

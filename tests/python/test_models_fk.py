@@ -36,7 +36,6 @@ def test_non_mesh_shape_types_match_reference(model: tuple[str, ry.Config, dict[
             assert f.getShapeType().name == st, f"{rel}: frame {f.name}"
 
 
-@pytest.mark.xfail(reason="visual meshes are not shipped yet (models.md marks them '(mesh)')", strict=True)
 def test_mesh_shapes_present(model: tuple[str, ry.Config, dict[str, Any]]) -> None:
     rel, C, ref = model
     for f, st in zip(C.getFrames(), ref["frame_shape_types"], strict=True):

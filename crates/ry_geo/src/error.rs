@@ -46,7 +46,7 @@ pub enum GeoError {
         message: String,
     },
     /// The file extension names no format this crate reads.
-    #[error("unsupported mesh file extension '{extension}' of '{}' (expected .stl, .obj or .ply)", path.display())]
+    #[error("unsupported mesh file extension '{extension}' of '{}' (expected .stl, .obj, .ply or .dae)", path.display())]
     UnsupportedExtension {
         /// The file.
         path: PathBuf,

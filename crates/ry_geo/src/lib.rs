@@ -6,7 +6,7 @@
 //! Map of the crate:
 //! - [`ShapeKind`], [`check_size`]: RAI's shape types (`ry.ST`) and their `size` rules.
 //! - [`Mesh`], [`load_mesh`], [`parse_mesh`], [`MeshFormat`]: triangle meshes and the
-//!   STL (binary, ASCII), OBJ and PLY (ASCII, binary LE/BE) readers. They are written here
+//!   STL (binary, ASCII), OBJ, PLY (ASCII, binary LE/BE) and COLLADA (`.dae`) readers. They are written here
 //!   rather than taken from a crate (`mesh-loader` is lean but reads `f32` only and has no
 //!   PLY): a few hundred lines, `f64` text parsing, errors with line or byte offsets, and no
 //!   dependency beyond parry and nalgebra, so the Python wheel needs no system library.

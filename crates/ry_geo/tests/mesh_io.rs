@@ -262,8 +262,8 @@ fn file_errors() {
         }
         other => panic!("expected MeshUnreadable, got {other:?}"),
     }
-    match load_mesh(Path::new("model.dae")) {
-        Err(GeoError::UnsupportedExtension { extension, .. }) => assert_eq!(extension, "dae"),
+    match load_mesh(Path::new("model.3ds")) {
+        Err(GeoError::UnsupportedExtension { extension, .. }) => assert_eq!(extension, "3ds"),
         other => panic!("expected UnsupportedExtension, got {other:?}"),
     }
 }

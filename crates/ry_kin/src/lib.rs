@@ -9,6 +9,8 @@
 //! - `transform`: poses, RAI's 7-vector layout and the transformation-string grammar.
 //! - `load` / `write`: `.g` graphs to frames and back ([`Config::add_file`],
 //!   [`Config::write`]).
+//! - [`urdf`]: URDF robot descriptions to frames ([`Config::add_urdf_file`]; `add_file`
+//!   picks it for `.urdf` files).
 //! - [`KinError`]: the crate's error type.
 //!
 //! Conventions: poses are `world_from_frame` (`X`) or `parent_from_frame` (`Q`);
@@ -26,6 +28,7 @@ mod load;
 pub mod mesh;
 pub mod shape;
 pub mod transform;
+pub mod urdf;
 mod write;
 
 pub use config::{check_vector, Config, Frame, FrameId, Layout, State};
@@ -40,12 +43,15 @@ pub use transform::Pose;
 use std::path::Path;
 
 impl Config {
-    /// Reads a `.g` file and appends its frames (RAI's `addFile`); returns the first new
-    /// frame.
+    /// Reads a `.g` file (or, by its extension, a `.urdf` file: see [`urdf`]) and appends
+    /// its frames (RAI's `addFile`); returns the first new frame.
     ///
     /// # Errors
     /// The file cannot be read or parsed, or an attribute is invalid.
     pub fn add_file(&mut self, path: &Path, prefix: &str) -> Result<Option<FrameId>> {
+        if urdf::is_urdf_path(path) {
+            return self.add_urdf_file(path, prefix, &urdf::UrdfOptions::default());
+        }
         let graph = ry_graph::read_file(path)?;
         self.add_graph_atomic(&graph, prefix)
     }

@@ -363,7 +363,7 @@ pub(crate) fn interpret_frame<'a>(
                 },
             };
             let mesh = crate::mesh::load_mesh(&tok.resolved, scale).map_err(|e| err(format!("mesh {}: {e}", tok.written)))?;
-            shape.mesh = Some(std::sync::Arc::new(mesh));
+            shape.mesh = Some(mesh);
             shape.mesh_file = Some((tok.resolved.clone(), scale));
         }
         config.frames[i].shape = Some(shape);

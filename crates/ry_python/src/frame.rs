@@ -537,7 +537,7 @@ impl Frame {
             let f = c.frame_mut(id)?;
             let s = f.shape.get_or_insert_with(|| Shape::new(ShapeType::Mesh, Vec::new()));
             s.kind = ShapeType::Mesh;
-            s.mesh = Some(std::sync::Arc::new(mesh));
+            s.mesh = Some(mesh);
             s.mesh_file = Some((filename, [scale; 3]));
             Ok(())
         })?;

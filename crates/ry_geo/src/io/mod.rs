@@ -1,9 +1,12 @@
-//! Mesh file readers: STL (binary and ASCII), Wavefront OBJ and PLY (ASCII and binary).
+//! Mesh file readers: STL (binary and ASCII), Wavefront OBJ, PLY (ASCII and binary) and
+//! COLLADA (`.dae`).
 //!
 //! The readers are written here rather than taken from a crate: each format needs only
-//! vertices, faces and (PLY, OBJ) vertex colors, the readers are small, keep `f64`
+//! vertices, faces and (PLY, OBJ, DAE) vertex colors, the readers are small, keep `f64`
 //! precision for text formats, report errors with a line or byte offset, and add no
-//! dependency (nothing that needs a system library in the Python wheel).
+//! dependency (nothing that needs a system library in the Python wheel). COLLADA is
+//! XML; `dae` scans the small subset it needs itself rather than pulling an XML crate
+//! into `ry_geo`.
 //!
 //! - [`load_mesh`]: a file, format chosen by its extension (case-insensitive).
 //! - [`parse_mesh`]: bytes already in memory, format given explicitly.
@@ -11,6 +14,7 @@
 //! Polygons are fan-triangulated. STL stores each triangle's corners separately; the
 //! reader merges bit-identical corners into shared vertices.
 
+mod dae;
 mod obj;
 mod ply;
 mod stl;
@@ -30,10 +34,13 @@ pub enum MeshFormat {
     Obj,
     /// Stanford PLY, ASCII or binary little/big endian.
     Ply,
+    /// COLLADA: the triangles of the visual scene under their node transforms, in meters,
+    /// Z up, with material diffuse colors per vertex.
+    Dae,
 }
 
 impl MeshFormat {
-    /// The format named by a path's extension (`.stl`, `.obj`, `.ply`, any case).
+    /// The format named by a path's extension (`.stl`, `.obj`, `.ply`, `.dae`, any case).
     ///
     /// # Errors
     /// [`GeoError::UnsupportedExtension`] for any other extension or none.
@@ -43,6 +50,7 @@ impl MeshFormat {
             "stl" => Ok(Self::Stl),
             "obj" => Ok(Self::Obj),
             "ply" => Ok(Self::Ply),
+            "dae" => Ok(Self::Dae),
             _ => Err(GeoError::UnsupportedExtension {
                 path: path.to_path_buf(),
                 extension: extension.to_owned(),
@@ -85,6 +93,7 @@ fn parse_at(bytes: &[u8], format: MeshFormat, path: &Path) -> Result<Mesh, GeoEr
         MeshFormat::Stl => stl::parse(bytes),
         MeshFormat::Obj => obj::parse(bytes),
         MeshFormat::Ply => ply::parse(bytes),
+        MeshFormat::Dae => dae::parse(bytes),
     };
     let mesh = parsed.map_err(|e| GeoError::MeshParse {
         path: path.to_path_buf(),

@@ -285,6 +285,7 @@ pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, ParseError> {
             };
             read_body(&header.elements, &mut reader)
         }
+        Encoding::LittleEndian if fast_layout(&header.elements) => read_fast(&header, bytes),
         Encoding::LittleEndian | Encoding::BigEndian => {
             let mut reader = BinaryReader {
                 bytes,
@@ -294,6 +295,118 @@ pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, ParseError> {
             read_body(&header.elements, &mut reader)
         }
     }
+}
+
+/// Whether the body is the common compact layout (what `scripts/convert_panda_meshes.py`
+/// writes): `vertex` = float x y z [uchar red green blue], then `face` = one
+/// `list uchar int|uint vertex_indices`, nothing else.
+fn fast_layout(elements: &[Element]) -> bool {
+    let scalar = |p: &Property, name: &str, ty: Scalar| {
+        p.name == name && matches!(p.kind, PropertyKind::Scalar(t) if t == ty)
+    };
+    match elements {
+        [v, f] if v.name == "vertex" && f.name == "face" => {
+            let coords = matches!(v.properties.as_slice(),
+                [x, y, z] | [x, y, z, _, _, _]
+                    if scalar(x, "x", Scalar::F32) && scalar(y, "y", Scalar::F32) && scalar(z, "z", Scalar::F32));
+            let colors = match v.properties.as_slice() {
+                [_, _, _] => true,
+                [_, _, _, r, g, b] => {
+                    scalar(r, "red", Scalar::U8)
+                        && scalar(g, "green", Scalar::U8)
+                        && scalar(b, "blue", Scalar::U8)
+                }
+                _ => false,
+            };
+            let faces = matches!(f.properties.as_slice(),
+                [Property { name, kind: PropertyKind::List { count: Scalar::U8, item: Scalar::I32 | Scalar::U32 } }]
+                    if name == "vertex_indices" || name == "vertex_index");
+            coords && colors && faces
+        }
+        _ => false,
+    }
+}
+
+/// Reads the [`fast_layout`] body with fixed-size records (binary little endian).
+fn read_fast(header: &Header, bytes: &[u8]) -> Result<Mesh, ParseError> {
+    let (Some(v), Some(f)) = (header.elements.first(), header.elements.get(1)) else {
+        return Err(ParseError::byte(
+            header.body_start,
+            "missing vertex or face element",
+        ));
+    };
+    let colored = v.properties.len() == 6;
+    let record = if colored { 15 } else { 12 };
+    let start = header.body_start;
+    let end = v
+        .count
+        .checked_mul(record)
+        .and_then(|n| n.checked_add(start))
+        .filter(|&e| e <= bytes.len())
+        .ok_or_else(|| {
+            ParseError::byte(
+                bytes.len(),
+                format!("unexpected end of file in {} vertices", v.count),
+            )
+        })?;
+    let body = bytes.get(start..end).unwrap_or_default();
+    let mut vertices = Vec::with_capacity(v.count);
+    let mut colors = Vec::with_capacity(if colored { v.count } else { 0 });
+    let f32_at = |r: &[u8], k: usize| {
+        r.get(k..k + 4)
+            .and_then(|b| <[u8; 4]>::try_from(b).ok())
+            .map_or(f32::NAN, f32::from_le_bytes)
+    };
+    for (i, r) in body.chunks_exact(record).enumerate() {
+        let p = [f32_at(r, 0), f32_at(r, 4), f32_at(r, 8)];
+        if !p.iter().all(|c| c.is_finite()) {
+            return Err(ParseError::byte(
+                start + i * record,
+                format!("vertex {i} has a non-finite coordinate"),
+            ));
+        }
+        vertices.push(Point3::new(f64::from(p[0]), f64::from(p[1]), f64::from(p[2])));
+        if let [.., red, green, blue] = *r {
+            if colored {
+                colors.push([red, green, blue].map(|c| f32::from(c) / 255.0));
+            }
+        }
+    }
+    let n = vertices.len();
+    let mut triangles = Vec::with_capacity(f.count);
+    let mut polygon: Vec<u32> = Vec::new();
+    let mut at = end;
+    for _ in 0..f.count {
+        let corners = usize::from(
+            *bytes
+                .get(at)
+                .ok_or_else(|| ParseError::byte(at, "unexpected end of file in faces"))?,
+        );
+        let list = bytes
+            .get(at + 1..at + 1 + 4 * corners)
+            .ok_or_else(|| ParseError::byte(at, "unexpected end of file in faces"))?;
+        polygon.clear();
+        for (k, b) in list.chunks_exact(4).enumerate() {
+            let raw = <[u8; 4]>::try_from(b).map_or(u32::MAX, u32::from_le_bytes);
+            // An `int` index is negative exactly when its u32 reading is >= 2^31 > any valid index.
+            if raw as usize >= n {
+                return Err(ParseError::byte(
+                    at + 1 + 4 * k,
+                    format!("face index {raw} out of range for {n} vertices"),
+                ));
+            }
+            polygon.push(raw);
+        }
+        if polygon.len() >= 3 {
+            push_fan(&mut triangles, &polygon);
+        }
+        at += 1 + 4 * corners;
+    }
+    Ok(Mesh {
+        vertices,
+        triangles,
+        colors: colored.then_some(colors).filter(|c| !c.is_empty()),
+    })
 }
 
 fn read_body(elements: &[Element], reader: &mut dyn ValueReader) -> Result<Mesh, ParseError> {
@@ -429,4 +542,68 @@ fn index_of(v: f64, n_vertices: usize) -> Option<u32> {
         return None;
     }
     Some(v as u32)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn colored_quad(index_type: &str) -> Vec<u8> {
+        let mut b = format!(
+            "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n\
+             property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 2\nproperty list uchar {index_type} vertex_indices\nend_header\n"
+        )
+        .into_bytes();
+        for (k, p) in [
+            [0.0f32, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.5],
+            [0.0, 1.0, 0.0],
+        ]
+        .iter()
+        .enumerate()
+        {
+            for c in p {
+                b.extend_from_slice(&c.to_le_bytes());
+            }
+            b.extend_from_slice(&[255, 51 * k as u8, 0]);
+        }
+        b.push(4);
+        for i in [0u32, 1, 2, 3] {
+            b.extend_from_slice(&i.to_le_bytes());
+        }
+        b.push(3);
+        for i in [0u32, 2, 1] {
+            b.extend_from_slice(&i.to_le_bytes());
+        }
+        b
+    }
+
+    #[test]
+    fn fast_path_equals_the_general_reader() {
+        for ty in ["int", "uint"] {
+            let bytes = colored_quad(ty);
+            let header = parse_header(&bytes).unwrap();
+            assert!(fast_layout(&header.elements));
+            let fast = read_fast(&header, &bytes).unwrap();
+            let mut reader = BinaryReader {
+                bytes: &bytes,
+                offset: header.body_start,
+                big_endian: false,
+            };
+            let general = read_body(&header.elements, &mut reader).unwrap();
+            assert_eq!(fast, general);
+            assert_eq!(fast.triangles, vec![[0, 1, 2], [0, 2, 3], [0, 2, 1]]);
+            assert_eq!(fast.colors.as_ref().map(|c| c[1]), Some([1.0, 0.2, 0.0]));
+        }
+    }
+
+    #[test]
+    fn fast_path_rejects_bad_indices_and_short_files() {
+        let mut bytes = colored_quad("int");
+        let n = bytes.len();
+        bytes[n - 4..].copy_from_slice(&(-1i32).to_le_bytes());
+        assert!(parse(&bytes).unwrap_err().message.contains("out of range"));
+        assert!(parse(&bytes[..n - 20]).is_err());
+    }
 }
