@@ -20,8 +20,8 @@ exception; the other cases go on.  Times are medians of wall-clock time
 (`time.perf_counter`); the ratio column is robotic_rs / robotic (< 1 means
 robotic_rs is faster), `target` the project's goal for that ratio, `succ` the
 success rates of the cases that have one (IK: feasible and within 5 mm; KOMO:
-feasible), and `check` says whether the ratio meets the goal with at least
-robotic's success rate.
+feasible), `check` whether the ratio meets the goal with at least robotic's
+success rate, and `evals` the median solver evaluations (robotic_rs/robotic).
 
 Inputs are deterministic: random joint vectors come from
 `numpy.random.default_rng` with fixed seeds, and reachable IK targets are the
@@ -93,10 +93,20 @@ def tutorial_ik(ry, C, target, qHome, gripper="l_gripper", collisions=True):
     return komo.getPath()[0], ret
 
 
-def ik_run(ry, np, C, targets, qHome, gripper, collisions, tol=5e-3):
-    """Solve the tutorial IK from qHome for every target; (median time, success rate, #evals)."""
+# A solve counts as a success when the module reports it feasible and the gripper is
+# within IK_TOL of the target.  The two modules judge `feasible` differently (robotic:
+# eq < 0.1 and ineq < 0.1; robotic_rs: eq, ineq <= 1e-3), so ik_run also reports a common
+# rule applied to both: ret.eq <= COMMON_EQ and the same distance.
+IK_TOL = 5e-3
+COMMON_EQ = 1e-2
+
+
+def ik_run(ry, np, C, targets, qHome, gripper, collisions, tol=IK_TOL):
+    """Solve the tutorial IK from qHome for every target.
+
+    Returns (median time, success rate, median #evals, success rate by the common rule)."""
     target = C.getFrame("target")
-    times, ok, evals = [], 0, []
+    times, ok, ok_common, evals = [], 0, 0, []
     for p in targets:
         C.setJointState(qHome)
         target.setPosition(list(p))
@@ -107,8 +117,10 @@ def ik_run(ry, np, C, targets, qHome, gripper, collisions, tol=5e-3):
         err = np.linalg.norm(np.asarray(C.getFrame(gripper).getPosition()) - p)
         if ret.feasible and err < tol:
             ok += 1
+        if ret.eq <= COMMON_EQ and err < tol:
+            ok_common += 1
     C.setJointState(qHome)
-    return median(times), ok / len(targets), median(evals)
+    return median(times), ok / len(targets), median(evals), ok_common / len(targets)
 
 
 # --------------------------------------------------------------------------
@@ -184,15 +196,15 @@ def case_tutorial_ik(ry, np, reps):
     C.addFrame("target", "table").setShape(ry.ST.marker, [0.1])
     qHome = C.getJointState()
     targets = panda_targets(ry, np, C, reps["ik_targets"])
-    t, rate, ev = ik_run(ry, np, C, targets, qHome, "l_gripper", collisions=True)
+    t, rate, ev, common = ik_run(ry, np, C, targets, qHome, "l_gripper", collisions=True)
     centroid = np.mean(targets, axis=0)
     return (
         t,
         (
-            f"{len(targets)} targets, success {rate:.0%}, median evals {ev:g}, "
-            f"target centroid [{centroid[0]:.3f} {centroid[1]:.3f} {centroid[2]:.3f}]"
+            f"{len(targets)} targets, success {rate:.0%} (common rule eq<={COMMON_EQ:g}: {common:.0%}), "
+            f"median evals {ev:g}, target centroid [{centroid[0]:.3f} {centroid[1]:.3f} {centroid[2]:.3f}]"
         ),
-        {"success": rate, "evals": ev},
+        {"success": rate, "evals": ev, "success_common": common},
     )
 
 
@@ -273,8 +285,12 @@ def _case_chain(ry, np, reps, n):
         C.setJointState(rng.uniform(-1.0, 1.0, n))
         targets.append(np.asarray(ee.getPosition(), dtype=float))
     C.setJointState(qHome)
-    t, rate, ev = ik_run(ry, np, C, targets, qHome, "ee", collisions=False)
-    return t, f"{len(targets)} targets, success {rate:.0%}, median evals {ev:g}", {"success": rate, "evals": ev}
+    t, rate, ev, common = ik_run(ry, np, C, targets, qHome, "ee", collisions=False)
+    return (
+        t,
+        f"{len(targets)} targets, success {rate:.0%} (common rule: {common:.0%}), median evals {ev:g}",
+        {"success": rate, "evals": ev, "success_common": common},
+    )
 
 
 CASES = [
@@ -466,7 +482,7 @@ def print_table(results, modules):
         head += f"{'ratio rs/rai':>14}{'target':>8}"
     head += "".join(f"{'succ ' + ('rs' if m == 'robotic_rs' else 'rai'):>9}" for m in modules)
     if both:
-        head += f"{'check':>7}"
+        head += f"{'check':>7}{'evals rs/rai':>14}"
     print(head)
     print("-" * len(head))
     notes = []
@@ -501,6 +517,8 @@ def print_table(results, modules):
                     ok = ok and rates[0] >= rates[1]
                 check = "ok" if ok else "MISS"
             row += f"{check:>7}"
+            evs = [results[m]["cases"].get(name, {}).get("evals") for m in modules]
+            row += f"{'/'.join(format(e, 'g') for e in evs):>14}" if all(e is not None for e in evs) else ""
         print(row)
     print()
     for m in modules:

@@ -43,7 +43,9 @@ pub type Result<T> = std::result::Result<T, BenchError>;
 /// The `models/` directory of the repository.
 #[must_use]
 pub fn models_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join("models")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join("models")
 }
 
 /// `models/scenarios/pandaSingle.g` (path).
@@ -106,10 +108,19 @@ impl Rng {
 
     /// A uniformly distributed unit quaternion `[w, x, y, z]` (Shoemake's method).
     pub fn quaternion(&mut self) -> [f64; 4] {
-        let (u1, u2, u3) = (self.uniform(0.0, 1.0), self.uniform(0.0, 1.0), self.uniform(0.0, 1.0));
+        let (u1, u2, u3) = (
+            self.uniform(0.0, 1.0),
+            self.uniform(0.0, 1.0),
+            self.uniform(0.0, 1.0),
+        );
         let tau = std::f64::consts::TAU;
         let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        [b * (tau * u3).cos(), a * (tau * u2).sin(), a * (tau * u2).cos(), b * (tau * u3).sin()]
+        [
+            b * (tau * u3).cos(),
+            a * (tau * u2).sin(),
+            a * (tau * u2).cos(),
+            b * (tau * u3).sin(),
+        ]
     }
 }
 
@@ -123,7 +134,13 @@ pub const PANDA_LIMITS: ([f64; 7], [f64; 7]) = (
 #[must_use]
 pub fn random_panda_qs(count: usize, seed: u64) -> Vec<Vec<f64>> {
     let mut rng = Rng::new(seed);
-    (0..count).map(|_| (0..7).map(|k| rng.uniform(PANDA_LIMITS.0[k], PANDA_LIMITS.1[k])).collect()).collect()
+    (0..count)
+        .map(|_| {
+            (0..7)
+                .map(|k| rng.uniform(PANDA_LIMITS.0[k], PANDA_LIMITS.1[k]))
+                .collect()
+        })
+        .collect()
 }
 
 /// Reachable targets: world positions of `gripper` at random arm states, kept when above
@@ -133,7 +150,9 @@ pub fn random_panda_qs(count: usize, seed: u64) -> Vec<Vec<f64>> {
 /// A missing frame or a configuration without the 7 arm joints.
 pub fn panda_targets(c: &mut Config, gripper: &str, count: usize, seed: u64) -> Result<Vec<[f64; 3]>> {
     let home = c.joint_state();
-    let g = c.find(gripper).ok_or_else(|| BenchError::Missing(gripper.into()))?;
+    let g = c
+        .find(gripper)
+        .ok_or_else(|| BenchError::Missing(gripper.into()))?;
     let mut rng = Rng::new(seed);
     let mut out = Vec::with_capacity(count);
     while out.len() < count {
@@ -161,12 +180,25 @@ pub fn with_free_objects(count: usize, seed: u64) -> Result<Config> {
     let mut rng = Rng::new(seed);
     let mut text = String::new();
     for i in 0..count {
-        let p = [rng.uniform(-0.7, 0.7), rng.uniform(-0.8, 0.6), rng.uniform(0.68, 1.6)];
+        let p = [
+            rng.uniform(-0.7, 0.7),
+            rng.uniform(-0.8, 0.6),
+            rng.uniform(0.68, 1.6),
+        ];
         let q = rng.quaternion();
         let shape = match i % 3 {
-            0 => format!("shape: box, size: [{:.3} {:.3} {:.3}]", rng.uniform(0.02, 0.06), rng.uniform(0.02, 0.06), rng.uniform(0.02, 0.06)),
+            0 => format!(
+                "shape: box, size: [{:.3} {:.3} {:.3}]",
+                rng.uniform(0.02, 0.06),
+                rng.uniform(0.02, 0.06),
+                rng.uniform(0.02, 0.06)
+            ),
             1 => format!("shape: sphere, size: [{:.3}]", rng.uniform(0.01, 0.03)),
-            _ => format!("shape: capsule, size: [{:.3} {:.3}]", rng.uniform(0.02, 0.06), rng.uniform(0.01, 0.02)),
+            _ => format!(
+                "shape: capsule, size: [{:.3} {:.3}]",
+                rng.uniform(0.02, 0.06),
+                rng.uniform(0.01, 0.02)
+            ),
         };
         // Writing into a String cannot fail.
         let _ = writeln!(
@@ -261,17 +293,55 @@ pub fn solve(komo: &mut Komo) -> Result<SolverReturn> {
 ///
 /// # Errors
 /// Unknown frames, evaluation or solver failures.
-pub fn tutorial_ik(c: &Config, gripper: &str, target: &str, q_home: &[f64], collisions: bool) -> Result<(Vec<f64>, SolverReturn)> {
+pub fn tutorial_ik(
+    c: &Config,
+    gripper: &str,
+    target: &str,
+    q_home: &[f64],
+    collisions: bool,
+) -> Result<(Vec<f64>, SolverReturn)> {
     let q0 = c.joint_state();
     let mut komo = Komo::new(c, 1.0, 1, 0, collisions, 1.0)?;
     if collisions {
-        komo.add_objective(&[], FeatureSymbol::AccumulatedCollisions as i32, &[], ObjectiveType::Eq, Scale::None, Vec::new(), -1)?;
+        komo.add_objective(
+            &[],
+            FeatureSymbol::AccumulatedCollisions as i32,
+            &[],
+            ObjectiveType::Eq,
+            Scale::None,
+            Vec::new(),
+            -1,
+        )?;
     }
     let js = FeatureSymbol::QItself as i32;
-    komo.add_objective(&[], js, &[], ObjectiveType::Sos, Scale::Vector(vec![1e-1]), q0, -1)?;
-    komo.add_objective(&[], js, &[], ObjectiveType::Sos, Scale::Vector(vec![1e-1]), q_home.to_vec(), -1)?;
+    komo.add_objective(
+        &[],
+        js,
+        &[],
+        ObjectiveType::Sos,
+        Scale::Vector(vec![1e-1]),
+        q0,
+        -1,
+    )?;
+    komo.add_objective(
+        &[],
+        js,
+        &[],
+        ObjectiveType::Sos,
+        Scale::Vector(vec![1e-1]),
+        q_home.to_vec(),
+        -1,
+    )?;
     let frames = [gripper.to_string(), target.to_string()];
-    komo.add_objective(&[], FeatureSymbol::PositionDiff as i32, &frames, ObjectiveType::Eq, Scale::Vector(vec![1e1]), Vec::new(), -1)?;
+    komo.add_objective(
+        &[],
+        FeatureSymbol::PositionDiff as i32,
+        &frames,
+        ObjectiveType::Eq,
+        Scale::Vector(vec![1e1]),
+        Vec::new(),
+        -1,
+    )?;
     let ret = solve(&mut komo)?;
     let q = komo.path().into_iter().next().unwrap_or_default();
     Ok((q, ret))
@@ -287,10 +357,34 @@ pub fn komo_path(c: &Config, slices: usize) -> Result<Komo> {
     let mut komo = Komo::new(c, 1.0, slices, 2, true, 1.0)?;
     komo.add_control_objective(&[], 0, 1e-1, Vec::new(), 0, 0)?;
     komo.add_control_objective(&[], 2, 1.0, Vec::new(), 0, 0)?;
-    komo.add_objective(&[], FeatureSymbol::AccumulatedCollisions as i32, &[], ObjectiveType::Eq, Scale::None, Vec::new(), -1)?;
+    komo.add_objective(
+        &[],
+        FeatureSymbol::AccumulatedCollisions as i32,
+        &[],
+        ObjectiveType::Eq,
+        Scale::None,
+        Vec::new(),
+        -1,
+    )?;
     let frames = ["l_gripper".to_string(), "goal".to_string()];
-    komo.add_objective(&[1.0], FeatureSymbol::PositionDiff as i32, &frames, ObjectiveType::Eq, Scale::Vector(vec![1e1]), Vec::new(), -1)?;
-    komo.add_objective(&[1.0], FeatureSymbol::QItself as i32, &[], ObjectiveType::Eq, Scale::Vector(vec![1e1]), Vec::new(), 1)?;
+    komo.add_objective(
+        &[1.0],
+        FeatureSymbol::PositionDiff as i32,
+        &frames,
+        ObjectiveType::Eq,
+        Scale::Vector(vec![1e1]),
+        Vec::new(),
+        -1,
+    )?;
+    komo.add_objective(
+        &[1.0],
+        FeatureSymbol::QItself as i32,
+        &[],
+        ObjectiveType::Eq,
+        Scale::Vector(vec![1e1]),
+        Vec::new(),
+        1,
+    )?;
     Ok(komo)
 }
 
@@ -314,7 +408,11 @@ pub fn panda_single_with_goal() -> Result<Config> {
 /// The scene cannot be built.
 pub fn panda_single_with_target() -> Result<Config> {
     let mut c = panda_single()?;
-    c.add_str("target (table): { shape: marker, size: [.1], Q: \"t(0 .3 .3)\" }", None, "")?;
+    c.add_str(
+        "target (table): { shape: marker, size: [.1], Q: \"t(0 .3 .3)\" }",
+        None,
+        "",
+    )?;
     Ok(c)
 }
 

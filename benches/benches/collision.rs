@@ -3,7 +3,10 @@
 //! objects. Each iteration first sets the next of a cycle of seeded arm states, so the
 //! kinematics and the proxies are recomputed every time.
 
-#![allow(clippy::expect_used, reason = "a benchmark whose fixed set-up fails cannot run")]
+#![allow(
+    clippy::expect_used,
+    reason = "a benchmark whose fixed set-up fails cannot run"
+)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ry_kin::features::{eval, make_feature};
@@ -25,7 +28,8 @@ fn states(cfg: &Config, count: usize, seed: u64) -> Vec<Vec<f64>> {
 }
 
 fn bench_scene(c: &mut Criterion, name: &str, mut cfg: Config, with_home: bool) {
-    let acc = make_feature(FeatureSymbol::AccumulatedCollisions as i32, Vec::new()).expect("accumulatedCollisions");
+    let acc =
+        make_feature(FeatureSymbol::AccumulatedCollisions as i32, Vec::new()).expect("accumulatedCollisions");
     let mut g = c.benchmark_group(name);
     if with_home {
         // At home: the state never changes, so only the narrow phase and the feature run.
@@ -44,7 +48,9 @@ fn bench_scene(c: &mut Criterion, name: &str, mut cfg: Config, with_home: bool) 
         cfg.set_joint_state(q).expect("state");
         cfg.compute_proxies(0.0).expect("proxies");
         proxies += cfg.proxies().len();
-        total += eval(&mut cfg, acc.as_ref(), &[], &Scale::None).expect("feature").y[0];
+        total += eval(&mut cfg, acc.as_ref(), &[], &Scale::None)
+            .expect("feature")
+            .y[0];
     }
     eprintln!(
         "{name}: {} frames, joint dim {}, {} collidable shapes; over the 200 states: mean proxies {:.1}, mean accumulatedCollisions {:.4}",
@@ -66,8 +72,18 @@ fn bench_scene(c: &mut Criterion, name: &str, mut cfg: Config, with_home: bool) 
 }
 
 fn collisions(c: &mut Criterion) {
-    bench_scene(c, "pandaSingle", ry_bench::panda_single().expect("pandaSingle.g loads"), true);
-    bench_scene(c, "pandaSingle + 200 free objects", ry_bench::with_free_objects(200, 7).expect("scene"), true);
+    bench_scene(
+        c,
+        "pandaSingle",
+        ry_bench::panda_single().expect("pandaSingle.g loads"),
+        true,
+    );
+    bench_scene(
+        c,
+        "pandaSingle + 200 free objects",
+        ry_bench::with_free_objects(200, 7).expect("scene"),
+        true,
+    );
 }
 
 criterion_group! {

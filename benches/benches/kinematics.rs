@@ -1,7 +1,10 @@
 //! Forward kinematics, Jacobians and features of the Panda, over a fixed cycle of 200
 //! seeded random joint vectors (each iteration sets the next one, so nothing is cached).
 
-#![allow(clippy::expect_used, reason = "a benchmark whose fixed set-up fails cannot run")]
+#![allow(
+    clippy::expect_used,
+    reason = "a benchmark whose fixed set-up fails cannot run"
+)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ry_kin::features::{eval, make_feature};
@@ -16,7 +19,10 @@ struct Cycle {
 
 impl Cycle {
     fn new(seed: u64) -> Cycle {
-        Cycle { qs: ry_bench::random_panda_qs(200, seed), k: 0 }
+        Cycle {
+            qs: ry_bench::random_panda_qs(200, seed),
+            k: 0,
+        }
     }
     fn next(&mut self) -> &[f64] {
         self.k = (self.k + 1) % self.qs.len();
@@ -80,7 +86,9 @@ fn table_features(c: &mut Criterion) {
     g.finish();
 
     let mut g = c.benchmark_group("pandaSingle FK + feature");
-    g.sample_size(20).measurement_time(Duration::from_millis(600)).warm_up_time(Duration::from_millis(200));
+    g.sample_size(20)
+        .measurement_time(Duration::from_millis(600))
+        .warm_up_time(Duration::from_millis(200));
     for (name, f) in &features {
         g.bench_function(*name, |b| {
             b.iter(|| {

@@ -4,7 +4,10 @@
 //! 7/20/50/100 links. Each timed iteration builds the problem and solves it. Before each
 //! bench, one pass over all targets prints the success rate and the median evaluations.
 
-#![allow(clippy::expect_used, reason = "a benchmark whose fixed set-up fails cannot run")]
+#![allow(
+    clippy::expect_used,
+    reason = "a benchmark whose fixed set-up fails cannot run"
+)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ry_kin::Config;
@@ -34,7 +37,14 @@ fn ik_once(cfg: &mut Config, gripper: &str, home: &[f64], p: [f64; 3], collision
     (ret.feasible && err < TOLERANCE, ret.evals)
 }
 
-fn report_ik(name: &str, cfg: &mut Config, gripper: &str, home: &[f64], targets: &[[f64; 3]], collisions: bool) {
+fn report_ik(
+    name: &str,
+    cfg: &mut Config,
+    gripper: &str,
+    home: &[f64],
+    targets: &[[f64; 3]],
+    collisions: bool,
+) {
     let (mut ok, mut evals, mut times) = (0, Vec::new(), Vec::new());
     for &p in targets {
         let t0 = Instant::now();
@@ -60,7 +70,14 @@ fn tutorial(c: &mut Criterion) {
     let mut cfg = ry_bench::panda_single_with_target().expect("scene");
     let home = cfg.joint_state();
     let targets = ry_bench::panda_targets(&mut cfg, "l_gripper", 50, 0).expect("targets");
-    report_ik("tutorial IK pandaSingle", &mut cfg, "l_gripper", &home, &targets, true);
+    report_ik(
+        "tutorial IK pandaSingle",
+        &mut cfg,
+        "l_gripper",
+        &home,
+        &targets,
+        true,
+    );
     let mut k = 0;
     c.bench_function("komo/tutorial IK pandaSingle (50 targets cycled)", |b| {
         b.iter(|| {
@@ -79,7 +96,8 @@ fn paths(c: &mut Criterion) {
         let ret = ry_bench::solve(&mut komo).expect("solves");
         let dt = t0.elapsed();
         let mut last = cfg.clone();
-        last.set_joint_state(komo.path().last().expect("a path")).expect("state");
+        last.set_joint_state(komo.path().last().expect("a path"))
+            .expect("state");
         let g = last.find("l_gripper").expect("l_gripper");
         let x = last.world(g).expect("pose").translation.vector;
         let goal = ry_bench::KOMO_GOAL;
@@ -108,7 +126,14 @@ fn chains(c: &mut Criterion) {
         let home = vec![0.2; n];
         cfg.set_joint_state(&home).expect("home");
         let targets = ry_bench::chain_targets(&mut cfg, 10, n as u64).expect("targets");
-        report_ik(&format!("chain IK {n} hinges"), &mut cfg, "ee", &home, &targets, false);
+        report_ik(
+            &format!("chain IK {n} hinges"),
+            &mut cfg,
+            "ee",
+            &home,
+            &targets,
+            false,
+        );
         let mut k = 0;
         c.bench_function(&format!("komo/chain IK {n} hinges (10 targets cycled)"), |b| {
             b.iter(|| {

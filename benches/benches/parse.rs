@@ -1,7 +1,10 @@
 //! Parsing `models/scenarios/pandaSingle.g`: the `.g` graph alone, and the full load into
 //! a configuration (`Config::add_file`, RAI's `C.addFile`).
 
-#![allow(clippy::expect_used, reason = "a benchmark whose fixed set-up fails cannot run")]
+#![allow(
+    clippy::expect_used,
+    reason = "a benchmark whose fixed set-up fails cannot run"
+)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;

@@ -16,13 +16,14 @@ from __future__ import annotations
 import os as _os
 
 from . import _native
-from ._enums import FS, JT, OT, ST, ArgWord, ControlMode, OptMethod, SimulationEngine, _left, _right
+from ._enums import FS, JT, OT, ST, SY, ArgWord, ControlMode, OptMethod, SimulationEngine, _left, _right
 from ._config import Config
 from . import test
 from ._native import FrameNotFoundError, ParseError, RyError, SolverError
 
 Frame = _native.Frame
 KOMO = _native.KOMO
+CameraView = _native.CameraView
 NLP = _native.NLP
 NLP_Factory = _native.NLP_Factory
 NLP_Solver = _native.NLP_Solver
@@ -38,7 +39,9 @@ __all__ = [
     "JT",
     "OT",
     "ST",
+    "SY",
     "ArgWord",
+    "CameraView",
     "Config",
     "ControlMode",
     "Frame",

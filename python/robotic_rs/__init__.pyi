@@ -14,6 +14,7 @@ from ._enums import FS as FS
 from ._enums import JT as JT
 from ._enums import OT as OT
 from ._enums import ST as ST
+from ._enums import SY as SY
 from ._enums import ArgWord as ArgWord
 from ._enums import ControlMode as ControlMode
 from ._enums import OptMethod as OptMethod

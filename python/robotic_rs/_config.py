@@ -1,39 +1,73 @@
 """`Config`: the native configuration plus the display calls, in Python.
 
-Display never aborts a session: without a viewer backend (or without a display) `view()`
-returns at once with the documented value (0), every time.
+Display never aborts a session: `view()` shows the scene in the web viewer when viser is
+installed (`pip install robotic-rs[viewer]`), and otherwise warns once and returns 0,
+every time. Camera images of the viewer (`viewer().getRgb()`) come from the CPU renderer
+and need no display. See `robotic_rs._viewer`.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
-from . import _native
+from . import _native, _viewer
 
 
 class Config(_native.Config):
     """A configuration: a tree of frames with joints and shapes (RAI's `Config`)."""
 
     def view(self, pause: bool = False, message: str | None = None, offscreen: bool = False) -> int:
-        """Shows the configuration; headless it returns 0 at once (never aborts)."""
-        del pause, message, offscreen
-        return 0
+        """Shows the configuration in the web viewer (a local page whose address is
+        printed once; inline in a notebook) and returns 0. `pause=True` waits for the
+        viewer's 'Continue' button when someone can press it (a connected browser and an
+        interactive session), else returns at once. `offscreen=True` only updates the
+        handle whose `getRgb()`/`getDepth()` render the scene on the CPU."""
+        return _viewer.view(self, pause, message, offscreen)
 
     def view_close(self) -> None:
-        """Closes the view (nothing to close headless)."""
+        """Removes the scene from the web viewer."""
+        _viewer.view_close(self)
+
+    def viewer(self) -> _viewer.ConfigurationViewer:
+        """The viewer handle: `getRgb()`, `getDepth()`, `savePng(path)`, `setCamera(frame)`,
+        `setCameraPose(pose)`, ... (images from the CPU renderer)."""
+        return _viewer.viewer_of(self)
+
+    def get_viewer(self) -> _viewer.ConfigurationViewer:
+        """Same as `viewer()`."""
+        return _viewer.viewer_of(self)
+
+    def set_viewer(self, viewer: Any) -> None:
+        """Shares another configuration's viewer handle (its camera and settings)."""
+        if isinstance(viewer, _viewer.ConfigurationViewer):
+            self.__dict__["_ry_viewer"] = viewer
+            viewer._config = __import__("weakref").ref(self)
+            viewer._invalidate()
+
+    def view_recopyMeshes(self) -> None:
+        """Makes the next `view()` send every shape again."""
+        server = _viewer._SERVER
+        if server is not None:
+            server.scene.signature = None
+            for node in server.scene.nodes.values():
+                node.shape_sig = None
+
+    def view_snapshot(self, format: str = "png") -> _viewer.Snapshot:
+        """A still that a saved notebook keeps: `"png"` (the viewer camera's image from
+        the CPU renderer, no viser needed) or `"html"` (viser's self-contained interactive
+        page of the scene). Displays itself as the last expression of a cell; `.save(path)`
+        writes it, `.data` holds the bytes or text."""
+        return _viewer.snapshot(self, format)
 
     def watchFile(self, filename: str) -> None:
-        """Reloads a file for display; headless it loads the file once to check it."""
+        """Loads a file for display: checks that it loads, shows it once."""
         check = Config()
         check.addFile(filename)
+        check.view()
 
     def animateSpline(self, T: int = 3) -> None:
-        """Displays a random spline motion (no-op headless)."""
+        """Displays a random spline motion (no-op)."""
         del T
 
     def animate(self) -> None:
-        """Displays each dof articulated (no-op headless)."""
-
-    def set_viewer(self, viewer: Any) -> None:
-        """Shares a viewer (no-op headless)."""
-        del viewer
+        """Displays each dof articulated (no-op)."""

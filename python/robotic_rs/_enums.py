@@ -165,6 +165,57 @@ class OptMethod(_RaiEnum):
     ES = 20
 
 
+class SY(_RaiEnum):
+    """Skeleton symbols (modes of `KOMO.addModeSwitch`; the stable family is implemented:
+    stable, stableOn, stableZero, stableYPhi, stableOnX, stableOnY)."""
+
+    touch = 0
+    above = 1
+    inside = 2
+    oppose = 3
+    restingOn = 4
+    poseEq = 5
+    positionEq = 6
+    stableRelPose = 7
+    stablePose = 8
+    stable = 9
+    stableOn = 10
+    dynamic = 11
+    dynamicOn = 12
+    dynamicTrans = 13
+    quasiStatic = 14
+    quasiStaticOn = 15
+    downUp = 16
+    stableZero = 18
+    contact = 19
+    contactStick = 20
+    contactComplementary = 21
+    bounce = 22
+    push = 23
+    magic = 24
+    magicTrans = 25
+    pushAndPlace = 26
+    topBoxGrasp = 27
+    topBoxPlace = 28
+    dampMotion = 29
+    identical = 30
+    alignByInt = 31
+    makeFree = 32
+    forceBalance = 33
+    relPosY = 34
+    touchBoxNormalX = 35
+    touchBoxNormalY = 36
+    touchBoxNormalZ = 37
+    boxGraspX = 38
+    boxGraspY = 39
+    boxGraspZ = 40
+    lift = 41
+    stableYPhi = 42
+    stableOnX = 43
+    stableOnY = 44
+    end = 46
+
+
 class ArgWord(_RaiEnum):
     """Argument words (gripper selectors for BotOp)."""
 

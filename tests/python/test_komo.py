@@ -276,7 +276,6 @@ def test_report_totals_and_per_objective_errors(tmp_path: Path, ref: dict[str, A
     assert list(komo.report(listObjectives=False)) == ["totals"]
 
 
-@pytest.mark.xfail(reason="KOMO reports jointState([]) with frames [] and names it F_qItself[#7]; robotic: ['#14'], F_qItself[#14]")
 def test_report_frames_of_joint_state_objective(ref: dict[str, Any]) -> None:
     want = ref["waypoints"]["report"]["report_before_solve(True)"]["value"]["o6"]
     _, komo = waypoint_komo()

@@ -7,6 +7,7 @@
 //! so a query never returns stale contacts (RAI does, after `setPosition`).
 
 use crate::config::{Config, FrameId};
+use crate::transform::Pose;
 use crate::shape::Shape;
 use crate::{KinError, Result};
 use nalgebra::{Point3, Vector3};
@@ -41,6 +42,14 @@ struct ColliderKey {
     core_len: usize,
 }
 
+/// Whether a cached collider was built from this shape (compared without allocating).
+fn key_matches(k: &ColliderKey, s: &Shape) -> bool {
+    k.kind == s.kind
+        && k.size == s.size
+        && k.mesh == s.mesh.as_ref().map_or(0, |m| Arc::as_ptr(m) as usize)
+        && k.core_len == s.core.as_ref().map_or(0, Vec::len)
+}
+
 fn key_of(s: &Shape) -> ColliderKey {
     ColliderKey {
         kind: s.kind,
@@ -58,6 +67,8 @@ pub struct CollisionCache {
     /// The kinematics version the proxies belong to (`None`: never computed).
     pub(crate) proxies_version: Option<u64>,
     point: Option<Arc<Collider>>,
+    /// The broadphase of the last proxy computation: its margin, entries and state.
+    broadphase: Option<(f64, Vec<(usize, Arc<Collider>)>, Broadphase)>,
 }
 
 impl Config {
@@ -71,12 +82,12 @@ impl Config {
             let p = self.coll.point.get_or_insert_with(|| Arc::new(Collider::point()));
             return Ok(p.clone());
         };
-        let key = key_of(shape);
         if let Some(Some((k, c))) = self.coll.colliders.get(id.0) {
-            if *k == key {
+            if key_matches(k, shape) {
                 return Ok(c.clone());
             }
         }
+        let key = key_of(shape);
         let c = Arc::new(build_collider(shape).map_err(|message| KinError::Invalid { frame: frame.name.clone(), message })?);
         if self.coll.colliders.len() < self.frame_count() {
             self.coll.colliders.resize(self.frame_count(), None);
@@ -175,8 +186,10 @@ impl Config {
     /// A collidable marker, or invalid shape geometry.
     pub fn compute_proxies(&mut self, margin: f64) -> Result<()> {
         self.ensure_kinematics();
-        let mut bp = Broadphase::new(margin.max(0.0));
-        let mut ids = Vec::new();
+        let margin = margin.max(0.0);
+        // The collidable shapes and their colliders; the broadphase of the last call is
+        // refitted (kept sorted) when they are the same, rebuilt otherwise.
+        let mut entries: Vec<(usize, Arc<Collider>)> = Vec::new();
         for i in 0..self.frames.len() {
             let Some(s) = &self.frames[i].shape else { continue };
             if s.contact == 0 {
@@ -185,13 +198,26 @@ impl Config {
             if s.kind == ShapeKind::Marker {
                 return Err(KinError::Invalid { frame: self.frames[i].name.clone(), message: "collision object can't be a marker (contact ≠ 0)".into() });
             }
-            let c = self.collider(FrameId(i))?;
-            let pose = self.world_cached(FrameId(i));
-            // Shapes on the same link never collide: the group drops those pairs early.
-            let link = u32::try_from(self.link_of(i)).unwrap_or(u32::MAX);
-            bp.push(i, &c, &pose, Some(link));
-            ids.push(i);
+            entries.push((i, self.collider(FrameId(i))?));
         }
+        let same = self.coll.broadphase.as_ref().is_some_and(|(m, ids, _)| {
+            *m == margin && ids.len() == entries.len() && ids.iter().zip(&entries).all(|((a, ca), (b, cb))| a == b && Arc::ptr_eq(ca, cb))
+        });
+        if same {
+            let world = &self.state.world;
+            if let Some((_, _, bp)) = self.coll.broadphase.as_mut() {
+                bp.update_poses(|_, id| world.get(id).copied().unwrap_or_else(Pose::identity));
+            }
+        } else {
+            let mut bp = Broadphase::new(margin);
+            for (i, c) in &entries {
+                // Shapes on the same link never collide: the group drops those pairs early.
+                let link = u32::try_from(self.link_of(*i)).unwrap_or(u32::MAX);
+                bp.push(*i, c, &self.world_cached(FrameId(*i)), Some(link));
+            }
+            self.coll.broadphase = Some((margin, entries, bp));
+        }
+        let Some((_, _, bp)) = self.coll.broadphase.as_mut() else { return Ok(()) };
         let candidates = bp.candidate_pairs().to_vec();
         let mut proxies = Vec::new();
         for (x, y) in candidates {
@@ -259,7 +285,7 @@ pub(crate) fn pair_query(c: &Config, a: FrameId, b: FrameId) -> Result<PairQuery
 fn collider_readonly(c: &Config, id: FrameId) -> Result<Arc<Collider>> {
     if let Some(Some((k, col))) = c.coll.colliders.get(id.0) {
         if let Some(s) = &c.frames[id.0].shape {
-            if *k == key_of(s) {
+            if key_matches(k, s) {
                 return Ok(col.clone());
             }
         }

@@ -57,7 +57,7 @@ pub struct State {
     /// source's coordinates).
     pub q: Vec<Vec<f64>>,
     /// Cached world poses (`world_from_frame`).
-    world: Vec<Pose>,
+    pub(crate) world: Vec<Pose>,
     world_valid: bool,
 }
 
@@ -73,6 +73,11 @@ impl State {
 pub struct Layout {
     /// Parents before children.
     pub fk_order: Vec<usize>,
+    /// `(frame, parent or u32::MAX)` in FK order: the FK loop reads only this, not the
+    /// (large) frame records.
+    pub fk_pairs: Vec<(u32, u32)>,
+    /// Mimic joint frames (their poses follow their sources').
+    pub mimics: Vec<usize>,
     /// Children of each frame, in ID order.
     pub children: Vec<Vec<usize>>,
     /// For each frame: the first column of its joint in q (mimics: their source's column).
@@ -244,6 +249,14 @@ impl Config {
                 *v = true;
             }
         }
+        layout.fk_pairs = order
+            .iter()
+            .map(|&i| {
+                let p = self.frames[i].parent.map_or(u32::MAX, |p| u32::try_from(p.0).unwrap_or(u32::MAX));
+                (u32::try_from(i).unwrap_or(u32::MAX), p)
+            })
+            .collect();
+        layout.mimics = (0..n_frames).filter(|&i| self.frames[i].joint.as_ref().is_some_and(|j| j.mimic.is_some())).collect();
         layout.fk_order = order;
         // Joint vector layout.
         layout.q_index = vec![None; n_frames];
@@ -426,13 +439,17 @@ impl Config {
             return;
         }
         if let Some(src) = j.mimic {
-            if let Some(qs) = self.state.q.get(src.0) {
-                let qs = qs.clone();
+            if src.0 != i && src.0 < self.state.q.len() {
                 let src_scale = self.frames.get(src.0).and_then(|f| f.joint.as_ref()).map_or(1.0, |s| s.scale);
-                let mut jj = j.clone();
-                jj.scale = j.scale * src_scale;
-                self.state.rel[i] = jj.transform(&qs);
-                self.state.q[i] = qs;
+                let (qs, qi) = if src.0 < i {
+                    let (a, b) = self.state.q.split_at_mut(i);
+                    (&a[src.0], &mut b[0])
+                } else {
+                    let (a, b) = self.state.q.split_at_mut(src.0);
+                    (&b[0], &mut a[i])
+                };
+                self.state.rel[i] = j.transform_scaled(qs, j.scale * src_scale);
+                qi.clone_from(qs);
             }
         } else {
             self.state.rel[i] = j.transform(&self.state.q[i]);
@@ -451,10 +468,9 @@ impl Config {
     }
 
     fn update_mimics(&mut self) {
-        for i in 0..self.frames.len() {
-            if self.frames[i].joint.as_ref().is_some_and(|j| j.mimic.is_some()) {
-                self.update_joint_rel(i);
-            }
+        for k in 0..self.layout.mimics.len() {
+            let i = self.layout.mimics[k];
+            self.update_joint_rel(i);
         }
     }
 
@@ -585,12 +601,12 @@ impl Config {
             return;
         }
         self.kin_version += 1;
-        for &i in &self.layout.fk_order {
-            let w = match self.frames[i].parent {
-                Some(p) => self.state.world[p.0] * self.state.rel[i],
-                None => self.state.rel[i],
-            };
-            self.state.world[i] = w;
+        let world = &mut self.state.world;
+        let rel = &self.state.rel;
+        for &(i, p) in &self.layout.fk_pairs {
+            let (i, p) = (i as usize, p as usize);
+            let w = if p == u32::MAX as usize { rel[i] } else { world[p] * rel[i] };
+            world[i] = w;
         }
         self.state.world_valid = true;
     }
@@ -786,6 +802,52 @@ impl Config {
                     }
                     for (k, (v, w)) in twists.iter().enumerate() {
                         add(col + k, parent_rot * v, parent_rot * w, &origin);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Adds `factor · dirᵀ ∂p/∂q` to `row` (length n): the Jacobian of the point's
+    /// displacement along a direction, without forming the 3 × n matrix (collision
+    /// features sum many of these). Requires [`Config::ensure_kinematics`].
+    pub fn jacobian_dot_into(&self, id: FrameId, p: &Vector3<f64>, dir: &Vector3<f64>, factor: f64, row: &mut [f64]) {
+        let mut twists = Vec::new();
+        for (i, col) in self.chain(id.0) {
+            let f = &self.frames[i];
+            let (Some(j), Some(parent)) = (&f.joint, f.parent) else { continue };
+            let parent_rot = &self.state.world[parent.0].rotation;
+            let r = p - self.state.world[i].translation.vector;
+            let scale = match j.mimic {
+                Some(src) => j.scale * self.frames.get(src.0).and_then(|s| s.joint.as_ref()).map_or(1.0, |s| s.scale),
+                None => j.scale,
+            };
+            let mut put = |c: usize, v: Vector3<f64>, w: Vector3<f64>| {
+                if let Some(x) = row.get_mut(c) {
+                    *x += factor * dir.dot(&(v + w.cross(&r)));
+                }
+            };
+            let axis = |a: Vector3<f64>| parent_rot * a * scale;
+            match j.kind {
+                JointType::HingeX => put(col, Vector3::zeros(), axis(Vector3::x())),
+                JointType::HingeY => put(col, Vector3::zeros(), axis(Vector3::y())),
+                JointType::HingeZ => put(col, Vector3::zeros(), axis(Vector3::z())),
+                JointType::Hinge => put(col, Vector3::zeros(), axis(j.axis)),
+                JointType::TransX => put(col, axis(Vector3::x()), Vector3::zeros()),
+                JointType::TransY => put(col, axis(Vector3::y()), Vector3::zeros()),
+                JointType::TransZ => put(col, axis(Vector3::z()), Vector3::zeros()),
+                _ => {
+                    let mut jc;
+                    let jr = if j.mimic.is_some() {
+                        jc = j.clone();
+                        jc.scale = scale;
+                        &jc
+                    } else {
+                        j
+                    };
+                    jr.local_twists(&self.state.q[i], &mut twists);
+                    for (k, (v, w)) in twists.iter().enumerate() {
+                        put(col + k, parent_rot * v, parent_rot * w);
                     }
                 }
             }

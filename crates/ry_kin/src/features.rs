@@ -647,9 +647,12 @@ impl Feature for PairFeature {
         match self.symbol {
             FeatureSymbol::NegDistance | FeatureSymbol::PairCollisionNegScalar => {
                 y[0] = -q.distance;
-                let jd = jac_p(c, a, &q.p1.coords) - jac_p(c, b, &q.p2.coords);
-                let row = -(n.transpose() * jd);
-                j.row_mut(0).copy_from(&row);
+                let mut row = vec![0.0; j.ncols()];
+                c.jacobian_dot_into(a, &q.p1.coords, &n, -1.0, &mut row);
+                c.jacobian_dot_into(b, &q.p2.coords, &n, 1.0, &mut row);
+                for (k, v) in row.iter().enumerate() {
+                    j[(0, k)] = *v;
+                }
             }
             other => {
                 let which = match other {
@@ -714,15 +717,18 @@ impl Feature for AccumulatedCollisionsFeature {
     }
     fn eval(&self, c: &Config, y: &mut [f64], j: &mut DMatrix<f64>) -> Result<()> {
         y[0] = 0.0;
+        // −nᵀ(J_p1 − J_p2) per penetrating proxy, accumulated along each frame's chain only.
+        let mut row = vec![0.0; j.ncols()];
         for p in c.proxies() {
             if p.distance >= 0.0 {
                 continue;
             }
             y[0] -= p.distance;
-            let jd = jac_p(c, p.a, &p.p1.coords) - jac_p(c, p.b, &p.p2.coords);
-            let row = -(p.normal.transpose() * jd);
-            let mut r = j.row_mut(0);
-            r += row;
+            c.jacobian_dot_into(p.a, &p.p1.coords, &p.normal, -1.0, &mut row);
+            c.jacobian_dot_into(p.b, &p.p2.coords, &p.normal, 1.0, &mut row);
+        }
+        for (k, v) in row.iter().enumerate() {
+            j[(0, k)] += v;
         }
         Ok(())
     }

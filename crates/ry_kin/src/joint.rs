@@ -278,15 +278,27 @@ impl Joint {
     /// The relative pose `T_j(q)`.
     #[must_use]
     pub fn transform(&self, q: &[f64]) -> Pose {
-        let s = self.scale;
+        self.transform_scaled(q, self.scale)
+    }
+
+    /// `T_j(q)` with another joint scale (mimic joints combine theirs with the source's).
+    #[must_use]
+    pub fn transform_scaled(&self, q: &[f64], s: f64) -> Pose {
         let g = |i: usize| q.get(i).copied().unwrap_or(0.0) * s;
         let rot = |axis: Vector3<f64>, a: f64| axis_angle(axis, a);
         let tr = |x: f64, y: f64, z: f64| Translation3::new(x, y, z);
         match &self.kind {
             JointType::None | JointType::Rigid | JointType::Tau => Pose::identity(),
-            JointType::HingeX => Pose::from_parts(tr(0., 0., 0.), rot(Vector3::x(), g(0))),
-            JointType::HingeY => Pose::from_parts(tr(0., 0., 0.), rot(Vector3::y(), g(0))),
-            JointType::HingeZ => Pose::from_parts(tr(0., 0., 0.), rot(Vector3::z(), g(0))),
+            // (cos θ/2, sin θ/2·e): what from_axis_angle computes, without normalizing e.
+            JointType::HingeX | JointType::HingeY | JointType::HingeZ => {
+                let (sn, c) = (0.5 * g(0)).sin_cos();
+                let q = match self.kind {
+                    JointType::HingeX => Quaternion::new(c, sn, 0.0, 0.0),
+                    JointType::HingeY => Quaternion::new(c, 0.0, sn, 0.0),
+                    _ => Quaternion::new(c, 0.0, 0.0, sn),
+                };
+                Pose::from_parts(tr(0., 0., 0.), UnitQuaternion::new_unchecked(q))
+            }
             JointType::Hinge => Pose::from_parts(tr(0., 0., 0.), rot(self.axis, g(0))),
             JointType::TransX => Pose::translation(g(0), 0., 0.),
             JointType::TransY => Pose::translation(0., g(0), 0.),

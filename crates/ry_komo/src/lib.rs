@@ -6,10 +6,14 @@
 //! order o evaluated on the tuples (t − o, …, t) of consecutive slices, over a window of
 //! time steps. The problem is an [`ry_optim::Nlp`] ([`KomoNlp`]) whose decision vector is
 //! the concatenation of the active joint vectors of slices t = 0 … T − 1 and whose
-//! Jacobian is assembled sparse, so its cost grows linearly with T.
+//! Jacobian is assembled sparse, so its cost grows linearly with T. Mode switches
+//! ([`Komo::add_mode_switch`], [`Komo::add_rigid_switch`]) re-parent an object from a
+//! step on, so slices differ in their joints: the switch joint's coordinates join the
+//! decision vector once per mode.
 //!
-//! Map: `komo` (the problem), `nlp` (the `Nlp` view), `rng` (the seeded noise of
-//! initializations, RAI's `rnd_seed`), [`KomoError`].
+//! Map: `komo` (the problem, the decision-vector layout), `switch` (mode switches,
+//! [`SwitchMode`]), `nlp` (the `Nlp` view), `rng` (the seeded noise of initializations,
+//! RAI's `rnd_seed`), [`KomoError`].
 
 #![warn(missing_docs)]
 
@@ -17,7 +21,9 @@ mod error;
 mod komo;
 mod nlp;
 pub mod rng;
+mod switch;
 
 pub use error::KomoError;
 pub use komo::{Komo, Objective, ObjectiveKind, ObjectiveReport};
 pub use nlp::KomoNlp;
+pub use switch::SwitchMode;

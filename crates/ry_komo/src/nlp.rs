@@ -1,4 +1,5 @@
-//! The NLP view of a KOMO problem, for `ry_optim`'s solvers.
+//! The NLP view of a KOMO problem, for `ry_optim`'s solvers: x is the decision vector of
+//! [`Komo::x`] (T·n joint coordinates plus the coordinates of the mode-switch joints).
 
 use crate::{rng, Komo, KomoError};
 use ry_optim::{Nlp, ObjectiveType, OptimError, SparseJacobian};
@@ -15,20 +16,25 @@ pub struct KomoNlp<'a> {
 impl<'a> KomoNlp<'a> {
     /// The NLP of a problem with RAI's initialization noise.
     pub fn new(komo: &'a mut Komo) -> Self {
-        KomoNlp { komo, init_noise: 0.01 }
+        KomoNlp {
+            komo,
+            init_noise: 0.01,
+        }
     }
 }
 
 fn to_optim(e: KomoError) -> OptimError {
     match e {
         KomoError::Optim(o) => o,
-        other => OptimError::Evaluation { message: other.to_string() },
+        other => OptimError::Evaluation {
+            message: other.to_string(),
+        },
     }
 }
 
 impl Nlp for KomoNlp<'_> {
     fn dimension(&self) -> usize {
-        self.komo.t() * self.komo.n()
+        self.komo.x_dim()
     }
     fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
         self.komo.bounds()
@@ -36,7 +42,12 @@ impl Nlp for KomoNlp<'_> {
     fn feature_types(&self) -> Vec<ObjectiveType> {
         self.komo.feature_types()
     }
-    fn evaluate(&mut self, x: &[f64], phi: &mut Vec<f64>, jac: &mut SparseJacobian) -> Result<(), OptimError> {
+    fn evaluate(
+        &mut self,
+        x: &[f64],
+        phi: &mut Vec<f64>,
+        jac: &mut SparseJacobian,
+    ) -> Result<(), OptimError> {
         self.komo.set_x(x).map_err(to_optim)?;
         self.komo.evaluate(phi, jac).map_err(to_optim)
     }

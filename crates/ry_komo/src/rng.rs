@@ -21,7 +21,9 @@ pub fn seed(s: u64) {
 
 /// Seeds from the clock (RAI's `rnd_seed_random`).
 pub fn seed_random() {
-    let t = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(1, |d| d.as_nanos() as u64);
+    let t = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(1, |d| d.as_nanos() as u64);
     seed(t);
 }
 
@@ -46,5 +48,7 @@ pub fn gaussian(n: usize) -> Vec<f64> {
 #[must_use]
 pub fn uniform(n: usize) -> Vec<f64> {
     let mut st = STATE.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-    (0..n).map(|_| (splitmix(&mut st) >> 11) as f64 / (1u64 << 53) as f64).collect()
+    (0..n)
+        .map(|_| (splitmix(&mut st) >> 11) as f64 / (1u64 << 53) as f64)
+        .collect()
 }

@@ -124,6 +124,36 @@ impl Komo {
         Ok(())
     }
 
+    /// A mode switch: from `times[0]` on, `frames[1]` hangs below `frames[0]` through the
+    /// joint of `newMode` (`SY.stable`: free, `SY.stableOn`: on the support's top surface,
+    /// `SY.stableZero`: rigid), until the object's next switch (`times[1]`, −1: the end).
+    /// `firstSwitch`: the object was at rest before (no jump at the switch).
+    #[pyo3(signature = (times, newMode, frames, firstSwitch = true))]
+    fn addModeSwitch(&mut self, times: &Bound<'_, PyAny>, newMode: i32, frames: Vec<String>, firstSwitch: bool) -> PyResult<()> {
+        let times = vec_f64(times, "addModeSwitch: times")?;
+        let k = self.get()?;
+        guard(|| {
+            let mode = ry_komo::SwitchMode::from_sy(newMode).map_err(komo_err)?;
+            k.add_mode_switch(&times, mode, &frames, firstSwitch).map_err(komo_err)
+        })?;
+        for w in k.warnings.drain(..) {
+            eprintln!("-- robotic_rs warning: {w}");
+        }
+        Ok(())
+    }
+
+    /// A rigid switch: from `times` (one phase time) on, `frames[1]` is rigidly attached to
+    /// `frames[0]` with zero relative pose; `noJumpStart` adds the no-jump objectives.
+    #[pyo3(signature = (times, frames, noJumpStart = true))]
+    fn addRigidSwitch(&mut self, times: f64, frames: Vec<String>, noJumpStart: bool) -> PyResult<()> {
+        let k = self.get()?;
+        guard(|| k.add_rigid_switch(times, &frames, noJumpStart).map_err(komo_err))?;
+        for w in k.warnings.drain(..) {
+            eprintln!("-- robotic_rs warning: {w}");
+        }
+        Ok(())
+    }
+
     /// Removes all objectives.
     fn clearObjectives(&mut self) -> PyResult<()> {
         self.get()?.clear_objectives();
@@ -150,7 +180,8 @@ impl Komo {
         match dofIndices.filter(|d| !d.is_empty()) {
             None => rows_2d(py, &path, n),
             Some(ids) => {
-                let base = guard(|| k.slice(0).map_err(komo_err))?;
+                // Columns of the configuration as given (a switch may change a slice's joints).
+                let base = k.original();
                 let mut cols = Vec::new();
                 for id in ids {
                     let qi = base.layout().q_index.get(id).copied().flatten().ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("getPath: frame ID {id} is not an active joint")))?;
@@ -163,17 +194,19 @@ impl Komo {
         }
     }
 
-    /// World poses of every frame in every slice (T × frames × 7).
+    /// World poses of every frame of the configuration in every slice (T × frames × 7).
     fn getPathFrames<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let k = self.get()?;
         let t = k.t();
         let mut flat = Vec::new();
         let mut nf = 0;
+        // The frames of the configuration as given (a switch may append frames to slices).
+        let n_orig = k.frame_count();
         for s in 0..t {
             let c = guard(|| k.slice_mut(s as i64).map_err(komo_err))?;
             let x = c.frame_state();
-            nf = x.len();
-            flat.extend(x.iter().flatten().copied());
+            nf = x.len().min(n_orig);
+            flat.extend(x.iter().take(nf).flatten().copied());
         }
         Ok(PyArray1::from_vec(py, flat).reshape([t, nf, 7])?.into_any())
     }
@@ -181,10 +214,26 @@ impl Komo {
     /// World poses (frames × 7) of slice t (negative: prefix).
     fn getFrameState<'py>(&mut self, py: Python<'py>, t: i64) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let k = self.get()?;
+        let n_orig = k.frame_count();
         let c = guard(|| k.slice_mut(t).map_err(komo_err))?;
         let x = c.frame_state();
-        let flat: Vec<f64> = x.iter().flatten().copied().collect();
-        arr2(py, x.len(), 7, &flat)
+        let nf = x.len().min(n_orig);
+        let flat: Vec<f64> = x.iter().take(nf).flatten().copied().collect();
+        arr2(py, nf, 7, &flat)
+    }
+
+    /// The decision variables of every slice (object array of T vectors): its joints, and
+    /// after a mode switch the coordinates of the switch joint in the mode's first slice.
+    fn getPath_qAll<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let k = self.get()?;
+        let rows: Vec<Bound<'py, PyArray1<f64>>> = k.path_all().iter().map(|q| arr1(py, q)).collect();
+        let kwargs = PyDict::new(py);
+        kwargs.set_item("dtype", "object")?;
+        let out = py.import("numpy")?.call_method("empty", (rows.len(),), Some(&kwargs))?;
+        for (i, r) in rows.into_iter().enumerate() {
+            out.set_item(i, r)?;
+        }
+        Ok(out)
     }
 
     /// The time step of every slice.
@@ -250,7 +299,7 @@ impl Komo {
         let d = PyDict::new(py);
         if specs {
             let s = PyDict::new(py);
-            s.set_item("x_dim", k.t() * k.n())?;
+            s.set_item("x_dim", k.x_dim())?;
             s.set_item("T", k.t())?;
             s.set_item("k", k.k_order())?;
             s.set_item("phases", k.phases())?;
@@ -259,9 +308,10 @@ impl Komo {
             s.set_item("tau", k.tau())?;
             s.set_item("#slices", k.t() + k.k_order())?;
             // RAI counts the decision dofs (the prefix is not optimized) and the frames of all slices.
-            s.set_item("#totalDOF", k.t() * k.n())?;
-            let frames_per_slice = guard(|| k.slice(0).map_err(komo_err))?.frame_count();
-            s.set_item("#frames", (k.t() + k.k_order()) * frames_per_slice)?;
+            s.set_item("#totalDOF", k.x_dim())?;
+            let kk = k.k_order() as i64;
+            let total_frames: usize = (-kk..k.t() as i64).filter_map(|t| k.slice(t).ok()).map(ry_kin::Config::frame_count).sum();
+            s.set_item("#frames", total_frames)?;
             d.set_item("specs", s)?;
         }
         let mut totals = [0.0; 4];
@@ -318,9 +368,9 @@ impl Komo {
 
     /// Display (headless: returns 0 at once).
     #[pyo3(signature = (pause = false, txt = None))]
-    fn view(&self, pause: bool, txt: Option<&str>) -> i32 {
-        let _ = (pause, txt);
-        0
+    fn view(slf: &Bound<'_, Komo>, pause: bool, txt: Option<&str>) -> PyResult<i32> {
+        // The viewer lives in Python (robotic_rs._viewer); it never raises for lack of one.
+        slf.py().import("robotic_rs._viewer")?.getattr("komo_view")?.call1((slf, pause, txt))?.extract()
     }
 
     /// Display one slice (headless: returns 0).
@@ -330,11 +380,11 @@ impl Komo {
         0
     }
 
-    /// Play the path (headless: returns 0).
-    #[pyo3(signature = (pause = false, delay = 0.1, saveVideoPath = None))]
-    fn view_play(&self, pause: bool, delay: f64, saveVideoPath: Option<&str>) -> i32 {
-        let _ = (pause, delay, saveVideoPath);
-        0
+    /// Play the path slice by slice (headless or without a watching client: returns 0).
+    #[pyo3(signature = (pause = false, txt = None, delay = 0.1, saveVideoPath = None))]
+    fn view_play(slf: &Bound<'_, Komo>, pause: bool, txt: Option<&str>, delay: f64, saveVideoPath: Option<&str>) -> PyResult<i32> {
+        let _ = saveVideoPath;
+        slf.py().import("robotic_rs._viewer")?.getattr("komo_view_play")?.call1((slf, pause, delay, txt))?.extract()
     }
 
     /// Close the display (nothing to close headless).

@@ -11,6 +11,7 @@ mod errors;
 mod features;
 mod frame;
 mod komo;
+mod render;
 
 use pyo3::prelude::*;
 
@@ -27,6 +28,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(komo::rnd_seed, m)?)?;
     m.add_function(wrap_pyfunction!(komo::solveKOMOsParallel, m)?)?;
     m.add_function(wrap_pyfunction!(komo::rnd_seed_random, m)?)?;
+    render::register(m)?;
     errors::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
