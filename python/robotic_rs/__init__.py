@@ -28,6 +28,7 @@ NLP = _native.NLP
 NLP_Factory = _native.NLP_Factory
 NLP_Solver = _native.NLP_Solver
 SolverReturn = _native.SolverReturn
+from ._options import NLP_SolverOptions  # noqa: E402
 rnd_seed = _native.rnd_seed
 solveKOMOsParallel = _native.solveKOMOsParallel
 rnd_seed_random = _native.rnd_seed_random

@@ -242,10 +242,11 @@ def test_set_options_chains_and_resets_to_defaults() -> None:
         s.setOptions(noSuchOption=1)
 
 
-@pytest.mark.xfail(reason="getOptions() returns a dict; robotic returns NLP_SolverOptions with .dict() (komo.md §3)")
 def test_get_options_returns_options_object() -> None:
     o = ry.NLP_Solver().getOptions()
-    assert set(o.dict()) == {"verbose", *RAI_OPTION_DEFAULTS}  # type: ignore[attr-defined]
+    assert isinstance(o, ry.NLP_SolverOptions)
+    assert set(o.dict()) == {"verbose", *RAI_OPTION_DEFAULTS}
+    assert o.set_damping(2.0) is o and o.dict()["damping"] == 2.0
 
 
 def test_set_options_method_and_set_solver() -> None:

@@ -7,8 +7,8 @@
 //! so a query never returns stale contacts (RAI does, after `setPosition`).
 
 use crate::config::{Config, FrameId};
-use crate::transform::Pose;
 use crate::shape::Shape;
+use crate::transform::Pose;
 use crate::{KinError, Result};
 use nalgebra::{Point3, Vector3};
 use ry_geo::{Broadphase, Collider, PairDistance, ShapeKind};
@@ -78,7 +78,11 @@ impl Config {
     /// A shape whose geometry is invalid (e.g. a mesh shape without vertices).
     pub fn collider(&mut self, id: FrameId) -> Result<Arc<Collider>> {
         let frame = self.frame(id)?;
-        let Some(shape) = frame.shape.as_ref().filter(|s| !matches!(s.kind, ShapeKind::Marker | ShapeKind::Camera)) else {
+        let Some(shape) = frame
+            .shape
+            .as_ref()
+            .filter(|s| !matches!(s.kind, ShapeKind::Marker | ShapeKind::Camera))
+        else {
             let p = self.coll.point.get_or_insert_with(|| Arc::new(Collider::point()));
             return Ok(p.clone());
         };
@@ -88,7 +92,10 @@ impl Config {
             }
         }
         let key = key_of(shape);
-        let c = Arc::new(build_collider(shape).map_err(|message| KinError::Invalid { frame: frame.name.clone(), message })?);
+        let c = Arc::new(build_collider(shape).map_err(|message| KinError::Invalid {
+            frame: frame.name.clone(),
+            message,
+        })?);
         if self.coll.colliders.len() < self.frame_count() {
             self.coll.colliders.resize(self.frame_count(), None);
         }
@@ -140,8 +147,12 @@ impl Config {
     /// Whether the contact flags let frames `a` and `b` collide.
     #[must_use]
     pub fn can_collide(&self, a: usize, b: usize) -> bool {
-        let (Some(fa), Some(fb)) = (self.frames.get(a), self.frames.get(b)) else { return false };
-        let (Some(sa), Some(sb)) = (&fa.shape, &fb.shape) else { return false };
+        let (Some(fa), Some(fb)) = (self.frames.get(a), self.frames.get(b)) else {
+            return false;
+        };
+        let (Some(sa), Some(sb)) = (&fa.shape, &fb.shape) else {
+            return false;
+        };
         if a == b || sa.contact == 0 || sb.contact == 0 {
             return false;
         }
@@ -155,7 +166,9 @@ impl Config {
     /// All pairs (lower ID first) the contact flags allow, independent of distance.
     #[must_use]
     pub fn collidable_pairs(&self) -> Vec<(FrameId, FrameId)> {
-        let shapes: Vec<usize> = (0..self.frames.len()).filter(|&i| self.frames[i].shape.as_ref().is_some_and(|s| s.contact != 0)).collect();
+        let shapes: Vec<usize> = (0..self.frames.len())
+            .filter(|&i| self.frames[i].shape.as_ref().is_some_and(|s| s.contact != 0))
+            .collect();
         let mut out = Vec::new();
         for (k, &a) in shapes.iter().enumerate() {
             for &b in &shapes[k + 1..] {
@@ -196,12 +209,20 @@ impl Config {
                 continue;
             }
             if s.kind == ShapeKind::Marker {
-                return Err(KinError::Invalid { frame: self.frames[i].name.clone(), message: "collision object can't be a marker (contact ≠ 0)".into() });
+                return Err(KinError::Invalid {
+                    frame: self.frames[i].name.clone(),
+                    message: "collision object can't be a marker (contact ≠ 0)".into(),
+                });
             }
             entries.push((i, self.collider(FrameId(i))?));
         }
         let same = self.coll.broadphase.as_ref().is_some_and(|(m, ids, _)| {
-            *m == margin && ids.len() == entries.len() && ids.iter().zip(&entries).all(|((a, ca), (b, cb))| a == b && Arc::ptr_eq(ca, cb))
+            *m == margin
+                && ids.len() == entries.len()
+                && ids
+                    .iter()
+                    .zip(&entries)
+                    .all(|((a, ca), (b, cb))| a == b && Arc::ptr_eq(ca, cb))
         });
         if same {
             let world = &self.state.world;
@@ -217,7 +238,9 @@ impl Config {
             }
             self.coll.broadphase = Some((margin, entries, bp));
         }
-        let Some((_, _, bp)) = self.coll.broadphase.as_mut() else { return Ok(()) };
+        let Some((_, _, bp)) = self.coll.broadphase.as_mut() else {
+            return Ok(());
+        };
         let candidates = bp.candidate_pairs().to_vec();
         let mut proxies = Vec::new();
         for (x, y) in candidates {
@@ -227,7 +250,14 @@ impl Config {
             }
             let q = self.pair_distance(FrameId(a), FrameId(b))?;
             if q.distance < margin || (margin == 0.0 && q.distance < 0.0) {
-                proxies.push(Proxy { a: FrameId(a), b: FrameId(b), distance: q.distance, p1: q.p1, p2: q.p2, normal: q.normal });
+                proxies.push(Proxy {
+                    a: FrameId(a),
+                    b: FrameId(b),
+                    distance: q.distance,
+                    p1: q.p1,
+                    p2: q.p2,
+                    normal: q.normal,
+                });
             }
         }
         proxies.sort_by_key(|p| (p.a, p.b));
@@ -279,7 +309,12 @@ impl Config {
 pub(crate) fn pair_query(c: &Config, a: FrameId, b: FrameId) -> Result<PairQuery> {
     let ca = collider_readonly(c, a)?;
     let cb = collider_readonly(c, b)?;
-    Ok(ry_geo::pair_distance(&ca, &c.world_cached(a), &cb, &c.world_cached(b)))
+    Ok(ry_geo::pair_distance(
+        &ca,
+        &c.world_cached(a),
+        &cb,
+        &c.world_cached(b),
+    ))
 }
 
 fn collider_readonly(c: &Config, id: FrameId) -> Result<Arc<Collider>> {
@@ -291,9 +326,19 @@ fn collider_readonly(c: &Config, id: FrameId) -> Result<Arc<Collider>> {
         }
     }
     // Not cached (features evaluated through `&Config`): build it on the fly.
-    match c.frames.get(id.0).and_then(|f| f.shape.as_ref()).filter(|s| !matches!(s.kind, ShapeKind::Marker | ShapeKind::Camera)) {
+    match c
+        .frames
+        .get(id.0)
+        .and_then(|f| f.shape.as_ref())
+        .filter(|s| !matches!(s.kind, ShapeKind::Marker | ShapeKind::Camera))
+    {
         None => Ok(Arc::new(Collider::point())),
-        Some(s) => build_collider(s).map(Arc::new).map_err(|message| KinError::Invalid { frame: c.frames[id.0].name.clone(), message }),
+        Some(s) => build_collider(s)
+            .map(Arc::new)
+            .map_err(|message| KinError::Invalid {
+                frame: c.frames[id.0].name.clone(),
+                message,
+            }),
     }
 }
 
@@ -302,7 +347,11 @@ fn build_collider(s: &Shape) -> std::result::Result<Collider, String> {
     let core_mesh;
     let mesh = match (&s.core, &s.mesh) {
         (Some(core), _) => {
-            core_mesh = ry_geo::Mesh { vertices: core.iter().map(|p| Point3::new(p[0], p[1], p[2])).collect(), triangles: Vec::new(), colors: None };
+            core_mesh = ry_geo::Mesh {
+                vertices: core.iter().map(|p| Point3::new(p[0], p[1], p[2])).collect(),
+                triangles: Vec::new(),
+                colors: None,
+            };
             Some(&core_mesh)
         }
         (None, Some(m)) => Some(m.as_ref()),
@@ -344,7 +393,12 @@ fn pick(q: &PairQuery, which: PairVector, ra: f64, rb: f64) -> Vector3<f64> {
 /// origin) is taken by central differences of the geometric query, which is cheap (12
 /// queries per frame) and exact to ~1e-9 where the geometry is smooth, then chained with
 /// the frames' position and angular Jacobians.
-pub(crate) fn pair_vector_jacobian(c: &Config, a: FrameId, b: FrameId, which: PairVector) -> Result<(Vector3<f64>, nalgebra::DMatrix<f64>)> {
+pub(crate) fn pair_vector_jacobian(
+    c: &Config,
+    a: FrameId,
+    b: FrameId,
+    which: PairVector,
+) -> Result<(Vector3<f64>, nalgebra::DMatrix<f64>)> {
     let ca = collider_readonly(c, a)?;
     let cb = collider_readonly(c, b)?;
     let (xa, xb) = (c.world_cached(a), c.world_cached(b));
@@ -371,9 +425,15 @@ pub(crate) fn pair_vector_jacobian(c: &Config, a: FrameId, b: FrameId, which: Pa
                 minus.rotation = nalgebra::UnitQuaternion::from_scaled_axis(-e) * base.rotation;
             }
             let (qp, qm) = if is_a {
-                (ry_geo::pair_distance(&ca, &plus, &cb, &xb), ry_geo::pair_distance(&ca, &minus, &cb, &xb))
+                (
+                    ry_geo::pair_distance(&ca, &plus, &cb, &xb),
+                    ry_geo::pair_distance(&ca, &minus, &cb, &xb),
+                )
             } else {
-                (ry_geo::pair_distance(&ca, &xa, &cb, &plus), ry_geo::pair_distance(&ca, &xa, &cb, &minus))
+                (
+                    ry_geo::pair_distance(&ca, &xa, &cb, &plus),
+                    ry_geo::pair_distance(&ca, &xa, &cb, &minus),
+                )
             };
             let col = (pick(&qp, which, ra, rb) - pick(&qm, which, ra, rb)) / (2.0 * h);
             d.set_column(k, &col);

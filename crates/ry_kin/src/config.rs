@@ -131,7 +131,13 @@ impl Config {
     /// # Errors
     /// An index past the end.
     pub fn frame(&self, id: FrameId) -> Result<&Frame> {
-        self.frames.get(id.0).ok_or_else(|| KinError::Unsupported(format!("frame index {} out of range (have {})", id.0, self.frames.len())))
+        self.frames.get(id.0).ok_or_else(|| {
+            KinError::Unsupported(format!(
+                "frame index {} out of range (have {})",
+                id.0,
+                self.frames.len()
+            ))
+        })
     }
 
     /// Mutable access to topology fields. Call [`Config::structure_changed`] after changing
@@ -141,7 +147,9 @@ impl Config {
     /// An index past the end.
     pub fn frame_mut(&mut self, id: FrameId) -> Result<&mut Frame> {
         let n = self.frames.len();
-        self.frames.get_mut(id.0).ok_or_else(|| KinError::Unsupported(format!("frame index {} out of range (have {n})", id.0)))
+        self.frames
+            .get_mut(id.0)
+            .ok_or_else(|| KinError::Unsupported(format!("frame index {} out of range (have {n})", id.0)))
     }
 
     /// All frames in ID order.
@@ -167,7 +175,9 @@ impl Config {
     /// # Errors
     /// [`KinError::FrameNotFound`].
     pub fn get(&self, name: &str) -> Result<FrameId> {
-        self.find(name).ok_or_else(|| KinError::FrameNotFound { name: name.to_string() })
+        self.find(name).ok_or_else(|| KinError::FrameNotFound {
+            name: name.to_string(),
+        })
     }
 
     /// The frame with this uid.
@@ -175,7 +185,12 @@ impl Config {
     /// # Errors
     /// [`KinError::FrameDeleted`] when the frame is gone.
     pub fn by_uid(&self, uid: u64) -> Result<FrameId> {
-        self.layout.by_uid.get(&uid).copied().map(FrameId).ok_or(KinError::FrameDeleted { id: uid })
+        self.layout
+            .by_uid
+            .get(&uid)
+            .copied()
+            .map(FrameId)
+            .ok_or(KinError::FrameDeleted { id: uid })
     }
 
     /// Frame names in ID order.
@@ -213,7 +228,10 @@ impl Config {
     /// Rebuilds the derived layout; call after changing parents, joints or activity.
     pub fn structure_changed(&mut self) {
         let n_frames = self.frames.len();
-        let mut layout = Layout { children: vec![Vec::new(); n_frames], ..Layout::default() };
+        let mut layout = Layout {
+            children: vec![Vec::new(); n_frames],
+            ..Layout::default()
+        };
         for (i, f) in self.frames.iter().enumerate() {
             if let Some(p) = f.parent {
                 if let Some(c) = layout.children.get_mut(p.0) {
@@ -252,11 +270,15 @@ impl Config {
         layout.fk_pairs = order
             .iter()
             .map(|&i| {
-                let p = self.frames[i].parent.map_or(u32::MAX, |p| u32::try_from(p.0).unwrap_or(u32::MAX));
+                let p = self.frames[i]
+                    .parent
+                    .map_or(u32::MAX, |p| u32::try_from(p.0).unwrap_or(u32::MAX));
                 (u32::try_from(i).unwrap_or(u32::MAX), p)
             })
             .collect();
-        layout.mimics = (0..n_frames).filter(|&i| self.frames[i].joint.as_ref().is_some_and(|j| j.mimic.is_some())).collect();
+        layout.mimics = (0..n_frames)
+            .filter(|&i| self.frames[i].joint.as_ref().is_some_and(|j| j.mimic.is_some()))
+            .collect();
         layout.fk_order = order;
         // Joint vector layout.
         layout.q_index = vec![None; n_frames];
@@ -359,7 +381,10 @@ impl Config {
                 if x == id {
                     return Err(KinError::Invalid {
                         frame: self.frames[id.0].name.clone(),
-                        message: format!("cannot make '{}' its parent: that would close a loop", self.frames[p.0].name),
+                        message: format!(
+                            "cannot make '{}' its parent: that would close a loop",
+                            self.frames[p.0].name
+                        ),
                     });
                 }
                 a = self.frames[x.0].parent;
@@ -440,7 +465,11 @@ impl Config {
         }
         if let Some(src) = j.mimic {
             if src.0 != i && src.0 < self.state.q.len() {
-                let src_scale = self.frames.get(src.0).and_then(|f| f.joint.as_ref()).map_or(1.0, |s| s.scale);
+                let src_scale = self
+                    .frames
+                    .get(src.0)
+                    .and_then(|f| f.joint.as_ref())
+                    .map_or(1.0, |s| s.scale);
                 let (qs, qi) = if src.0 < i {
                     let (a, b) = self.state.q.split_at_mut(i);
                     (&a[src.0], &mut b[0])
@@ -520,7 +549,10 @@ impl Config {
             match &f.joint {
                 Some(j) if j.dim() > 0 => total += j.dim(),
                 _ => {
-                    return Err(KinError::Invalid { frame: f.name.clone(), message: "is not a joint".into() });
+                    return Err(KinError::Invalid {
+                        frame: f.name.clone(),
+                        message: "is not a joint".into(),
+                    });
                 }
             }
         }
@@ -605,7 +637,11 @@ impl Config {
         let rel = &self.state.rel;
         for &(i, p) in &self.layout.fk_pairs {
             let (i, p) = (i as usize, p as usize);
-            let w = if p == u32::MAX as usize { rel[i] } else { world[p] * rel[i] };
+            let w = if p == u32::MAX as usize {
+                rel[i]
+            } else {
+                world[p] * rel[i]
+            };
             world[i] = w;
         }
         self.state.world_valid = true;
@@ -625,7 +661,10 @@ impl Config {
     /// change; an index out of range gives the identity.
     #[must_use]
     pub fn world_cached(&self, id: FrameId) -> Pose {
-        debug_assert!(self.state.world_valid, "world poses read before ensure_kinematics");
+        debug_assert!(
+            self.state.world_valid,
+            "world poses read before ensure_kinematics"
+        );
         self.state.world.get(id.0).copied().unwrap_or_else(Pose::identity)
     }
 
@@ -641,7 +680,11 @@ impl Config {
     /// An index out of range.
     pub fn rel(&self, id: FrameId) -> Result<Pose> {
         let f = self.frame(id)?;
-        Ok(if f.parent.is_some() { self.state.rel[id.0] } else { Pose::identity() })
+        Ok(if f.parent.is_some() {
+            self.state.rel[id.0]
+        } else {
+            Pose::identity()
+        })
     }
 
     /// Sets the world pose; the relative pose is recomputed, descendants move along.
@@ -703,8 +746,11 @@ impl Config {
     /// # Errors
     /// Wrong number of rows or non-finite values.
     pub fn set_frame_state(&mut self, poses: &[Pose], frames: &[FrameId]) -> Result<()> {
-        let targets: Vec<usize> =
-            if frames.is_empty() { (0..self.frames.len()).collect() } else { frames.iter().map(|f| f.0).collect() };
+        let targets: Vec<usize> = if frames.is_empty() {
+            (0..self.frames.len()).collect()
+        } else {
+            frames.iter().map(|f| f.0).collect()
+        };
         if poses.len() != targets.len() {
             return Err(KinError::Shape {
                 what: "frame state".into(),
@@ -749,7 +795,13 @@ impl Config {
     /// Adds `∂p/∂q` (3 × n, into `jp`) and optionally the angular Jacobian (into `jw`) of
     /// a world point `p` rigidly attached to frame `id`. Requires
     /// [`Config::ensure_kinematics`]. The matrices must be 3 × n and are *added to*.
-    pub fn jacobian_into(&self, id: FrameId, p: &Vector3<f64>, jp: Option<&mut DMatrix<f64>>, jw: Option<&mut DMatrix<f64>>) {
+    pub fn jacobian_into(
+        &self,
+        id: FrameId,
+        p: &Vector3<f64>,
+        jp: Option<&mut DMatrix<f64>>,
+        jw: Option<&mut DMatrix<f64>>,
+    ) {
         let mut jp = jp;
         let mut jw = jw;
         let mut twists = Vec::new();
@@ -774,12 +826,21 @@ impl Config {
         };
         for (i, col) in self.chain(id.0) {
             let f = &self.frames[i];
-            let (Some(j), Some(parent)) = (&f.joint, f.parent) else { continue };
+            let (Some(j), Some(parent)) = (&f.joint, f.parent) else {
+                continue;
+            };
             let parent_rot = &self.state.world[parent.0].rotation;
             let origin = self.state.world[i].translation.vector;
             // A mimic moves with its source's coordinates: T_mimic(q) = T(s_m·s_src·q).
             let scale = match j.mimic {
-                Some(src) => j.scale * self.frames.get(src.0).and_then(|s| s.joint.as_ref()).map_or(1.0, |s| s.scale),
+                Some(src) => {
+                    j.scale
+                        * self
+                            .frames
+                            .get(src.0)
+                            .and_then(|s| s.joint.as_ref())
+                            .map_or(1.0, |s| s.scale)
+                }
                 None => j.scale,
             };
             // 1-dof joints (nearly every robot joint) without the general twist machinery.
@@ -811,15 +872,31 @@ impl Config {
     /// Adds `factor · dirᵀ ∂p/∂q` to `row` (length n): the Jacobian of the point's
     /// displacement along a direction, without forming the 3 × n matrix (collision
     /// features sum many of these). Requires [`Config::ensure_kinematics`].
-    pub fn jacobian_dot_into(&self, id: FrameId, p: &Vector3<f64>, dir: &Vector3<f64>, factor: f64, row: &mut [f64]) {
+    pub fn jacobian_dot_into(
+        &self,
+        id: FrameId,
+        p: &Vector3<f64>,
+        dir: &Vector3<f64>,
+        factor: f64,
+        row: &mut [f64],
+    ) {
         let mut twists = Vec::new();
         for (i, col) in self.chain(id.0) {
             let f = &self.frames[i];
-            let (Some(j), Some(parent)) = (&f.joint, f.parent) else { continue };
+            let (Some(j), Some(parent)) = (&f.joint, f.parent) else {
+                continue;
+            };
             let parent_rot = &self.state.world[parent.0].rotation;
             let r = p - self.state.world[i].translation.vector;
             let scale = match j.mimic {
-                Some(src) => j.scale * self.frames.get(src.0).and_then(|s| s.joint.as_ref()).map_or(1.0, |s| s.scale),
+                Some(src) => {
+                    j.scale
+                        * self
+                            .frames
+                            .get(src.0)
+                            .and_then(|s| s.joint.as_ref())
+                            .map_or(1.0, |s| s.scale)
+                }
                 None => j.scale,
             };
             let mut put = |c: usize, v: Vector3<f64>, w: Vector3<f64>| {
@@ -910,10 +987,18 @@ impl Config {
 /// [`KinError::Shape`] or [`KinError::NotFinite`].
 pub fn check_vector(what: &str, v: &[f64], expected: usize) -> Result<()> {
     if v.len() != expected {
-        return Err(KinError::Shape { what: what.into(), expected: format!("{expected} values"), given: v.len() });
+        return Err(KinError::Shape {
+            what: what.into(),
+            expected: format!("{expected} values"),
+            given: v.len(),
+        });
     }
     if let Some((index, &value)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-        return Err(KinError::NotFinite { what: what.into(), index, value });
+        return Err(KinError::NotFinite {
+            what: what.into(),
+            index,
+            value,
+        });
     }
     Ok(())
 }

@@ -18,7 +18,10 @@ use nalgebra::{DMatrix, Quaternion, Vector3};
 
 /// RAI's feature symbols with the integer values of `ry.FS`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-#[expect(missing_docs, reason = "the variants are RAI's FS names; see the module doc and the catalog")]
+#[expect(
+    missing_docs,
+    reason = "the variants are RAI's FS names; see the module doc and the catalog"
+)]
 pub enum FeatureSymbol {
     Position = 0,
     PositionDiff = 1,
@@ -80,16 +83,58 @@ impl FeatureSymbol {
     pub fn from_value(v: i32) -> Option<FeatureSymbol> {
         use FeatureSymbol as F;
         const ALL: [FeatureSymbol; 52] = [
-            F::Position, F::PositionDiff, F::PositionRel, F::Quaternion, F::QuaternionDiff, F::QuaternionRel,
-            F::Pose, F::PoseDiff, F::PoseRel, F::VectorX, F::VectorXDiff, F::VectorXRel, F::VectorY,
-            F::VectorYDiff, F::VectorYRel, F::VectorZ, F::VectorZDiff, F::VectorZRel, F::ScalarProductXX,
-            F::ScalarProductXY, F::ScalarProductXZ, F::ScalarProductYX, F::ScalarProductYY, F::ScalarProductYZ,
-            F::ScalarProductZZ, F::GazeAt, F::AngularVel, F::AccumulatedCollisions, F::JointLimits,
-            F::NegDistance, F::Oppose, F::QItself, F::AboveBox, F::InsideBox, F::PairCollisionNegScalar,
-            F::PairCollisionVector, F::PairCollisionNormal, F::PairCollisionP1, F::PairCollisionP2,
-            F::StandingAbove, F::TotalForce, F::Physics, F::ContactConstraints, F::Energy, F::EqCenterOfMass,
-            F::TransAccelerations, F::TransVelocities, F::QQuaternionNorms, F::OpposeCentral, F::LinAngVel,
-            F::AlignXWithDiff, F::AlignYWithDiff,
+            F::Position,
+            F::PositionDiff,
+            F::PositionRel,
+            F::Quaternion,
+            F::QuaternionDiff,
+            F::QuaternionRel,
+            F::Pose,
+            F::PoseDiff,
+            F::PoseRel,
+            F::VectorX,
+            F::VectorXDiff,
+            F::VectorXRel,
+            F::VectorY,
+            F::VectorYDiff,
+            F::VectorYRel,
+            F::VectorZ,
+            F::VectorZDiff,
+            F::VectorZRel,
+            F::ScalarProductXX,
+            F::ScalarProductXY,
+            F::ScalarProductXZ,
+            F::ScalarProductYX,
+            F::ScalarProductYY,
+            F::ScalarProductYZ,
+            F::ScalarProductZZ,
+            F::GazeAt,
+            F::AngularVel,
+            F::AccumulatedCollisions,
+            F::JointLimits,
+            F::NegDistance,
+            F::Oppose,
+            F::QItself,
+            F::AboveBox,
+            F::InsideBox,
+            F::PairCollisionNegScalar,
+            F::PairCollisionVector,
+            F::PairCollisionNormal,
+            F::PairCollisionP1,
+            F::PairCollisionP2,
+            F::StandingAbove,
+            F::TotalForce,
+            F::Physics,
+            F::ContactConstraints,
+            F::Energy,
+            F::EqCenterOfMass,
+            F::TransAccelerations,
+            F::TransVelocities,
+            F::QQuaternionNorms,
+            F::OpposeCentral,
+            F::LinAngVel,
+            F::AlignXWithDiff,
+            F::AlignYWithDiff,
         ];
         ALL.into_iter().find(|s| *s as i32 == v)
     }
@@ -122,7 +167,13 @@ pub trait Feature: Send + Sync + std::fmt::Debug {
     /// Features defined on a tuple of consecutive configurations (velocities): y and one
     /// Jacobian block per configuration (each `dim × n_k`). `None` for ordinary features,
     /// which KOMO differences itself.
-    fn eval_tuple(&self, _cs: &[&Config], _tau: f64, _y: &mut [f64], _js: &mut [DMatrix<f64>]) -> Option<Result<()>> {
+    fn eval_tuple(
+        &self,
+        _cs: &[&Config],
+        _tau: f64,
+        _y: &mut [f64],
+        _js: &mut [DMatrix<f64>],
+    ) -> Option<Result<()>> {
         None
     }
     /// Whether the feature reads collision proxies (KOMO then refreshes them).
@@ -134,7 +185,11 @@ pub trait Feature: Send + Sync + std::fmt::Debug {
 }
 
 fn names(c: &Config, frames: &[FrameId]) -> String {
-    frames.iter().map(|f| c.frames().get(f.0).map_or("?", |fr| fr.name.as_str())).collect::<Vec<_>>().join(",")
+    frames
+        .iter()
+        .map(|f| c.frames().get(f.0).map_or("?", |fr| fr.name.as_str()))
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 /// Position Jacobian of the origin of `f` plus angular Jacobian.
@@ -191,7 +246,8 @@ fn put(y: &mut [f64], j: &mut DMatrix<f64>, row: usize, v: &[f64], jv: &DMatrix<
     }
     let rows = jv.nrows().min(j.nrows().saturating_sub(row));
     let cols = jv.ncols().min(j.ncols());
-    j.view_mut((row, 0), (rows, cols)).copy_from(&jv.view((0, 0), (rows, cols)));
+    j.view_mut((row, 0), (rows, cols))
+        .copy_from(&jv.view((0, 0), (rows, cols)));
 }
 
 fn quat_of(c: &Config, f: FrameId) -> Quaternion<f64> {
@@ -272,7 +328,11 @@ impl PoseFeature {
     fn quaternion_diff(&self, c: &Config) -> (Vec<f64>, DMatrix<f64>) {
         let qa = quat_of(c, self.a());
         let qb = quat_of(c, self.b());
-        let sigma = if qa.coords.dot(&qb.coords) >= 0.0 { 1.0 } else { -1.0 };
+        let sigma = if qa.coords.dot(&qb.coords) >= 0.0 {
+            1.0
+        } else {
+            -1.0
+        };
         let y = qa.coords - qb.coords * sigma;
         let j = jac_quat(&jac_w(c, self.a()), &qa) - jac_quat(&jac_w(c, self.b()), &qb) * sigma;
         (vec![y[3], y[0], y[1], y[2]], j)
@@ -341,7 +401,10 @@ impl PoseFeature {
                 let (va, ja) = self.vector(c, self.a(), &e);
                 let rbt = c.world_cached(self.b()).rotation.inverse().to_rotation_matrix();
                 let jb = cross_cols(&jac_w(c, self.b()), &va);
-                ((rbt * va).as_slice().to_vec(), rot_times(rbt.matrix(), &(ja - jb)))
+                (
+                    (rbt * va).as_slice().to_vec(),
+                    rot_times(rbt.matrix(), &(ja - jb)),
+                )
             }
             F::ScalarProductXX
             | F::ScalarProductXY
@@ -362,7 +425,10 @@ impl PoseFeature {
                 let (va, ja) = self.vector(c, self.a(), &ea);
                 let (vb, jb) = self.vector(c, self.b(), &eb);
                 let j = vb.transpose() * ja + va.transpose() * jb;
-                (vec![va.dot(&vb)], DMatrix::from_row_slice(1, j.ncols(), j.as_slice()))
+                (
+                    vec![va.dot(&vb)],
+                    DMatrix::from_row_slice(1, j.ncols(), j.as_slice()),
+                )
             }
             F::GazeAt => {
                 let (y, j) = self.position_rel(c);
@@ -414,7 +480,10 @@ impl Feature for PoseFeature {
         }
     }
     fn flips_to_target(&self) -> bool {
-        matches!(self.symbol, FeatureSymbol::Quaternion | FeatureSymbol::QuaternionRel)
+        matches!(
+            self.symbol,
+            FeatureSymbol::Quaternion | FeatureSymbol::QuaternionRel
+        )
     }
     fn frames(&self) -> &[FrameId] {
         &self.frames
@@ -430,8 +499,11 @@ pub struct JointStateFeature {
 impl JointStateFeature {
     /// (frame, first column or None for inactive joints, dim) of every selected joint.
     fn joints(&self, c: &Config) -> Vec<(usize, Option<usize>, usize)> {
-        let list: Vec<usize> =
-            if self.frames.is_empty() { c.layout().active_with_mimics.clone() } else { self.frames.iter().map(|f| f.0).collect() };
+        let list: Vec<usize> = if self.frames.is_empty() {
+            c.layout().active_with_mimics.clone()
+        } else {
+            self.frames.iter().map(|f| f.0).collect()
+        };
         list.into_iter()
             .filter_map(|i| {
                 let d = c.frames().get(i)?.joint.as_ref()?.dim();
@@ -452,7 +524,11 @@ impl Feature for JointStateFeature {
         let mut row = 0;
         for (i, col, d) in self.joints(c) {
             let q = c.frame_joint_state(FrameId(i));
-            let scale = c.frames()[i].joint.as_ref().map_or(1.0, |jt| if jt.mimic.is_some() { jt.scale } else { 1.0 });
+            let scale =
+                c.frames()[i]
+                    .joint
+                    .as_ref()
+                    .map_or(1.0, |jt| if jt.mimic.is_some() { jt.scale } else { 1.0 });
             for k in 0..d {
                 if let Some(v) = y.get_mut(row + k) {
                     *v = q.get(k).copied().unwrap_or(0.0) * scale;
@@ -487,7 +563,11 @@ impl JointLimitsFeature {
             let col = c.layout().q_index[i].unwrap_or(0);
             let q = c.frame_joint_state(FrameId(i));
             for k in 0..jt.dim() {
-                out.push((col + k, jt.limit(k).filter(|(l, h)| l <= h), q.get(k).copied().unwrap_or(0.0)));
+                out.push((
+                    col + k,
+                    jt.limit(k).filter(|(l, h)| l <= h),
+                    q.get(k).copied().unwrap_or(0.0),
+                ));
             }
         }
         out
@@ -575,7 +655,11 @@ pub struct BoxFeature {
 
 impl Feature for BoxFeature {
     fn name(&self, c: &Config) -> String {
-        format!("F_{}[{}]", if self.above { "AboveBox" } else { "InsideBox" }, names(c, &self.frames))
+        format!(
+            "F_{}[{}]",
+            if self.above { "AboveBox" } else { "InsideBox" },
+            names(c, &self.frames)
+        )
     }
     fn dim(&self, _c: &Config) -> usize {
         if self.above {
@@ -586,14 +670,23 @@ impl Feature for BoxFeature {
     }
     fn eval(&self, c: &Config, y: &mut [f64], j: &mut DMatrix<f64>) -> Result<()> {
         let b = self.frames[1];
-        let shape = c.frames()[b.0].shape.as_ref().filter(|s| s.kind == crate::ShapeType::SsBox && s.size.len() >= 4);
+        let shape = c.frames()[b.0]
+            .shape
+            .as_ref()
+            .filter(|s| s.kind == crate::ShapeType::SsBox && s.size.len() >= 4);
         let Some(s) = shape else {
             return Err(KinError::Invalid {
                 frame: c.frames()[b.0].name.clone(),
-                message: format!("{} needs the second frame to be an ssBox", if self.above { "aboveBox" } else { "insideBox" }),
+                message: format!(
+                    "{} needs the second frame to be an ssBox",
+                    if self.above { "aboveBox" } else { "insideBox" }
+                ),
             });
         };
-        let rel = PoseFeature { symbol: FeatureSymbol::PositionRel, frames: self.frames.clone() };
+        let rel = PoseFeature {
+            symbol: FeatureSymbol::PositionRel,
+            frames: self.frames.clone(),
+        };
         let (p, jr) = rel.position_rel(c);
         if self.above {
             let r = [s.size[0] / 2.0 - s.size[3], s.size[1] / 2.0 - s.size[3]];
@@ -749,7 +842,15 @@ pub struct VelocityFeature {
 
 impl Feature for VelocityFeature {
     fn name(&self, c: &Config) -> String {
-        format!("F_{}[{}]", if self.linear_too { "LinAngVel" } else { "AngularVel" }, names(c, &self.frames))
+        format!(
+            "F_{}[{}]",
+            if self.linear_too {
+                "LinAngVel"
+            } else {
+                "AngularVel"
+            },
+            names(c, &self.frames)
+        )
     }
     fn dim(&self, _c: &Config) -> usize {
         if self.linear_too {
@@ -761,15 +862,27 @@ impl Feature for VelocityFeature {
     fn eval(&self, _c: &Config, _y: &mut [f64], _j: &mut DMatrix<f64>) -> Result<()> {
         Err(KinError::Unsupported(format!(
             "{} is a velocity: it needs order 1 in KOMO (it has no value on one configuration)",
-            if self.linear_too { "linangVel" } else { "angularVel" }
+            if self.linear_too {
+                "linangVel"
+            } else {
+                "angularVel"
+            }
         )))
     }
     fn min_order(&self) -> usize {
         1
     }
-    fn eval_tuple(&self, cs: &[&Config], tau: f64, y: &mut [f64], js: &mut [DMatrix<f64>]) -> Option<Result<()>> {
+    fn eval_tuple(
+        &self,
+        cs: &[&Config],
+        tau: f64,
+        y: &mut [f64],
+        js: &mut [DMatrix<f64>],
+    ) -> Option<Result<()>> {
         let (Some(prev), Some(cur)) = (cs.len().checked_sub(2).and_then(|i| cs.get(i)), cs.last()) else {
-            return Some(Err(KinError::Unsupported("a velocity needs two configurations".into())));
+            return Some(Err(KinError::Unsupported(
+                "a velocity needs two configurations".into(),
+            )));
         };
         let a = self.frames[0];
         let q0 = quat_of(prev, a);
@@ -791,7 +904,9 @@ impl Feature for VelocityFeature {
         let jq0 = jac_quat(&jac_w(prev, a), &q0);
         if let Some(j1) = js.get_mut(nb - 1) {
             for i in 0..jq1.ncols().min(j1.ncols()) {
-                let d = Quaternion::new(jq1[(0, i)], jq1[(1, i)], jq1[(2, i)], jq1[(3, i)]) * q0.conjugate() * (2.0 / tau);
+                let d = Quaternion::new(jq1[(0, i)], jq1[(1, i)], jq1[(2, i)], jq1[(3, i)])
+                    * q0.conjugate()
+                    * (2.0 / tau);
                 j1[(off, i)] += d.i;
                 j1[(off + 1, i)] += d.j;
                 j1[(off + 2, i)] += d.k;
@@ -842,12 +957,17 @@ impl Feature for VelocityFeature {
 /// provide (standingAbove, the obsolete and the force features).
 pub fn make_feature(symbol: i32, frames: Vec<FrameId>) -> Result<Box<dyn Feature>> {
     use FeatureSymbol as F;
-    let fs = FeatureSymbol::from_value(symbol).ok_or_else(|| KinError::Unsupported(format!("unknown feature symbol {symbol}")))?;
+    let fs = FeatureSymbol::from_value(symbol)
+        .ok_or_else(|| KinError::Unsupported(format!("unknown feature symbol {symbol}")))?;
     let need = |k: usize| -> Result<()> {
         if frames.len() == k {
             Ok(())
         } else {
-            Err(KinError::Shape { what: format!("feature {fs:?}: frames"), expected: format!("{k} frame names"), given: frames.len() })
+            Err(KinError::Shape {
+                what: format!("feature {fs:?}: frames"),
+                expected: format!("{k} frame names"),
+                given: frames.len(),
+            })
         }
     };
     Ok(match fs {
@@ -893,7 +1013,10 @@ pub fn make_feature(symbol: i32, frames: Vec<FrameId>) -> Result<Box<dyn Feature
         }
         F::InsideBox | F::AboveBox => {
             need(2)?;
-            Box::new(BoxFeature { above: fs == F::AboveBox, frames })
+            Box::new(BoxFeature {
+                above: fs == F::AboveBox,
+                frames,
+            })
         }
         F::Oppose => {
             need(3)?;
@@ -901,16 +1024,23 @@ pub fn make_feature(symbol: i32, frames: Vec<FrameId>) -> Result<Box<dyn Feature
         }
         F::AngularVel | F::LinAngVel => {
             need(1)?;
-            Box::new(VelocityFeature { linear_too: fs == F::LinAngVel, frames })
+            Box::new(VelocityFeature {
+                linear_too: fs == F::LinAngVel,
+                frames,
+            })
         }
         F::StandingAbove => {
-            return Err(KinError::Unsupported("standingAbove is not provided (RAI 0.4.2 has no implementation of it either)".into()))
+            return Err(KinError::Unsupported(
+                "standingAbove is not provided (RAI 0.4.2 has no implementation of it either)".into(),
+            ))
         }
         F::TransAccelerations | F::TransVelocities => {
             return Err(KinError::Unsupported(format!("{fs:?} is obsolete (as in RAI)")))
         }
         F::AlignXWithDiff | F::AlignYWithDiff => {
-            return Err(KinError::Unsupported(format!("{fs:?} is not provided by robotic_rs (a rarely used velocity-alignment feature)")))
+            return Err(KinError::Unsupported(format!(
+                "{fs:?} is not provided by robotic_rs (a rarely used velocity-alignment feature)"
+            )))
         }
         other => {
             return Err(KinError::Unsupported(format!(
@@ -951,11 +1081,21 @@ pub enum Scale {
 ///
 /// # Errors
 /// A target or scale whose length does not match the feature's dimension.
-pub fn apply_target_scale(feature: &dyn Feature, mut y: Vec<f64>, mut j: DMatrix<f64>, target: &[f64], scale: &Scale) -> Result<Evaluation> {
+pub fn apply_target_scale(
+    feature: &dyn Feature,
+    mut y: Vec<f64>,
+    mut j: DMatrix<f64>,
+    target: &[f64],
+    scale: &Scale,
+) -> Result<Evaluation> {
     let d = y.len();
     if !target.is_empty() {
         if target.len() != 1 && target.len() != d {
-            return Err(KinError::Shape { what: "target".into(), expected: format!("1 or {d} values"), given: target.len() });
+            return Err(KinError::Shape {
+                what: "target".into(),
+                expected: format!("1 or {d} values"),
+                given: target.len(),
+            });
         }
         if feature.flips_to_target() && target.len() == d {
             let dot: f64 = y.iter().zip(target).map(|(a, b)| a * b).sum();
@@ -985,12 +1125,20 @@ pub fn apply_target_scale(feature: &dyn Feature, mut y: Vec<f64>, mut j: DMatrix
                     r *= s[k];
                 }
             } else {
-                return Err(KinError::Shape { what: "scale".into(), expected: format!("1 or {d} values (or an m × {d} matrix)"), given: s.len() });
+                return Err(KinError::Shape {
+                    what: "scale".into(),
+                    expected: format!("1 or {d} values (or an m × {d} matrix)"),
+                    given: s.len(),
+                });
             }
         }
         Scale::Matrix { rows, data } => {
             if *rows == 0 || data.len() != rows * d {
-                return Err(KinError::Shape { what: "scale matrix".into(), expected: format!("m × {d}"), given: data.len() });
+                return Err(KinError::Shape {
+                    what: "scale matrix".into(),
+                    expected: format!("m × {d}"),
+                    given: data.len(),
+                });
             }
             let s = DMatrix::from_row_slice(*rows, d, data);
             let yv = nalgebra::DVector::from_vec(y);

@@ -254,7 +254,16 @@ impl Joint {
                 *w = 1.0;
             }
         }
-        Joint { kind, scale: 1.0, axis: Vector3::x(), limits: Vec::new(), q0, active: true, mimic: None, ctrl_h: 1.0 }
+        Joint {
+            kind,
+            scale: 1.0,
+            axis: Vector3::x(),
+            limits: Vec::new(),
+            q0,
+            active: true,
+            mimic: None,
+            ctrl_h: 1.0,
+        }
     }
 
     /// Number of coordinates.
@@ -318,7 +327,9 @@ impl Joint {
             JointType::CircleZ => Pose::from_parts(tr(0., 0., 0.), quat_normalized(g(0), 0., 0., g(1))),
             JointType::QuatBall => Pose::from_parts(tr(0., 0., 0.), quat_normalized(g(0), g(1), g(2), g(3))),
             JointType::XBall => Pose::from_parts(tr(g(0), 0., 0.), quat_normalized(g(1), g(2), g(3), g(4))),
-            JointType::Free => Pose::from_parts(tr(g(0), g(1), g(2)), quat_normalized(g(3), g(4), g(5), g(6))),
+            JointType::Free => {
+                Pose::from_parts(tr(g(0), g(1), g(2)), quat_normalized(g(3), g(4), g(5), g(6)))
+            }
             JointType::Generic(code) => generic_transform(code, q, s).0,
         }
     }
@@ -592,7 +603,10 @@ mod tests {
                 let rp = j.transform(&qp).rotation;
                 let rm = j.transform(&qm).rotation;
                 let dr = (rp * rm.inverse()).scaled_axis() / (2.0 * h);
-                assert!((dr - w).norm() < 1e-6, "{kind:?} coord {i}: angular fd {dr:?} an {w:?}");
+                assert!(
+                    (dr - w).norm() < 1e-6,
+                    "{kind:?} coord {i}: angular fd {dr:?} an {w:?}"
+                );
             }
         }
     }

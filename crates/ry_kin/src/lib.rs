@@ -31,8 +31,8 @@ pub mod transform;
 pub mod urdf;
 mod write;
 
-pub use config::{check_vector, Config, Frame, FrameId, Layout, State};
 pub use collision::Proxy;
+pub use config::{check_vector, Config, Frame, FrameId, Layout, State};
 pub use error::{KinError, Result};
 pub use features::{Feature, FeatureSymbol, Scale};
 pub use joint::{Joint, JointType};

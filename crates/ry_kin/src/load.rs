@@ -18,13 +18,41 @@ use std::collections::HashMap;
 
 /// Keys whose meaning the loader interprets (all others are kept verbatim only).
 pub const INTERPRETED_KEYS: &[&str] = &[
-    "X", "Q", "pose", "pre", "A", "origin", "post", "B", "joint", "q", "limits", "joint_scale", "axis", "mimic",
-    "joint_active", "ctrl_H", "shape", "type", "size", "mesh", "meshscale", "color", "contact", "core", "mass",
-    "inertia", "com",
+    "X",
+    "Q",
+    "pose",
+    "pre",
+    "A",
+    "origin",
+    "post",
+    "B",
+    "joint",
+    "q",
+    "limits",
+    "joint_scale",
+    "axis",
+    "mimic",
+    "joint_active",
+    "ctrl_H",
+    "shape",
+    "type",
+    "size",
+    "mesh",
+    "meshscale",
+    "color",
+    "contact",
+    "core",
+    "mass",
+    "inertia",
+    "com",
 ];
 
 fn attr_err(node: &Node, frame: &str, message: impl Into<String>) -> KinError {
-    KinError::Attribute { location: format!("{}: ", node.location), frame: frame.to_string(), message: message.into() }
+    KinError::Attribute {
+        location: format!("{}: ", node.location),
+        frame: frame.to_string(),
+        message: message.into(),
+    }
 }
 
 fn numbers(v: &Value) -> Option<Vec<f64>> {
@@ -37,14 +65,26 @@ fn numbers(v: &Value) -> Option<Vec<f64>> {
 
 fn pose_value(v: &Value, node: &Node, frame: &str, key: &str) -> Result<Pose> {
     match v {
-        Value::String(s) => parse_transform(s).map_err(|e| attr_err(node, frame, format!("attribute '{key}': {e}"))),
+        Value::String(s) => {
+            parse_transform(s).map_err(|e| attr_err(node, frame, format!("attribute '{key}': {e}")))
+        }
         Value::Numbers(xs) => pose_from_numbers(xs).ok_or_else(|| {
-            attr_err(node, frame, format!("attribute '{key}': a pose needs 3, 4 or 7 numbers, given {}", xs.len()))
+            attr_err(
+                node,
+                frame,
+                format!(
+                    "attribute '{key}': a pose needs 3, 4 or 7 numbers, given {}",
+                    xs.len()
+                ),
+            )
         }),
         other => Err(attr_err(
             node,
             frame,
-            format!("attribute '{key}': expected a transformation string or 3/4/7 numbers, found {}", kind_name(other)),
+            format!(
+                "attribute '{key}': expected a transformation string or 3/4/7 numbers, found {}",
+                kind_name(other)
+            ),
         )),
     }
 }
@@ -109,7 +149,9 @@ pub fn add_graph(config: &mut Config, graph: &Graph, prefix: &str) -> Result<Opt
             [] => {}
             [p] => {
                 let parent = local.get(p.as_str()).copied().or_else(|| {
-                    config.frames[..first_new].iter().position(|f| f.name == *p || f.name == format!("{prefix}{p}"))
+                    config.frames[..first_new]
+                        .iter()
+                        .position(|f| f.name == *p || f.name == format!("{prefix}{p}"))
                 });
                 match parent {
                     Some(pid) if pid != id.0 => config.frames[id.0].parent = Some(FrameId(pid)),
@@ -133,7 +175,9 @@ pub fn add_graph(config: &mut Config, graph: &Graph, prefix: &str) -> Result<Opt
     let mut mimics: Vec<(usize, String, &Node)> = Vec::new();
     let mut posts: Vec<(usize, Pose, &Node)> = Vec::new();
     for (node, &id) in nodes.iter().zip(&ids) {
-        let Value::Graph(attrs) = &node.value else { continue };
+        let Value::Graph(attrs) = &node.value else {
+            continue;
+        };
         interpret_frame(config, id.0, attrs, node, prefix, &mut mimics, &mut posts)?;
     }
     // 4. Mimics.
@@ -148,7 +192,11 @@ pub fn add_graph(config: &mut Config, graph: &Graph, prefix: &str) -> Result<Opt
         let src_kind = config.frames[src].joint.as_ref().map(|j| j.kind.clone());
         let own_kind = config.frames[i].joint.as_ref().map(|j| j.kind.clone());
         if src_kind.is_none() || src_kind != own_kind {
-            return Err(attr_err(node, &name, format!("can't mimic joints of different type ('{target}')")));
+            return Err(attr_err(
+                node,
+                &name,
+                format!("can't mimic joints of different type ('{target}')"),
+            ));
         }
         if let Some(j) = &mut config.frames[i].joint {
             j.mimic = Some(FrameId(src));
@@ -162,10 +210,14 @@ pub fn add_graph(config: &mut Config, graph: &Graph, prefix: &str) -> Result<Opt
     }
     for (child, pose, node) in posts {
         let name = config.frames[child].name.clone();
-        config.set_rel(FrameId(child), pose).map_err(|e| attr_err(node, &name, e.to_string()))?;
+        config
+            .set_rel(FrameId(child), pose)
+            .map_err(|e| attr_err(node, &name, e.to_string()))?;
     }
     if let Some((node, q)) = top_q {
-        config.set_joint_state(&q).map_err(|e| attr_err(node, "", format!("top-level q: {e}")))?;
+        config
+            .set_joint_state(&q)
+            .map_err(|e| attr_err(node, "", format!("top-level q: {e}")))?;
     }
     Ok((first_new < config.frame_count()).then_some(FrameId(first_new)))
 }
@@ -247,7 +299,9 @@ pub(crate) fn interpret_frame<'a>(
             };
         }
         if let Some(v) = attrs.get("axis") {
-            let a = numbers(v).filter(|a| a.len() == 3).ok_or_else(|| err("attribute 'axis' must be 3 numbers".into()))?;
+            let a = numbers(v)
+                .filter(|a| a.len() == 3)
+                .ok_or_else(|| err("attribute 'axis' must be 3 numbers".into()))?;
             let a = Vector3::new(a[0], a[1], a[2]);
             let n = a.norm();
             if !(n > 0.0 && n.is_finite()) {
@@ -259,15 +313,25 @@ pub(crate) fn interpret_frame<'a>(
             let l = numbers(v).ok_or_else(|| err("attribute 'limits' must be numbers".into()))?;
             let d = j.dim();
             if l.len() < 2 * d && d > 0 {
-                return Err(err(format!("attribute 'limits' needs [lo_1..lo_{d}, hi_1..hi_{d}] = {} numbers, given {}", 2 * d, l.len())));
+                return Err(err(format!(
+                    "attribute 'limits' needs [lo_1..lo_{d}, hi_1..hi_{d}] = {} numbers, given {}",
+                    2 * d,
+                    l.len()
+                )));
             }
             if let Some(k) = (0..d).find(|&k| l[k] > l[d + k]) {
-                return Err(err(format!("limits of coordinate {k}: lower {} > upper {}", l[k], l[d + k])));
+                return Err(err(format!(
+                    "limits of coordinate {k}: lower {} > upper {}",
+                    l[k],
+                    l[d + k]
+                )));
             }
             j.limits = l;
         }
         if let Some(v) = attrs.get("ctrl_H") {
-            j.ctrl_h = numbers(v).and_then(|n| n.first().copied()).ok_or_else(|| err("attribute 'ctrl_H' must be a number".into()))?;
+            j.ctrl_h = numbers(v)
+                .and_then(|n| n.first().copied())
+                .ok_or_else(|| err("attribute 'ctrl_H' must be a number".into()))?;
         }
         if let Some(v) = attrs.get("joint_active") {
             j.active = !matches!(v, Value::Bool(false));
@@ -276,7 +340,12 @@ pub(crate) fn interpret_frame<'a>(
             match v {
                 Value::String(s) => mimics.push((i, s.strip_prefix(prefix).unwrap_or(s).to_string(), node)),
                 Value::Bool(true) => {}
-                other => return Err(err(format!("attribute 'mimic': expected a joint name, found {}", kind_name(other)))),
+                other => {
+                    return Err(err(format!(
+                        "attribute 'mimic': expected a joint name, found {}",
+                        kind_name(other)
+                    )))
+                }
             }
         }
         let d = j.dim();
@@ -287,7 +356,11 @@ pub(crate) fn interpret_frame<'a>(
                 match q.len() {
                     1 => vec![q[0]; d],
                     n if n == d => q,
-                    n => return Err(err(format!("given q (in config file) does not match dim: expected {d}, given {n}"))),
+                    n => {
+                        return Err(err(format!(
+                            "given q (in config file) does not match dim: expected {d}, given {n}"
+                        )))
+                    }
                 }
             }
             None if attrs.get("Q").is_some() || attrs.get("X").is_some() || attrs.get("pose").is_some() => {
@@ -309,10 +382,16 @@ pub(crate) fn interpret_frame<'a>(
     }
     if let Some(v) = attrs.get("post").or_else(|| attrs.get("B")) {
         let t = pose_value(v, node, &name, "post")?;
-        let children: Vec<usize> = (0..config.frame_count()).filter(|&c| config.frames[c].parent == Some(FrameId(i))).collect();
+        let children: Vec<usize> = (0..config.frame_count())
+            .filter(|&c| config.frames[c].parent == Some(FrameId(i)))
+            .collect();
         match children.as_slice() {
             [c] => posts.push((*c, t, node)),
-            _ => return Err(err("a post transform requires the frame to have exactly one child".into())),
+            _ => {
+                return Err(err(
+                    "a post transform requires the frame to have exactly one child".into(),
+                ))
+            }
         }
     }
     // Shape.
@@ -323,10 +402,19 @@ pub(crate) fn interpret_frame<'a>(
             Some(Value::String(s)) => ShapeType::from_name(s).ok_or_else(|| {
                 err(format!(
                     "unknown shape type '{s}'; possible: {}",
-                    ShapeType::ALL.iter().map(|t| t.name()).collect::<Vec<_>>().join(" ")
+                    ShapeType::ALL
+                        .iter()
+                        .map(|t| t.name())
+                        .collect::<Vec<_>>()
+                        .join(" ")
                 ))
             })?,
-            Some(other) => return Err(err(format!("attribute 'shape': expected a shape type name, found {}", kind_name(other)))),
+            Some(other) => {
+                return Err(err(format!(
+                    "attribute 'shape': expected a shape type name, found {}",
+                    kind_name(other)
+                )))
+            }
             None => ShapeType::Mesh,
         };
         let size = match attrs.get("size") {
@@ -336,7 +424,9 @@ pub(crate) fn interpret_frame<'a>(
         ry_geo::check_size(kind, &size).map_err(|m| err(m.to_string()))?;
         let mut shape = Shape::new(kind, size);
         if let Some(v) = attrs.get("color") {
-            let c = numbers(v).filter(|c| (1..=4).contains(&c.len())).ok_or_else(|| err("attribute 'color' must be 1 to 4 numbers".into()))?;
+            let c = numbers(v)
+                .filter(|c| (1..=4).contains(&c.len()))
+                .ok_or_else(|| err("attribute 'color' must be 1 to 4 numbers".into()))?;
             shape.color = Some(c);
         }
         if let Some(v) = attrs.get("contact") {
@@ -347,12 +437,17 @@ pub(crate) fn interpret_frame<'a>(
             };
         }
         if let Some(v) = attrs.get("core") {
-            let c = numbers(v).filter(|c| !c.is_empty() && c.len() % 3 == 0).ok_or_else(|| err("attribute 'core' must be 3·k numbers".into()))?;
+            let c = numbers(v)
+                .filter(|c| !c.is_empty() && c.len() % 3 == 0)
+                .ok_or_else(|| err("attribute 'core' must be 3·k numbers".into()))?;
             shape.core = Some(c.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect());
         }
         if let Some(v) = mesh_attr {
             let Value::File(tok) = v else {
-                return Err(err(format!("attribute 'mesh': expected a file token <path>, found {}", kind_name(v))));
+                return Err(err(format!(
+                    "attribute 'mesh': expected a file token <path>, found {}",
+                    kind_name(v)
+                )));
             };
             let scale = match attrs.get("meshscale") {
                 None => [1.0; 3],
@@ -362,7 +457,8 @@ pub(crate) fn interpret_frame<'a>(
                     _ => return Err(err("attribute 'meshscale' must be 1 or 3 numbers".into())),
                 },
             };
-            let mesh = crate::mesh::load_mesh(&tok.resolved, scale).map_err(|e| err(format!("mesh {}: {e}", tok.written)))?;
+            let mesh = crate::mesh::load_mesh(&tok.resolved, scale)
+                .map_err(|e| err(format!("mesh {}: {e}", tok.written)))?;
             shape.mesh = Some(mesh);
             shape.mesh_file = Some((tok.resolved.clone(), scale));
         }
@@ -370,7 +466,9 @@ pub(crate) fn interpret_frame<'a>(
     }
     // Inertia.
     if let Some(v) = attrs.get("mass") {
-        let m = numbers(v).and_then(|n| n.first().copied()).ok_or_else(|| err("attribute 'mass' must be a number".into()))?;
+        let m = numbers(v)
+            .and_then(|n| n.first().copied())
+            .ok_or_else(|| err("attribute 'mass' must be a number".into()))?;
         let mut inertia = Inertia::default_for(m, config.frames[i].shape.as_ref());
         if let Some(v) = attrs.get("inertia") {
             let t = numbers(v).ok_or_else(|| err("attribute 'inertia' must be numbers".into()))?;
@@ -378,7 +476,12 @@ pub(crate) fn interpret_frame<'a>(
                 [a, b, c] => [[*a, 0., 0.], [0., *b, 0.], [0., 0., *c]],
                 [xx, xy, xz, yy, yz, zz] => [[*xx, *xy, *xz], [*xy, *yy, *yz], [*xz, *yz, *zz]],
                 [a, b, c, d, e, f, g, h, k] => [[*a, *b, *c], [*d, *e, *f], [*g, *h, *k]],
-                _ => return Err(err(format!("attribute 'inertia' needs 3, 6 or 9 numbers, given {}", t.len()))),
+                _ => {
+                    return Err(err(format!(
+                        "attribute 'inertia' needs 3, 6 or 9 numbers, given {}",
+                        t.len()
+                    )))
+                }
             };
         }
         if let Some(v) = attrs.get("com") {

@@ -19,9 +19,20 @@ static CACHE: Mutex<Option<HashMap<Key, Arc<MeshData>>>> = Mutex::new(None);
 /// # Errors
 /// The file cannot be read or parsed (the message names the path).
 pub fn load_mesh(path: &Path, scale: [f64; 3]) -> Result<Arc<MeshData>, String> {
-    let meta = std::fs::metadata(path).map_err(|e| format!("could not open mesh file '{}': {e}", path.display()))?;
-    let key: Key = (path.to_path_buf(), scale.map(f64::to_bits), meta.len(), meta.modified().ok());
-    if let Some(m) = CACHE.lock().unwrap_or_else(PoisonError::into_inner).as_ref().and_then(|c| c.get(&key)) {
+    let meta =
+        std::fs::metadata(path).map_err(|e| format!("could not open mesh file '{}': {e}", path.display()))?;
+    let key: Key = (
+        path.to_path_buf(),
+        scale.map(f64::to_bits),
+        meta.len(),
+        meta.modified().ok(),
+    );
+    if let Some(m) = CACHE
+        .lock()
+        .unwrap_or_else(PoisonError::into_inner)
+        .as_ref()
+        .and_then(|c| c.get(&key))
+    {
         return Ok(m.clone());
     }
     let mut m = ry_geo::load_mesh(path).map_err(|e| e.to_string())?;

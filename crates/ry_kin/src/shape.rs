@@ -31,7 +31,15 @@ impl Shape {
     /// A shape of this type and size, no color, no contact.
     #[must_use]
     pub fn new(kind: ShapeType, size: Vec<f64>) -> Shape {
-        Shape { kind, size, color: None, contact: 0, mesh: None, mesh_file: None, core: None }
+        Shape {
+            kind,
+            size,
+            color: None,
+            contact: 0,
+            mesh: None,
+            mesh_file: None,
+            core: None,
+        }
     }
 
     /// The color as RGBA (RAI's expansion of 1–4 values; default gray 0.8).
@@ -89,6 +97,10 @@ impl Inertia {
                 diag(i, i, i)
             }
         };
-        Inertia { mass, com: [0.0; 3], tensor }
+        Inertia {
+            mass,
+            com: [0.0; 3],
+            tensor,
+        }
     }
 }

@@ -19,7 +19,10 @@ pub type Pose = Isometry3<f64>;
 /// becomes the identity rotation).
 #[must_use]
 pub fn pose_from_7(v: &[f64; 7]) -> Pose {
-    Isometry3::from_parts(Translation3::new(v[0], v[1], v[2]), quat_normalized(v[3], v[4], v[5], v[6]))
+    Isometry3::from_parts(
+        Translation3::new(v[0], v[1], v[2]),
+        quat_normalized(v[3], v[4], v[5], v[6]),
+    )
 }
 
 /// The 7-vector `[x, y, z, qw, qx, qy, qz]` of a pose, quaternion sign as stored.
@@ -79,7 +82,10 @@ pub fn canonical_sign(q: [f64; 4]) -> [f64; 4] {
 pub fn pose_from_numbers(v: &[f64]) -> Option<Pose> {
     match v.len() {
         3 => Some(Isometry3::translation(v[0], v[1], v[2])),
-        4 => Some(Isometry3::from_parts(Translation3::identity(), quat_normalized(v[0], v[1], v[2], v[3]))),
+        4 => Some(Isometry3::from_parts(
+            Translation3::identity(),
+            quat_normalized(v[0], v[1], v[2], v[3]),
+        )),
         7 => {
             let mut a = [0.0; 7];
             a.copy_from_slice(v);
@@ -122,10 +128,16 @@ pub fn parse_transform(text: &str) -> Result<Pose> {
                 i += 1;
             }
             b'[' => {
-                let end = text[i..].find(']').map(|e| e + i).ok_or_else(|| err(i, "missing ']'".into()))?;
+                let end = text[i..]
+                    .find(']')
+                    .map(|e| e + i)
+                    .ok_or_else(|| err(i, "missing ']'".into()))?;
                 let nums = parse_numbers(&text[i + 1..end]).map_err(|m| err(i + 1, m))?;
                 if nums.len() != 7 {
-                    return Err(err(i, format!("a bracketed pose needs 7 numbers, given {}", nums.len())));
+                    return Err(err(
+                        i,
+                        format!("a bracketed pose needs 7 numbers, given {}", nums.len()),
+                    ));
                 }
                 apply_p(&mut pose, &nums);
                 i = end + 1;
@@ -133,7 +145,10 @@ pub fn parse_transform(text: &str) -> Result<Pose> {
             b'0'..=b'9' | b'.' | b'-' | b'+' => {
                 let nums = parse_numbers(&text[i..]).map_err(|m| err(i, m))?;
                 if nums.len() != 7 {
-                    return Err(err(i, format!("a bare pose needs 7 numbers, given {}", nums.len())));
+                    return Err(err(
+                        i,
+                        format!("a bare pose needs 7 numbers, given {}", nums.len()),
+                    ));
                 }
                 apply_p(&mut pose, &nums);
                 break;
@@ -144,9 +159,15 @@ pub fn parse_transform(text: &str) -> Result<Pose> {
                     j += 1;
                 }
                 if j >= bytes.len() || bytes[j] != b'(' {
-                    return Err(err(j.min(bytes.len()), format!("expected '(' after '{}'", c as char)));
+                    return Err(err(
+                        j.min(bytes.len()),
+                        format!("expected '(' after '{}'", c as char),
+                    ));
                 }
-                let close = text[j..].find(')').map(|e| e + j).ok_or_else(|| err(j, "missing ')'".into()))?;
+                let close = text[j..]
+                    .find(')')
+                    .map(|e| e + j)
+                    .ok_or_else(|| err(j, "missing ')'".into()))?;
                 let nums = parse_numbers(&text[j + 1..close]).map_err(|m| err(j + 1, m))?;
                 let want = match c {
                     b't' | b'E' => 3,
@@ -156,11 +177,17 @@ pub fn parse_transform(text: &str) -> Result<Pose> {
                 if nums.len() != want {
                     return Err(err(
                         i,
-                        format!("error reading '{}' parameters: expected {want} numbers, given {}", c as char, nums.len()),
+                        format!(
+                            "error reading '{}' parameters: expected {want} numbers, given {}",
+                            c as char,
+                            nums.len()
+                        ),
                     ));
                 }
                 match c {
-                    b't' => pose.translation.vector += pose.rotation * Vector3::new(nums[0], nums[1], nums[2]),
+                    b't' => {
+                        pose.translation.vector += pose.rotation * Vector3::new(nums[0], nums[1], nums[2])
+                    }
                     b'd' => {
                         let r = axis_angle(Vector3::new(nums[1], nums[2], nums[3]), nums[0].to_radians());
                         pose.rotation *= r;
@@ -171,7 +198,8 @@ pub fn parse_transform(text: &str) -> Result<Pose> {
                     }
                     b'q' => {
                         // Not normalized yet: RAI multiplies the raw quaternion and normalizes at the end.
-                        let q = pose.rotation.into_inner() * Quaternion::new(nums[0], nums[1], nums[2], nums[3]);
+                        let q =
+                            pose.rotation.into_inner() * Quaternion::new(nums[0], nums[1], nums[2], nums[3]);
                         pose.rotation = UnitQuaternion::new_unchecked(q);
                     }
                     b'E' => {
@@ -237,14 +265,20 @@ mod tests {
         check("r(1.5707963 0 0 1)", [0., 0., 0., h, 0., 0., h]);
         check("d(90 1 1 0)", [0., 0., 0., h, 0.5, 0.5, 0.]);
         check("d(180 1 0 0)", [0., 0., 0., 0., 1., 0., 0.]);
-        check("E(0.1 0.2 0.3)", [0., 0., 0., 0.981856, 0.064071, 0.091158, 0.153439]);
+        check(
+            "E(0.1 0.2 0.3)",
+            [0., 0., 0., 0.981856, 0.064071, 0.091158, 0.153439],
+        );
         check("E(90 0 0)", [0., 0., 0., 0.525322, 0.850904, 0., 0.]);
         check("1 2 3 1 0 0 0", [1., 2., 3., 1., 0., 0., 0.]);
         check("[1, 2, 3, 0, 1, 0, 0]", [1., 2., 3., 0., 1., 0., 0.]);
         check("t(1 0 0) | d(90 0 0 1)", [1., 0., 0., 1., 0., 0., 0.]);
         check("q(1 0 0 1)", [0., 0., 0., h, 0., 0., h]);
         check("", [0., 0., 0., 1., 0., 0., 0.]);
-        check("t(0 0 .5) d(30 1 0 0) t(0 0 .5) d(30 1 0 0)", [0., -0.25, 0.9330127, 0.8660254, 0.5, 0., 0.]);
+        check(
+            "t(0 0 .5) d(30 1 0 0) t(0 0 .5) d(30 1 0 0)",
+            [0., -0.25, 0.9330127, 0.8660254, 0.5, 0., 0.],
+        );
     }
 
     #[test]
@@ -252,7 +286,10 @@ mod tests {
         let e = parse_transform("t(1 2)").unwrap_err().to_string();
         assert!(e.contains("expected 3 numbers, given 2"), "{e}");
         let e = parse_transform("t(1 2 3) X(1)").unwrap_err().to_string();
-        assert!(e.contains("unknown transformation tag 'X'") && e.contains("character 10"), "{e}");
+        assert!(
+            e.contains("unknown transformation tag 'X'") && e.contains("character 10"),
+            "{e}"
+        );
         assert!(parse_transform("t(1 2 3").is_err());
         assert!(parse_transform("t(1 a 3)").is_err());
     }

@@ -70,7 +70,13 @@ impl Config {
             }
             if let Some((path, scale)) = &s.mesh_file {
                 let written = path.to_string_lossy().into_owned();
-                g.push("mesh", Value::File(FileToken { written, resolved: path.clone() }));
+                g.push(
+                    "mesh",
+                    Value::File(FileToken {
+                        written,
+                        resolved: path.clone(),
+                    }),
+                );
                 if *scale != [1.0; 3] {
                     g.push("meshscale", Value::Numbers(scale.to_vec()));
                 }
@@ -79,7 +85,10 @@ impl Config {
         if let Some(m) = &f.inertia {
             g.push("mass", Value::Number(m.mass));
             let t = m.tensor;
-            g.push("inertia", Value::Numbers(vec![t[0][0], t[0][1], t[0][2], t[1][1], t[1][2], t[2][2]]));
+            g.push(
+                "inertia",
+                Value::Numbers(vec![t[0][0], t[0][1], t[0][2], t[1][1], t[1][2], t[2][2]]),
+            );
         }
         for n in &f.attributes.nodes {
             if !INTERPRETED_KEYS.contains(&n.key.as_str()) {
@@ -97,7 +106,11 @@ impl Config {
             g.nodes.push(Node {
                 key: f.name.clone(),
                 tags: Vec::new(),
-                parents: f.parent.and_then(|p| self.frames.get(p.0)).map(|p| vec![p.name.clone()]).unwrap_or_default(),
+                parents: f
+                    .parent
+                    .and_then(|p| self.frames.get(p.0))
+                    .map(|p| vec![p.name.clone()])
+                    .unwrap_or_default(),
                 value: Value::Graph(self.frame_graph(i)),
                 location: Location::default(),
             });

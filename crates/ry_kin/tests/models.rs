@@ -4,7 +4,9 @@ use ry_kin::{Config, FrameId};
 use std::path::PathBuf;
 
 fn model(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../models").join(rel)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../models")
+        .join(rel)
 }
 
 #[test]
@@ -23,7 +25,10 @@ fn panda_home_pose_matches_reference() {
     for (a, b) in [p.x, p.y, p.z].iter().zip([0.47625, 0.0, 0.61678]) {
         assert!((a - b).abs() < 1e-5, "{p:?}");
     }
-    for (a, b) in [q.w, q.i, q.j, q.k].iter().zip([-0.95906, -0.03518, 0.24489, 0.13779]) {
+    for (a, b) in [q.w, q.i, q.j, q.k]
+        .iter()
+        .zip([-0.95906, -0.03518, 0.24489, 0.13779])
+    {
         assert!((a - b).abs() < 1e-5, "{q:?}");
     }
     let _ = FrameId(0);
@@ -31,7 +36,10 @@ fn panda_home_pose_matches_reference() {
 
 #[test]
 fn scenarios_load() {
-    for (file, frames, dofs) in [("scenarios/pandaSingle.g", 42, 7), ("scenarios/pandasTable.g", 78, 14)] {
+    for (file, frames, dofs) in [
+        ("scenarios/pandaSingle.g", 42, 7),
+        ("scenarios/pandasTable.g", 78, 14),
+    ] {
         let mut c = Config::new();
         c.add_file(&model(file), "").unwrap();
         assert_eq!((c.frame_count(), c.joint_dim()), (frames, dofs), "{file}");

@@ -28,18 +28,26 @@ pub(crate) fn frame_id(c: &ry_kin::Config, obj: &Bound<'_, PyAny>) -> PyResult<F
             ))
         });
     }
-    let name: String = obj.extract().map_err(|_| {
-        pyo3::exceptions::PyTypeError::new_err(format!("expected a frame name or Frame, given {}", crate::conv::type_name(obj)))
-    })?;
-    guard(|| Ok(c.get(&name)?))
+    let Ok(name) = obj.cast::<pyo3::types::PyString>() else {
+        return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+            "expected a frame name or Frame, given {}",
+            crate::conv::type_name(obj)
+        )));
+    };
+    let name = name.to_str()?;
+    guard(|| Ok(c.get(name)?))
 }
 
 pub(crate) fn frame_ids(c: &ry_kin::Config, obj: &Bound<'_, PyAny>) -> PyResult<Vec<FrameId>> {
     if obj.is_none() {
         return Ok(Vec::new());
     }
-    if obj.extract::<String>().is_ok() {
+    if obj.is_instance_of::<pyo3::types::PyString>() || obj.is_instance_of::<Frame>() {
         return Ok(vec![frame_id(c, obj)?]);
+    }
+    // Lists (the common case) without the generic iterator protocol.
+    if let Ok(list) = obj.cast::<PyList>() {
+        return list.iter().map(|o| frame_id(c, &o)).collect();
     }
     obj.try_iter()?.map(|o| frame_id(c, &o?)).collect()
 }
@@ -47,7 +55,13 @@ pub(crate) fn frame_ids(c: &ry_kin::Config, obj: &Bound<'_, PyAny>) -> PyResult<
 impl Config {
     pub(crate) fn frame_obj(slf: &Bound<'_, Config>, id: FrameId) -> PyResult<Py<Frame>> {
         let uid = guard(|| Ok(slf.borrow().inner.frame(id)?.uid))?;
-        Py::new(slf.py(), Frame { config: slf.clone().unbind(), uid })
+        Py::new(
+            slf.py(),
+            Frame {
+                config: slf.clone().unbind(),
+                uid,
+            },
+        )
     }
 
     fn print_warnings(&mut self) {
@@ -104,7 +118,11 @@ impl Config {
     /// Loads a `.g` file; `namePrefix` is prepended to every frame name. Returns the first
     /// added frame (None if the file has none).
     #[pyo3(signature = (filename, namePrefix = None))]
-    fn addFile(slf: &Bound<'_, Config>, filename: PathBuf, namePrefix: Option<&str>) -> PyResult<Option<Py<Frame>>> {
+    fn addFile(
+        slf: &Bound<'_, Config>,
+        filename: PathBuf,
+        namePrefix: Option<&str>,
+    ) -> PyResult<Option<Py<Frame>>> {
         let first = {
             let mut c = slf.borrow_mut();
             let r = guard(|| Ok(c.inner.add_file(&filename, namePrefix.unwrap_or(""))?));
@@ -116,7 +134,12 @@ impl Config {
 
     /// Appends a copy of another configuration, every name prefixed. Returns its first frame.
     #[pyo3(signature = (config, prefix = "", tau = 1.0))]
-    fn addConfigurationCopy(slf: &Bound<'_, Config>, config: &Bound<'_, Config>, prefix: &str, tau: f64) -> PyResult<Option<Py<Frame>>> {
+    fn addConfigurationCopy(
+        slf: &Bound<'_, Config>,
+        config: &Bound<'_, Config>,
+        prefix: &str,
+        tau: f64,
+    ) -> PyResult<Option<Py<Frame>>> {
         let _ = tau;
         let graph = config.borrow().inner.to_graph();
         let q_other = config.borrow().inner.clone();
@@ -196,7 +219,11 @@ impl Config {
 
     /// The frame of this name (None with a warning if it does not exist).
     #[pyo3(signature = (frameName, warnIfNotExist = true))]
-    fn getFrame(slf: &Bound<'_, Config>, frameName: &str, warnIfNotExist: bool) -> PyResult<Option<Py<Frame>>> {
+    fn getFrame(
+        slf: &Bound<'_, Config>,
+        frameName: &str,
+        warnIfNotExist: bool,
+    ) -> PyResult<Option<Py<Frame>>> {
         let id = slf.borrow().inner.find(frameName);
         match id {
             Some(id) => Ok(Some(Config::frame_obj(slf, id)?)),
@@ -213,7 +240,9 @@ impl Config {
     fn frame(slf: &Bound<'_, Config>, frameID: usize) -> PyResult<Py<Frame>> {
         let n = slf.borrow().inner.frame_count();
         if frameID >= n {
-            return Err(pyo3::exceptions::PyIndexError::new_err(format!("frame ID {frameID} out of range: the configuration has {n} frames")));
+            return Err(pyo3::exceptions::PyIndexError::new_err(format!(
+                "frame ID {frameID} out of range: the configuration has {n} frames"
+            )));
         }
         Config::frame_obj(slf, FrameId(frameID))
     }
@@ -273,7 +302,9 @@ impl Config {
     /// Active joint frames (incl. mimics).
     fn getJoints(slf: &Bound<'_, Config>) -> PyResult<Vec<Py<Frame>>> {
         let ids = slf.borrow().inner.layout().active_with_mimics.clone();
-        ids.into_iter().map(|i| Config::frame_obj(slf, FrameId(i))).collect()
+        ids.into_iter()
+            .map(|i| Config::frame_obj(slf, FrameId(i)))
+            .collect()
     }
 
     /// Limits as a 2 × n array: row 0 lower, row 1 upper ([0, −1] = none).
@@ -305,7 +336,11 @@ impl Config {
             None => Vec::new(),
         };
         let v = vec_f64(X, "setFrameState: X")?;
-        let rows = if ids.is_empty() { self.inner.frame_count() } else { ids.len() };
+        let rows = if ids.is_empty() {
+            self.inner.frame_count()
+        } else {
+            ids.len()
+        };
         if v.len() != rows * 7 {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
                 "setFrameState: expected {rows} × 7 = {} numbers, given {}",
@@ -314,7 +349,10 @@ impl Config {
             )));
         }
         ry_kin::check_vector("setFrameState: X", &v, v.len()).map_err(|e| PyErr::from(CoreError::from(e)))?;
-        let poses: Vec<_> = v.chunks_exact(7).map(|c| pose_from_7(&[c[0], c[1], c[2], c[3], c[4], c[5], c[6]])).collect();
+        let poses: Vec<_> = v
+            .chunks_exact(7)
+            .map(|c| pose_from_7(&[c[0], c[1], c[2], c[3], c[4], c[5], c[6]]))
+            .collect();
         guard(|| Ok(self.inner.set_frame_state(&poses, &ids)?))
     }
 
@@ -341,8 +379,9 @@ impl Config {
 
     /// Writes the `.g` text to a file.
     fn writeFile(&self, filename: PathBuf) -> PyResult<()> {
-        std::fs::write(&filename, self.inner.write())
-            .map_err(|e| crate::errors::RyError::new_err(format!("could not write '{}': {e}", filename.display())))
+        std::fs::write(&filename, self.inner.write()).map_err(|e| {
+            crate::errors::RyError::new_err(format!("could not write '{}': {e}", filename.display()))
+        })
     }
 
     /// One summary line.
@@ -352,20 +391,44 @@ impl Config {
 
     /// Frames without a parent.
     fn getRoots(slf: &Bound<'_, Config>) -> PyResult<Vec<Py<Frame>>> {
-        let ids: Vec<usize> = slf.borrow().inner.frames().iter().enumerate().filter(|(_, f)| f.parent.is_none()).map(|(i, _)| i).collect();
-        ids.into_iter().map(|i| Config::frame_obj(slf, FrameId(i))).collect()
+        let ids: Vec<usize> = slf
+            .borrow()
+            .inner
+            .frames()
+            .iter()
+            .enumerate()
+            .filter(|(_, f)| f.parent.is_none())
+            .map(|(i, _)| i)
+            .collect();
+        ids.into_iter()
+            .map(|i| Config::frame_obj(slf, FrameId(i)))
+            .collect()
     }
 
     /// Frames that have a shape.
     #[pyo3(signature = (shared_only_once = true))]
     fn getShapes(slf: &Bound<'_, Config>, shared_only_once: bool) -> PyResult<Vec<Py<Frame>>> {
         let _ = shared_only_once;
-        let ids: Vec<usize> = slf.borrow().inner.frames().iter().enumerate().filter(|(_, f)| f.shape.is_some()).map(|(i, _)| i).collect();
-        ids.into_iter().map(|i| Config::frame_obj(slf, FrameId(i))).collect()
+        let ids: Vec<usize> = slf
+            .borrow()
+            .inner
+            .frames()
+            .iter()
+            .enumerate()
+            .filter(|(_, f)| f.shape.is_some())
+            .map(|(i, _)| i)
+            .collect();
+        ids.into_iter()
+            .map(|i| Config::frame_obj(slf, FrameId(i)))
+            .collect()
     }
 
     fn __repr__(&self) -> String {
-        format!("<robotic_rs.Config with {} frames, {} dofs>", self.inner.frame_count(), self.inner.joint_dim())
+        format!(
+            "<robotic_rs.Config with {} frames, {} dofs>",
+            self.inner.frame_count(),
+            self.inner.joint_dim()
+        )
     }
 
     /// The frame names (so that `list(C.getFrameNames())` and `len` style checks work).

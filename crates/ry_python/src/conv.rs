@@ -2,7 +2,7 @@
 //! to numpy arrays, `.g` values to Python objects and back.
 
 use crate::errors::CoreError;
-use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::{PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use ry_graph::{Graph, Value};
@@ -23,9 +23,12 @@ pub(crate) fn vec_f64(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> 
     }
     // Anything numpy can turn into floats (nested lists, integer arrays, ...).
     let np = obj.py().import("numpy")?;
-    let arr = np
-        .call_method1("asarray", (obj, "float64"))
-        .map_err(|_| pyo3::exceptions::PyTypeError::new_err(format!("{what}: expected an array of numbers, given {}", type_name(obj))))?;
+    let arr = np.call_method1("asarray", (obj, "float64")).map_err(|_| {
+        pyo3::exceptions::PyTypeError::new_err(format!(
+            "{what}: expected an array of numbers, given {}",
+            type_name(obj)
+        ))
+    })?;
     let flat = arr.call_method0("ravel")?;
     let a: PyReadonlyArray1<'_, f64> = flat.extract()?;
     Ok(a.as_array().to_vec())
@@ -64,12 +67,17 @@ pub(crate) fn mat_f64(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<(usize, us
             let s = a.shape();
             Ok((s[0], s[1], a.as_array().iter().copied().collect()))
         }
-        d => Err(pyo3::exceptions::PyValueError::new_err(format!("{what}: expected a 1-D or 2-D array, given {d} dimensions"))),
+        d => Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: expected a 1-D or 2-D array, given {d} dimensions"
+        ))),
     }
 }
 
 pub(crate) fn type_name(obj: &Bound<'_, PyAny>) -> String {
-    obj.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into())
+    obj.get_type()
+        .name()
+        .map(|n| n.to_string())
+        .unwrap_or_else(|_| "?".into())
 }
 
 pub(crate) fn arr1<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyArray1<f64>> {
@@ -77,9 +85,20 @@ pub(crate) fn arr1<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyArray1<f64>>
 }
 
 /// A row-major `rows × cols` numpy array.
-pub(crate) fn arr2<'py>(py: Python<'py>, rows: usize, cols: usize, data: &[f64]) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let a = PyArray1::from_slice(py, data);
-    a.reshape([rows, cols])
+pub(crate) fn arr2<'py>(
+    py: Python<'py>,
+    rows: usize,
+    cols: usize,
+    data: &[f64],
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    // One allocation, no intermediate 1-D array and reshape view.
+    let a = numpy::ndarray::Array2::from_shape_vec((rows, cols), data.to_vec()).map_err(|e| {
+        pyo3::exceptions::PyValueError::new_err(format!(
+            "array of {} values is not {rows} × {cols}: {e}",
+            data.len()
+        ))
+    })?;
+    Ok(numpy::IntoPyArray::into_pyarray(a, py))
 }
 
 /// A `.g` value as a Python object.
@@ -129,7 +148,10 @@ pub(crate) fn py_to_value(obj: &Bound<'_, PyAny>) -> PyResult<Value> {
     if let Ok(x) = obj.extract::<f64>() {
         return Ok(Value::Number(x));
     }
-    Err(pyo3::exceptions::PyTypeError::new_err(format!("cannot store a {} as a frame attribute", type_name(obj))))
+    Err(pyo3::exceptions::PyTypeError::new_err(format!(
+        "cannot store a {} as a frame attribute",
+        type_name(obj)
+    )))
 }
 
 pub(crate) fn dict_to_graph(d: &Bound<'_, PyDict>) -> PyResult<Graph> {

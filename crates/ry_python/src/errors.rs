@@ -9,10 +9,30 @@
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 
-pyo3::create_exception!(robotic_rs, RyError, PyRuntimeError, "Base of every robotic_rs error (a RuntimeError, as the reference raises).");
-pyo3::create_exception!(robotic_rs, FrameNotFoundError, RyError, "A frame name that is not in the configuration.");
-pyo3::create_exception!(robotic_rs, ParseError, RyError, "A .g file or text that does not parse (message has file:line:column).");
-pyo3::create_exception!(robotic_rs, SolverError, RyError, "An optimization problem that cannot be solved as posed.");
+pyo3::create_exception!(
+    robotic_rs,
+    RyError,
+    PyRuntimeError,
+    "Base of every robotic_rs error (a RuntimeError, as the reference raises)."
+);
+pyo3::create_exception!(
+    robotic_rs,
+    FrameNotFoundError,
+    RyError,
+    "A frame name that is not in the configuration."
+);
+pyo3::create_exception!(
+    robotic_rs,
+    ParseError,
+    RyError,
+    "A .g file or text that does not parse (message has file:line:column)."
+);
+pyo3::create_exception!(
+    robotic_rs,
+    SolverError,
+    RyError,
+    "An optimization problem that cannot be solved as posed."
+);
 
 /// Any error of the core crates, on its way to Python.
 #[derive(Debug)]
@@ -39,9 +59,13 @@ impl From<CoreError> for PyErr {
     fn from(e: CoreError) -> PyErr {
         use ry_kin::KinError as K;
         match e {
-            CoreError::Kin(K::FrameNotFound { name }) => FrameNotFoundError::new_err(format!("frame name '{name}' doesn't exist")),
+            CoreError::Kin(K::FrameNotFound { name }) => {
+                FrameNotFoundError::new_err(format!("frame name '{name}' doesn't exist"))
+            }
             CoreError::Kin(K::Graph(g)) | CoreError::Graph(g) => graph_err(&g),
-            CoreError::Kin(e @ (K::Shape { .. } | K::NotFinite { .. })) => PyValueError::new_err(e.to_string()),
+            CoreError::Kin(e @ (K::Shape { .. } | K::NotFinite { .. })) => {
+                PyValueError::new_err(e.to_string())
+            }
             CoreError::Kin(e) => RyError::new_err(e.to_string()),
             CoreError::Value(m) => PyValueError::new_err(m),
             CoreError::Runtime(m) => RyError::new_err(m),
@@ -67,7 +91,9 @@ pub(crate) fn guard<T>(f: impl FnOnce() -> Result<T, CoreError>) -> PyResult<T> 
                 .map(|s| (*s).to_string())
                 .or_else(|| payload.downcast_ref::<String>().cloned())
                 .unwrap_or_else(|| "unknown panic".into());
-            Err(RyError::new_err(format!("internal error in robotic_rs (please report): {msg}")))
+            Err(RyError::new_err(format!(
+                "internal error in robotic_rs (please report): {msg}"
+            )))
         }
     }
 }

@@ -16,7 +16,10 @@ pub(crate) fn bare_scalar(py: Python<'_>, obj: &Bound<'_, PyAny>, what: &str) ->
         let warnings = py.import("warnings")?;
         warnings.call_method1(
             "warn",
-            (format!("{what} given as a bare number is ignored (as in robotic); pass a list, e.g. [{}]", obj.str()?),),
+            (format!(
+                "{what} given as a bare number is ignored (as in robotic); pass a list, e.g. [{}]",
+                obj.str()?
+            ),),
         )?;
         return Ok(true);
     }
@@ -24,13 +27,19 @@ pub(crate) fn bare_scalar(py: Python<'_>, obj: &Bound<'_, PyAny>, what: &str) ->
 }
 
 pub(crate) fn scale_arg(py: Python<'_>, scale: Option<&Bound<'_, PyAny>>) -> PyResult<Scale> {
-    let Some(s) = scale.filter(|s| !s.is_none()) else { return Ok(Scale::None) };
+    let Some(s) = scale.filter(|s| !s.is_none()) else {
+        return Ok(Scale::None);
+    };
     if bare_scalar(py, s, "scale")? {
         return Ok(Scale::None);
     }
     let (rows, cols, data) = mat_f64(s, "scale")?;
     ry_kin::check_vector("scale", &data, data.len()).map_err(|e| PyErr::from(CoreError::from(e)))?;
-    let ndim: usize = s.getattr("ndim").ok().and_then(|d| d.extract().ok()).unwrap_or_else(|| if rows > 1 || nested_list(s) { 2 } else { 1 });
+    let ndim: usize = s
+        .getattr("ndim")
+        .ok()
+        .and_then(|d| d.extract().ok())
+        .unwrap_or_else(|| if rows > 1 || nested_list(s) { 2 } else { 1 });
     Ok(match (ndim, rows, cols) {
         (_, _, 0) => Scale::None,
         (2, r, _) => Scale::Matrix { rows: r, data },
@@ -39,11 +48,15 @@ pub(crate) fn scale_arg(py: Python<'_>, scale: Option<&Bound<'_, PyAny>>) -> PyR
 }
 
 fn nested_list(obj: &Bound<'_, PyAny>) -> bool {
-    obj.get_item(0).is_ok_and(|first| first.is_instance_of::<pyo3::types::PyList>() || first.is_instance_of::<pyo3::types::PyTuple>())
+    obj.get_item(0).is_ok_and(|first| {
+        first.is_instance_of::<pyo3::types::PyList>() || first.is_instance_of::<pyo3::types::PyTuple>()
+    })
 }
 
 pub(crate) fn target_arg(py: Python<'_>, target: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>> {
-    let Some(t) = target.filter(|t| !t.is_none()) else { return Ok(Vec::new()) };
+    let Some(t) = target.filter(|t| !t.is_none()) else {
+        return Ok(Vec::new());
+    };
     if bare_scalar(py, t, "target")? {
         return Ok(Vec::new());
     }
@@ -84,7 +97,10 @@ pub(crate) fn eval<'py>(
         return Ok((arr1(py, &ev.y).into_any(), arr1(py, &[]).into_any()));
     }
     // nalgebra is column-major; numpy wants rows.
-    let rows: Vec<f64> = (0..d).flat_map(|r| (0..n).map(move |k| (r, k))).map(|(r, k)| ev.j[(r, k)]).collect();
+    let rows: Vec<f64> = (0..d)
+        .flat_map(|r| (0..n).map(move |k| (r, k)))
+        .map(|(r, k)| ev.j[(r, k)])
+        .collect();
     Ok((arr1(py, &ev.y).into_any(), arr2(py, d, n, &rows)?.into_any()))
 }
 
@@ -113,6 +129,9 @@ pub(crate) fn collidable_pairs(c: &mut Config) -> PyResult<Vec<String>> {
     guard(|| {
         let pairs = c.inner.collidable_pairs();
         let f = c.inner.frames();
-        Ok(pairs.into_iter().flat_map(|(a, b)| [f[a.0].name.clone(), f[b.0].name.clone()]).collect())
+        Ok(pairs
+            .into_iter()
+            .flat_map(|(a, b)| [f[a.0].name.clone(), f[b.0].name.clone()])
+            .collect())
     })
 }

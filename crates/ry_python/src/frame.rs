@@ -3,15 +3,15 @@
 //! frame is gone. Every setter returns the frame so calls chain.
 
 use crate::config::{frame_id, Config};
-use numpy::PyArrayMethods;
 use crate::conv::{arr1, arr2, dict_to_graph, graph_to_dict, vec_f64, vec_finite, vec_n};
 use crate::errors::{guard, CoreError};
+use nalgebra::{Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
+use numpy::PyArrayMethods;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use ry_kin::transform::{parse_transform, pose_to_7, quat_normalized, quat_to_4, Pose};
 use ry_kin::{FrameId, Joint, JointType, Shape, ShapeType};
-use nalgebra::{Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
 /// A frame of a configuration.
 #[pyclass(module = "robotic_rs._native")]
@@ -25,9 +25,15 @@ type Slf<'py> = PyRef<'py, Frame>;
 
 impl Frame {
     /// Runs `f` on the core configuration and this frame's current index.
-    fn with<T>(&self, py: Python<'_>, f: impl FnOnce(&mut ry_kin::Config, FrameId) -> Result<T, CoreError>) -> PyResult<T> {
+    fn with<T>(
+        &self,
+        py: Python<'_>,
+        f: impl FnOnce(&mut ry_kin::Config, FrameId) -> Result<T, CoreError>,
+    ) -> PyResult<T> {
         let cfg = self.config.bind(py);
-        let mut c = cfg.try_borrow_mut().map_err(|e| crate::errors::RyError::new_err(e.to_string()))?;
+        let mut c = cfg
+            .try_borrow_mut()
+            .map_err(|e| crate::errors::RyError::new_err(e.to_string()))?;
         let c = &mut c.inner;
         guard(|| {
             let id = c.by_uid(self.uid)?;
@@ -50,7 +56,9 @@ fn quat4(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<UnitQuaternion<f64>> {
     let q = vec_n(obj, what, 4)?;
     let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
     if n == 0.0 {
-        return Err(pyo3::exceptions::PyValueError::new_err(format!("{what}: the zero quaternion is not a rotation")));
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: the zero quaternion is not a rotation"
+        )));
     }
     Ok(quat_normalized(q[0], q[1], q[2], q[3]))
 }
@@ -58,9 +66,13 @@ fn quat4(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<UnitQuaternion<f64>> {
 fn pose7(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Pose> {
     let v = vec_n(obj, what, 7)?;
     if v[3..].iter().all(|x| *x == 0.0) {
-        return Err(pyo3::exceptions::PyValueError::new_err(format!("{what}: the zero quaternion is not a rotation")));
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: the zero quaternion is not a rotation"
+        )));
     }
-    Ok(ry_kin::transform::pose_from_7(&[v[0], v[1], v[2], v[3], v[4], v[5], v[6]]))
+    Ok(ry_kin::transform::pose_from_7(&[
+        v[0], v[1], v[2], v[3], v[4], v[5], v[6],
+    ]))
 }
 
 fn rot3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<UnitQuaternion<f64>> {
@@ -68,11 +80,14 @@ fn rot3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<UnitQuaternion<f64>> {
     let m = Matrix3::from_row_slice(&v);
     let det = m.determinant();
     if det.is_nan() || det <= 0.0 {
-        return Err(pyo3::exceptions::PyValueError::new_err(format!("{what}: not a rotation matrix (determinant {det})")));
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: not a rotation matrix (determinant {det})"
+        )));
     }
     // The direct conversion is exact for a rotation matrix; the iteration only projects a
     // slightly non-orthonormal input onto the nearest rotation.
-    let guess = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m)).to_rotation_matrix();
+    let guess =
+        UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m)).to_rotation_matrix();
     let r = Rotation3::from_matrix_eps(&m, f64::EPSILON, 100, guess);
     Ok(UnitQuaternion::from_rotation_matrix(&r))
 }
@@ -122,7 +137,13 @@ impl Frame {
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
-        self.with(py, |c, id| Ok(format!("<robotic_rs.Frame '{}' (ID {})>", c.frame(id)?.name, id.0)))
+        self.with(py, |c, id| {
+            Ok(format!(
+                "<robotic_rs.Frame '{}' (ID {})>",
+                c.frame(id)?.name,
+                id.0
+            ))
+        })
     }
 
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
@@ -240,8 +261,15 @@ impl Frame {
 
     /// World position (or relative to another frame).
     #[pyo3(signature = (relativeTo = None))]
-    fn getPosition<'py>(&self, py: Python<'py>, relativeTo: Option<&Bound<'_, PyAny>>) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let rel = relativeTo.filter(|o| !o.is_none()).map(|o| self.other(py, o)).transpose()?;
+    fn getPosition<'py>(
+        &self,
+        py: Python<'py>,
+        relativeTo: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let rel = relativeTo
+            .filter(|o| !o.is_none())
+            .map(|o| self.other(py, o))
+            .transpose()?;
         let p = self.with(py, |c, id| {
             let x = c.world(id)?;
             Ok(match rel {
@@ -254,8 +282,15 @@ impl Frame {
 
     /// World orientation (w, x, y, z; sign as composed).
     #[pyo3(signature = (relativeTo = None))]
-    fn getQuaternion<'py>(&self, py: Python<'py>, relativeTo: Option<&Bound<'_, PyAny>>) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let rel = relativeTo.filter(|o| !o.is_none()).map(|o| self.other(py, o)).transpose()?;
+    fn getQuaternion<'py>(
+        &self,
+        py: Python<'py>,
+        relativeTo: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let rel = relativeTo
+            .filter(|o| !o.is_none())
+            .map(|o| self.other(py, o))
+            .transpose()?;
         let q = self.with(py, |c, id| {
             let x = c.world(id)?;
             Ok(match rel {
@@ -268,8 +303,15 @@ impl Frame {
 
     /// World pose [x y z qw qx qy qz].
     #[pyo3(signature = (relativeTo = None))]
-    fn getPose<'py>(&self, py: Python<'py>, relativeTo: Option<&Bound<'_, PyAny>>) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let rel = relativeTo.filter(|o| !o.is_none()).map(|o| self.other(py, o)).transpose()?;
+    fn getPose<'py>(
+        &self,
+        py: Python<'py>,
+        relativeTo: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let rel = relativeTo
+            .filter(|o| !o.is_none())
+            .map(|o| self.other(py, o))
+            .transpose()?;
         let p = self.with(py, |c, id| {
             let x = c.world(id)?;
             Ok(match rel {
@@ -288,8 +330,15 @@ impl Frame {
 
     /// World 4 × 4 homogeneous transform.
     #[pyo3(signature = (relativeTo = None))]
-    fn getTransform<'py>(&self, py: Python<'py>, relativeTo: Option<&Bound<'_, PyAny>>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let rel = relativeTo.filter(|o| !o.is_none()).map(|o| self.other(py, o)).transpose()?;
+    fn getTransform<'py>(
+        &self,
+        py: Python<'py>,
+        relativeTo: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let rel = relativeTo
+            .filter(|o| !o.is_none())
+            .map(|o| self.other(py, o))
+            .transpose()?;
         let p = self.with(py, |c, id| {
             let x = c.world(id)?;
             Ok(match rel {
@@ -331,16 +380,29 @@ impl Frame {
     }
 
     /// A point in frame coordinates to world coordinates.
-    fn trans_rel2world<'py>(&self, py: Python<'py>, point: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn trans_rel2world<'py>(
+        &self,
+        py: Python<'py>,
+        point: &Bound<'_, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let p = vec_n(point, "trans_rel2world", 3)?;
-        let w = self.with(py, |c, id| Ok(c.world(id)? * nalgebra::Point3::new(p[0], p[1], p[2])))?;
+        let w = self.with(py, |c, id| {
+            Ok(c.world(id)? * nalgebra::Point3::new(p[0], p[1], p[2]))
+        })?;
         Ok(arr1(py, w.coords.as_slice()))
     }
 
     /// Position Jacobian (3 × n) of the frame origin or of a world point fixed to it.
     #[pyo3(signature = (world_pos = None))]
-    fn get_Jacobian_pos<'py>(&self, py: Python<'py>, world_pos: Option<&Bound<'_, PyAny>>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let point = world_pos.map(|w| vec_f64(w, "world_pos")).transpose()?.filter(|v| !v.is_empty());
+    fn get_Jacobian_pos<'py>(
+        &self,
+        py: Python<'py>,
+        world_pos: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let point = world_pos
+            .map(|w| vec_f64(w, "world_pos"))
+            .transpose()?
+            .filter(|v| !v.is_empty());
         if let Some(p) = &point {
             ry_kin::check_vector("world_pos", p, 3).map_err(|e| PyErr::from(CoreError::from(e)))?;
         }
@@ -351,14 +413,20 @@ impl Frame {
             };
             Ok(c.jacobian_pos(id, &p))
         })?;
-        let data: Vec<f64> = (0..3).flat_map(|r| (0..j.ncols()).map(move |k| (r, k))).map(|(r, k)| j[(r, k)]).collect();
+        let data: Vec<f64> = (0..3)
+            .flat_map(|r| (0..j.ncols()).map(move |k| (r, k)))
+            .map(|(r, k)| j[(r, k)])
+            .collect();
         arr2(py, 3, j.ncols(), &data)
     }
 
     /// Angular Jacobian (3 × n).
     fn get_Jacobian_angular<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let j = self.with(py, |c, id| Ok(c.jacobian_ang(id)))?;
-        let data: Vec<f64> = (0..3).flat_map(|r| (0..j.ncols()).map(move |k| (r, k))).map(|(r, k)| j[(r, k)]).collect();
+        let data: Vec<f64> = (0..3)
+            .flat_map(|r| (0..j.ncols()).map(move |k| (r, k)))
+            .map(|(r, k)| j[(r, k)])
+            .collect();
         arr2(py, 3, j.ncols(), &data)
     }
 
@@ -369,7 +437,8 @@ impl Frame {
     fn setShape<'py>(slf: Slf<'py>, r#type: i32, size: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let size = vec_finite(size, "setShape: size")?;
         slf.with(slf.py(), |c, id| {
-            let kind = ShapeType::from_value(r#type).ok_or_else(|| CoreError::Value(format!("setShape: unknown shape type {}", r#type)))?;
+            let kind = ShapeType::from_value(r#type)
+                .ok_or_else(|| CoreError::Value(format!("setShape: unknown shape type {}", r#type)))?;
             let name = c.frame(id)?.name.clone();
             ry_geo::check_size(kind, &size).map_err(|m| CoreError::Value(format!("frame '{name}': {m}")))?;
             let f = c.frame_mut(id)?;
@@ -387,13 +456,21 @@ impl Frame {
 
     /// The shape type (`ST.none` without a shape).
     fn getShapeType<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let v = self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().map_or(-1, |s| s.kind.value())))?;
+        let v = self.with(py, |c, id| {
+            Ok(c.frame(id)?.shape.as_ref().map_or(-1, |s| s.kind.value()))
+        })?;
         rai_enum(py, "ST", v)
     }
 
     /// The shape's size.
     fn getSize<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let s = self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().map(|s| s.size.clone()).unwrap_or_default()))?;
+        let s = self.with(py, |c, id| {
+            Ok(c.frame(id)?
+                .shape
+                .as_ref()
+                .map(|s| s.size.clone())
+                .unwrap_or_default())
+        })?;
         Ok(arr1(py, &s))
     }
 
@@ -401,11 +478,16 @@ impl Frame {
     fn setColor<'py>(slf: Slf<'py>, color: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let col = vec_finite(color, "setColor")?;
         if !(1..=4).contains(&col.len()) {
-            return Err(pyo3::exceptions::PyValueError::new_err(format!("setColor: expected 1 to 4 values, given {}", col.len())));
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "setColor: expected 1 to 4 values, given {}",
+                col.len()
+            )));
         }
         slf.with(slf.py(), |c, id| {
             let f = c.frame_mut(id)?;
-            f.shape.get_or_insert_with(|| Shape::new(ShapeType::Marker, Vec::new())).color = Some(col);
+            f.shape
+                .get_or_insert_with(|| Shape::new(ShapeType::Marker, Vec::new()))
+                .color = Some(col);
             Ok(())
         })?;
         Ok(slf)
@@ -413,7 +495,13 @@ impl Frame {
 
     /// The color as given (empty without one).
     fn getColor<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let s = self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().and_then(|s| s.color.clone()).unwrap_or_default()))?;
+        let s = self.with(py, |c, id| {
+            Ok(c.frame(id)?
+                .shape
+                .as_ref()
+                .and_then(|s| s.color.clone())
+                .unwrap_or_default())
+        })?;
         Ok(arr1(py, &s))
     }
 
@@ -423,12 +511,16 @@ impl Frame {
             let f = c.frame_mut(id)?;
             let name = f.name.clone();
             match &mut f.shape {
-                Some(s) if s.kind == ShapeType::Marker && cont != 0 => Err(CoreError::Runtime(format!("frame '{name}': a marker cannot be collidable (setContact({cont}))"))),
+                Some(s) if s.kind == ShapeType::Marker && cont != 0 => Err(CoreError::Runtime(format!(
+                    "frame '{name}': a marker cannot be collidable (setContact({cont}))"
+                ))),
                 Some(s) => {
                     s.contact = cont;
                     Ok(())
                 }
-                None => Err(CoreError::Runtime(format!("frame '{name}': setContact needs a shape (call setShape first)"))),
+                None => Err(CoreError::Runtime(format!(
+                    "frame '{name}': setContact needs a shape (call setShape first)"
+                ))),
             }
         })?;
         Ok(slf)
@@ -436,19 +528,33 @@ impl Frame {
 
     /// The collision flag.
     fn getContact(&self, py: Python<'_>) -> PyResult<i32> {
-        self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().map_or(0, |s| s.contact)))
+        self.with(py, |c, id| {
+            Ok(c.frame(id)?.shape.as_ref().map_or(0, |s| s.contact))
+        })
     }
 
     /// Sets the mass (and optionally the 3 × 3 inertia matrix).
     #[pyo3(signature = (mass, inertiaMatrix = None))]
-    fn setMass<'py>(slf: Slf<'py>, mass: f64, inertiaMatrix: Option<&Bound<'_, PyAny>>) -> PyResult<Slf<'py>> {
+    fn setMass<'py>(
+        slf: Slf<'py>,
+        mass: f64,
+        inertiaMatrix: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Slf<'py>> {
         if !mass.is_finite() {
-            return Err(pyo3::exceptions::PyValueError::new_err(format!("setMass: mass must be finite, given {mass}")));
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "setMass: mass must be finite, given {mass}"
+            )));
         }
-        let tensor = inertiaMatrix.map(|m| vec_finite(m, "setMass: inertiaMatrix")).transpose()?.filter(|v| !v.is_empty());
+        let tensor = inertiaMatrix
+            .map(|m| vec_finite(m, "setMass: inertiaMatrix"))
+            .transpose()?
+            .filter(|v| !v.is_empty());
         if let Some(t) = &tensor {
             if t.len() != 9 {
-                return Err(pyo3::exceptions::PyValueError::new_err(format!("setMass: inertiaMatrix must be 3 × 3 = 9 values, given {}", t.len())));
+                return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                    "setMass: inertiaMatrix must be 3 × 3 = 9 values, given {}",
+                    t.len()
+                )));
             }
         }
         slf.with(slf.py(), |c, id| {
@@ -465,54 +571,101 @@ impl Frame {
 
     /// The mass (0 without inertia).
     fn getMass(&self, py: Python<'_>) -> PyResult<f64> {
-        self.with(py, |c, id| Ok(c.frame(id)?.inertia.as_ref().map_or(0.0, |m| m.mass)))
+        self.with(py, |c, id| {
+            Ok(c.frame(id)?.inertia.as_ref().map_or(0.0, |m| m.mass))
+        })
     }
 
     /// (mass, com, 3 × 3 inertia tensor).
-    fn getInertia<'py>(&self, py: Python<'py>) -> PyResult<(f64, Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    fn getInertia<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(f64, Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
         let m = self.with(py, |c, id| Ok(c.frame(id)?.inertia.clone()))?;
-        let m = m.unwrap_or(ry_kin::Inertia { mass: 0.0, com: [0.0; 3], tensor: [[0.0; 3]; 3] });
+        let m = m.unwrap_or(ry_kin::Inertia {
+            mass: 0.0,
+            com: [0.0; 3],
+            tensor: [[0.0; 3]; 3],
+        });
         let t: Vec<f64> = m.tensor.iter().flatten().copied().collect();
         Ok((m.mass, arr1(py, &m.com), arr2(py, 3, 3, &t)?))
     }
 
     /// Mesh vertices (V × 3) of a mesh-backed shape.
     fn getMeshPoints<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let v = self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().and_then(|s| s.mesh.as_ref().map(|m| m.vertices.clone())).unwrap_or_default()))?;
+        let v = self.with(py, |c, id| {
+            Ok(c.frame(id)?
+                .shape
+                .as_ref()
+                .and_then(|s| s.mesh.as_ref().map(|m| m.vertices.clone()))
+                .unwrap_or_default())
+        })?;
         let flat: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
         arr2(py, v.len(), 3, &flat)
     }
 
     /// Mesh triangles (T × 3 vertex indices).
     fn getMeshTriangles<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, numpy::PyArray2<u32>>> {
-        let t = self.with(py, |c, id| Ok(c.frame(id)?.shape.as_ref().and_then(|s| s.mesh.as_ref().map(|m| m.triangles.clone())).unwrap_or_default()))?;
+        let t = self.with(py, |c, id| {
+            Ok(c.frame(id)?
+                .shape
+                .as_ref()
+                .and_then(|s| s.mesh.as_ref().map(|m| m.triangles.clone()))
+                .unwrap_or_default())
+        })?;
         let flat: Vec<u32> = t.iter().flatten().copied().collect();
         numpy::PyArray1::from_vec(py, flat).reshape([t.len(), 3])
     }
 
     /// Sets a mesh shape from vertices (V × 3) and triangles (T × 3).
     #[pyo3(signature = (vertices, triangles = None, colors = None, cvxParts = None))]
-    fn setMesh<'py>(slf: Slf<'py>, vertices: &Bound<'_, PyAny>, triangles: Option<&Bound<'_, PyAny>>, colors: Option<&Bound<'_, PyAny>>, cvxParts: Option<&Bound<'_, PyAny>>) -> PyResult<Slf<'py>> {
+    fn setMesh<'py>(
+        slf: Slf<'py>,
+        vertices: &Bound<'_, PyAny>,
+        triangles: Option<&Bound<'_, PyAny>>,
+        colors: Option<&Bound<'_, PyAny>>,
+        cvxParts: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Slf<'py>> {
         let _ = (colors, cvxParts);
         let v = vec_finite(vertices, "setMesh: vertices")?;
         if v.len() % 3 != 0 {
-            return Err(pyo3::exceptions::PyValueError::new_err(format!("setMesh: vertices must be V × 3, given {} numbers", v.len())));
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "setMesh: vertices must be V × 3, given {} numbers",
+                v.len()
+            )));
         }
         let nv = v.len() / 3;
-        let t = triangles.map(|t| vec_f64(t, "setMesh: triangles")).transpose()?.unwrap_or_default();
+        let t = triangles
+            .map(|t| vec_f64(t, "setMesh: triangles"))
+            .transpose()?
+            .unwrap_or_default();
         if t.len() % 3 != 0 || t.iter().any(|&i| i < 0.0 || i.fract() != 0.0 || i as usize >= nv) {
-            return Err(pyo3::exceptions::PyValueError::new_err(format!("setMesh: triangles must be T × 3 indices below {nv}")));
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "setMesh: triangles must be T × 3 indices below {nv}"
+            )));
         }
         let mesh = ry_kin::MeshData {
-            vertices: v.chunks_exact(3).map(|p| nalgebra::Point3::new(p[0], p[1], p[2])).collect(),
-            triangles: t.chunks_exact(3).map(|p| [p[0] as u32, p[1] as u32, p[2] as u32]).collect(),
+            vertices: v
+                .chunks_exact(3)
+                .map(|p| nalgebra::Point3::new(p[0], p[1], p[2]))
+                .collect(),
+            triangles: t
+                .chunks_exact(3)
+                .map(|p| [p[0] as u32, p[1] as u32, p[2] as u32])
+                .collect(),
             colors: None,
         };
         slf.with(slf.py(), |c, id| {
             let f = c.frame_mut(id)?;
-            let s = f.shape.get_or_insert_with(|| Shape::new(ShapeType::Mesh, Vec::new()));
+            let s = f
+                .shape
+                .get_or_insert_with(|| Shape::new(ShapeType::Mesh, Vec::new()));
             if !matches!(s.kind, ShapeType::SsCvx) {
-                s.kind = if mesh.triangles.is_empty() { ShapeType::PointCloud } else { ShapeType::Mesh };
+                s.kind = if mesh.triangles.is_empty() {
+                    ShapeType::PointCloud
+                } else {
+                    ShapeType::Mesh
+                };
             }
             s.mesh = Some(std::sync::Arc::new(mesh));
             s.mesh_file = None;
@@ -523,7 +676,13 @@ impl Frame {
 
     /// Sets a point-cloud shape.
     #[pyo3(signature = (points, colors = None, normals = None))]
-    fn setPointCloud<'py>(slf: Slf<'py>, py: Python<'py>, points: &Bound<'_, PyAny>, colors: Option<&Bound<'_, PyAny>>, normals: Option<&Bound<'_, PyAny>>) -> PyResult<Slf<'py>> {
+    fn setPointCloud<'py>(
+        slf: Slf<'py>,
+        py: Python<'py>,
+        points: &Bound<'_, PyAny>,
+        colors: Option<&Bound<'_, PyAny>>,
+        normals: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Slf<'py>> {
         let _ = (colors, normals, py);
         let slf = Frame::setMesh(slf, points, None, None, None)?;
         Ok(slf)
@@ -535,7 +694,9 @@ impl Frame {
         slf.with(slf.py(), |c, id| {
             let mesh = ry_kin::mesh::load_mesh(&filename, [scale; 3]).map_err(CoreError::Runtime)?;
             let f = c.frame_mut(id)?;
-            let s = f.shape.get_or_insert_with(|| Shape::new(ShapeType::Mesh, Vec::new()));
+            let s = f
+                .shape
+                .get_or_insert_with(|| Shape::new(ShapeType::Mesh, Vec::new()));
             s.kind = ShapeType::Mesh;
             s.mesh = Some(mesh);
             s.mesh_file = Some((filename, [scale; 3]));
@@ -548,24 +709,47 @@ impl Frame {
 
     /// Makes this a joint frame.
     #[pyo3(signature = (jointType, limits = None, axis = None, scale = 1.0, mimic = None))]
-    fn setJoint<'py>(slf: Slf<'py>, jointType: i32, limits: Option<&Bound<'_, PyAny>>, axis: Option<&Bound<'_, PyAny>>, scale: f64, mimic: Option<&Bound<'_, PyAny>>) -> PyResult<Slf<'py>> {
-        let limits = limits.map(|l| vec_finite(l, "setJoint: limits")).transpose()?.unwrap_or_default();
-        let axis = axis.map(|a| vec_finite(a, "setJoint: axis")).transpose()?.filter(|a| !a.is_empty());
-        let mimic = mimic.filter(|m| !m.is_none()).map(|m| slf.other(slf.py(), m)).transpose()?;
+    fn setJoint<'py>(
+        slf: Slf<'py>,
+        jointType: i32,
+        limits: Option<&Bound<'_, PyAny>>,
+        axis: Option<&Bound<'_, PyAny>>,
+        scale: f64,
+        mimic: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Slf<'py>> {
+        let limits = limits
+            .map(|l| vec_finite(l, "setJoint: limits"))
+            .transpose()?
+            .unwrap_or_default();
+        let axis = axis
+            .map(|a| vec_finite(a, "setJoint: axis"))
+            .transpose()?
+            .filter(|a| !a.is_empty());
+        let mimic = mimic
+            .filter(|m| !m.is_none())
+            .map(|m| slf.other(slf.py(), m))
+            .transpose()?;
         slf.with(slf.py(), |c, id| {
-            let kind = JointType::from_rai_value(jointType).ok_or_else(|| CoreError::Value(format!("setJoint: unknown joint type {jointType}")))?;
+            let kind = JointType::from_rai_value(jointType)
+                .ok_or_else(|| CoreError::Value(format!("setJoint: unknown joint type {jointType}")))?;
             let mut j = Joint::new(kind);
             j.scale = scale;
             let d = j.dim();
             if !limits.is_empty() {
                 if limits.len() < 2 * d {
-                    return Err(CoreError::Value(format!("setJoint: limits need {} numbers [lo.., hi..], given {}", 2 * d, limits.len())));
+                    return Err(CoreError::Value(format!(
+                        "setJoint: limits need {} numbers [lo.., hi..], given {}",
+                        2 * d,
+                        limits.len()
+                    )));
                 }
                 j.limits = limits;
             }
             if let Some(a) = axis {
                 if a.len() != 3 || a.iter().all(|v| *v == 0.0) {
-                    return Err(CoreError::Value("setJoint: axis must be a non-zero 3-vector".into()));
+                    return Err(CoreError::Value(
+                        "setJoint: axis must be a non-zero 3-vector".into(),
+                    ));
                 }
                 j.axis = Vector3::new(a[0], a[1], a[2]).normalize();
             }
@@ -580,7 +764,9 @@ impl Frame {
 
     /// The joint type (`JT.none` without a joint).
     fn getJointType<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let v = self.with(py, |c, id| Ok(c.frame(id)?.joint.as_ref().map_or(0, |j| j.kind.rai_value())))?;
+        let v = self.with(py, |c, id| {
+            Ok(c.frame(id)?.joint.as_ref().map_or(0, |j| j.kind.rai_value()))
+        })?;
         rai_enum(py, "JT", v)
     }
 
@@ -599,17 +785,31 @@ impl Frame {
 
     /// Index of this joint's first coordinate in q (or in the inactive vector).
     fn getJointQIndex(&self, py: Python<'_>) -> PyResult<Option<usize>> {
-        self.with(py, |c, id| Ok(c.layout().q_index.get(id.0).copied().flatten().or_else(|| c.layout().inactive_index.get(id.0).copied().flatten())))
+        self.with(py, |c, id| {
+            Ok(c.layout()
+                .q_index
+                .get(id.0)
+                .copied()
+                .flatten()
+                .or_else(|| c.layout().inactive_index.get(id.0).copied().flatten()))
+        })
     }
 
     // ------------------------------------------------------------- tree
 
     /// Re-parents the frame (keeping its relative pose, or its world pose with the flag).
     #[pyo3(signature = (parent, keepAbsolutePose_and_adaptRelativePose = false, checkForLoop = false))]
-    fn setParent<'py>(slf: Slf<'py>, parent: &Bound<'_, PyAny>, keepAbsolutePose_and_adaptRelativePose: bool, checkForLoop: bool) -> PyResult<Slf<'py>> {
+    fn setParent<'py>(
+        slf: Slf<'py>,
+        parent: &Bound<'_, PyAny>,
+        keepAbsolutePose_and_adaptRelativePose: bool,
+        checkForLoop: bool,
+    ) -> PyResult<Slf<'py>> {
         let _ = checkForLoop;
         let p = slf.other(slf.py(), parent)?;
-        slf.with(slf.py(), |c, id| Ok(c.set_parent(id, Some(p), keepAbsolutePose_and_adaptRelativePose)?))?;
+        slf.with(slf.py(), |c, id| {
+            Ok(c.set_parent(id, Some(p), keepAbsolutePose_and_adaptRelativePose)?)
+        })?;
         Ok(slf)
     }
 
@@ -627,7 +827,9 @@ impl Frame {
 
     /// The children, in ID order.
     fn getChildren(&self, py: Python<'_>) -> PyResult<Vec<Py<Frame>>> {
-        let ch = self.with(py, |c, id| Ok(c.layout().children.get(id.0).cloned().unwrap_or_default()))?;
+        let ch = self.with(py, |c, id| {
+            Ok(c.layout().children.get(id.0).cloned().unwrap_or_default())
+        })?;
         ch.into_iter().map(|i| self.handle(py, FrameId(i))).collect()
     }
 
@@ -678,8 +880,15 @@ impl Frame {
     fn write(&self, py: Python<'_>) -> PyResult<String> {
         self.with(py, |c, id| {
             let g = c.to_graph();
-            let node = g.nodes.into_iter().nth(id.0).ok_or_else(|| CoreError::Runtime("frame vanished".into()))?;
-            Ok(ry_graph::write_graph(&ry_graph::Graph { nodes: vec![node], warnings: Vec::new() }))
+            let node = g
+                .nodes
+                .into_iter()
+                .nth(id.0)
+                .ok_or_else(|| CoreError::Runtime("frame vanished".into()))?;
+            Ok(ry_graph::write_graph(&ry_graph::Graph {
+                nodes: vec![node],
+                warnings: Vec::new(),
+            }))
         })
     }
 }

@@ -32,7 +32,11 @@ pub struct Komo {
 
 impl Komo {
     fn get(&mut self) -> PyResult<&mut ry_komo::Komo> {
-        self.inner.as_mut().ok_or_else(|| crate::errors::RyError::new_err("KOMO has no configuration yet: call setTiming(...) and then setConfig(C, enableCollisions)"))
+        self.inner.as_mut().ok_or_else(|| {
+            crate::errors::RyError::new_err(
+                "KOMO has no configuration yet: call setTiming(...) and then setConfig(C, enableCollisions)",
+            )
+        })
     }
 }
 
@@ -59,7 +63,13 @@ impl Komo {
     /// followed by `setTiming` and `setConfig` (deprecated form).
     #[new]
     #[pyo3(signature = (config = None, phases = None, slicesPerPhase = None, kOrder = None, enableCollisions = None))]
-    fn new(config: Option<&Bound<'_, Config>>, phases: Option<f64>, slicesPerPhase: Option<usize>, kOrder: Option<usize>, enableCollisions: Option<bool>) -> PyResult<Komo> {
+    fn new(
+        config: Option<&Bound<'_, Config>>,
+        phases: Option<f64>,
+        slicesPerPhase: Option<usize>,
+        kOrder: Option<usize>,
+        enableCollisions: Option<bool>,
+    ) -> PyResult<Komo> {
         match (config, phases, slicesPerPhase, kOrder, enableCollisions) {
             (None, None, None, None, None) => Ok(Komo::default()),
             (Some(c), Some(p), Some(s), Some(k), Some(e)) => {
@@ -81,23 +91,45 @@ impl Komo {
     #[pyo3(signature = (config, enableCollisions = true))]
     fn setConfig(&mut self, config: &Bound<'_, Config>, enableCollisions: bool) -> PyResult<()> {
         let Some((p, s, d, k)) = self.timing else {
-            return Err(crate::errors::RyError::new_err("you need to call setTiming before setConfig"));
+            return Err(crate::errors::RyError::new_err(
+                "you need to call setTiming before setConfig",
+            ));
         };
         let c = config.borrow();
-        self.inner = Some(guard(|| ry_komo::Komo::new(&c.inner, p, s, k, enableCollisions, d).map_err(komo_err))?);
+        self.inner = Some(guard(|| {
+            ry_komo::Komo::new(&c.inner, p, s, k, enableCollisions, d).map_err(komo_err)
+        })?);
         Ok(())
     }
 
     /// Adds an objective: `feature` on `frames` over `times`, of type `type`.
     #[pyo3(signature = (times, feature, frames, r#type, scale = None, target = None, order = -1))]
     #[allow(clippy::too_many_arguments, reason = "RAI's signature")]
-    fn addObjective(&mut self, py: Python<'_>, times: &Bound<'_, PyAny>, feature: i32, frames: Vec<String>, r#type: i64, scale: Option<&Bound<'_, PyAny>>, target: Option<&Bound<'_, PyAny>>, order: i32) -> PyResult<()> {
+    fn addObjective(
+        &mut self,
+        py: Python<'_>,
+        times: &Bound<'_, PyAny>,
+        feature: i32,
+        frames: Vec<String>,
+        r#type: i64,
+        scale: Option<&Bound<'_, PyAny>>,
+        target: Option<&Bound<'_, PyAny>>,
+        order: i32,
+    ) -> PyResult<()> {
         let times = vec_f64(times, "addObjective: times")?;
         let scale = scale_arg(py, scale)?;
         let target = target_arg(py, target)?;
-        let ot = ObjectiveType::from_value(r#type).ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("addObjective: unknown objective type {}", r#type)))?;
+        let ot = ObjectiveType::from_value(r#type).ok_or_else(|| {
+            pyo3::exceptions::PyValueError::new_err(format!(
+                "addObjective: unknown objective type {}",
+                r#type
+            ))
+        })?;
         let k = self.get()?;
-        guard(|| k.add_objective(&times, feature, &frames, ot, scale, target, order).map_err(komo_err))?;
+        guard(|| {
+            k.add_objective(&times, feature, &frames, ot, scale, target, order)
+                .map_err(komo_err)
+        })?;
         for w in k.warnings.drain(..) {
             eprintln!("-- robotic_rs warning: {w}");
         }
@@ -106,21 +138,52 @@ impl Komo {
 
     /// Adds a control cost (sos) of the given order on the joint vector.
     #[pyo3(signature = (times, order, scale = 1.0, target = None, deltaFromSlice = 0, deltaToSlice = 0))]
-    fn addControlObjective(&mut self, times: &Bound<'_, PyAny>, order: usize, scale: f64, target: Option<&Bound<'_, PyAny>>, deltaFromSlice: i64, deltaToSlice: i64) -> PyResult<()> {
+    fn addControlObjective(
+        &mut self,
+        times: &Bound<'_, PyAny>,
+        order: usize,
+        scale: f64,
+        target: Option<&Bound<'_, PyAny>>,
+        deltaFromSlice: i64,
+        deltaToSlice: i64,
+    ) -> PyResult<()> {
         let times = vec_f64(times, "addControlObjective: times")?;
         let target = floats(target, "addControlObjective: target")?;
         let k = self.get()?;
-        guard(|| k.add_control_objective(&times, order, scale, target, deltaFromSlice, deltaToSlice).map_err(komo_err))?;
+        guard(|| {
+            k.add_control_objective(&times, order, scale, target, deltaFromSlice, deltaToSlice)
+                .map_err(komo_err)
+        })?;
         Ok(())
     }
 
     /// `qQuaternionNorms` on all frames (eq, or sos with `hard=False`).
     #[pyo3(signature = (times = None, scale = 3.0, hard = true))]
-    fn addQuaternionNorms(&mut self, times: Option<&Bound<'_, PyAny>>, scale: f64, hard: bool) -> PyResult<()> {
+    fn addQuaternionNorms(
+        &mut self,
+        times: Option<&Bound<'_, PyAny>>,
+        scale: f64,
+        hard: bool,
+    ) -> PyResult<()> {
         let times = floats(times, "times")?;
         let k = self.get()?;
-        let ot = if hard { ObjectiveType::Eq } else { ObjectiveType::Sos };
-        guard(|| k.add_objective(&times, 48, &[], ot, ry_kin::Scale::Vector(vec![scale]), Vec::new(), 0).map_err(komo_err))?;
+        let ot = if hard {
+            ObjectiveType::Eq
+        } else {
+            ObjectiveType::Sos
+        };
+        guard(|| {
+            k.add_objective(
+                &times,
+                48,
+                &[],
+                ot,
+                ry_kin::Scale::Vector(vec![scale]),
+                Vec::new(),
+                0,
+            )
+            .map_err(komo_err)
+        })?;
         Ok(())
     }
 
@@ -129,12 +192,19 @@ impl Komo {
     /// `SY.stableZero`: rigid), until the object's next switch (`times[1]`, −1: the end).
     /// `firstSwitch`: the object was at rest before (no jump at the switch).
     #[pyo3(signature = (times, newMode, frames, firstSwitch = true))]
-    fn addModeSwitch(&mut self, times: &Bound<'_, PyAny>, newMode: i32, frames: Vec<String>, firstSwitch: bool) -> PyResult<()> {
+    fn addModeSwitch(
+        &mut self,
+        times: &Bound<'_, PyAny>,
+        newMode: i32,
+        frames: Vec<String>,
+        firstSwitch: bool,
+    ) -> PyResult<()> {
         let times = vec_f64(times, "addModeSwitch: times")?;
         let k = self.get()?;
         guard(|| {
             let mode = ry_komo::SwitchMode::from_sy(newMode).map_err(komo_err)?;
-            k.add_mode_switch(&times, mode, &frames, firstSwitch).map_err(komo_err)
+            k.add_mode_switch(&times, mode, &frames, firstSwitch)
+                .map_err(komo_err)
         })?;
         for w in k.warnings.drain(..) {
             eprintln!("-- robotic_rs warning: {w}");
@@ -163,7 +233,9 @@ impl Komo {
     /// The NLP view of this problem.
     fn nlp(slf: &Bound<'_, Komo>) -> PyResult<Nlpy> {
         slf.borrow_mut().get()?;
-        Ok(Nlpy { source: NlpSource::Komo(slf.clone().unbind()) })
+        Ok(Nlpy {
+            source: NlpSource::Komo(slf.clone().unbind()),
+        })
     }
 
     /// Number of optimized slices T.
@@ -173,7 +245,11 @@ impl Komo {
 
     /// The path (T × n), or only the columns of the given joint frame IDs.
     #[pyo3(signature = (dofIndices = None))]
-    fn getPath<'py>(&mut self, py: Python<'py>, dofIndices: Option<Vec<usize>>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fn getPath<'py>(
+        &mut self,
+        py: Python<'py>,
+        dofIndices: Option<Vec<usize>>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let k = self.get()?;
         let path = k.path();
         let n = k.n();
@@ -184,11 +260,22 @@ impl Komo {
                 let base = k.original();
                 let mut cols = Vec::new();
                 for id in ids {
-                    let qi = base.layout().q_index.get(id).copied().flatten().ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("getPath: frame ID {id} is not an active joint")))?;
-                    let d = base.frames().get(id).and_then(|f| f.joint.as_ref()).map_or(0, ry_kin::Joint::dim);
+                    let qi = base.layout().q_index.get(id).copied().flatten().ok_or_else(|| {
+                        pyo3::exceptions::PyValueError::new_err(format!(
+                            "getPath: frame ID {id} is not an active joint"
+                        ))
+                    })?;
+                    let d = base
+                        .frames()
+                        .get(id)
+                        .and_then(|f| f.joint.as_ref())
+                        .map_or(0, ry_kin::Joint::dim);
                     cols.extend(qi..qi + d);
                 }
-                let sub: Vec<Vec<f64>> = path.iter().map(|q| cols.iter().map(|&c| q[c]).collect()).collect();
+                let sub: Vec<Vec<f64>> = path
+                    .iter()
+                    .map(|q| cols.iter().map(|&c| q[c]).collect())
+                    .collect();
                 rows_2d(py, &sub, cols.len())
             }
         }
@@ -229,7 +316,9 @@ impl Komo {
         let rows: Vec<Bound<'py, PyArray1<f64>>> = k.path_all().iter().map(|q| arr1(py, q)).collect();
         let kwargs = PyDict::new(py);
         kwargs.set_item("dtype", "object")?;
-        let out = py.import("numpy")?.call_method("empty", (rows.len(),), Some(&kwargs))?;
+        let out = py
+            .import("numpy")?
+            .call_method("empty", (rows.len(),), Some(&kwargs))?;
         for (i, r) in rows.into_iter().enumerate() {
             out.set_item(i, r)?;
         }
@@ -269,18 +358,34 @@ impl Komo {
 
     /// Sets the slices from a T × n path.
     fn initWithPath(&mut self, q: &Bound<'_, PyAny>) -> PyResult<()> {
-        let rows: Vec<Vec<f64>> = q.try_iter()?.map(|r| vec_f64(&r?, "initWithPath")).collect::<PyResult<_>>()?;
+        let rows: Vec<Vec<f64>> = q
+            .try_iter()?
+            .map(|r| vec_f64(&r?, "initWithPath"))
+            .collect::<PyResult<_>>()?;
         let k = self.get()?;
         guard(|| k.init_with_path(&rows).map_err(komo_err))
     }
 
     /// Sets the slices from waypoints (one per phase / waypointSlicesPerPhase).
     #[pyo3(signature = (waypoints, waypointSlicesPerPhase = 1, interpolate = false, qHomeInterpolate = 0.0, verbose = -1))]
-    fn initWithWaypoints(&mut self, waypoints: &Bound<'_, PyAny>, waypointSlicesPerPhase: usize, interpolate: bool, qHomeInterpolate: f64, verbose: i32) -> PyResult<()> {
+    fn initWithWaypoints(
+        &mut self,
+        waypoints: &Bound<'_, PyAny>,
+        waypointSlicesPerPhase: usize,
+        interpolate: bool,
+        qHomeInterpolate: f64,
+        verbose: i32,
+    ) -> PyResult<()> {
         let _ = (qHomeInterpolate, verbose);
-        let rows: Vec<Vec<f64>> = waypoints.try_iter()?.map(|r| vec_f64(&r?, "initWithWaypoints")).collect::<PyResult<_>>()?;
+        let rows: Vec<Vec<f64>> = waypoints
+            .try_iter()?
+            .map(|r| vec_f64(&r?, "initWithWaypoints"))
+            .collect::<PyResult<_>>()?;
         let k = self.get()?;
-        guard(|| k.init_with_waypoints(&rows, waypointSlicesPerPhase, interpolate).map_err(komo_err))
+        guard(|| {
+            k.init_with_waypoints(&rows, waypointSlicesPerPhase, interpolate)
+                .map_err(komo_err)
+        })
     }
 
     /// Copies the poses of C's root objects (and what hangs rigidly on them) into every slice.
@@ -292,7 +397,14 @@ impl Komo {
 
     /// A report dict: one entry `o<i>` per objective and the totals (and the specs).
     #[pyo3(signature = (specs = false, listObjectives = true, plotOverTime = false, sortByError = true))]
-    fn report<'py>(&mut self, py: Python<'py>, specs: bool, listObjectives: bool, plotOverTime: bool, sortByError: bool) -> PyResult<Bound<'py, PyDict>> {
+    fn report<'py>(
+        &mut self,
+        py: Python<'py>,
+        specs: bool,
+        listObjectives: bool,
+        plotOverTime: bool,
+        sortByError: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
         let _ = plotOverTime;
         let k = self.get()?;
         let mut rep = guard(|| k.report().map_err(komo_err))?;
@@ -310,7 +422,10 @@ impl Komo {
             // RAI counts the decision dofs (the prefix is not optimized) and the frames of all slices.
             s.set_item("#totalDOF", k.x_dim())?;
             let kk = k.k_order() as i64;
-            let total_frames: usize = (-kk..k.t() as i64).filter_map(|t| k.slice(t).ok()).map(ry_kin::Config::frame_count).sum();
+            let total_frames: usize = (-kk..k.t() as i64)
+                .filter_map(|t| k.slice(t).ok())
+                .map(ry_kin::Config::frame_count)
+                .sum();
             s.set_item("#frames", total_frames)?;
             d.set_item("specs", s)?;
         }
@@ -370,7 +485,11 @@ impl Komo {
     #[pyo3(signature = (pause = false, txt = None))]
     fn view(slf: &Bound<'_, Komo>, pause: bool, txt: Option<&str>) -> PyResult<i32> {
         // The viewer lives in Python (robotic_rs._viewer); it never raises for lack of one.
-        slf.py().import("robotic_rs._viewer")?.getattr("komo_view")?.call1((slf, pause, txt))?.extract()
+        slf.py()
+            .import("robotic_rs._viewer")?
+            .getattr("komo_view")?
+            .call1((slf, pause, txt))?
+            .extract()
     }
 
     /// Display one slice (headless: returns 0).
@@ -382,9 +501,19 @@ impl Komo {
 
     /// Play the path slice by slice (headless or without a watching client: returns 0).
     #[pyo3(signature = (pause = false, txt = None, delay = 0.1, saveVideoPath = None))]
-    fn view_play(slf: &Bound<'_, Komo>, pause: bool, txt: Option<&str>, delay: f64, saveVideoPath: Option<&str>) -> PyResult<i32> {
+    fn view_play(
+        slf: &Bound<'_, Komo>,
+        pause: bool,
+        txt: Option<&str>,
+        delay: f64,
+        saveVideoPath: Option<&str>,
+    ) -> PyResult<i32> {
         let _ = saveVideoPath;
-        slf.py().import("robotic_rs._viewer")?.getattr("komo_view_play")?.call1((slf, pause, delay, txt))?.extract()
+        slf.py()
+            .import("robotic_rs._viewer")?
+            .getattr("komo_view_play")?
+            .call1((slf, pause, delay, txt))?
+            .extract()
     }
 
     /// Close the display (nothing to close headless).
@@ -434,19 +563,43 @@ impl PyProblem {
                 Ok(a)
             }
         };
-        let dim: usize = get(if o.hasattr("getDimension")? { "getDimension" } else { "dimension" })?.extract()?;
-        let b = get(if o.hasattr("getBounds")? { "getBounds" } else { "bounds" })?;
+        let dim: usize = get(if o.hasattr("getDimension")? {
+            "getDimension"
+        } else {
+            "dimension"
+        })?
+        .extract()?;
+        let b = get(if o.hasattr("getBounds")? {
+            "getBounds"
+        } else {
+            "bounds"
+        })?;
         let bv = vec_f64(&b, "bounds")?;
-        let bounds = if bv.len() == 2 * dim { (bv[..dim].to_vec(), bv[dim..].to_vec()) } else { (vec![0.0; dim], vec![-1.0; dim]) };
-        let types_obj = get(if o.hasattr("getTypes")? { "getTypes" } else { "types" })?;
+        let bounds = if bv.len() == 2 * dim {
+            (bv[..dim].to_vec(), bv[dim..].to_vec())
+        } else {
+            (vec![0.0; dim], vec![-1.0; dim])
+        };
+        let types_obj = get(if o.hasattr("getTypes")? {
+            "getTypes"
+        } else {
+            "types"
+        })?;
         let types = types_obj
             .try_iter()?
             .map(|t| {
                 let v: i64 = t?.extract()?;
-                ObjectiveType::from_value(v).ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("unknown objective type {v}")))
+                ObjectiveType::from_value(v).ok_or_else(|| {
+                    pyo3::exceptions::PyValueError::new_err(format!("unknown objective type {v}"))
+                })
             })
             .collect::<PyResult<Vec<_>>>()?;
-        Ok(PyProblem { obj: obj.clone_ref(py), dim, bounds, types })
+        Ok(PyProblem {
+            obj: obj.clone_ref(py),
+            dim,
+            bounds,
+            types,
+        })
     }
 }
 
@@ -460,7 +613,12 @@ impl Nlp for PyProblem {
     fn feature_types(&self) -> Vec<ObjectiveType> {
         self.types.clone()
     }
-    fn evaluate(&mut self, x: &[f64], phi: &mut Vec<f64>, jac: &mut SparseJacobian) -> Result<(), OptimError> {
+    fn evaluate(
+        &mut self,
+        x: &[f64],
+        phi: &mut Vec<f64>,
+        jac: &mut SparseJacobian,
+    ) -> Result<(), OptimError> {
         Python::attach(|py| {
             let r = (|| -> PyResult<()> {
                 let res = self.obj.bind(py).call_method1("evaluate", (arr1(py, x),))?;
@@ -476,24 +634,40 @@ impl Nlp for PyProblem {
                 } else if rows == m && cols == self.dim {
                     jac.push_dense_block(0, 0, cols, &data);
                 } else {
-                    return Err(pyo3::exceptions::PyValueError::new_err(format!("evaluate: J must be {m} × {} (or triplets), given {rows} × {cols}", self.dim)));
+                    return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                        "evaluate: J must be {m} × {} (or triplets), given {rows} × {cols}",
+                        self.dim
+                    )));
                 }
                 Ok(())
             })();
-            r.map_err(|e| OptimError::Evaluation { message: e.to_string() })
+            r.map_err(|e| OptimError::Evaluation {
+                message: e.to_string(),
+            })
         })
     }
     fn initialization(&mut self) -> Vec<f64> {
         Python::attach(|py| {
             let o = self.obj.bind(py);
             if o.hasattr("getInitializationSample").unwrap_or(false) {
-                if let Ok(v) = o.call_method0("getInitializationSample").and_then(|v| vec_f64(&v, "init")) {
+                if let Ok(v) = o
+                    .call_method0("getInitializationSample")
+                    .and_then(|v| vec_f64(&v, "init"))
+                {
                     if v.len() == self.dim {
                         return v;
                     }
                 }
             }
-            (0..self.dim).map(|i| if self.bounds.0[i] <= self.bounds.1[i] { 0.5 * (self.bounds.0[i] + self.bounds.1[i]) } else { 0.0 }).collect()
+            (0..self.dim)
+                .map(|i| {
+                    if self.bounds.0[i] <= self.bounds.1[i] {
+                        0.5 * (self.bounds.0[i] + self.bounds.1[i])
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
         })
     }
 }
@@ -540,7 +714,10 @@ impl Nlpy {
     fn getTypes(&self, py: Python<'_>) -> PyResult<Vec<Py<PyAny>>> {
         let types = with_nlp(py, &self.source, |n| Ok(n.feature_types()))?;
         let ot = py.import("robotic_rs._enums")?.getattr("OT")?;
-        types.into_iter().map(|t| Ok(ot.call1((t.value(),))?.unbind())).collect()
+        types
+            .into_iter()
+            .map(|t| Ok(ot.call1((t.value(),))?.unbind()))
+            .collect()
     }
     /// The types.
     #[getter]
@@ -548,22 +725,38 @@ impl Nlpy {
         self.getTypes(py)
     }
     /// `(phi, J)`; J as (nnz × 3) triplets (row, col, value), as robotic returns it.
-    fn evaluate<'py>(&self, py: Python<'py>, x: &Bound<'_, PyAny>) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    fn evaluate<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'_, PyAny>,
+    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
         let x = vec_f64(x, "evaluate: x")?;
         let (phi, jac) = with_nlp(py, &self.source, |n| {
             if x.len() != n.dimension() {
-                return Err(pyo3::exceptions::PyValueError::new_err(format!("evaluate: x must have {} entries, given {}", n.dimension(), x.len())));
+                return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                    "evaluate: x must have {} entries, given {}",
+                    n.dimension(),
+                    x.len()
+                )));
             }
             let mut phi = Vec::new();
             let mut jac = SparseJacobian::default();
             n.evaluate(&x, &mut phi, &mut jac).map_err(optim_err)?;
             Ok((phi, jac))
         })?;
-        let flat: Vec<f64> = jac.triplets.iter().flat_map(|&(r, c, v)| [r as f64, c as f64, v]).collect();
+        let flat: Vec<f64> = jac
+            .triplets
+            .iter()
+            .flat_map(|&(r, c, v)| [r as f64, c as f64, v])
+            .collect();
         Ok((arr1(py, &phi), arr2(py, jac.triplets.len(), 3, &flat)?))
     }
     /// The dense Jacobian at x (m × n), for checks.
-    fn evaluateDense<'py>(&self, py: Python<'py>, x: &Bound<'_, PyAny>) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    fn evaluateDense<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'_, PyAny>,
+    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
         let x = vec_f64(x, "evaluate: x")?;
         let (phi, dense, m, n) = with_nlp(py, &self.source, |nlp| {
             let mut phi = Vec::new();
@@ -580,14 +773,24 @@ impl Nlpy {
         Ok(arr1(py, &x))
     }
     /// [f, sos, ineq, eq] of a φ vector.
-    fn summarizeErrors<'py>(&self, py: Python<'py>, phi: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn summarizeErrors<'py>(
+        &self,
+        py: Python<'py>,
+        phi: &Bound<'_, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let phi = vec_f64(phi, "phi")?;
         let types = with_nlp(py, &self.source, |n| Ok(n.feature_types()))?;
         Ok(arr1(py, &ry_optim::summarize_errors(&types, &phi)))
     }
     /// Max finite-difference error of the Jacobian at x.
     #[pyo3(signature = (x, tolerance = 1e-4, featureNames = None))]
-    fn checkJacobian(&self, py: Python<'_>, x: &Bound<'_, PyAny>, tolerance: f64, featureNames: Option<Vec<String>>) -> PyResult<bool> {
+    fn checkJacobian(
+        &self,
+        py: Python<'_>,
+        x: &Bound<'_, PyAny>,
+        tolerance: f64,
+        featureNames: Option<Vec<String>>,
+    ) -> PyResult<bool> {
         let _ = featureNames;
         let x = vec_f64(x, "x")?;
         with_nlp(py, &self.source, |n| {
@@ -637,8 +840,15 @@ impl NlpFactory {
         self.callback = Some(callback);
     }
     /// Calls the callback once.
-    fn testCallingEvalCallback<'py>(&self, py: Python<'py>, x: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let cb = self.callback.as_ref().ok_or_else(|| crate::errors::RyError::new_err("no eval callback set"))?;
+    fn testCallingEvalCallback<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let cb = self
+            .callback
+            .as_ref()
+            .ok_or_else(|| crate::errors::RyError::new_err("no eval callback set"))?;
         cb.bind(py).call1((x,))
     }
     #[getter]
@@ -761,9 +971,14 @@ fn set_option(o: &mut SolverOptions, key: &str, v: &Bound<'_, PyAny>) -> PyResul
         "constraintTolerance" => o.constraint_tolerance = f()?,
         "method" => {
             let m: i64 = v.extract()?;
-            o.method = Method::from_value(m).ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("unknown method {m}")))?;
+            o.method = Method::from_value(m)
+                .ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("unknown method {m}")))?;
         }
-        other => return Err(pyo3::exceptions::PyTypeError::new_err(format!("setOptions: unknown option '{other}'"))),
+        other => {
+            return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                "setOptions: unknown option '{other}'"
+            )))
+        }
     }
     Ok(())
 }
@@ -805,11 +1020,19 @@ impl NlpSolver {
     fn new(problem: Option<&Bound<'_, PyAny>>, verbose: Option<i32>) -> PyResult<Self> {
         let verbose = verbose.unwrap_or(if problem.is_some() { 0 } else { 1 });
         let problem = problem.map(nlp_source).transpose()?;
-        Ok(NlpSolver { problem, solver: ry_optim::Solver::new(default_options(verbose)), x: None, dual: Vec::new() })
+        Ok(NlpSolver {
+            problem,
+            solver: ry_optim::Solver::new(default_options(verbose)),
+            x: None,
+            dual: Vec::new(),
+        })
     }
 
     /// Sets the problem (`komo.nlp()` or an `NLP_Factory`; chainable).
-    fn setProblem<'py>(mut slf: PyRefMut<'py, Self>, problem: &Bound<'_, PyAny>) -> PyResult<PyRefMut<'py, Self>> {
+    fn setProblem<'py>(
+        mut slf: PyRefMut<'py, Self>,
+        problem: &Bound<'_, PyAny>,
+    ) -> PyResult<PyRefMut<'py, Self>> {
         slf.problem = Some(nlp_source(problem)?);
         Ok(slf)
     }
@@ -822,7 +1045,10 @@ impl NlpSolver {
 
     /// Sets all options: the given ones, the others back to their defaults (as RAI).
     #[pyo3(signature = (**kwargs))]
-    fn setOptions<'py>(mut slf: PyRefMut<'py, Self>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyRefMut<'py, Self>> {
+    fn setOptions<'py>(
+        mut slf: PyRefMut<'py, Self>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<PyRefMut<'py, Self>> {
         let mut o = default_options(1);
         if let Some(k) = kwargs {
             for (key, v) in k.iter() {
@@ -835,47 +1061,40 @@ impl NlpSolver {
 
     /// Chooses the method (`ry.OptMethod`).
     fn setSolver<'py>(mut slf: PyRefMut<'py, Self>, solverID: i64) -> PyResult<PyRefMut<'py, Self>> {
-        slf.solver.options_mut().method = Method::from_value(solverID).ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("unknown method {solverID}")))?;
+        slf.solver.options_mut().method = Method::from_value(solverID)
+            .ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("unknown method {solverID}")))?;
         Ok(slf)
     }
 
     /// The start point of the next solve.
-    fn setInitialization<'py>(mut slf: PyRefMut<'py, Self>, x: &Bound<'_, PyAny>) -> PyResult<PyRefMut<'py, Self>> {
+    fn setInitialization<'py>(
+        mut slf: PyRefMut<'py, Self>,
+        x: &Bound<'_, PyAny>,
+    ) -> PyResult<PyRefMut<'py, Self>> {
         slf.x = Some(vec_f64(x, "setInitialization")?);
         Ok(slf)
     }
 
-    /// The options as a dict.
-    fn getOptions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let o = self.solver.options();
-        let d = PyDict::new(py);
-        d.set_item("verbose", o.verbose)?;
-        d.set_item("stopTolerance", o.stop_tolerance)?;
-        d.set_item("stopFTolerance", o.stop_f_tolerance)?;
-        d.set_item("stopGTolerance", o.stop_g_tolerance)?;
-        d.set_item("stopEvals", o.stop_evals)?;
-        d.set_item("stopInners", o.stop_inners)?;
-        d.set_item("stopOuters", o.stop_outers)?;
-        d.set_item("stepMax", o.step_max)?;
-        d.set_item("damping", o.damping)?;
-        d.set_item("stepInc", o.step_inc)?;
-        d.set_item("stepDec", o.step_dec)?;
-        d.set_item("wolfe", o.wolfe)?;
-        d.set_item("muInit", o.mu_init)?;
-        d.set_item("muInc", o.mu_inc)?;
-        d.set_item("muMax", o.mu_max)?;
-        d.set_item("muLBInit", o.mu_lb_init)?;
-        d.set_item("muLBDec", o.mu_lb_dec)?;
-        d.set_item("lambdaMax", o.lambda_max)?;
-        d.set_item("method", o.method.value())?;
-        Ok(d)
+    /// The options as an `NLP_SolverOptions` object (`.dict()`, `set_<name>(v)`).
+    fn getOptions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let d = options_dict(self.solver.options(), py)?;
+        py.import("robotic_rs._options")?
+            .getattr("NLP_SolverOptions")?
+            .call1((d,))
     }
 
     /// Runs the solver. The start point is the initialization sample (with noise) when
     /// `resampleInitialization == 1` or no x is set yet, else the last solution.
     #[pyo3(signature = (resampleInitialization = -1, verbose = -100))]
-    fn solve(&mut self, py: Python<'_>, resampleInitialization: i32, verbose: i32) -> PyResult<PySolverReturn> {
-        let src = self.problem.clone().ok_or_else(|| crate::errors::RyError::new_err("NLP_Solver has no problem: call setProblem(komo.nlp())"))?;
+    fn solve(
+        &mut self,
+        py: Python<'_>,
+        resampleInitialization: i32,
+        verbose: i32,
+    ) -> PyResult<PySolverReturn> {
+        let src = self.problem.clone().ok_or_else(|| {
+            crate::errors::RyError::new_err("NLP_Solver has no problem: call setProblem(komo.nlp())")
+        })?;
         let saved = self.solver.options().verbose;
         if verbose > -100 {
             self.solver.options_mut().verbose = verbose;
@@ -890,7 +1109,11 @@ impl NlpSolver {
                 // Pure Rust from here on: release the GIL.
                 py.detach(|| {
                     let mut nlp = KomoNlp::new(komo);
-                    let start = if resample { nlp.initialization() } else { x0.unwrap_or_default() };
+                    let start = if resample {
+                        nlp.initialization()
+                    } else {
+                        x0.unwrap_or_default()
+                    };
                     let r = solver.solve(&mut nlp, Some(&start));
                     if let Ok(ret) = &r {
                         // Leave the path at the solution (getPath reads it).
@@ -901,7 +1124,11 @@ impl NlpSolver {
             }
             NlpSource::Python(obj) => {
                 let mut p = PyProblem::from_obj(py, obj)?;
-                let start = if resample { p.initialization() } else { x0.unwrap_or_default() };
+                let start = if resample {
+                    p.initialization()
+                } else {
+                    x0.unwrap_or_default()
+                };
                 solver.solve(&mut p, Some(&start))
             }
         };
@@ -950,6 +1177,31 @@ impl NlpSolver {
     }
 }
 
+/// RAI's option names and values.
+fn options_dict<'py>(o: &SolverOptions, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("verbose", o.verbose)?;
+    d.set_item("stopTolerance", o.stop_tolerance)?;
+    d.set_item("stopFTolerance", o.stop_f_tolerance)?;
+    d.set_item("stopGTolerance", o.stop_g_tolerance)?;
+    d.set_item("stopEvals", o.stop_evals)?;
+    d.set_item("stopInners", o.stop_inners)?;
+    d.set_item("stopOuters", o.stop_outers)?;
+    d.set_item("stepMax", o.step_max)?;
+    d.set_item("damping", o.damping)?;
+    d.set_item("stepInc", o.step_inc)?;
+    d.set_item("stepDec", o.step_dec)?;
+    d.set_item("wolfe", o.wolfe)?;
+    d.set_item("muInit", o.mu_init)?;
+    d.set_item("muInc", o.mu_inc)?;
+    d.set_item("muMax", o.mu_max)?;
+    d.set_item("muLBInit", o.mu_lb_init)?;
+    d.set_item("muLBDec", o.mu_lb_dec)?;
+    d.set_item("lambdaMax", o.lambda_max)?;
+    d.set_item("method", o.method.value())?;
+    Ok(d)
+}
+
 /// Reseeds the random source of initializations.
 #[pyfunction]
 pub(crate) fn rnd_seed(s: u64) {
@@ -968,25 +1220,49 @@ pub(crate) fn rnd_seed_random() {
 /// batches of IK problems (many targets).
 #[pyfunction]
 #[pyo3(signature = (komos, threads = 0, stopTolerance = None))]
-pub(crate) fn solveKOMOsParallel(py: Python<'_>, komos: Vec<Bound<'_, Komo>>, threads: usize, stopTolerance: Option<f64>) -> PyResult<Vec<PySolverReturn>> {
-    let mut guards: Vec<PyRefMut<'_, Komo>> = komos.iter().map(|k| k.try_borrow_mut().map_err(|e| crate::errors::RyError::new_err(format!("solveKOMOsParallel: {e} (the same KOMO twice?)")))).collect::<PyResult<_>>()?;
+pub(crate) fn solveKOMOsParallel(
+    py: Python<'_>,
+    komos: Vec<Bound<'_, Komo>>,
+    threads: usize,
+    stopTolerance: Option<f64>,
+) -> PyResult<Vec<PySolverReturn>> {
+    let mut guards: Vec<PyRefMut<'_, Komo>> = komos
+        .iter()
+        .map(|k| {
+            k.try_borrow_mut().map_err(|e| {
+                crate::errors::RyError::new_err(format!("solveKOMOsParallel: {e} (the same KOMO twice?)"))
+            })
+        })
+        .collect::<PyResult<_>>()?;
     let mut problems: Vec<&mut ry_komo::Komo> = Vec::with_capacity(guards.len());
     for g in &mut guards {
         problems.push(g.get()?);
     }
     // The initialization noise comes from the process-wide generator: draw it in input
     // order before going parallel, so results do not depend on thread scheduling.
-    let starts: Vec<Vec<f64>> = problems.iter_mut().map(|k| KomoNlp::new(k).initialization()).collect();
-    let threads = if threads == 0 { std::thread::available_parallelism().map_or(1, std::num::NonZero::get) } else { threads };
+    let starts: Vec<Vec<f64>> = problems
+        .iter_mut()
+        .map(|k| KomoNlp::new(k).initialization())
+        .collect();
+    let threads = if threads == 0 {
+        std::thread::available_parallelism().map_or(1, std::num::NonZero::get)
+    } else {
+        threads
+    };
     let mut options = default_options(0);
     if let Some(t) = stopTolerance {
         options.stop_tolerance = t;
     }
     let results: Vec<Result<ry_optim::SolverReturn, OptimError>> = py.detach(|| {
         let chunk = problems.len().div_ceil(threads.max(1)).max(1);
-        let mut out: Vec<Option<Result<ry_optim::SolverReturn, OptimError>>> = (0..problems.len()).map(|_| None).collect();
+        let mut out: Vec<Option<Result<ry_optim::SolverReturn, OptimError>>> =
+            (0..problems.len()).map(|_| None).collect();
         std::thread::scope(|s| {
-            for ((ps, xs), os) in problems.chunks_mut(chunk).zip(starts.chunks(chunk)).zip(out.chunks_mut(chunk)) {
+            for ((ps, xs), os) in problems
+                .chunks_mut(chunk)
+                .zip(starts.chunks(chunk))
+                .zip(out.chunks_mut(chunk))
+            {
                 let options = options.clone();
                 s.spawn(move || {
                     let mut solver = ry_optim::Solver::new(options);
@@ -1002,7 +1278,18 @@ pub(crate) fn solveKOMOsParallel(py: Python<'_>, komos: Vec<Bound<'_, Komo>>, th
                 });
             }
         });
-        out.into_iter().map(|o| o.unwrap_or_else(|| Err(OptimError::Evaluation { message: "worker thread did not run".into() }))).collect()
+        out.into_iter()
+            .map(|o| {
+                o.unwrap_or_else(|| {
+                    Err(OptimError::Evaluation {
+                        message: "worker thread did not run".into(),
+                    })
+                })
+            })
+            .collect()
     });
-    results.into_iter().map(|r| r.map(|inner| PySolverReturn { inner }).map_err(optim_err)).collect()
+    results
+        .into_iter()
+        .map(|r| r.map(|inner| PySolverReturn { inner }).map_err(optim_err))
+        .collect()
 }

@@ -34,13 +34,25 @@ fn seg_array<'py>(py: Python<'py>, img: &Images) -> PyResult<Bound<'py, PyArray2
 }
 
 fn seg_image<'py>(py: Python<'py>, img: &Images) -> PyResult<Bound<'py, PyArray3<u8>>> {
-    let rgb: Vec<u8> = img.segmentation.iter().flat_map(|&id| ry_render::segmentation_color(id)).collect();
+    let rgb: Vec<u8> = img
+        .segmentation
+        .iter()
+        .flat_map(|&id| ry_render::segmentation_color(id))
+        .collect();
     PyArray1::from_vec(py, rgb).reshape([img.height, img.width, 3])
 }
 
 /// Renders with the GIL released; world poses are brought up to date first.
-fn render_config(py: Python<'_>, config: &Bound<'_, Config>, renderer: &mut Renderer, camera: &Camera, options: &RenderOptions) -> PyResult<Images> {
-    let mut c = config.try_borrow_mut().map_err(|e| crate::errors::RyError::new_err(e.to_string()))?;
+fn render_config(
+    py: Python<'_>,
+    config: &Bound<'_, Config>,
+    renderer: &mut Renderer,
+    camera: &Camera,
+    options: &RenderOptions,
+) -> PyResult<Images> {
+    let mut c = config
+        .try_borrow_mut()
+        .map_err(|e| crate::errors::RyError::new_err(e.to_string()))?;
     c.inner.ensure_kinematics();
     let inner: &ry_kin::Config = &c.inner;
     Ok(py.detach(|| renderer.render(inner, camera, options)))
@@ -67,7 +79,12 @@ impl CameraView {
     #[pyo3(signature = (config, offscreen = true))]
     fn new(config: &Bound<'_, Config>, offscreen: bool) -> CameraView {
         let _ = (config, offscreen);
-        CameraView { renderer: Renderer::new(), camera_name: None, camera: None, last: None }
+        CameraView {
+            renderer: Renderer::new(),
+            camera_name: None,
+            camera: None,
+            last: None,
+        }
     }
 
     /// Uses this frame (a `Frame` or its name) as the camera.
@@ -75,14 +92,23 @@ impl CameraView {
         let (name, camera) = if let Ok(f) = cameraFrameName.cast::<Frame>() {
             let f = f.borrow();
             let cfg = f.config.bind(py);
-            let mut c = cfg.try_borrow_mut().map_err(|e| crate::errors::RyError::new_err(e.to_string()))?;
+            let mut c = cfg
+                .try_borrow_mut()
+                .map_err(|e| crate::errors::RyError::new_err(e.to_string()))?;
             c.inner.ensure_kinematics();
             let id = frame_id(&c.inner, cameraFrameName)?;
-            let name = c.inner.frame(id).map(|fr| fr.name.clone()).map_err(|e| PyErr::from(crate::errors::CoreError::from(e)))?;
+            let name = c
+                .inner
+                .frame(id)
+                .map(|fr| fr.name.clone())
+                .map_err(|e| PyErr::from(crate::errors::CoreError::from(e)))?;
             (name, Some(Camera::from_frame(&c.inner, id).map_err(render_err)?))
         } else {
             let name: String = cameraFrameName.extract().map_err(|_| {
-                pyo3::exceptions::PyTypeError::new_err(format!("setCamera: expected a Frame or a frame name, given {}", crate::conv::type_name(cameraFrameName)))
+                pyo3::exceptions::PyTypeError::new_err(format!(
+                    "setCamera: expected a Frame or a frame name, given {}",
+                    crate::conv::type_name(cameraFrameName)
+                ))
             })?;
             (name, None)
         };
@@ -104,18 +130,32 @@ impl CameraView {
     ) -> PyResult<Bound<'py, PyTuple>> {
         let _ = simulateDepthNoise;
         let camera = {
-            let mut c = config.try_borrow_mut().map_err(|e| crate::errors::RyError::new_err(e.to_string()))?;
+            let mut c = config
+                .try_borrow_mut()
+                .map_err(|e| crate::errors::RyError::new_err(e.to_string()))?;
             c.inner.ensure_kinematics();
             match &self.camera_name {
                 Some(name) => {
-                    let id = c.inner.get(name).map_err(|e| PyErr::from(crate::errors::CoreError::from(e)))?;
+                    let id = c
+                        .inner
+                        .get(name)
+                        .map_err(|e| PyErr::from(crate::errors::CoreError::from(e)))?;
                     Camera::from_frame(&c.inner, id).map_err(render_err)?
                 }
                 None => Camera::viewer_default(),
             }
         };
-        let img = render_config(py, config, &mut self.renderer, &camera, &RenderOptions::camera(visualsOnly))?;
-        let out = PyTuple::new(py, [rgb_array(py, &img)?.into_any(), depth_array(py, &img)?.into_any()])?;
+        let img = render_config(
+            py,
+            config,
+            &mut self.renderer,
+            &camera,
+            &RenderOptions::camera(visualsOnly),
+        )?;
+        let out = PyTuple::new(
+            py,
+            [rgb_array(py, &img)?.into_any(), depth_array(py, &img)?.into_any()],
+        )?;
         self.camera = Some(camera);
         self.last = Some(img);
         Ok(out)
@@ -125,7 +165,9 @@ impl CameraView {
     fn computeSegmentationID<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<u32>>> {
         match &self.last {
             Some(img) => seg_array(py, img),
-            None => Err(crate::errors::RyError::new_err("computeSegmentationID: call computeImageAndDepth(C) first")),
+            None => Err(crate::errors::RyError::new_err(
+                "computeSegmentationID: call computeImageAndDepth(C) first",
+            )),
         }
     }
 
@@ -133,7 +175,9 @@ impl CameraView {
     fn computeSegmentationImage<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray3<u8>>> {
         match &self.last {
             Some(img) => seg_image(py, img),
-            None => Err(crate::errors::RyError::new_err("computeSegmentationImage: call computeImageAndDepth(C) first")),
+            None => Err(crate::errors::RyError::new_err(
+                "computeSegmentationImage: call computeImageAndDepth(C) first",
+            )),
         }
     }
 
@@ -162,7 +206,10 @@ impl PyRenderer {
     /// looking along its +z); `mode` is "viewer" (transparent shapes blended, markers),
     /// "visuals" (opaque shapes) or "all" (every surface opaque).
     #[pyo3(signature = (config, pose, width, height, focalLength, zRange, mode = "viewer", threads = 0))]
-    #[allow(clippy::too_many_arguments, reason = "mirrors the camera attributes one to one")]
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "mirrors the camera attributes one to one"
+    )]
     fn render<'py>(
         &mut self,
         py: Python<'py>,
@@ -178,16 +225,28 @@ impl PyRenderer {
         let p = vec_n(pose, "pose", 7)?;
         let z = vec_n(zRange, "zRange", 2)?;
         let pose7 = [p[0], p[1], p[2], p[3], p[4], p[5], p[6]];
-        let camera = Camera::new(pose_from_7(&pose7), width, height, focalLength, [z[0], z[1]]).map_err(render_err)?;
+        let camera =
+            Camera::new(pose_from_7(&pose7), width, height, focalLength, [z[0], z[1]]).map_err(render_err)?;
         let mut options = match mode {
             "viewer" => RenderOptions::viewer(),
             "visuals" => RenderOptions::camera(true),
             "all" => RenderOptions::camera(false),
-            other => return Err(pyo3::exceptions::PyValueError::new_err(format!("render: mode must be 'viewer', 'visuals' or 'all', given '{other}'"))),
+            other => {
+                return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                    "render: mode must be 'viewer', 'visuals' or 'all', given '{other}'"
+                )))
+            }
         };
         options.threads = threads;
         let img = render_config(py, config, &mut self.renderer, &camera, &options)?;
-        PyTuple::new(py, [rgb_array(py, &img)?.into_any(), depth_array(py, &img)?.into_any(), seg_array(py, &img)?.into_any()])
+        PyTuple::new(
+            py,
+            [
+                rgb_array(py, &img)?.into_any(),
+                depth_array(py, &img)?.into_any(),
+                seg_array(py, &img)?.into_any(),
+            ],
+        )
     }
 }
 
@@ -206,7 +265,9 @@ fn frames_signature(c: &ry_kin::Config) -> u64 {
     let mut h = std::collections::hash_map::DefaultHasher::new();
     for f in c.frames() {
         f.uid.hash(&mut h);
-        f.parent.map(|p| c.frames().get(p.0).map_or(u64::MAX, |pf| pf.uid)).hash(&mut h);
+        f.parent
+            .map(|p| c.frames().get(p.0).map_or(u64::MAX, |pf| pf.uid))
+            .hash(&mut h);
         f.shape.as_ref().map(shape_signature).hash(&mut h);
     }
     h.finish()
@@ -223,20 +284,43 @@ pub(crate) fn _view_signature(config: &Bound<'_, Config>) -> u64 {
 /// `(type, size, rgba, signature, camera, has_color)` where camera is `None` or
 /// `(focalLength, width, height)` and has_color tells an explicit color from the default; and the signature of the whole tree.
 #[pyfunction]
-pub(crate) fn _view_frames<'py>(py: Python<'py>, config: &Bound<'py, Config>) -> PyResult<(u64, Vec<Bound<'py, PyTuple>>)> {
+pub(crate) fn _view_frames<'py>(
+    py: Python<'py>,
+    config: &Bound<'py, Config>,
+) -> PyResult<(u64, Vec<Bound<'py, PyTuple>>)> {
     let cfg = config.borrow();
     let c = &cfg.inner;
     let mut out = Vec::with_capacity(c.frame_count());
     for f in c.frames() {
-        let parent: i64 = f.parent.and_then(|p| c.frames().get(p.0)).map_or(-1, |pf| pf.uid as i64);
+        let parent: i64 = f
+            .parent
+            .and_then(|p| c.frames().get(p.0))
+            .map_or(-1, |pf| pf.uid as i64);
         let shape = match &f.shape {
             None => py.None().into_bound(py),
             Some(s) => {
-                let cam = match (f.attributes.get("focalLength"), f.attributes.get("width"), f.attributes.get("height")) {
-                    (Some(ry_graph::Value::Number(fl)), Some(ry_graph::Value::Number(w)), Some(ry_graph::Value::Number(h))) => (*fl, *w, *h).into_pyobject(py)?.into_any(),
+                let cam = match (
+                    f.attributes.get("focalLength"),
+                    f.attributes.get("width"),
+                    f.attributes.get("height"),
+                ) {
+                    (
+                        Some(ry_graph::Value::Number(fl)),
+                        Some(ry_graph::Value::Number(w)),
+                        Some(ry_graph::Value::Number(h)),
+                    ) => (*fl, *w, *h).into_pyobject(py)?.into_any(),
                     _ => py.None().into_bound(py),
                 };
-                (s.kind.value(), s.size.clone(), s.rgba(), shape_signature(s), cam, s.color.is_some()).into_pyobject(py)?.into_any()
+                (
+                    s.kind.value(),
+                    s.size.clone(),
+                    s.rgba(),
+                    shape_signature(s),
+                    cam,
+                    s.color.is_some(),
+                )
+                    .into_pyobject(py)?
+                    .into_any()
             }
         };
         out.push((f.uid, f.name.as_str(), parent, shape).into_pyobject(py)?);
@@ -246,7 +330,10 @@ pub(crate) fn _view_frames<'py>(py: Python<'py>, config: &Bound<'py, Config>) ->
 
 /// Relative poses (N × 7, `[x y z qw qx qy qz]`; a root's is its world pose).
 #[pyfunction]
-pub(crate) fn _view_rel_poses<'py>(py: Python<'py>, config: &Bound<'py, Config>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+pub(crate) fn _view_rel_poses<'py>(
+    py: Python<'py>,
+    config: &Bound<'py, Config>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let cfg = config.borrow();
     let rel = &cfg.inner.state().rel;
     let flat: Vec<f64> = rel.iter().flat_map(pose_to_7).collect();
@@ -257,13 +344,26 @@ pub(crate) fn _view_rel_poses<'py>(py: Python<'py>, config: &Bound<'py, Config>)
 /// colors u8 N×3 or None)`, the same tessellation the renderer uses; `None` for shapes
 /// without a surface. For a `pointCloud` the triangles are empty.
 #[pyfunction]
-pub(crate) fn _view_mesh<'py>(py: Python<'py>, config: &Bound<'py, Config>, index: usize) -> PyResult<Option<Bound<'py, PyTuple>>> {
+pub(crate) fn _view_mesh<'py>(
+    py: Python<'py>,
+    config: &Bound<'py, Config>,
+    index: usize,
+) -> PyResult<Option<Bound<'py, PyTuple>>> {
     let cfg = config.borrow();
-    let frame = cfg.inner.frame(FrameId(index)).map_err(|e| PyErr::from(crate::errors::CoreError::from(e)))?;
-    let Some(shape) = &frame.shape else { return Ok(None) };
+    let frame = cfg
+        .inner
+        .frame(FrameId(index))
+        .map_err(|e| PyErr::from(crate::errors::CoreError::from(e)))?;
+    let Some(shape) = &frame.shape else {
+        return Ok(None);
+    };
     let mesh = if shape.kind == ry_kin::ShapeType::PointCloud {
         shape.mesh.as_deref().map(|m| ry_render::TriMesh {
-            positions: m.vertices.iter().map(|p| [p.x as f32, p.y as f32, p.z as f32]).collect(),
+            positions: m
+                .vertices
+                .iter()
+                .map(|p| [p.x as f32, p.y as f32, p.z as f32])
+                .collect(),
             colors: m.colors.clone(),
             ..ry_render::TriMesh::default()
         })
@@ -278,12 +378,19 @@ pub(crate) fn _view_mesh<'py>(py: Python<'py>, config: &Bound<'py, Config>, inde
     let triangles = PyArray1::from_vec(py, tri).reshape([mesh.triangles.len(), 3])?;
     let colors = match &mesh.colors {
         Some(cs) => {
-            let bytes: Vec<u8> = cs.iter().flatten().map(|&x| (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8).collect();
+            let bytes: Vec<u8> = cs
+                .iter()
+                .flatten()
+                .map(|&x| (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8)
+                .collect();
             PyArray1::from_vec(py, bytes).reshape([n, 3])?.into_any()
         }
         None => py.None().into_bound(py),
     };
-    Ok(Some(PyTuple::new(py, [positions.into_any(), triangles.into_any(), colors])?))
+    Ok(Some(PyTuple::new(
+        py,
+        [positions.into_any(), triangles.into_any(), colors],
+    )?))
 }
 
 /// The segmentation value of "no shape" (0xFFFFFF).
