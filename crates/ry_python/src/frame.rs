@@ -23,6 +23,13 @@ pub struct Frame {
 
 type Slf<'py> = PyRef<'py, Frame>;
 
+/// Which pose a setter edits.
+#[derive(Debug, Clone, Copy)]
+enum Space {
+    World,
+    Parent,
+}
+
 impl Frame {
     /// Runs `f` on the core configuration and this frame's current index.
     fn with<T>(
@@ -38,6 +45,36 @@ impl Frame {
         guard(|| {
             let id = c.by_uid(self.uid)?;
             f(c, id)
+        })
+    }
+
+    /// The world pose, or the pose relative to another frame when one is given.
+    fn pose_in(&self, py: Python<'_>, relative_to: Option<&Bound<'_, PyAny>>) -> PyResult<Pose> {
+        let rel = relative_to
+            .filter(|o| !o.is_none())
+            .map(|o| self.other(py, o))
+            .transpose()?;
+        self.with(py, |c, id| {
+            let x = c.world(id)?;
+            Ok(match rel {
+                Some(r) => c.world(r)?.inv_mul(&x),
+                None => x,
+            })
+        })
+    }
+
+    /// Reads the world (or parent-relative) pose, changes it, writes it back.
+    fn edit_pose(&self, py: Python<'_>, space: Space, f: impl FnOnce(&mut Pose)) -> PyResult<()> {
+        self.with(py, |c, id| {
+            let mut x = match space {
+                Space::World => c.world(id)?,
+                Space::Parent => c.rel(id)?,
+            };
+            f(&mut x);
+            match space {
+                Space::World => Ok(c.set_world(id, x)?),
+                Space::Parent => Ok(c.set_rel(id, x)?),
+            }
         })
     }
 
@@ -162,10 +199,8 @@ impl Frame {
     /// Sets the world position.
     fn setPosition<'py>(slf: Slf<'py>, position: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let p = vec_n(position, "setPosition", 3)?;
-        slf.with(slf.py(), |c, id| {
-            let mut x = c.world(id)?;
-            x.translation = Translation3::new(p[0], p[1], p[2]);
-            Ok(c.set_world(id, x)?)
+        slf.edit_pose(slf.py(), Space::World, |x| {
+            x.translation = Translation3::new(p[0], p[1], p[2])
         })?;
         Ok(slf)
     }
@@ -173,48 +208,36 @@ impl Frame {
     /// Sets the world orientation (w, x, y, z; normalized).
     fn setQuaternion<'py>(slf: Slf<'py>, quaternion: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let q = quat4(quaternion, "setQuaternion")?;
-        slf.with(slf.py(), |c, id| {
-            let mut x = c.world(id)?;
-            x.rotation = q;
-            Ok(c.set_world(id, x)?)
-        })?;
+        slf.edit_pose(slf.py(), Space::World, |x| x.rotation = q)?;
         Ok(slf)
     }
 
     /// Sets the world pose [x y z qw qx qy qz].
     fn setPose<'py>(slf: Slf<'py>, pose: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let p = pose7(pose, "setPose")?;
-        slf.with(slf.py(), |c, id| Ok(c.set_world(id, p)?))?;
+        slf.edit_pose(slf.py(), Space::World, |x| *x = p)?;
         Ok(slf)
     }
 
     /// Sets the world rotation from a 3 × 3 matrix.
     fn setRotationMatrix<'py>(slf: Slf<'py>, R: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let q = rot3(R, "setRotationMatrix")?;
-        slf.with(slf.py(), |c, id| {
-            let mut x = c.world(id)?;
-            x.rotation = q;
-            Ok(c.set_world(id, x)?)
-        })?;
+        slf.edit_pose(slf.py(), Space::World, |x| x.rotation = q)?;
         Ok(slf)
     }
 
     /// Sets the world pose from a transformation string (`"t(0 0 1) d(90 0 0 1)"`).
     fn setPoseByText<'py>(slf: Slf<'py>, text: &str) -> PyResult<Slf<'py>> {
-        slf.with(slf.py(), |c, id| {
-            let p = parse_transform(text)?;
-            Ok(c.set_world(id, p)?)
-        })?;
+        let p = guard(|| Ok(parse_transform(text)?))?;
+        slf.edit_pose(slf.py(), Space::World, |x| *x = p)?;
         Ok(slf)
     }
 
     /// Sets the position relative to the parent.
     fn setRelativePosition<'py>(slf: Slf<'py>, position: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let p = vec_n(position, "setRelativePosition", 3)?;
-        slf.with(slf.py(), |c, id| {
-            let mut q = c.rel(id)?;
-            q.translation = Translation3::new(p[0], p[1], p[2]);
-            Ok(c.set_rel(id, q)?)
+        slf.edit_pose(slf.py(), Space::Parent, |x| {
+            x.translation = Translation3::new(p[0], p[1], p[2])
         })?;
         Ok(slf)
     }
@@ -222,38 +245,28 @@ impl Frame {
     /// Sets the orientation relative to the parent (normalized).
     fn setRelativeQuaternion<'py>(slf: Slf<'py>, quaternion: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let r = quat4(quaternion, "setRelativeQuaternion")?;
-        slf.with(slf.py(), |c, id| {
-            let mut q = c.rel(id)?;
-            q.rotation = r;
-            Ok(c.set_rel(id, q)?)
-        })?;
+        slf.edit_pose(slf.py(), Space::Parent, |x| x.rotation = r)?;
         Ok(slf)
     }
 
     /// Sets the pose relative to the parent [x y z qw qx qy qz].
     fn setRelativePose<'py>(slf: Slf<'py>, pose: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let p = pose7(pose, "setRelativePose")?;
-        slf.with(slf.py(), |c, id| Ok(c.set_rel(id, p)?))?;
+        slf.edit_pose(slf.py(), Space::Parent, |x| *x = p)?;
         Ok(slf)
     }
 
     /// Sets the relative rotation from a 3 × 3 matrix.
     fn setRelativeRotationMatrix<'py>(slf: Slf<'py>, R: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let r = rot3(R, "setRelativeRotationMatrix")?;
-        slf.with(slf.py(), |c, id| {
-            let mut q = c.rel(id)?;
-            q.rotation = r;
-            Ok(c.set_rel(id, q)?)
-        })?;
+        slf.edit_pose(slf.py(), Space::Parent, |x| x.rotation = r)?;
         Ok(slf)
     }
 
     /// Sets the relative pose from a transformation string.
     fn setRelativePoseByText<'py>(slf: Slf<'py>, text: &str) -> PyResult<Slf<'py>> {
-        slf.with(slf.py(), |c, id| {
-            let p = parse_transform(text)?;
-            Ok(c.set_rel(id, p)?)
-        })?;
+        let p = guard(|| Ok(parse_transform(text)?))?;
+        slf.edit_pose(slf.py(), Space::Parent, |x| *x = p)?;
         Ok(slf)
     }
 
@@ -266,17 +279,7 @@ impl Frame {
         py: Python<'py>,
         relativeTo: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let rel = relativeTo
-            .filter(|o| !o.is_none())
-            .map(|o| self.other(py, o))
-            .transpose()?;
-        let p = self.with(py, |c, id| {
-            let x = c.world(id)?;
-            Ok(match rel {
-                Some(r) => c.world(r)?.inv_mul(&x).translation.vector,
-                None => x.translation.vector,
-            })
-        })?;
+        let p = self.pose_in(py, relativeTo)?.translation.vector;
         Ok(arr1(py, p.as_slice()))
     }
 
@@ -287,17 +290,7 @@ impl Frame {
         py: Python<'py>,
         relativeTo: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let rel = relativeTo
-            .filter(|o| !o.is_none())
-            .map(|o| self.other(py, o))
-            .transpose()?;
-        let q = self.with(py, |c, id| {
-            let x = c.world(id)?;
-            Ok(match rel {
-                Some(r) => c.world(r)?.inv_mul(&x).rotation,
-                None => x.rotation,
-            })
-        })?;
+        let q = self.pose_in(py, relativeTo)?.rotation;
         Ok(arr1(py, &quat_to_4(&q)))
     }
 
@@ -308,17 +301,7 @@ impl Frame {
         py: Python<'py>,
         relativeTo: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let rel = relativeTo
-            .filter(|o| !o.is_none())
-            .map(|o| self.other(py, o))
-            .transpose()?;
-        let p = self.with(py, |c, id| {
-            let x = c.world(id)?;
-            Ok(match rel {
-                Some(r) => c.world(r)?.inv_mul(&x),
-                None => x,
-            })
-        })?;
+        let p = self.pose_in(py, relativeTo)?;
         Ok(arr1(py, &pose_to_7(&p)))
     }
 
@@ -335,17 +318,7 @@ impl Frame {
         py: Python<'py>,
         relativeTo: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let rel = relativeTo
-            .filter(|o| !o.is_none())
-            .map(|o| self.other(py, o))
-            .transpose()?;
-        let p = self.with(py, |c, id| {
-            let x = c.world(id)?;
-            Ok(match rel {
-                Some(r) => c.world(r)?.inv_mul(&x),
-                None => x,
-            })
-        })?;
+        let p = self.pose_in(py, relativeTo)?;
         arr2(py, 4, 4, &transform_rows(&p))
     }
 
