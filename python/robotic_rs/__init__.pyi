@@ -10,6 +10,9 @@ from numpy.typing import ArrayLike, NDArray
 from . import _native as _native
 from . import test as test
 from ._config import Config as Config
+from ._botop import BSpline as BSpline
+from ._botop import BotOp as BotOp
+from ._botop import Simulation as Simulation
 from ._enums import FS as FS
 from ._enums import JT as JT
 from ._enums import OT as OT

@@ -59,11 +59,17 @@ pub struct State {
     /// Cached world poses (`world_from_frame`).
     pub(crate) world: Vec<Pose>,
     world_valid: bool,
+    /// Per frame: its cached world pose is current (a subset of frames can be computed
+    /// for a single pose query without a full FK pass).
+    clean: Vec<bool>,
 }
 
 impl State {
     /// Marks the cached world poses stale.
     pub fn invalidate(&mut self) {
+        if self.world_valid || self.clean.iter().any(|c| *c) {
+            self.clean.iter_mut().for_each(|c| *c = false);
+        }
         self.world_valid = false;
     }
 }
@@ -221,7 +227,8 @@ impl Config {
         self.state.rel.push(Pose::identity());
         self.state.q.push(Vec::new());
         self.state.world.push(Pose::identity());
-        self.state.world_valid = false;
+        self.state.clean.push(false);
+        self.state.invalidate();
         FrameId(self.frames.len() - 1)
     }
 
@@ -319,7 +326,7 @@ impl Config {
         }
         layout.n = n;
         self.layout = layout;
-        self.state.world_valid = false;
+        self.state.invalidate();
     }
 
     /// Removes every frame.
@@ -350,6 +357,7 @@ impl Config {
         self.state.rel.remove(id.0);
         self.state.q.remove(id.0);
         self.state.world.remove(id.0);
+        self.state.clean.remove(id.0);
         let fix = |f: Option<FrameId>| match f {
             Some(FrameId(k)) if k > id.0 => Some(FrameId(k - 1)),
             Some(FrameId(k)) if k == id.0 => None,
@@ -483,7 +491,7 @@ impl Config {
         } else {
             self.state.rel[i] = j.transform(&self.state.q[i]);
         }
-        self.state.world_valid = false;
+        self.state.invalidate();
     }
 
     /// After the relative pose of a frame was set directly: re-derive its joint
@@ -534,7 +542,7 @@ impl Config {
             self.update_joint_rel(i);
         }
         self.update_mimics();
-        self.state.world_valid = false;
+        self.state.invalidate();
         Ok(())
     }
 
@@ -644,6 +652,7 @@ impl Config {
             };
             world[i] = w;
         }
+        self.state.clean.iter_mut().for_each(|c| *c = true);
         self.state.world_valid = true;
     }
 
@@ -653,8 +662,35 @@ impl Config {
     /// An index out of range.
     pub fn world(&mut self, id: FrameId) -> Result<Pose> {
         self.frame(id)?;
-        self.ensure_kinematics();
+        if !self.state.world_valid {
+            self.compute_chain(id.0);
+        }
         Ok(self.state.world[id.0])
+    }
+
+    /// Computes the world poses of a frame and its stale ancestors only (a pose query
+    /// after a state change needs one chain, not the whole tree).
+    fn compute_chain(&mut self, i: usize) {
+        let mut chain = Vec::new();
+        let mut cur = Some(i);
+        while let Some(f) = cur {
+            if self.state.clean.get(f).copied().unwrap_or(true) {
+                break;
+            }
+            chain.push(f);
+            cur = self.frames.get(f).and_then(|fr| fr.parent).map(|p| p.0);
+            if chain.len() > self.frames.len() {
+                break;
+            }
+        }
+        for &f in chain.iter().rev() {
+            let w = match self.frames[f].parent {
+                Some(p) => self.state.world[p.0] * self.state.rel[f],
+                None => self.state.rel[f],
+            };
+            self.state.world[f] = w;
+            self.state.clean[f] = true;
+        }
     }
 
     /// World pose from the cache. Requires [`Config::ensure_kinematics`] after the last
@@ -702,7 +738,7 @@ impl Config {
         };
         self.state.rel[id.0] = rel;
         self.sync_joint_from_rel(id.0);
-        self.state.world_valid = false;
+        self.state.invalidate();
         Ok(())
     }
 
@@ -720,7 +756,7 @@ impl Config {
         }
         self.state.rel[id.0] = pose;
         self.sync_joint_from_rel(id.0);
-        self.state.world_valid = false;
+        self.state.invalidate();
         Ok(())
     }
 

@@ -486,24 +486,82 @@ impl Skyline {
         true
     }
 
-    /// Solves `L x = b` in place, for a `b` that is zero before index `start`.
-    pub(crate) fn forward(&self, b: &mut [f64], start: usize) {
-        for i in start..self.n {
-            let fi = self.first[i].max(start);
-            let si = self.start[i] + (fi - self.first[i]);
-            let row = &self.data[si..si + i - fi];
-            let s: f64 = row.iter().zip(&b[fi..i]).map(|(l, x)| l * x).sum();
-            b[i] = (b[i] - s) / self.data[self.start[i] + i - self.first[i]];
+    /// A zero matrix whose row `i` stores columns `first[i] ..= i`.
+    pub(crate) fn envelope(&mut self, first: &[usize]) {
+        let n = first.len();
+        self.n = n;
+        self.first.clear();
+        self.start.clear();
+        let mut s = 0;
+        for (i, &f) in first.iter().enumerate() {
+            let f = f.min(i);
+            self.first.push(f);
+            self.start.push(s);
+            s += i - f + 1;
         }
+        self.data.clear();
+        self.data.resize(s, 0.0);
     }
 
-    /// Solves `Lᵀ x = b` in place.
-    pub(crate) fn backward(&self, b: &mut [f64]) {
+    /// In-place `A = L D Lᵀ` with unit lower `L` (stored below the diagonal) and `D` on
+    /// the diagonal, without pivoting: meant for quasi-definite matrices, where it exists
+    /// in any order. False if a pivot is zero or not finite.
+    pub(crate) fn factor_ldl(&mut self) -> bool {
+        for i in 0..self.n {
+            let fi = self.first[i];
+            let si = self.start[i];
+            let (done, rest) = self.data.split_at_mut(si);
+            let row_i = &mut rest[..=i - fi];
+            // First u_ij = l_ij d_j for all j, then l_ij = u_ij / d_j.
+            for j in fi..i {
+                let fj = self.first[j];
+                let sj = self.start[j];
+                let k0 = fi.max(fj);
+                let row_j = &done[sj..=sj + j - fj];
+                let s: f64 = row_i[k0 - fi..j - fi]
+                    .iter()
+                    .zip(&row_j[k0 - fj..j - fj])
+                    .map(|(a, b)| a * b)
+                    .sum();
+                row_i[j - fi] -= s;
+            }
+            let mut d = row_i[i - fi];
+            for j in fi..i {
+                let dj = done[self.start[j] + j - self.first[j]];
+                let u = row_i[j - fi];
+                let l = u / dj;
+                row_i[j - fi] = l;
+                d -= u * l;
+            }
+            if d == 0.0 || !d.is_finite() {
+                return false;
+            }
+            row_i[i - fi] = d;
+        }
+        true
+    }
+
+    /// Pivot `D_ii` after [`factor_ldl`](Self::factor_ldl).
+    pub(crate) fn diag(&self, i: usize) -> f64 {
+        self.data[self.start[i] + i - self.first[i]]
+    }
+
+    /// Solves `L D Lᵀ x = b` in place after a successful [`factor_ldl`](Self::factor_ldl).
+    pub(crate) fn solve_ldl(&self, b: &mut [f64]) {
+        for i in 0..self.n {
+            let fi = self.first[i];
+            let si = self.start[i];
+            let row = &self.data[si..si + i - fi];
+            let s: f64 = row.iter().zip(&b[fi..i]).map(|(l, x)| l * x).sum();
+            b[i] -= s;
+        }
+        for i in 0..self.n {
+            b[i] /= self.data[self.start[i] + i - self.first[i]];
+        }
         for i in (0..self.n).rev() {
             let fi = self.first[i];
             let si = self.start[i];
-            let xi = b[i] / self.data[si + i - fi];
-            b[i] = xi;
+            let xi = b[i];
             for (bk, l) in b[fi..i].iter_mut().zip(&self.data[si..si + i - fi]) {
                 *bk -= l * xi;
             }
@@ -593,6 +651,33 @@ mod tests {
         s.solve(&mut b);
         for k in 0..3 {
             assert!((b[k] - x_true[k]).abs() < 1e-10);
+        }
+    }
+
+    #[test]
+    fn ldl_solves_an_interleaved_kkt_system() {
+        // K = [[4, 1, 1], [1, 3, 0], [1, 0, 0]] in the order x0, x1, λ... permuted to
+        // x0, λ, x1 (the multiplier right after the variable its row touches):
+        // rows: x0 = [4], λ = [1, 0], x1 = [1, 0, 3]; K x = b with x = (1, -1, 2).
+        let mut s = Skyline::default();
+        s.envelope(&[0, 0, 0]);
+        *s.at(0, 0) = 4.0;
+        *s.at(1, 0) = 1.0;
+        *s.at(1, 1) = 0.0;
+        *s.at(2, 0) = 1.0;
+        *s.at(2, 1) = 0.0;
+        *s.at(2, 2) = 3.0;
+        let dense = [[4.0, 1.0, 1.0], [1.0, 0.0, 0.0], [1.0, 0.0, 3.0]];
+        let x_true = [1.0, -1.0, 2.0];
+        let mut b: Vec<f64> = (0..3)
+            .map(|r| (0..3).map(|c| dense[r][c] * x_true[c]).sum())
+            .collect();
+        assert!(s.factor_ldl());
+        // Inertia of a KKT matrix with one constraint: two positive pivots, one negative.
+        assert!(s.diag(0) > 0.0 && s.diag(1) < 0.0 && s.diag(2) > 0.0);
+        s.solve_ldl(&mut b);
+        for k in 0..3 {
+            assert!((b[k] - x_true[k]).abs() < 1e-12, "{b:?}");
         }
     }
 }

@@ -60,9 +60,11 @@ const BETA_REL_MAX: f64 = 1e8;
 const BETA_FLOOR: f64 = 1e-6;
 const CAP_MIN: f64 = 1e-8;
 /// Largest block of the secant estimate.
-const BLOCK_MAX: usize = 40;
+const BLOCK_MAX: usize = 64;
 /// Most equality rows for which the equality-only step forms a dense Schur complement.
-const EQP_MAX_ROWS: usize = 200;
+const EQP_MAX_ROWS: usize = 2000;
+/// Most rows for which the second-order correction forms a dense Gram matrix.
+const SOC_MAX_ROWS: usize = 200;
 
 struct Sqp {
     n: usize,
@@ -498,8 +500,18 @@ impl Sqp {
                 work.push((2, i, 1));
             }
         }
+        // A feature row without Jacobian entries (a collision pair out of range) only
+        // constrains d if it is violated, and then inconsistently.
+        let mut inconsistent = false;
+        work.retain(|&(kind, idx, _)| {
+            if kind == 2 || !pt.jac.row(idx).0.is_empty() {
+                return true;
+            }
+            inconsistent |= pt.phi[idx] != 0.0;
+            false
+        });
         let mw = work.len();
-        if mw > EQP_MAX_ROWS {
+        if inconsistent || mw > EQP_MAX_ROWS {
             return None;
         }
         let row_rhs = |&(kind, idx, sign): &(u8, usize, i8)| -> f64 {
@@ -516,88 +528,137 @@ impl Sqp {
                 pt.jac.row_dot(idx, v)
             }
         };
-        self.sky.assign_sym_upper(&self.hess_qp);
-        self.sky.add_diag(diag_add);
-        if !self.sky.factor() {
-            return None;
-        }
-        let mut y: Vec<f64> = self.grad_qp.iter().map(|g| -g).collect();
-        self.sky.solve(&mut y);
-        // With P = L Lᵀ: V = L⁻¹ Aᵀ (forward solves from each row's first non-zero), the
-        // Schur complement A P⁻¹ Aᵀ = Vᵀ V, and P⁻¹ Aᵀ λ = L⁻ᵀ (V λ).
-        let mut v = vec![0.0; n * mw];
-        let mut first = vec![0usize; mw];
-        for (k, wk) in work.iter().enumerate() {
-            let col = &mut v[k * n..(k + 1) * n];
+        // The KKT system [P Aᵀ; A −εI] [d; λ] = [−q; r], quasi-definite, so `L D Lᵀ`
+        // exists in any order: each multiplier is placed right after the last variable
+        // its row touches, which keeps the envelope of a banded path banded (one `O(n b²)`
+        // factorization however many rows are working). The −εI regularization is
+        // removed by iterative refinement against the exact system.
+        let p = &self.hess_qp;
+        let mut last = Vec::with_capacity(mw);
+        let mut first_col = Vec::with_capacity(mw);
+        for wk in &work {
             if wk.0 == 2 {
-                col[wk.1] = 1.0;
-                first[k] = wk.1;
+                first_col.push(wk.1);
+                last.push(wk.1);
+            } else {
+                let (idx, _) = pt.jac.row(wk.1);
+                let (Some(&f), Some(&l)) = (idx.first(), idx.last()) else {
+                    return None;
+                };
+                first_col.push(f);
+                last.push(l);
+            }
+        }
+        let mut order: Vec<usize> = (0..mw).collect();
+        order.sort_by_key(|&k| (last[k], k));
+        let nk = n + mw;
+        let mut pos_var = vec![0usize; n];
+        let mut pos_row = vec![0usize; mw];
+        {
+            let mut next = 0;
+            let mut o = 0;
+            for (i, pv) in pos_var.iter_mut().enumerate() {
+                *pv = next;
+                next += 1;
+                while o < mw && last[order[o]] == i {
+                    pos_row[order[o]] = next;
+                    next += 1;
+                    o += 1;
+                }
+            }
+        }
+        let mut env = vec![0usize; nk];
+        for j in 0..n {
+            let f = p.rowidx.get(p.colptr[j]).copied().unwrap_or(j).min(j);
+            env[pos_var[j]] = pos_var[f];
+        }
+        for k in 0..mw {
+            env[pos_row[k]] = pos_var[first_col[k]];
+        }
+        let mut row_norm_max: f64 = 0.0;
+        let mut kkt = std::mem::take(&mut self.sky);
+        kkt.envelope(&env);
+        for j in 0..n {
+            for q in p.colptr[j]..p.colptr[j + 1] {
+                let i = p.rowidx[q];
+                *kkt.at(pos_var[j], pos_var[i]) += p.val[q];
+            }
+            *kkt.at(pos_var[j], pos_var[j]) += diag_add;
+        }
+        let p_diag_min = (0..n)
+            .map(|j| p.val[p.diag_pos(j)] + diag_add)
+            .fold(f64::INFINITY, f64::min)
+            .max(1e-300);
+        for (k, wk) in work.iter().enumerate() {
+            if wk.0 == 2 {
+                *kkt.at(pos_row[k], pos_var[wk.1]) += 1.0;
+                row_norm_max = row_norm_max.max(1.0);
             } else {
                 let (idx, val) = pt.jac.row(wk.1);
                 for (&c, &a) in idx.iter().zip(val) {
-                    col[c] = a;
+                    *kkt.at(pos_row[k], pos_var[c]) += a;
                 }
-                first[k] = idx.first().copied().unwrap_or(n);
+                row_norm_max = row_norm_max.max(dot(val, val));
             }
-            self.sky.forward(col, first[k]);
         }
-        let mut lambda = vec![0.0; mw];
-        let mut schur = Skyline::default();
-        if mw > 0 {
-            schur.dense(mw);
-            for k in 0..mw {
-                for l in 0..=k {
-                    let f = first[k].max(first[l]);
-                    *schur.at(k, l) = dot(&v[k * n + f..(k + 1) * n], &v[l * n + f..(l + 1) * n]);
-                }
-            }
-            // A nearly singular Schur complement means an inconsistent or degenerate
-            // linearization: leave it to the elastic QP.
-            let max_diag = schur.max_diag();
-            schur.add_diag(1e-12 * (1.0 + max_diag));
-            if !schur.factor() {
-                return None;
+        let eps = 1e-12 * (1.0 + row_norm_max / p_diag_min);
+        for &pr in &pos_row {
+            *kkt.at(pr, pr) -= eps;
+        }
+        let ok = kkt.factor_ldl()
+            && pos_var.iter().all(|&q| kkt.diag(q) > 0.0)
+            && pos_row.iter().all(|&q| kkt.diag(q) < 0.0);
+        if !ok {
+            self.sky = kkt;
+            return None;
+        }
+        // Right-hand side and residual of the exact KKT system, in the permuted order.
+        let kkt_residual = |d: &[f64], lambda: &[f64]| -> (Vec<f64>, f64) {
+            let mut r = vec![0.0; nk];
+            let mut pd = vec![0.0; n];
+            p.mul(d, &mut pd);
+            for j in 0..n {
+                r[pos_var[j]] = -self.grad_qp[j] - pd[j] - diag_add * d[j];
             }
             for (k, wk) in work.iter().enumerate() {
-                lambda[k] = row_dot(wk, &y) - row_rhs(wk);
-            }
-            schur.solve(&mut lambda);
-            if !lambda.iter().all(|l| l.is_finite()) {
-                return None;
-            }
-        }
-        // d -= P⁻¹ Aᵀ c for multiplier increments c.
-        let sky = &self.sky;
-        let subtract = |d: &mut [f64], c: &[f64]| {
-            let mut u = vec![0.0; n];
-            for (k, &ck) in c.iter().enumerate() {
-                if ck != 0.0 {
-                    for (ui, vi) in u.iter_mut().zip(&v[k * n..(k + 1) * n]).skip(first[k]) {
-                        *ui += ck * vi;
+                let l = lambda[k];
+                if wk.0 == 2 {
+                    r[pos_var[wk.1]] -= l;
+                } else {
+                    let (idx, val) = pt.jac.row(wk.1);
+                    for (&c, &a) in idx.iter().zip(val) {
+                        r[pos_var[c]] -= a * l;
                     }
                 }
             }
-            sky.backward(&mut u);
-            for (di, ui) in d.iter_mut().zip(&u) {
-                *di -= ui;
+            let mut res: f64 = 0.0;
+            for (k, wk) in work.iter().enumerate() {
+                let e = row_rhs(wk) - row_dot(wk, d);
+                r[pos_row[k]] = e;
+                res += e.abs();
             }
+            (r, res)
         };
-        let mut d = y;
-        subtract(&mut d, &lambda);
-        // Iterative refinement of the working rows' residual (the Schur complement of an
-        // ill-conditioned P loses digits).
-        let mut residual: f64 = 0.0;
-        for pass in 0..3 {
-            let mut r: Vec<f64> = work.iter().map(|wk| row_dot(wk, &d) - row_rhs(wk)).collect();
-            residual = r.iter().map(|v| v.abs()).sum();
-            if pass == 2 || mw == 0 || residual <= 1e-12 * (1.0 + pt.errs[2] + pt.errs[3]) {
+        let mut d = vec![0.0; n];
+        let mut lambda = vec![0.0; mw];
+        let mut residual: f64 = f64::NAN;
+        for pass in 0..4 {
+            let (mut r, res) = kkt_residual(&d, &lambda);
+            residual = res;
+            if pass > 0 && (pass == 3 || mw == 0 || residual <= 1e-12 * (1.0 + pt.errs[2] + pt.errs[3])) {
                 break;
             }
-            schur.solve(&mut r);
-            for (l, dl) in lambda.iter_mut().zip(&r) {
-                *l += dl;
+            kkt.solve_ldl(&mut r);
+            for j in 0..n {
+                d[j] += r[pos_var[j]];
             }
-            subtract(&mut d, &r);
+            for k in 0..mw {
+                lambda[k] += r[pos_row[k]];
+            }
+        }
+        self.sky = kkt;
+        if !d.iter().chain(&lambda).all(|v| v.is_finite()) {
+            return None;
         }
         let scale = 1.0 + pt.errs[2] + pt.errs[3] + abs_max(&d);
         if residual.is_nan() || residual > 1e-9 * scale {
@@ -695,7 +756,7 @@ impl Sqp {
             )
             .collect();
         let mw = rows.len();
-        if mw == 0 || mw > EQP_MAX_ROWS {
+        if mw == 0 || mw > SOC_MAX_ROWS {
             return None;
         }
         let mut gram = Skyline::default();
@@ -974,6 +1035,7 @@ pub(crate) fn solve(
     x0: &[f64],
     dual0: Option<&[f64]>,
 ) -> Result<MethodOutcome, OptimError> {
+    let mut o2 = opts.clone(); if std::env::var("SQPV").is_ok() { o2.verbose = 3; } let opts = &o2;
     let n = prob.n;
     let mut sqp = Sqp::new(prob, opts);
     if let Some(d) = dual0 {

@@ -117,9 +117,19 @@ impl Scene {
         }
     }
 
-    /// Clips a camera-space triangle at the near plane, projects it and keeps it unless
-    /// it lies entirely outside the image or beyond the far plane.
+    /// Culls a back-facing camera-space triangle, clips it at the near plane, projects
+    /// it and keeps it unless it lies entirely outside the image or beyond the far plane.
+    ///
+    /// Back faces (clockwise seen from the camera) are dropped as `robotic` drops them:
+    /// where the near plane cuts a closed shape, it shows what lies behind the shape,
+    /// not the shape's inside; a camera inside a box sees nothing of it.
     pub(crate) fn push(&mut self, v: [CamVertex; 3], seg: u32, alpha: f32) {
+        // The camera sits at the origin: a front face's normal points against the ray
+        // to any of its points.
+        let face = (v[1].p - v[0].p).cross(&(v[2].p - v[0].p));
+        if face.dot(&v[0].p) >= 0.0 {
+            return;
+        }
         let near = self.near;
         if v.iter().all(|x| x.p.z > self.far) || v.iter().all(|x| x.p.z < near) {
             return;
@@ -212,8 +222,6 @@ struct Setup {
     fa: [f64; 3],
     fb: [f64; 3],
     fc: [f64; 3],
-    /// Signed area in image coordinates (negative: counter-clockwise seen by the camera).
-    area: f32,
     x0: usize,
     x1: usize,
     y0: usize,
@@ -236,7 +244,6 @@ fn setup(t: &Tri, width: usize, rows: (usize, usize)) -> Option<Setup> {
         fa: [0.0; 3],
         fb: [0.0; 3],
         fc: [0.0; 3],
-        area: area2 as f32,
         x0: 0,
         x1: 0,
         y0: 0,
@@ -420,15 +427,10 @@ fn render_band(scene: &Scene, band: &mut Band, chunk: Chunk<'_>, opaque: &[u32],
         chunk.seg[i] = t.seg;
     }
     // Transparent triangles, back to front, over the shaded opaque image; they write no
-    // depth or segmentation. Back faces are skipped so a closed shape blends once.
+    // depth or segmentation. Back faces were culled, so a closed shape blends once.
     for &ti in transparent {
         let Some(t) = scene.transparent.get(ti as usize) else { continue };
         let Some(s) = setup(t, w, (r0, r1)) else { continue };
-        // Front faces (counter-clockwise seen from the camera) have negative area in
-        // image coordinates, whose rows grow downwards.
-        if s.area > 0.0 {
-            continue;
-        }
         for y in s.y0..=s.y1 {
             let py = y as f32 + 0.5;
             let row = (y - r0) * w;

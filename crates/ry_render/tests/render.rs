@@ -188,7 +188,26 @@ fn shared_edges_leave_no_cracks() {
          plate: { Q: [0 0 .5 1 0 0 0], shape: box, size: [.4 .4 .02], color: [1 1 1] }",
     );
     let img = Renderer::new().render(&c, &camera_of(&c, "cam"), &RenderOptions::camera(true));
-    let hits: Vec<f32> = img.depth.iter().copied().filter(|&d| d > 0.0).collect();
-    assert!(hits.len() > 5000);
-    assert!(hits.iter().all(|d| (d - 0.29).abs() < 1e-5), "cracks: {} pixels see the upper face", hits.iter().filter(|d| (**d - 0.29).abs() >= 1e-5).count());
+    // The face spans columns 100 ± 0.2 / 0.29 · 100 ≈ 31..=169 and every row; the upper
+    // face is culled, so a crack would show the background.
+    let face: Vec<f32> = (0..100).flat_map(|v| (35..166).map(move |u| (v, u))).map(|(v, u)| img.depth[v * 200 + u]).collect();
+    assert!(face.iter().all(|d| (d - 0.29).abs() < 1e-5), "cracks: {} pixels miss the lower face", face.iter().filter(|d| (**d - 0.29).abs() >= 1e-5).count());
+}
+
+#[test]
+fn back_faces_are_culled_as_in_robotic() {
+    // robotic 0.4.2: a camera inside a box or a sphere sees none of it (depth -1 in every
+    // pixel), and where the near plane cuts a closed shape it shows what lies behind.
+    let inside = config(&format!("{UP_CAMERA} b: {{ Q: [0 0 2 1 0 0 0], shape: box, size: [1 1 1], color: [1 0 0] }} s: {{ Q: [0 0 2 1 0 0 0], shape: sphere, size: [.3], color: [0 1 0] }}"));
+    let img = Renderer::new().render(&inside, &camera_of(&inside, "cam"), &RenderOptions::camera(true));
+    assert!(img.depth.iter().all(|&d| d == -1.0));
+    assert!(img.segmentation.iter().all(|&s| s == SEG_BACKGROUND));
+    // A box whose lower face (z = 2.05) is nearer than zRange's .1 and whose upper face is
+    // at 2.45; a slab behind it with its lower face at 3.5 (depth 1.5).
+    let cut = config(&format!(
+        "{UP_CAMERA} b: {{ Q: [0 0 2.25 1 0 0 0], shape: box, size: [4 4 .4], color: [1 0 0] }} slab: {{ Q: [0 0 3.55 1 0 0 0], shape: box, size: [8 8 .1], color: [0 0 1] }}"
+    ));
+    let img = Renderer::new().render(&cut, &camera_of(&cut, "cam"), &RenderOptions::camera(true));
+    assert!(img.depth.iter().all(|&d| (d - 1.5).abs() < 1e-5));
+    assert!(img.segmentation.iter().all(|&s| s == 2));
 }
