@@ -668,6 +668,23 @@ impl Config {
         Ok(self.state.world[id.0])
     }
 
+    /// Makes the world poses of these frames and their ancestors current (all of them when
+    /// the list is empty). Cheaper than [`Config::ensure_kinematics`] for a few frames.
+    pub fn ensure_frames(&mut self, frames: &[FrameId]) {
+        if self.state.world_valid {
+            return;
+        }
+        if frames.is_empty() {
+            self.ensure_kinematics();
+            return;
+        }
+        for f in frames {
+            if f.0 < self.frames.len() {
+                self.compute_chain(f.0);
+            }
+        }
+    }
+
     /// Computes the world poses of a frame and its stale ancestors only (a pose query
     /// after a state change needs one chain, not the whole tree).
     fn compute_chain(&mut self, i: usize) {
@@ -698,8 +715,8 @@ impl Config {
     #[must_use]
     pub fn world_cached(&self, id: FrameId) -> Pose {
         debug_assert!(
-            self.state.world_valid,
-            "world poses read before ensure_kinematics"
+            self.state.world_valid || self.state.clean.get(id.0).copied().unwrap_or(true),
+            "world pose read before ensure_kinematics / ensure_frames"
         );
         self.state.world.get(id.0).copied().unwrap_or_else(Pose::identity)
     }

@@ -180,6 +180,11 @@ pub trait Feature: Send + Sync + std::fmt::Debug {
     fn needs_collisions(&self) -> bool {
         false
     }
+    /// Whether the feature queries its frames' collision geometry (their colliders are
+    /// then built, and cached, before evaluation).
+    fn needs_geometry(&self) -> bool {
+        false
+    }
     /// The frames the feature refers to.
     fn frames(&self) -> &[FrameId];
 }
@@ -761,6 +766,9 @@ impl Feature for PairFeature {
         }
         Ok(())
     }
+    fn needs_geometry(&self) -> bool {
+        true
+    }
     fn frames(&self) -> &[FrameId] {
         &self.frames
     }
@@ -791,6 +799,9 @@ impl Feature for OpposeFeature {
         y[..3].copy_from_slice(total.as_slice());
         j.copy_from(&jt);
         Ok(())
+    }
+    fn needs_geometry(&self) -> bool {
+        true
     }
     fn frames(&self) -> &[FrameId] {
         &self.frames
@@ -1155,12 +1166,17 @@ pub fn apply_target_scale(
 /// # Errors
 /// As [`make_feature`], [`apply_target_scale`], and order ≥ 1 on a single configuration.
 pub fn eval(c: &mut Config, feature: &dyn Feature, target: &[f64], scale: &Scale) -> Result<Evaluation> {
-    c.ensure_kinematics();
     if feature.needs_collisions() {
+        c.ensure_kinematics();
         c.ensure_proxies()?;
+    } else {
+        // Only the chains of the feature's frames (joint-space features read no poses).
+        c.ensure_frames(feature.frames());
     }
-    for &f in feature.frames() {
-        c.collider(f)?;
+    if feature.needs_geometry() {
+        for &f in feature.frames() {
+            c.collider(f)?;
+        }
     }
     let d = feature.dim(c);
     let mut y = vec![0.0; d];
