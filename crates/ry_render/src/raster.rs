@@ -1,10 +1,11 @@
 //! The rasterizer: triangles in camera coordinates to RGB, depth and segmentation.
 //!
-//! Stages: [`Scene`] collects camera-space triangles (clipped at the near plane,
-//! projected), [`rasterize`] splits the image into bands of rows that threads take from a
-//! shared queue; each band bins the triangles overlapping it, fills a depth buffer with
-//! perspective-correct barycentrics of the nearest triangle, shades it (deferred, one
-//! shading per pixel), then blends transparent triangles back to front over it.
+//! Stages: [`Scene`] collects camera-space triangles (back faces culled, clipped at the
+//! near plane, projected, vertices lit), [`rasterize`] splits the image into bands of
+//! rows that threads take from a shared queue; each band bins the triangles overlapping
+//! it, fills an inverse-depth buffer with the screen-space barycentrics of the nearest
+//! triangle, resolves it (depth, perspective-correct color interpolation, one per pixel),
+//! then blends transparent triangles back to front over it.
 //!
 //! Depth is the camera-frame z of the nearest surface (not the ray length), `-1` where
 //! nothing within `zRange` is hit, as RAI's `computeImageAndDepth` reports it.
@@ -27,9 +28,9 @@ pub(crate) struct Tri {
     pub(crate) sy: [f32; 3],
     /// 1 / depth of the vertices.
     pub(crate) iz: [f32; 3],
-    /// Camera-frame vertex normals.
-    pub(crate) n: [[f32; 3]; 3],
-    /// Vertex albedo.
+    /// Lit vertex colors (Gouraud shading: the lights are directional and diffuse, so
+    /// lighting the vertices and interpolating differs from lighting every pixel only
+    /// where the normal turns within a triangle).
     pub(crate) c: [[f32; 3]; 3],
     /// Segmentation id.
     pub(crate) seg: u32,
@@ -79,6 +80,19 @@ impl Lighting {
             fill_intensity: 0.12,
             ambient: 0.3,
         }
+    }
+
+    /// The lit color of a camera-space vertex; the normal is turned towards the camera
+    /// (the ray to the vertex) so that open surfaces are lit from the side seen.
+    fn shade_vertex(&self, v: &CamVertex) -> [f32; 3] {
+        let mut n = match v.n.try_normalize(1e-12) {
+            Some(n) => n,
+            None => -v.p.try_normalize(1e-12).unwrap_or_else(Vector3::z),
+        };
+        if n.dot(&v.p) > 0.0 {
+            n = -n;
+        }
+        self.shade(n, v.c)
     }
 
     fn shade(&self, n: Vector3<f32>, albedo: Vector3<f32>) -> [f32; 3] {
@@ -161,15 +175,14 @@ impl Scene {
 
     fn project(&mut self, v: [CamVertex; 3], seg: u32, alpha: f32) {
         let [fx, fy, cx, cy] = self.fxycxy;
-        let mut t = Tri { sx: [0.0; 3], sy: [0.0; 3], iz: [0.0; 3], n: [[0.0; 3]; 3], c: [[0.0; 3]; 3], seg, alpha };
+        let mut t = Tri { sx: [0.0; 3], sy: [0.0; 3], iz: [0.0; 3], c: [[0.0; 3]; 3], seg, alpha };
         for (k, vk) in v.iter().enumerate() {
             let p = vk.p;
             let iz = 1.0 / p.z;
             t.sx[k] = fx * p.x * iz + cx;
             t.sy[k] = fy * p.y * iz + cy;
             t.iz[k] = iz;
-            t.n[k] = [vk.n.x, vk.n.y, vk.n.z];
-            t.c[k] = [vk.c.x, vk.c.y, vk.c.z];
+            t.c[k] = self.lighting.shade_vertex(vk);
         }
         let (w, h) = (self.width as f32, self.height as f32);
         let outside = t.sx.iter().all(|&x| x < 0.0)
@@ -312,10 +325,13 @@ impl Setup {
 
 /// Per-band scratch buffers (reused across bands by one worker).
 struct Band {
-    z: Vec<f32>,
+    /// 1 / depth of the nearest surface so far (0: none); comparing inverse depths
+    /// keeps the division out of the per-pixel depth test.
+    iz: Vec<f32>,
     tri: Vec<u32>,
-    b1: Vec<f32>,
-    b2: Vec<f32>,
+    /// Screen-space barycentrics of vertices 1 and 2 of the nearest triangle.
+    w1: Vec<f32>,
+    w2: Vec<f32>,
 }
 
 /// One band's slices of the output images.
@@ -362,7 +378,7 @@ pub(crate) fn rasterize(scene: &Scene, threads: usize) -> Images {
     let workers = if threads == 0 { std::thread::available_parallelism().map_or(1, std::num::NonZero::get) } else { threads };
     let workers = workers.clamp(1, n_bands.max(1));
     let work = || {
-        let mut band = Band { z: vec![0.0; BAND_ROWS * w], tri: vec![0; BAND_ROWS * w], b1: vec![0.0; BAND_ROWS * w], b2: vec![0.0; BAND_ROWS * w] };
+        let mut band = Band { iz: vec![0.0; BAND_ROWS * w], tri: vec![0; BAND_ROWS * w], w1: vec![0.0; BAND_ROWS * w], w2: vec![0.0; BAND_ROWS * w] };
         loop {
             let chunk = match queue.lock() {
                 Ok(mut q) => q.pop(),
@@ -390,8 +406,11 @@ fn render_band(scene: &Scene, band: &mut Band, chunk: Chunk<'_>, opaque: &[u32],
     let rows = chunk.depth.len() / w.max(1);
     let (r0, r1) = (chunk.row0, chunk.row0 + rows);
     let n = rows * w;
-    band.z[..n].fill(f32::INFINITY);
+    band.iz[..n].fill(0.0);
     band.tri[..n].fill(u32::MAX);
+    // Beyond the far plane is 1/z below this; `max` keeps it positive so that empty
+    // pixels (0) never pass.
+    let inv_far = (1.0 / scene.far).max(f32::MIN_POSITIVE);
     for &ti in opaque {
         let Some(t) = scene.opaque.get(ti as usize) else { continue };
         let Some(s) = setup(t, w, (r0, r1)) else { continue };
@@ -399,32 +418,33 @@ fn render_band(scene: &Scene, band: &mut Band, chunk: Chunk<'_>, opaque: &[u32],
             let row = (y - r0) * w;
             s.row(y, |x, w0, w1, w2| {
                 let iz = w0 * t.iz[0] + w1 * t.iz[1] + w2 * t.iz[2];
-                let z = 1.0 / iz;
                 let i = row + x;
-                if z < band.z[i] && z <= scene.far {
-                    band.z[i] = z;
+                if iz > band.iz[i] && iz >= inv_far {
+                    band.iz[i] = iz;
                     band.tri[i] = ti;
-                    band.b1[i] = w1 * t.iz[1] * z;
-                    band.b2[i] = w2 * t.iz[2] * z;
+                    band.w1[i] = w1;
+                    band.w2[i] = w2;
                 }
             });
         }
     }
-    let [fx, fy, cx, cy] = scene.fxycxy;
     let bg = scene.background;
-    for i in 0..n {
-        let (y, x) = (r0 + i / w, i % w);
-        let out = &mut chunk.rgb[i * 3..i * 3 + 3];
-        let Some(t) = scene.opaque.get(band.tri[i] as usize) else {
-            out.copy_from_slice(&bg);
-            continue;
-        };
-        let (b1, b2) = (band.b1[i], band.b2[i]);
-        let view = Vector3::new((x as f32 + 0.5 - cx) / fx, (y as f32 + 0.5 - cy) / fy, 1.0);
-        let rgb = shade_at(scene, t, b1, b2, &view);
-        out.copy_from_slice(&rgb.map(to_byte));
-        chunk.depth[i] = band.z[i];
-        chunk.seg[i] = t.seg;
+    for row in 0..rows {
+        for x in 0..w {
+            let i = row * w + x;
+            let out = &mut chunk.rgb[i * 3..i * 3 + 3];
+            let Some(t) = scene.opaque.get(band.tri[i] as usize) else {
+                out.copy_from_slice(&bg);
+                continue;
+            };
+            let z = 1.0 / band.iz[i];
+            // Perspective-correct barycentrics from the screen-space ones.
+            let (b1, b2) = (band.w1[i] * t.iz[1] * z, band.w2[i] * t.iz[2] * z);
+            let rgb = color_at(t, b1, b2);
+            out.copy_from_slice(&rgb.map(to_byte));
+            chunk.depth[i] = z;
+            chunk.seg[i] = t.seg;
+        }
     }
     // Transparent triangles, back to front, over the shaded opaque image; they write no
     // depth or segmentation. Back faces were culled, so a closed shape blends once.
@@ -432,18 +452,16 @@ fn render_band(scene: &Scene, band: &mut Band, chunk: Chunk<'_>, opaque: &[u32],
         let Some(t) = scene.transparent.get(ti as usize) else { continue };
         let Some(s) = setup(t, w, (r0, r1)) else { continue };
         for y in s.y0..=s.y1 {
-            let py = y as f32 + 0.5;
             let row = (y - r0) * w;
-            let (zbuf, rgb) = (&band.z, &mut *chunk.rgb);
+            let (izbuf, rgb) = (&band.iz, &mut *chunk.rgb);
             s.row(y, |x, w0, w1, w2| {
                 let iz = w0 * t.iz[0] + w1 * t.iz[1] + w2 * t.iz[2];
-                let z = 1.0 / iz;
                 let i = row + x;
-                if z >= zbuf[i] || z > scene.far {
+                if iz <= izbuf[i] || iz < inv_far {
                     return;
                 }
-                let view = Vector3::new((x as f32 + 0.5 - cx) / fx, (py - cy) / fy, 1.0);
-                let c = shade_at(scene, t, w1 * t.iz[1] * z, w2 * t.iz[2] * z, &view);
+                let z = 1.0 / iz;
+                let c = color_at(t, w1 * t.iz[1] * z, w2 * t.iz[2] * z);
                 let out = &mut rgb[i * 3..i * 3 + 3];
                 for k in 0..3 {
                     let under = f32::from(out[k]) / 255.0;
@@ -454,18 +472,12 @@ fn render_band(scene: &Scene, band: &mut Band, chunk: Chunk<'_>, opaque: &[u32],
     }
 }
 
-/// The shaded color of a triangle at perspective-correct barycentrics (b1, b2); the
-/// normal is turned towards the camera so open surfaces are lit from both sides.
-fn shade_at(scene: &Scene, t: &Tri, b1: f32, b2: f32, view: &Vector3<f32>) -> [f32; 3] {
+/// The color of a triangle at perspective-correct barycentrics (b1, b2).
+#[inline]
+fn color_at(t: &Tri, b1: f32, b2: f32) -> [f32; 3] {
     let b0 = 1.0 - b1 - b2;
-    let mix = |v: &[[f32; 3]; 3]| Vector3::new(b0 * v[0][0] + b1 * v[1][0] + b2 * v[2][0], b0 * v[0][1] + b1 * v[1][1] + b2 * v[2][1], b0 * v[0][2] + b1 * v[1][2] + b2 * v[2][2]);
-    let mut n = mix(&t.n);
-    let len = n.norm();
-    n = if len > 1e-12 { n / len } else { -view.normalize() };
-    if n.dot(view) > 0.0 {
-        n = -n;
-    }
-    scene.lighting.shade(n, mix(&t.c))
+    let c = &t.c;
+    std::array::from_fn(|k| b0 * c[0][k] + b1 * c[1][k] + b2 * c[2][k])
 }
 
 fn to_byte(x: f32) -> u8 {
