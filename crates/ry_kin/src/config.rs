@@ -61,15 +61,16 @@ pub struct State {
     world_valid: bool,
     /// Per frame: its cached world pose is current (a subset of frames can be computed
     /// for a single pose query without a full FK pass).
-    clean: Vec<bool>,
+    clean: Vec<u64>,
+    /// The generation of `clean`: frame i is current iff `clean[i] == generation` (or
+    /// `world_valid`), so invalidating is O(1).
+    generation: u64,
 }
 
 impl State {
     /// Marks the cached world poses stale.
     pub fn invalidate(&mut self) {
-        if self.world_valid || self.clean.iter().any(|c| *c) {
-            self.clean.iter_mut().for_each(|c| *c = false);
-        }
+        self.generation += 1;
         self.world_valid = false;
     }
 }
@@ -227,7 +228,7 @@ impl Config {
         self.state.rel.push(Pose::identity());
         self.state.q.push(Vec::new());
         self.state.world.push(Pose::identity());
-        self.state.clean.push(false);
+        self.state.clean.push(0);
         self.state.invalidate();
         FrameId(self.frames.len() - 1)
     }
@@ -643,16 +644,22 @@ impl Config {
         self.kin_version += 1;
         let world = &mut self.state.world;
         let rel = &self.state.rel;
+        // In depth-first order a frame's parent is usually the frame just computed: take
+        // it from the local instead of re-reading the store just issued (a 16-byte load
+        // over two 8-byte stores cannot be forwarded and stalls each step).
+        let mut prev = (usize::MAX, Pose::identity());
         for &(i, p) in &self.layout.fk_pairs {
             let (i, p) = (i as usize, p as usize);
             let w = if p == u32::MAX as usize {
                 rel[i]
+            } else if p == prev.0 {
+                prev.1 * rel[i]
             } else {
                 world[p] * rel[i]
             };
             world[i] = w;
+            prev = (i, w);
         }
-        self.state.clean.iter_mut().for_each(|c| *c = true);
         self.state.world_valid = true;
     }
 
@@ -691,7 +698,7 @@ impl Config {
         let mut chain = Vec::new();
         let mut cur = Some(i);
         while let Some(f) = cur {
-            if self.state.clean.get(f).copied().unwrap_or(true) {
+            if self.state.clean.get(f).is_none_or(|g| *g == self.state.generation) {
                 break;
             }
             chain.push(f);
@@ -706,7 +713,7 @@ impl Config {
                 None => self.state.rel[f],
             };
             self.state.world[f] = w;
-            self.state.clean[f] = true;
+            self.state.clean[f] = self.state.generation;
         }
     }
 
@@ -715,7 +722,7 @@ impl Config {
     #[must_use]
     pub fn world_cached(&self, id: FrameId) -> Pose {
         debug_assert!(
-            self.state.world_valid || self.state.clean.get(id.0).copied().unwrap_or(true),
+            self.state.world_valid || self.state.clean.get(id.0).is_none_or(|g| *g == self.state.generation),
             "world pose read before ensure_kinematics / ensure_frames"
         );
         self.state.world.get(id.0).copied().unwrap_or_else(Pose::identity)
