@@ -555,8 +555,8 @@ impl Skyline {
             let s: f64 = row.iter().zip(&b[fi..i]).map(|(l, x)| l * x).sum();
             b[i] -= s;
         }
-        for i in 0..self.n {
-            b[i] /= self.data[self.start[i] + i - self.first[i]];
+        for (i, bi) in b.iter_mut().enumerate().take(self.n) {
+            *bi /= self.data[self.start[i] + i - self.first[i]];
         }
         for i in (0..self.n).rev() {
             let fi = self.first[i];

@@ -14,7 +14,7 @@
 //! with `g = ∇(f + sos)` and `B = 2 J_sosᵀ J_sos + H_f + S`. `S` is a structured secant
 //! estimate (NL2SOL-style PSB updates) of the curvature Gauss-Newton misses, chiefly
 //! multipliers times constraint curvature; it is block diagonal over the groups of
-//! variables that constraint features couple (blocks of at most 40 variables), so it
+//! variables that constraint features couple (blocks of at most 64 variables), so it
 //! stays sparse on KOMO paths. Without it, weakly weighted costs next to curved
 //! constraints (IK, waypoints) converge only linearly. If `B` is not positive definite
 //! it is convexified by `σ Σ_active ∇c_iᵀ∇c_i` plus the matching linear term (the
@@ -22,10 +22,11 @@
 //! only if that fails by `δI` (then the secant estimate is restarted).
 //!
 //! Solving the QP: first an exact active-set shortcut (the previous QP's active
-//! inequalities and bounds as equalities; sparse Cholesky of `B` plus a dense Schur
-//! complement; accepted only if primal and dual feasible, or scaled back into the trust
-//! region); otherwise the QP engine ([`QpBackend`](crate::QpBackend): Clarabel, or the
-//! dense interior point for small QPs).
+//! inequalities and bounds as equalities; one `L D Lᵀ` factorization of the regularized
+//! KKT matrix with each multiplier ordered after the last variable of its row, so banded
+//! paths stay banded and cost `O(T)` in the number of slices; accepted only if primal and
+//! dual feasible, or scaled back into the trust region); otherwise the QP engine
+//! ([`QpBackend`](crate::QpBackend): Clarabel, or the dense interior point for small QPs).
 //!
 //! The QP is always feasible, so inconsistent linearizations (unreachable targets, rank
 //! loss at singularities) need no special mode: the step then reduces the linearized
@@ -39,8 +40,9 @@
 //! Maratos effect.
 //!
 //! Convergence: `max |d| <= 0.01 · stop_tolerance` with `eq` and `ineq` within
-//! `constraint_tolerance` (`1e-3` if that is not positive); the other stopping rules
-//! are those of [`StopReason`].
+//! `constraint_tolerance` (`1e-3` if that is not positive), or an accepted full step as
+//! short inside the trust region that ends feasible; the other stopping rules are those
+//! of [`StopReason`].
 
 use crate::eval::{Point, Problem};
 use crate::linalg::{abs_max, dot, Csr, Skyline, SymUpper};
@@ -59,10 +61,13 @@ const BETA_REL_INIT: f64 = 1e-8;
 const BETA_REL_MAX: f64 = 1e8;
 const BETA_FLOOR: f64 = 1e-6;
 const CAP_MIN: f64 = 1e-8;
-/// Largest block of the secant estimate.
-const BLOCK_MAX: usize = 64;
-/// Most equality rows for which the equality-only step forms a dense Schur complement.
+/// Largest block of the secant estimate. 64 halves the evaluations of a 50-hinge IK but
+/// doubles its time (dense factorizations per iteration); 40 is the faster compromise.
+const BLOCK_MAX: usize = 40;
+/// Most working rows of the equality-only step (its cost is linear in them on paths).
 const EQP_MAX_ROWS: usize = 2000;
+/// Largest envelope (stored entries) of the equality-only step's KKT factorization.
+const KKT_MAX_ENVELOPE: usize = 4_000_000;
 /// Most rows for which the second-order correction forms a dense Gram matrix.
 const SOC_MAX_ROWS: usize = 200;
 
@@ -472,8 +477,9 @@ impl Sqp {
     /// The QP's solution by one active-set guess: the inequality features and bounds
     /// active in the previous QP (plus coordinates sitting on a bound) are treated as
     /// equalities with the equality features, and the equality-constrained QP
-    /// `min ½dᵀPd + qᵀd s.t. a_kᵀd = r_k` is solved by a sparse Cholesky of `P`
-    /// (envelope, so banded paths factor in `O(n b²)`) and the dense Schur complement.
+    /// `min ½dᵀPd + qᵀd s.t. a_kᵀd = r_k` is solved through its KKT system by one
+    /// envelope `L D Lᵀ` factorization (banded paths factor in `O(n b²)` however many
+    /// rows are working; no dense Schur complement).
     /// If the result satisfies every other inequality (trust region included) and the
     /// multipliers have the right signs and stay below `ν`, it is the exact solution of
     /// the elastic QP; otherwise (or for an inconsistent linearization) `None`, and the
@@ -574,6 +580,12 @@ impl Sqp {
         }
         for k in 0..mw {
             env[pos_row[k]] = pos_var[first_col[k]];
+        }
+        // Dense working rows make the envelope (and the factorization) large: then the
+        // QP engine is cheaper.
+        let envelope_size: usize = env.iter().enumerate().map(|(i, &f)| i + 1 - f.min(i)).sum();
+        if envelope_size > KKT_MAX_ENVELOPE {
+            return None;
         }
         let mut row_norm_max: f64 = 0.0;
         let mut kkt = std::mem::take(&mut self.sky);
@@ -1035,7 +1047,6 @@ pub(crate) fn solve(
     x0: &[f64],
     dual0: Option<&[f64]>,
 ) -> Result<MethodOutcome, OptimError> {
-    let mut o2 = opts.clone(); if std::env::var("SQPV").is_ok() { o2.verbose = 3; } let opts = &o2;
     let n = prob.n;
     let mut sqp = Sqp::new(prob, opts);
     if let Some(d) = dual0 {
@@ -1218,6 +1229,12 @@ pub(crate) fn solve(
         // (Maratos); once feasible it follows the multipliers down.
         if feasible && 4.0 * step.lambda_max < sqp.nu {
             sqp.nu = (2.0 * step.lambda_max).max(NU_MIN);
+        }
+        // A full step this short, not cut by the trust region, into the feasible set
+        // leaves the next one shorter still (superlinear local convergence): the solve is
+        // done without another evaluation.
+        if feasible && alpha >= 1.0 && !at_radius && moved <= x_tol {
+            break StopReason::Converged;
         }
         tiny_x = if moved < 1e-2 * opts.stop_tolerance {
             tiny_x + 1
