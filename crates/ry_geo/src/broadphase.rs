@@ -10,6 +10,15 @@ use crate::collider::Collider;
 use crate::error::GeoError;
 use nalgebra::{Isometry3, Point3, Vector3};
 
+/// A box as the sweep reads it (`group` u64::MAX: none).
+#[derive(Debug, Clone, Copy)]
+struct Packed {
+    min: [f64; 3],
+    max: [f64; 3],
+    id: usize,
+    group: u64,
+}
+
 #[derive(Debug, Clone)]
 struct Entry {
     id: usize,
@@ -71,6 +80,8 @@ pub struct Broadphase {
     /// Entry indices sorted by `min[axis]`.
     order: Vec<u32>,
     pairs: Vec<(usize, usize)>,
+    /// The boxes in sweep order (reused buffer).
+    packed: Vec<Packed>,
 }
 
 impl Broadphase {
@@ -85,6 +96,7 @@ impl Broadphase {
             entries: Vec::new(),
             order: Vec::new(),
             pairs: Vec::new(),
+            packed: Vec::new(),
         }
     }
 
@@ -187,24 +199,33 @@ impl Broadphase {
         insertion_sort_by_key(&mut self.order, key);
 
         self.pairs.clear();
-        for (k, &i) in self.order.iter().enumerate() {
-            let Some(a) = entries.get(i as usize) else {
-                continue;
-            };
-            for &j in self.order.get(k + 1..).unwrap_or_default() {
-                let Some(b) = entries.get(j as usize) else {
-                    continue;
-                };
-                if b.min[axis] > a.max[axis] {
+        // The sweep reads the boxes in sorted order: pack them contiguously first so the
+        // inner loop streams through memory instead of jumping through `entries`.
+        self.packed.clear();
+        self.packed.extend(self.order.iter().filter_map(|&i| entries.get(i as usize)).map(|e| Packed {
+            min: e.min,
+            max: e.max,
+            id: e.id,
+            group: e.group.map_or(u64::MAX, u64::from),
+        }));
+        let packed = &self.packed;
+        for (k, a) in packed.iter().enumerate() {
+            let amax = a.max[axis];
+            for b in packed.get(k + 1..).unwrap_or_default() {
+                if b.min[axis] > amax {
                     break;
                 }
-                if a.id == b.id || (a.group.is_some() && a.group == b.group) {
+                if a.id == b.id || (a.group != u64::MAX && a.group == b.group) {
                     continue;
                 }
-                let overlap = (0..3).all(|d| a.min[d] <= b.max[d] && b.min[d] <= a.max[d]);
+                let overlap = a.min[0] <= b.max[0]
+                    && b.min[0] <= a.max[0]
+                    && a.min[1] <= b.max[1]
+                    && b.min[1] <= a.max[1]
+                    && a.min[2] <= b.max[2]
+                    && b.min[2] <= a.max[2];
                 if overlap {
-                    self.pairs
-                        .push(if a.id < b.id { (a.id, b.id) } else { (b.id, a.id) });
+                    self.pairs.push(if a.id < b.id { (a.id, b.id) } else { (b.id, a.id) });
                 }
             }
         }
