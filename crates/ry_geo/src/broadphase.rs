@@ -29,10 +29,17 @@ struct Entry {
     radius: f64,
     min: [f64; 3],
     max: [f64; 3],
+    /// The pose and inflation the box was last fitted to.
+    fitted: Option<(Isometry3<f64>, f64)>,
 }
 
 impl Entry {
     fn fit(&mut self, pose: &Isometry3<f64>, inflate: f64) {
+        // Static objects keep their box: refitting is the sweep's largest cost otherwise.
+        if self.fitted.as_ref() == Some(&(*pose, inflate)) {
+            return;
+        }
+        self.fitted = Some((*pose, inflate));
         let rot = pose.rotation.to_rotation_matrix();
         let abs = rot.matrix().abs();
         let c = pose * self.center;
@@ -130,6 +137,7 @@ impl Broadphase {
             radius: collider.radius(),
             min: [0.0; 3],
             max: [0.0; 3],
+            fitted: None,
         };
         entry.fit(pose, self.margin / 2.0);
         let slot = self.entries.len();

@@ -67,6 +67,8 @@ pub struct CollisionCache {
     /// The kinematics version the proxies belong to (`None`: never computed).
     pub(crate) proxies_version: Option<u64>,
     point: Option<Arc<Collider>>,
+    /// Results of the last narrow-phase queries, with the poses they were computed at.
+    pair_cache: std::collections::HashMap<(usize, usize), (Pose, Pose, PairQuery)>,
     /// The broadphase of the last proxy computation: its margin, entries and state.
     broadphase: Option<(f64, Vec<(usize, Arc<Collider>)>, Broadphase)>,
 }
@@ -237,18 +239,33 @@ impl Config {
                 bp.push(*i, c, &self.world_cached(FrameId(*i)), Some(link));
             }
             self.coll.broadphase = Some((margin, entries, bp));
+            self.coll.pair_cache.clear();
         }
         let Some((_, _, bp)) = self.coll.broadphase.as_mut() else {
             return Ok(());
         };
         let candidates = bp.candidate_pairs().to_vec();
+        // Bounded: entries of pairs that stopped being candidates are dropped now and then.
+        if self.coll.pair_cache.len() > 4 * candidates.len() + 1024 {
+            self.coll.pair_cache.clear();
+        }
         let mut proxies = Vec::new();
         for (x, y) in candidates {
             let (a, b) = if x < y { (x, y) } else { (y, x) };
             if !self.can_collide(a, b) {
                 continue;
             }
-            let q = self.pair_distance(FrameId(a), FrameId(b))?;
+            // Pairs whose poses did not change since the last call (static objects) reuse
+            // their result; the colliders are the broadphase's, so the shapes are the same.
+            let (xa, xb) = (self.state.world[a], self.state.world[b]);
+            let q = match self.coll.pair_cache.get(&(a, b)) {
+                Some((pa, pb, q)) if *pa == xa && *pb == xb => *q,
+                _ => {
+                    let q = self.pair_distance(FrameId(a), FrameId(b))?;
+                    self.coll.pair_cache.insert((a, b), (xa, xb, q));
+                    q
+                }
+            };
             if q.distance < margin || (margin == 0.0 && q.distance < 0.0) {
                 proxies.push(Proxy {
                     a: FrameId(a),
