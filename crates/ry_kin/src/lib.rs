@@ -32,7 +32,7 @@ pub mod urdf;
 mod write;
 
 pub use collision::Proxy;
-pub use config::{check_vector, Config, Frame, FrameId, Layout, State};
+pub use config::{check_vector, Config, FastHasher, FastMap, Frame, FrameId, Layout, State};
 pub use error::{KinError, Result};
 pub use features::{Feature, FeatureSymbol, Scale};
 pub use joint::{Joint, JointType};
