@@ -18,7 +18,7 @@ import os as _os
 from . import _native
 from ._enums import FS, JT, OT, ST, SY, ArgWord, ControlMode, OptMethod, SimulationEngine, _left, _right
 from ._config import Config
-from ._botop import BotOp, BSpline, Simulation
+from ._botop import BotOp, BSpline, Simulation, SimulationState
 from . import test
 from ._native import FrameNotFoundError, ParseError, RyError, SolverError
 

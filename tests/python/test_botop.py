@@ -187,7 +187,9 @@ def test_grasp_moves_object_and_release_leaves_it():
     np.testing.assert_allclose(box - grip, rel0, atol=1e-9)  # with the gripper
     bot.gripperMove(ry._left, width=0.075)
     bot.home(C)
-    np.testing.assert_allclose(C.getFrame("box").getPosition(), box, atol=1e-9)  # left behind
+    # left behind: dropped straight down onto the table (top at z = .65, the box is .04 high)
+    np.testing.assert_allclose(C.getFrame("box").getPosition()[:2], box[:2], atol=1e-9)
+    assert abs(C.getFrame("box").getPosition()[2] - 0.67) < 1e-5
     assert np.linalg.norm(np.asarray(C.getFrame("l_gripper").getPosition()) - box) > 0.1
 
 

@@ -1,7 +1,8 @@
 //! `robotic_rs._native`: the PyO3 binding of robotic-rs.
 //!
 //! A thin layer: argument checks and conversions (`conv`), the exception tree (`errors`),
-//! one module per Python class (`config`, `frame`). Algorithms live in the core crates.
+//! one module per Python class or group (`config`, `frame`, `komo`, `render`, `sim`).
+//! Algorithms live in the core crates.
 
 #![allow(non_snake_case, reason = "Python names are robotic's camelCase exactly")]
 
@@ -12,6 +13,7 @@ mod features;
 mod frame;
 mod komo;
 mod render;
+mod sim;
 
 use pyo3::prelude::*;
 
@@ -29,6 +31,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(komo::solveKOMOsParallel, m)?)?;
     m.add_function(wrap_pyfunction!(komo::rnd_seed_random, m)?)?;
     render::register(m)?;
+    sim::register(m)?;
     errors::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -1,0 +1,42 @@
+//! `ry_sim`: robot operation in simulation for robotic-rs (RAI's `BotOp` with
+//! `useRealRobot=False`, `Simulation` and `BSpline`).
+//!
+//! Map of the crate:
+//! - [`BSpline`] (`bspline`): B-splines of vectors with RAI's construction rule, its
+//!   `append` and `overwriteSmooth`, evaluation and the B-matrix.
+//! - [`Reference`] (`reference`): the cubic reference spline a robot tracks, in absolute
+//!   time: appending (the old end passed at rest) and overwriting (position and velocity
+//!   continuous), [`waypoint_times`] (robotic's spacing of a single total time).
+//! - [`Gripper`] (`gripper`): a parallel gripper whose width moves linearly.
+//! - [`KinematicEngine`], [`Release`] (`engine`): what moves besides the joints: grasping
+//!   attaches the object between the fingers to the gripper, releasing re-parents it to
+//!   the world (and, for BotOp, drops it onto the shape below); free frames; copying the
+//!   simulated state into another configuration.
+//! - [`Simulation`], [`SimulationState`], [`ControlMode`] (`simulation`): RAI's stepped
+//!   simulation with the kinematic engine, `getState`/`setState`.
+//! - [`ControlLoop`], [`SimRobot`], [`Command`], [`ClockMode`] (`control`): the robot in a
+//!   thread that steps it at a fixed control period with a real-time (or scaled, or
+//!   virtual) clock; deterministic in control time.
+//! - [`SimError`]: the crate's error type.
+//!
+//! Conventions: times are seconds of control time; joint vectors are the active joints of
+//! the configuration in its order; poses are `[x y z qw qx qy qz]` in the world frame;
+//! point arrays are row-major `K × n` slices.
+
+#![warn(missing_docs)]
+
+pub mod bspline;
+pub mod control;
+pub mod engine;
+mod error;
+pub mod gripper;
+pub mod reference;
+pub mod simulation;
+
+pub use bspline::BSpline;
+pub use control::{ClockMode, Command, ControlLoop, SimRobot, CONTROL_STEP_SECS};
+pub use engine::{KinematicEngine, Release};
+pub use error::{Result, SimError};
+pub use gripper::Gripper;
+pub use reference::{waypoint_times, Reference};
+pub use simulation::{ControlMode, Simulation, SimulationState};
