@@ -12,7 +12,7 @@
 
 use crate::joint::{Joint, JointType};
 use crate::shape::{Inertia, Shape};
-use crate::transform::{canonical_sign, pose_to_7, Pose};
+use crate::transform::{canonical_sign, compose, pose_to_7, Pose};
 use crate::{KinError, Result};
 use nalgebra::{DMatrix, Vector3};
 use ry_graph::Graph;
@@ -109,6 +109,18 @@ pub struct State {
     /// The generation of `clean`: frame i is current iff `clean[i] == generation` (or
     /// `world_valid`), so invalidating is O(1).
     generation: u64,
+    /// Scratch space of `Config::compute_chain` (not part of the state's value).
+    chain_scratch: Scratch,
+}
+
+/// A reusable buffer that is not part of a value: it compares equal to any other.
+#[derive(Debug, Clone, Default)]
+struct Scratch(Vec<u32>);
+
+impl PartialEq for Scratch {
+    fn eq(&self, _: &Scratch) -> bool {
+        true
+    }
 }
 
 impl State {
@@ -127,6 +139,12 @@ pub struct Layout {
     /// `(frame, parent or u32::MAX)` in FK order: the FK loop reads only this, not the
     /// (large) frame records.
     pub fk_pairs: Vec<(u32, u32)>,
+    /// Parent of each frame (`u32::MAX` for roots): the chain walks of lazy FK and of the
+    /// Jacobians read this dense array instead of the large frame records.
+    pub parent: Vec<u32>,
+    /// For each frame: the nearest of itself and its ancestors that has a column in q
+    /// (`u32::MAX` if none), so a Jacobian visits only the joints of its chain.
+    pub joint_above: Vec<u32>,
     /// Mimic joint frames (their poses follow their sources').
     pub mimics: Vec<usize>,
     /// Children of each frame, in ID order.
@@ -157,6 +175,9 @@ pub struct Config {
     pub(crate) layout: Layout,
     /// Incremented each time world poses are recomputed (keys the collision proxies).
     kin_version: u64,
+    /// Incremented on every structural change and every mutable access to a frame record
+    /// (shapes may have changed): keys the collision broadphase's list of shapes.
+    pub(crate) topology_version: u64,
     pub(crate) coll: crate::collision::CollisionCache,
     /// Diagnostics of loading (unknown parents, ignored edits), oldest first.
     pub warnings: Vec<String>,
@@ -197,6 +218,7 @@ impl Config {
     /// # Errors
     /// An index past the end.
     pub fn frame_mut(&mut self, id: FrameId) -> Result<&mut Frame> {
+        self.topology_version += 1;
         let n = self.frames.len();
         self.frames
             .get_mut(id.0)
@@ -279,6 +301,7 @@ impl Config {
 
     /// Rebuilds the derived layout; call after changing parents, joints or activity.
     pub fn structure_changed(&mut self) {
+        self.topology_version += 1;
         let n_frames = self.frames.len();
         let mut layout = Layout {
             children: vec![Vec::new(); n_frames],
@@ -370,6 +393,23 @@ impl Config {
             }
         }
         layout.n = n;
+        layout.parent = self
+            .frames
+            .iter()
+            .map(|f| f.parent.map_or(u32::MAX, |p| u32::try_from(p.0).unwrap_or(u32::MAX)))
+            .collect();
+        // Parents come before children in `fk_order`, so one pass fills `joint_above`.
+        layout.joint_above = vec![u32::MAX; n_frames];
+        for &i in &layout.fk_order {
+            layout.joint_above[i] = if layout.q_index[i].is_some() {
+                u32::try_from(i).unwrap_or(u32::MAX)
+            } else {
+                match layout.parent[i] {
+                    u32::MAX => u32::MAX,
+                    p => layout.joint_above[p as usize],
+                }
+            };
+        }
         self.layout = layout;
         self.state.invalidate();
     }
@@ -579,12 +619,16 @@ impl Config {
     pub fn set_joint_state(&mut self, q: &[f64]) -> Result<()> {
         check_vector("joint state", q, self.layout.n)?;
         let mut k = 0;
-        for a in 0..self.layout.active.len() {
-            let i = self.layout.active[a];
-            let d = self.state.q[i].len();
-            self.state.q[i].copy_from_slice(&q[k..k + d]);
+        // `active` holds no mimics, so each relative pose is the joint's own transform
+        // (the general `update_joint_rel` also handles mimics; those follow below).
+        for &i in &self.layout.active {
+            let qi = &mut self.state.q[i];
+            let d = qi.len();
+            qi.copy_from_slice(&q[k..k + d]);
             k += d;
-            self.update_joint_rel(i);
+            if let Some(j) = &self.frames[i].joint {
+                j.write_transform(qi, &mut self.state.rel[i]);
+            }
         }
         self.update_mimics();
         self.state.invalidate();
@@ -697,9 +741,9 @@ impl Config {
             let w = if p == u32::MAX as usize {
                 rel[i]
             } else if p == prev.0 {
-                prev.1 * rel[i]
+                compose(&prev.1, &rel[i])
             } else {
-                world[p] * rel[i]
+                compose(&world[p], &rel[i])
             };
             world[i] = w;
             prev = (i, w);
@@ -739,26 +783,36 @@ impl Config {
     /// Computes the world poses of a frame and its stale ancestors only (a pose query
     /// after a state change needs one chain, not the whole tree).
     fn compute_chain(&mut self, i: usize) {
-        let mut chain = Vec::new();
-        let mut cur = Some(i);
-        while let Some(f) = cur {
-            if self.state.clean.get(f).is_none_or(|g| *g == self.state.generation) {
+        // The stale part of the chain, collected bottom-up into a scratch buffer kept in
+        // the state (no allocation, no zeroing per query).
+        let mut chain = std::mem::take(&mut self.state.chain_scratch.0);
+        chain.clear();
+        let parents = &self.layout.parent;
+        let clean = &self.state.clean;
+        let generation = self.state.generation;
+        let mut cur = u32::try_from(i).unwrap_or(u32::MAX);
+        while (cur as usize) < parents.len() && clean.get(cur as usize).is_some_and(|g| *g != generation) {
+            chain.push(cur);
+            if chain.len() > parents.len() {
                 break;
             }
-            chain.push(f);
-            cur = self.frames.get(f).and_then(|fr| fr.parent).map(|p| p.0);
-            if chain.len() > self.frames.len() {
-                break;
+            cur = parents[cur as usize];
+        }
+        if let Some(&top) = chain.last() {
+            let world = &mut self.state.world;
+            let rel = &self.state.rel;
+            let p = parents[top as usize];
+            // The running pose stays in registers: re-reading the parent's pose just
+            // stored (a 16-byte load over 8-byte stores) cannot be store-forwarded.
+            let mut w = if p == u32::MAX { Pose::identity() } else { world[p as usize] };
+            for &f in chain.iter().rev() {
+                let f = f as usize;
+                w = if parents[f] == u32::MAX { rel[f] } else { compose(&w, &rel[f]) };
+                world[f] = w;
+                self.state.clean[f] = generation;
             }
         }
-        for &f in chain.iter().rev() {
-            let w = match self.frames[f].parent {
-                Some(p) => self.state.world[p.0] * self.state.rel[f],
-                None => self.state.rel[f],
-            };
-            self.state.world[f] = w;
-            self.state.clean[f] = self.state.generation;
-        }
+        self.state.chain_scratch.0 = chain;
     }
 
     /// World pose from the cache. Requires [`Config::ensure_kinematics`] after the last
@@ -876,6 +930,8 @@ impl Config {
             self.sync_joint_from_rel(i);
         }
         self.state.world = world;
+        // New world poses without an FK pass: proxies keyed by the version are stale.
+        self.kin_version += 1;
         Ok(())
     }
 
@@ -884,15 +940,17 @@ impl Config {
     /// The joint frames whose motion moves frame `id`, with their first q column: the
     /// frame itself and its ancestors that carry an active joint (or a mimic of one).
     pub(crate) fn chain(&self, id: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
-        let mut cur = Some(id);
+        let above = &self.layout.joint_above;
+        let parents = &self.layout.parent;
+        let mut cur = above.get(id).copied().unwrap_or(u32::MAX);
         std::iter::from_fn(move || {
-            while let Some(i) = cur {
-                cur = self.frames.get(i).and_then(|f| f.parent).map(|p| p.0);
-                if let Some(col) = self.layout.q_index.get(i).copied().flatten() {
-                    return Some((i, col));
-                }
-            }
-            None
+            let i = cur as usize;
+            let col = self.layout.q_index.get(i).copied().flatten()?;
+            cur = match parents.get(i) {
+                Some(&p) if p != u32::MAX => above.get(p as usize).copied().unwrap_or(u32::MAX),
+                _ => u32::MAX,
+            };
+            Some((i, col))
         })
     }
 
@@ -909,32 +967,13 @@ impl Config {
         let mut jp = jp;
         let mut jw = jw;
         let mut twists = Vec::new();
-        let mut add = |c: usize, v: Vector3<f64>, w: Vector3<f64>, origin: &Vector3<f64>| {
-            if let Some(jp) = jp.as_deref_mut() {
-                if c < jp.ncols() {
-                    let dp = v + w.cross(&(p - origin));
-                    let mut col = jp.column_mut(c);
-                    col[0] += dp.x;
-                    col[1] += dp.y;
-                    col[2] += dp.z;
-                }
-            }
-            if let Some(jw) = jw.as_deref_mut() {
-                if c < jw.ncols() {
-                    let mut col = jw.column_mut(c);
-                    col[0] += w.x;
-                    col[1] += w.y;
-                    col[2] += w.z;
-                }
-            }
-        };
         for (i, col) in self.chain(id.0) {
             let f = &self.frames[i];
             let (Some(j), Some(parent)) = (&f.joint, f.parent) else {
                 continue;
             };
             let parent_rot = &self.state.world[parent.0].rotation;
-            let origin = self.state.world[i].translation.vector;
+            let r = p - self.state.world[i].translation.vector;
             // A mimic moves with its source's coordinates: T_mimic(q) = T(s_m·s_src·q).
             let scale = match j.mimic {
                 Some(src) => {
@@ -949,14 +988,15 @@ impl Config {
             };
             // 1-dof joints (nearly every robot joint) without the general twist machinery.
             let axis = |a: Vector3<f64>| parent_rot * a * scale;
+            let (jp, jw) = (jp.as_deref_mut(), jw.as_deref_mut());
             match j.kind {
-                JointType::HingeX => add(col, Vector3::zeros(), axis(Vector3::x()), &origin),
-                JointType::HingeY => add(col, Vector3::zeros(), axis(Vector3::y()), &origin),
-                JointType::HingeZ => add(col, Vector3::zeros(), axis(Vector3::z()), &origin),
-                JointType::Hinge => add(col, Vector3::zeros(), axis(j.axis), &origin),
-                JointType::TransX => add(col, axis(Vector3::x()), Vector3::zeros(), &origin),
-                JointType::TransY => add(col, axis(Vector3::y()), Vector3::zeros(), &origin),
-                JointType::TransZ => add(col, axis(Vector3::z()), Vector3::zeros(), &origin),
+                JointType::HingeX => add_rotation(jp, jw, col, &axis(Vector3::x()), &r),
+                JointType::HingeY => add_rotation(jp, jw, col, &axis(Vector3::y()), &r),
+                JointType::HingeZ => add_rotation(jp, jw, col, &axis(Vector3::z()), &r),
+                JointType::Hinge => add_rotation(jp, jw, col, &axis(j.axis), &r),
+                JointType::TransX => add_translation(jp, col, &axis(Vector3::x())),
+                JointType::TransY => add_translation(jp, col, &axis(Vector3::y())),
+                JointType::TransZ => add_translation(jp, col, &axis(Vector3::z())),
                 _ => {
                     if j.mimic.is_some() {
                         let mut jc = j.clone();
@@ -965,8 +1005,13 @@ impl Config {
                     } else {
                         j.local_twists(&self.state.q[i], &mut twists);
                     }
+                    let (mut jp, mut jw) = (jp, jw);
                     for (k, (v, w)) in twists.iter().enumerate() {
-                        add(col + k, parent_rot * v, parent_rot * w, &origin);
+                        let (v, w) = (parent_rot * v, parent_rot * w);
+                        add_translation(jp.as_deref_mut(), col + k, &(v + w.cross(&r)));
+                        if let Some(jw) = jw.as_deref_mut() {
+                            add_column(jw, col + k, &w);
+                        }
                     }
                 }
             }
@@ -1082,6 +1127,36 @@ impl Config {
     #[must_use]
     pub fn state(&self) -> &State {
         &self.state
+    }
+}
+
+/// Adds `v` to the first three rows of column `c` (ignored past the last column).
+#[inline(always)]
+fn add_column(m: &mut DMatrix<f64>, c: usize, v: &Vector3<f64>) {
+    if c < m.ncols() && m.nrows() >= 3 {
+        let mut col = m.column_mut(c);
+        col[0] += v.x;
+        col[1] += v.y;
+        col[2] += v.z;
+    }
+}
+
+/// A rotation about world axis `w` through a point `r` away from the point of interest.
+#[inline(always)]
+fn add_rotation(jp: Option<&mut DMatrix<f64>>, jw: Option<&mut DMatrix<f64>>, c: usize, w: &Vector3<f64>, r: &Vector3<f64>) {
+    if let Some(jp) = jp {
+        add_column(jp, c, &w.cross(r));
+    }
+    if let Some(jw) = jw {
+        add_column(jw, c, w);
+    }
+}
+
+/// A translation along world axis `v`.
+#[inline(always)]
+fn add_translation(jp: Option<&mut DMatrix<f64>>, c: usize, v: &Vector3<f64>) {
+    if let Some(jp) = jp {
+        add_column(jp, c, v);
     }
 }
 

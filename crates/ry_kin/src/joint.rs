@@ -285,14 +285,62 @@ impl Joint {
     }
 
     /// The relative pose `T_j(q)`.
+    #[inline]
     #[must_use]
     pub fn transform(&self, q: &[f64]) -> Pose {
         self.transform_scaled(q, self.scale)
     }
 
     /// `T_j(q)` with another joint scale (mimic joints combine theirs with the source's).
+    #[inline]
     #[must_use]
     pub fn transform_scaled(&self, q: &[f64], s: f64) -> Pose {
+        // Axis hinges (nearly every robot joint) inline, so that setting a joint state
+        // overlaps the joints' sin/cos; the rest out of line.
+        let axis_quat = |x: f64, y: f64, z: f64| {
+            let (sn, c) = crate::transform::sin_cos(0.5 * q.first().copied().unwrap_or(0.0) * s);
+            Pose::from_parts(
+                Translation3::identity(),
+                UnitQuaternion::new_unchecked(Quaternion::new(c, sn * x, sn * y, sn * z)),
+            )
+        };
+        match self.kind {
+            JointType::HingeX => axis_quat(1.0, 0.0, 0.0),
+            JointType::HingeY => axis_quat(0.0, 1.0, 0.0),
+            JointType::HingeZ => axis_quat(0.0, 0.0, 1.0),
+            _ => self.transform_general(q, s),
+        }
+    }
+
+    /// Writes `T_j(q)` into `out`, the relative pose of the joint's frame. For axis
+    /// hinges the fields are written in place: building the pose in a temporary and
+    /// copying it stalls on store forwarding (8-byte stores read back as 16-byte loads),
+    /// which was the largest cost of setting a joint state.
+    #[inline]
+    pub fn write_transform(&self, q: &[f64], out: &mut Pose) {
+        let (x, y, z) = match self.kind {
+            JointType::HingeX => (1.0, 0.0, 0.0),
+            JointType::HingeY => (0.0, 1.0, 0.0),
+            JointType::HingeZ => (0.0, 0.0, 1.0),
+            _ => {
+                *out = self.transform(q);
+                return;
+            }
+        };
+        let (sn, c) = crate::transform::sin_cos(0.5 * q.first().copied().unwrap_or(0.0) * self.scale);
+        let t = &mut out.translation.vector;
+        t.x = 0.0;
+        t.y = 0.0;
+        t.z = 0.0;
+        let r = out.rotation.as_mut_unchecked();
+        r.coords.x = sn * x;
+        r.coords.y = sn * y;
+        r.coords.z = sn * z;
+        r.coords.w = c;
+    }
+
+    #[inline(never)]
+    fn transform_general(&self, q: &[f64], s: f64) -> Pose {
         let g = |i: usize| q.get(i).copied().unwrap_or(0.0) * s;
         let rot = |axis: Vector3<f64>, a: f64| axis_angle(axis, a);
         let tr = |x: f64, y: f64, z: f64| Translation3::new(x, y, z);
@@ -300,7 +348,7 @@ impl Joint {
             JointType::None | JointType::Rigid | JointType::Tau => Pose::identity(),
             // (cos θ/2, sin θ/2·e): what from_axis_angle computes, without normalizing e.
             JointType::HingeX | JointType::HingeY | JointType::HingeZ => {
-                let (sn, c) = (0.5 * g(0)).sin_cos();
+                let (sn, c) = crate::transform::sin_cos(0.5 * g(0));
                 let q = match self.kind {
                     JointType::HingeX => Quaternion::new(c, sn, 0.0, 0.0),
                     JointType::HingeY => Quaternion::new(c, 0.0, sn, 0.0),

@@ -15,6 +15,80 @@ use nalgebra::{Isometry3, Quaternion, Translation3, Unit, UnitQuaternion, Vector
 /// A rigid transform: `world_from_frame` or `parent_from_frame`.
 pub type Pose = Isometry3<f64>;
 
+/// `(sin x, cos x)` to within 1.5 ulp of max(|value|, 1) (tested), several times faster than libm's `sincos`
+/// (which dominated setting a joint state). Range reduction by the nearest multiple of
+/// π/2 with a two-part π/2 (exact for |x| < 2^20 · π/2), then the classic minimax
+/// polynomials of fdlibm's `__kernel_sin` / `__kernel_cos` on [−π/4, π/4] (published
+/// coefficients). Large or non-finite arguments go to libm.
+#[inline]
+#[must_use]
+#[allow(clippy::excessive_precision, reason = "the published coefficients, digit for digit")]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
+    // π/2 = PIO2_HI + PIO2_LO: the high part has 33 significant bits, so k · PIO2_HI is
+    // exact for |k| < 2^20.
+    const PIO2_HI: f64 = 1.570_796_326_734_125_614_17;
+    const PIO2_LO: f64 = 6.077_100_506_506_192_249_32e-11;
+    const S: [f64; 6] = [
+        -1.666_666_666_666_663_243_48e-1,
+        8.333_333_333_322_489_461_24e-3,
+        -1.984_126_982_985_794_931_34e-4,
+        2.755_731_370_707_006_767_89e-6,
+        -2.505_076_025_340_686_341_95e-8,
+        1.589_690_995_211_550_102_21e-10,
+    ];
+    const C: [f64; 6] = [
+        4.166_666_666_666_660_190_37e-2,
+        -1.388_888_888_887_410_957_49e-3,
+        2.480_158_728_947_672_941_78e-5,
+        -2.755_731_435_139_066_330_35e-7,
+        2.087_572_321_298_174_827_90e-9,
+        -1.135_964_755_778_819_482_65e-11,
+    ];
+    // Also NaN and infinities.
+    if x.is_nan() || x.abs() >= 1.0e5 {
+        return x.sin_cos();
+    }
+    // Round to nearest by the 1.5 · 2^52 trick: `f64::round` is a libm call on baseline
+    // x86-64 (no SSE4.1), and this costs two additions.
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    let k = (x * FRAC_2_PI + MAGIC) - MAGIC;
+    let r = (x - k * PIO2_HI) - k * PIO2_LO;
+    let z = r * r;
+    // Estrin's scheme instead of Horner's: the same polynomials with a third of the
+    // dependency chain (joint updates are latency-bound).
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let sp = (S[0] + z * S[1]) + z2 * (S[2] + z * S[3]) + z4 * (S[4] + z * S[5]);
+    let sn = r + r * z * sp;
+    let cp = (C[0] + z * C[1]) + z2 * (C[2] + z * C[3]) + z4 * (C[4] + z * C[5]);
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    // fdlibm's compensation: w + ((1 − w) − hz) recovers the rounding error of 1 − hz.
+    let cs = w + (((1.0 - w) - hz) + z2 * cp);
+    #[allow(clippy::cast_possible_truncation, reason = "|k| < 2^17 here")]
+    match (k as i64) & 3 {
+        0 => (sn, cs),
+        1 => (cs, -sn),
+        2 => (-sn, -cs),
+        _ => (-cs, sn),
+    }
+}
+
+/// `a * b`, skipping the rotation of `b`'s translation when it is zero (the relative pose
+/// of every hinge frame is a pure rotation, about half of a robot's FK chain). Always
+/// inlined: FK loops keep the running pose in registers (see `Config::compute_chain`).
+#[inline(always)]
+#[must_use]
+pub fn compose(a: &Pose, b: &Pose) -> Pose {
+    let t = &b.translation.vector;
+    if t.x == 0.0 && t.y == 0.0 && t.z == 0.0 {
+        Isometry3::from_parts(a.translation, a.rotation * b.rotation)
+    } else {
+        a * b
+    }
+}
+
 /// A pose from `[x, y, z, qw, qx, qy, qz]`; the quaternion is normalized (a zero quaternion
 /// becomes the identity rotation).
 #[must_use]
@@ -57,7 +131,10 @@ pub fn quat_normalized(w: f64, x: f64, y: f64, z: f64) -> UnitQuaternion<f64> {
 #[must_use]
 pub fn axis_angle(axis: Vector3<f64>, angle: f64) -> UnitQuaternion<f64> {
     match Unit::try_new(axis, 0.0) {
-        Some(a) => UnitQuaternion::from_axis_angle(&a, angle),
+        Some(a) => {
+            let (sn, c) = sin_cos(0.5 * angle);
+            UnitQuaternion::new_unchecked(Quaternion::from_parts(c, a.into_inner() * sn))
+        }
         None => UnitQuaternion::identity(),
     }
 }
@@ -246,6 +323,34 @@ pub fn pose_to_text(p: &Pose) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sin_cos_matches_libm_to_an_ulp() {
+        // A deterministic sweep: dense near 0 and the quadrant boundaries, and out to the
+        // libm fallback; the error is measured against libm in units of the last place of
+        // the larger of |value| and 2^-53 (absolute near zeros).
+        let mut x = -2.0e5_f64;
+        let mut worst = 0.0_f64;
+        let mut count = 0;
+        while x < 2.0e5 {
+            for &v in &[x, x * 1e-6, std::f64::consts::FRAC_PI_2 * (x / 1.0e3).round() + x * 1e-12] {
+                let (s, c) = sin_cos(v);
+                let (s0, c0) = v.sin_cos();
+                let ulp = |t: f64| (t.abs().max(1.0) * f64::EPSILON).max(f64::EPSILON);
+                worst = worst.max((s - s0).abs() / ulp(s0)).max((c - c0).abs() / ulp(c0));
+                count += 1;
+            }
+            x += 0.618_033_988_7;
+        }
+        assert!(count > 600_000);
+        assert!(worst <= 1.5, "worst error {worst} ulp");
+        for v in [0.0, -0.0, f64::NAN, f64::INFINITY, 1e300] {
+            let (s, c) = sin_cos(v);
+            let (s0, c0) = v.sin_cos();
+            assert!(s.to_bits() == s0.to_bits() || (s.is_nan() && s0.is_nan()) || s == s0, "{v}");
+            assert!(c.to_bits() == c0.to_bits() || (c.is_nan() && c0.is_nan()), "{v}");
+        }
+    }
 
     fn check(s: &str, want: [f64; 7]) {
         let p = pose_to_7(&parse_transform(s).unwrap());

@@ -2,13 +2,21 @@
 //! to numpy arrays, `.g` values to Python objects and back.
 
 use crate::errors::CoreError;
-use numpy::{PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use ry_graph::{Graph, Value};
 
 /// Any array-like (numpy array, list, tuple, scalar) as a flat f64 vector.
 pub(crate) fn vec_f64(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
+    // The common case, a contiguous float64 vector: copied at once. `to_vec` skips the
+    // borrow tracker that `PyReadonlyArray` registers with (a third of the cost of a
+    // `setJointState` call); the copy happens under the GIL, so it is safe.
+    if let Ok(a) = obj.cast::<PyArray1<f64>>() {
+        if let Ok(v) = a.to_vec() {
+            return Ok(v);
+        }
+    }
     if let Ok(a) = obj.extract::<PyReadonlyArray1<'_, f64>>() {
         return Ok(a.as_array().to_vec());
     }
@@ -91,14 +99,35 @@ pub(crate) fn arr2<'py>(
     cols: usize,
     data: &[f64],
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    // One allocation, no intermediate 1-D array and reshape view.
-    let a = numpy::ndarray::Array2::from_shape_vec((rows, cols), data.to_vec()).map_err(|e| {
-        pyo3::exceptions::PyValueError::new_err(format!(
-            "array of {} values is not {rows} × {cols}: {e}",
+    if data.len() != rows * cols {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "array of {} values is not {rows} × {cols}",
             data.len()
-        ))
-    })?;
-    Ok(numpy::IntoPyArray::into_pyarray(a, py))
+        )));
+    }
+    arr2_with(py, rows, cols, |out| out.copy_from_slice(data))
+}
+
+/// A new C-contiguous `rows × cols` numpy array whose row-major data `fill` writes (every
+/// entry: the array starts uninitialized). One numpy allocation, no owner object.
+#[allow(unsafe_code, reason = "filling a freshly created numpy array; see SAFETY")]
+pub(crate) fn arr2_with<'py>(
+    py: Python<'py>,
+    rows: usize,
+    cols: usize,
+    fill: impl FnOnce(&mut [f64]),
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    // SAFETY: the array was just created, so nothing else references its buffer; it is
+    // C-contiguous and aligned (numpy's allocator), hence `as_slice_mut` succeeds and
+    // `fill` initializes every element before the array is handed to Python.
+    unsafe {
+        let a = PyArray2::<f64>::new(py, [rows, cols], false);
+        let s = a
+            .as_slice_mut()
+            .map_err(|e| pyo3::exceptions::PyValueError::new_err(format!("new array: {e}")))?;
+        fill(s);
+        Ok(a)
+    }
 }
 
 /// A `.g` value as a Python object.

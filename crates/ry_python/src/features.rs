@@ -2,7 +2,7 @@
 //! and `ry_kin::collision`.
 
 use crate::config::{frame_ids, Config};
-use crate::conv::{arr1, arr2, mat_f64, vec_f64};
+use crate::conv::{arr1, arr2, arr2_with, mat_f64, vec_f64};
 use crate::errors::{guard, CoreError};
 use pyo3::prelude::*;
 use ry_kin::features::{self, Scale};
@@ -97,11 +97,14 @@ pub(crate) fn eval<'py>(
         return Ok((arr1(py, &ev.y).into_any(), arr1(py, &[]).into_any()));
     }
     // nalgebra is column-major; numpy wants rows.
-    let rows: Vec<f64> = (0..d)
-        .flat_map(|r| (0..n).map(move |k| (r, k)))
-        .map(|(r, k)| ev.j[(r, k)])
-        .collect();
-    Ok((arr1(py, &ev.y).into_any(), arr2(py, d, n, &rows)?.into_any()))
+    let j = arr2_with(py, d, n, |out| {
+        for (k, col) in ev.j.column_iter().enumerate() {
+            for (r, v) in col.iter().enumerate() {
+                out[r * n + k] = *v;
+            }
+        }
+    })?;
+    Ok((arr1(py, &ev.y).into_any(), j.into_any()))
 }
 
 pub(crate) fn compute_collisions(c: &mut Config) -> PyResult<()> {
