@@ -1,22 +1,27 @@
 //! Broadphase: candidate pairs whose bounding boxes come within a margin of each other.
 //!
 //! Sort-and-sweep along one axis. Entries stay sorted by their box minimum between
-//! updates, so after a small motion the insertion sort does O(n) work, and the sweep costs
-//! O(n + pairs overlapping along the sweep axis). The axis is the one along which the box
-//! centres spread most, chosen when entries are added. Nothing is allocated per query once
-//! the pair buffer has grown to its working size.
+//! updates, so after a small motion the adaptive sort does O(n) work, and the sweep costs
+//! O(n + pairs overlapping along the sweep axis). When at most a quarter of the boxes
+//! moved since the last query (a robot among resting objects), the pairs among resting
+//! boxes are kept and only the moved boxes are swept, against each other and (a two-list
+//! sweep) against the resting ones: O(n + pairs involving a moved box). The axis is the
+//! one along which the box centres spread most, chosen when entries are added. Nothing is
+//! allocated per query once the buffers have grown to their working size.
 
 use crate::collider::Collider;
 use crate::error::GeoError;
 use nalgebra::{Isometry3, Point3, Vector3};
 
-/// A box as the sweep reads it (`group` u64::MAX: none).
+/// A box as the sweep reads it (`group` u32::MAX: none), 64 bytes.
 #[derive(Debug, Clone, Copy)]
 struct Packed {
     min: [f64; 3],
     max: [f64; 3],
     id: usize,
-    group: u64,
+    group: u32,
+    /// Its entry.
+    slot: u32,
 }
 
 #[derive(Debug, Clone)]
@@ -31,6 +36,8 @@ struct Entry {
     max: [f64; 3],
     /// The pose and inflation the box was last fitted to.
     fitted: Option<(Isometry3<f64>, f64)>,
+    /// Refitted to a new pose since the last sweep.
+    moved: bool,
 }
 
 impl Entry {
@@ -40,6 +47,7 @@ impl Entry {
             return;
         }
         self.fitted = Some((*pose, inflate));
+        self.moved = true;
         let rot = pose.rotation.to_rotation_matrix();
         let abs = rot.matrix().abs();
         let c = pose * self.center;
@@ -60,7 +68,8 @@ impl Entry {
 /// overlap (touching counts). So every pair whose [`crate::pair_distance`] is below
 /// `margin` is reported. Entries pushed with the same `group` are never paired (e.g. shapes
 /// on one rigid link). Pairs are `(id_a, id_b)` with `id_a < id_b` (ids as given at push;
-/// two entries with the same id are never paired), in a deterministic order.
+/// two entries with the same id are never paired), in an order that depends only on the
+/// sequence of calls (deterministic).
 ///
 /// # Example
 /// ```
@@ -87,8 +96,15 @@ pub struct Broadphase {
     /// Entry indices sorted by `min[axis]`.
     order: Vec<u32>,
     pairs: Vec<(usize, usize)>,
-    /// The boxes in sweep order (reused buffer).
+    /// The slots of `pairs` (same order).
+    pair_slots: Vec<(u32, u32)>,
+    /// Whether `pairs` belong to the current entries, axis and margin (the incremental
+    /// sweep may then keep the pairs of entries that did not move).
+    pairs_valid: bool,
+    /// The boxes in sweep order (reused buffers: all, resting, moved).
     packed: Vec<Packed>,
+    resting: Vec<Packed>,
+    moving: Vec<Packed>,
 }
 
 impl Broadphase {
@@ -103,7 +119,11 @@ impl Broadphase {
             entries: Vec::new(),
             order: Vec::new(),
             pairs: Vec::new(),
+            pair_slots: Vec::new(),
+            pairs_valid: false,
             packed: Vec::new(),
+            resting: Vec::new(),
+            moving: Vec::new(),
         }
     }
 
@@ -138,6 +158,7 @@ impl Broadphase {
             min: [0.0; 3],
             max: [0.0; 3],
             fitted: None,
+            moved: true,
         };
         entry.fit(pose, self.margin / 2.0);
         let slot = self.entries.len();
@@ -200,22 +221,53 @@ impl Broadphase {
     pub fn candidate_pairs(&mut self) -> &[(usize, usize)] {
         if self.axis_stale {
             self.choose_axis();
+            self.pairs_valid = false;
         }
         let axis = self.axis;
-        let entries = &self.entries;
-        let key = |i: u32| entries.get(i as usize).map_or(f64::NEG_INFINITY, |e| e.min[axis]);
-        insertion_sort_by_key(&mut self.order, key);
+        let moved = self.entries.iter().filter(|e| e.moved).count();
+        // Few moved boxes (a robot among resting objects): keep the pairs among the resting
+        // ones and sweep only the moved boxes against everything. Otherwise a full sweep.
+        if self.pairs_valid && 4 * moved <= self.entries.len() {
+            self.sweep_moved(axis);
+        } else {
+            self.sweep_all(axis);
+        }
+        for e in &mut self.entries {
+            e.moved = false;
+        }
+        self.pairs_valid = true;
+        &self.pairs
+    }
 
-        self.pairs.clear();
-        // The sweep reads the boxes in sorted order: pack them contiguously first so the
-        // inner loop streams through memory instead of jumping through `entries`.
-        self.packed.clear();
-        self.packed.extend(self.order.iter().filter_map(|&i| entries.get(i as usize)).map(|e| Packed {
+    fn pack(e: &Entry, slot: u32) -> Packed {
+        Packed {
             min: e.min,
             max: e.max,
             id: e.id,
-            group: e.group.map_or(u64::MAX, u64::from),
-        }));
+            group: e.group.unwrap_or(u32::MAX),
+            slot,
+        }
+    }
+
+    /// Sorts all boxes and sweeps them against each other.
+    fn sweep_all(&mut self, axis: usize) {
+        let entries = &self.entries;
+        // Pack the boxes in the last sweep order (nearly sorted after small motions), then
+        // sort the packed copies themselves: the adaptive stable sort is linear on sorted
+        // runs, and moving 64-byte records beats chasing entry indices when a box jumps
+        // across many others. The sweep then streams through contiguous memory.
+        self.packed.clear();
+        self.packed.extend(
+            self.order
+                .iter()
+                .filter_map(|&i| entries.get(i as usize).map(|e| Self::pack(e, i))),
+        );
+        self.packed.sort_by(|a, b| a.min[axis].total_cmp(&b.min[axis]));
+        for (o, p) in self.order.iter_mut().zip(&self.packed) {
+            *o = p.slot;
+        }
+        self.pairs.clear();
+        self.pair_slots.clear();
         let packed = &self.packed;
         for (k, a) in packed.iter().enumerate() {
             let amax = a.max[axis];
@@ -223,21 +275,89 @@ impl Broadphase {
                 if b.min[axis] > amax {
                     break;
                 }
-                if a.id == b.id || (a.group != u64::MAX && a.group == b.group) {
-                    continue;
-                }
-                let overlap = a.min[0] <= b.max[0]
-                    && b.min[0] <= a.max[0]
-                    && a.min[1] <= b.max[1]
-                    && b.min[1] <= a.max[1]
-                    && a.min[2] <= b.max[2]
-                    && b.min[2] <= a.max[2];
-                if overlap {
-                    self.pairs.push(if a.id < b.id { (a.id, b.id) } else { (b.id, a.id) });
+                push_if_overlapping(a, b, &mut self.pairs, &mut self.pair_slots);
+            }
+        }
+    }
+
+    /// Keeps the last pairs whose boxes both rested, and sweeps the moved boxes against
+    /// the resting ones (a two-list sweep) and against each other.
+    fn sweep_moved(&mut self, axis: usize) {
+        let entries = &self.entries;
+        let is_moved = |slot: u32| entries.get(slot as usize).is_none_or(|e| e.moved);
+        let mut keep = 0;
+        for k in 0..self.pairs.len() {
+            let (sa, sb) = self.pair_slots[k];
+            if !is_moved(sa) && !is_moved(sb) {
+                self.pairs[keep] = self.pairs[k];
+                self.pair_slots[keep] = self.pair_slots[k];
+                keep += 1;
+            }
+        }
+        self.pairs.truncate(keep);
+        self.pair_slots.truncate(keep);
+        // The resting boxes keep their relative order (their boxes did not change), so the
+        // last order restricted to them is sorted; only the moved ones need sorting.
+        self.resting.clear();
+        self.moving.clear();
+        for &i in &self.order {
+            if let Some(e) = entries.get(i as usize) {
+                if e.moved {
+                    self.moving.push(Self::pack(e, i));
+                } else {
+                    self.resting.push(Self::pack(e, i));
                 }
             }
         }
-        &self.pairs
+        self.moving.sort_by(|a, b| a.min[axis].total_cmp(&b.min[axis]));
+        let (rest, mov) = (&self.resting, &self.moving);
+        // Moved × moved.
+        for (k, a) in mov.iter().enumerate() {
+            for b in mov.get(k + 1..).unwrap_or_default() {
+                if b.min[axis] > a.max[axis] {
+                    break;
+                }
+                push_if_overlapping(a, b, &mut self.pairs, &mut self.pair_slots);
+            }
+        }
+        // Moved × resting: walk both sorted lists; the box that starts first is swept
+        // against the boxes of the other list that start within it, so each overlapping
+        // pair is met exactly once.
+        let (mut i, mut j) = (0, 0);
+        while i < mov.len() && j < rest.len() {
+            if mov[i].min[axis] <= rest[j].min[axis] {
+                let a = &mov[i];
+                for b in &rest[j..] {
+                    if b.min[axis] > a.max[axis] {
+                        break;
+                    }
+                    push_if_overlapping(a, b, &mut self.pairs, &mut self.pair_slots);
+                }
+                i += 1;
+            } else {
+                let b = &rest[j];
+                for a in &mov[i..] {
+                    if a.min[axis] > b.max[axis] {
+                        break;
+                    }
+                    push_if_overlapping(a, b, &mut self.pairs, &mut self.pair_slots);
+                }
+                j += 1;
+            }
+        }
+        // The new order: the two sorted lists merged (stable: resting first on ties).
+        self.order.clear();
+        let (mut i, mut j) = (0, 0);
+        while i < mov.len() || j < rest.len() {
+            let take_rest = j < rest.len() && (i >= mov.len() || rest[j].min[axis] <= mov[i].min[axis]);
+            if take_rest {
+                self.order.push(rest[j].slot);
+                j += 1;
+            } else {
+                self.order.push(mov[i].slot);
+                i += 1;
+            }
+        }
     }
 
     fn choose_axis(&mut self) {
@@ -264,13 +384,20 @@ impl Broadphase {
     }
 }
 
-/// Stable insertion sort: linear on nearly sorted input, which is the steady state here.
-fn insertion_sort_by_key(order: &mut [u32], key: impl Fn(u32) -> f64) {
-    for k in 1..order.len() {
-        let mut j = k;
-        while j > 0 && key(order[j - 1]).total_cmp(&key(order[j])).is_gt() {
-            order.swap(j - 1, j);
-            j -= 1;
-        }
+/// Records `(a, b)` if their boxes overlap and they may pair (not the same id or group).
+#[inline]
+fn push_if_overlapping(a: &Packed, b: &Packed, pairs: &mut Vec<(usize, usize)>, slots: &mut Vec<(u32, u32)>) {
+    if a.id == b.id || (a.group != u32::MAX && a.group == b.group) {
+        return;
+    }
+    let overlap = a.min[0] <= b.max[0]
+        && b.min[0] <= a.max[0]
+        && a.min[1] <= b.max[1]
+        && b.min[1] <= a.max[1]
+        && a.min[2] <= b.max[2]
+        && b.min[2] <= a.max[2];
+    if overlap {
+        pairs.push(if a.id < b.id { (a.id, b.id) } else { (b.id, a.id) });
+        slots.push((a.slot, b.slot));
     }
 }

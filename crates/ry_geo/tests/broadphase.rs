@@ -92,6 +92,37 @@ fn matches_brute_force_while_moving() {
 }
 
 #[test]
+fn matches_brute_force_when_some_boxes_move() {
+    // The incremental path: a few boxes move (sometimes far), the rest rest; now and then
+    // everything moves (the full path) and the two alternate.
+    let mut rng = Rng::new(77);
+    let n = 120;
+    let colliders: Vec<Collider> = (0..n).map(|_| random_collider(&mut rng)).collect();
+    let ids: Vec<usize> = (0..n).map(|i| (i * 53) % n).collect();
+    let groups: Vec<Option<u32>> = (0..n).map(|i| if i % 7 == 0 { Some(2) } else { None }).collect();
+    let mut poses: Vec<Isometry3<f64>> = (0..n).map(|_| rng.pose(0.8)).collect();
+    let mut bp = Broadphase::new(0.02);
+    for i in 0..n {
+        bp.push(ids[i], &colliders[i], &poses[i], groups[i]);
+    }
+    for step in 0..60 {
+        let mut got = bp.candidate_pairs().to_vec();
+        got.sort_unstable();
+        assert_eq!(got, brute_force(&bp, &ids, &groups), "step {step}");
+        let movers = if step % 9 == 8 { n } else { 1 + step % 12 };
+        for k in 0..movers {
+            let slot = (k * 31 + step * 17) % n;
+            poses[slot] = if step % 3 == 0 {
+                rng.pose(0.8)
+            } else {
+                Isometry3::new(rng.vector(0.05), rng.vector(0.2)) * poses[slot]
+            };
+            bp.set_pose(slot, &poses[slot]).unwrap();
+        }
+    }
+}
+
+#[test]
 fn margin_and_exact_boxes() {
     // Spheres 0.2 apart (surface to surface): reported only with a margin >= 0.2.
     let ball = Collider::new(ShapeKind::Sphere, &[0.1], None).unwrap();

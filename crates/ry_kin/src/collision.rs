@@ -71,6 +71,10 @@ pub struct CollisionCache {
     pair_cache: std::collections::HashMap<(usize, usize), (Pose, Pose, PairQuery)>,
     /// The broadphase of the last proxy computation: its margin, entries and state.
     broadphase: Option<(f64, Vec<(usize, Arc<Collider>)>, Broadphase)>,
+    /// The topology version the broadphase's entries were collected at.
+    entries_version: Option<u64>,
+    /// The topology version and margin (bits) the proxies were computed with.
+    proxies_key: Option<(u64, u64)>,
 }
 
 impl Config {
@@ -202,8 +206,29 @@ impl Config {
     pub fn compute_proxies(&mut self, margin: f64) -> Result<()> {
         self.ensure_kinematics();
         let margin = margin.max(0.0);
-        // The collidable shapes and their colliders; the broadphase of the last call is
-        // refitted (kept sorted) when they are the same, rebuilt otherwise.
+        let key = (self.topology_version, margin.to_bits());
+        if self.coll.proxies_version == Some(self.kin_version()) && self.coll.proxies_key == Some(key) {
+            // Same poses, shapes and margin as the last computation.
+            return Ok(());
+        }
+        let reuse = self.coll.entries_version == Some(self.topology_version)
+            && self.coll.broadphase.as_ref().is_some_and(|(m, _, _)| *m == margin);
+        if reuse {
+            let world = &self.state.world;
+            if let Some((_, _, bp)) = self.coll.broadphase.as_mut() {
+                bp.update_poses(|_, id| world.get(id).copied().unwrap_or_else(Pose::identity));
+            }
+        } else {
+            self.collect_broadphase(margin)?;
+        }
+        self.narrow_phase(margin)?;
+        self.coll.proxies_key = Some(key);
+        Ok(())
+    }
+
+    /// Collects the collidable shapes and their colliders; the broadphase of the last
+    /// call is refitted (kept sorted) when they are the same, rebuilt otherwise.
+    fn collect_broadphase(&mut self, margin: f64) -> Result<()> {
         let mut entries: Vec<(usize, Arc<Collider>)> = Vec::new();
         for i in 0..self.frames.len() {
             let Some(s) = &self.frames[i].shape else { continue };
@@ -241,6 +266,12 @@ impl Config {
             self.coll.broadphase = Some((margin, entries, bp));
             self.coll.pair_cache.clear();
         }
+        self.coll.entries_version = Some(self.topology_version);
+        Ok(())
+    }
+
+    /// The proxies from the broadphase's candidate pairs.
+    fn narrow_phase(&mut self, margin: f64) -> Result<()> {
         let Some((_, _, bp)) = self.coll.broadphase.as_mut() else {
             return Ok(());
         };
@@ -300,6 +331,8 @@ impl Config {
         self.ensure_kinematics();
         self.coll.proxies.clear();
         self.coll.proxies_version = Some(self.kin_version());
+        // Not the result of a computation: the next `compute_proxies` must not reuse it.
+        self.coll.proxies_key = None;
     }
 
     /// The proxies of the last computation.
