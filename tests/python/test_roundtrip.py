@@ -50,6 +50,7 @@ def assert_same_config(C: ry.Config, C2: ry.Config, what: str) -> None:
         assert_close(g.getColor(), f.getColor(), 0.0, f"{w} color")
         assert g.getContact() == f.getContact(), w
         assert g.getMass() == f.getMass(), w
+        assert_close(g.getInertia()[1], f.getInertia()[1], 0.0, f"{w} com")
         assert_close(g.getInertia()[2], f.getInertia()[2], 0.0, f"{w} inertia")
         # every attribute comes back (floats: re-normalized quaternions may move an ulp)
         assert_values_close(g.asDict(), f.asDict(), w)
@@ -176,3 +177,15 @@ def test_round_trip_with_name_prefix(tmp_path: Path) -> None:
     assert_close(C2.getFrameState(), C.getFrameState(), POSE_TOL)
     f2 = C2.getFrame("L_panda_finger_joint2")
     assert f2 is not None and f2.asDict()["mimic"] == "L_panda_finger_joint1"
+
+
+def test_mass_com_and_inertia_round_trip(tmp_path: Path) -> None:
+    src = tmp_path / "com.g"
+    src.write_text("body: { shape: box, size: [0.1 0.2 0.3], mass: 1.5, com: [0.01 -0.02 0.03], inertia: [1e-3 0 0 2e-3 0 3e-3] }\n")
+    C = load_file(str(src))
+    m, com, tensor = C.getFrame("body").getInertia()  # type: ignore[union-attr]
+    assert m == 1.5
+    assert_close(com, [0.01, -0.02, 0.03], 0.0, "com as read")
+    C2 = read_back(C, tmp_path)
+    assert_same_config(C, C2, "com")
+    assert "com" in C.write()

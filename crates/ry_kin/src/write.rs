@@ -89,6 +89,9 @@ impl Config {
                 "inertia",
                 Value::Numbers(vec![t[0][0], t[0][1], t[0][2], t[1][1], t[1][2], t[2][2]]),
             );
+            if m.com != [0.0; 3] {
+                g.push("com", Value::Numbers(m.com.to_vec()));
+            }
         }
         for n in &f.attributes.nodes {
             if !INTERPRETED_KEYS.contains(&n.key.as_str()) {
