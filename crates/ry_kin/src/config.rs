@@ -624,7 +624,12 @@ impl Config {
         for &i in &self.layout.active {
             let qi = &mut self.state.q[i];
             let d = qi.len();
-            qi.copy_from_slice(&q[k..k + d]);
+            // 1-dof joints by plain assignment (copy_from_slice calls memcpy).
+            match (qi.as_mut_slice(), q.get(k..k + d)) {
+                ([x], Some([v])) => *x = *v,
+                (qi, Some(src)) => qi.copy_from_slice(src),
+                (_, None) => {}
+            }
             k += d;
             if let Some(j) = &self.frames[i].joint {
                 j.write_transform(qi, &mut self.state.rel[i]);
@@ -986,17 +991,19 @@ impl Config {
                 }
                 None => j.scale,
             };
-            // 1-dof joints (nearly every robot joint) without the general twist machinery.
+            // 1-dof joints (nearly every robot joint) without the general twist machinery;
+            // a coordinate axis in world is a column of the parent's rotation matrix.
             let axis = |a: Vector3<f64>| parent_rot * a * scale;
+            let column = |k: usize| rotation_column(parent_rot, k) * scale;
             let (jp, jw) = (jp.as_deref_mut(), jw.as_deref_mut());
             match j.kind {
-                JointType::HingeX => add_rotation(jp, jw, col, &axis(Vector3::x()), &r),
-                JointType::HingeY => add_rotation(jp, jw, col, &axis(Vector3::y()), &r),
-                JointType::HingeZ => add_rotation(jp, jw, col, &axis(Vector3::z()), &r),
+                JointType::HingeX => add_rotation(jp, jw, col, &column(0), &r),
+                JointType::HingeY => add_rotation(jp, jw, col, &column(1), &r),
+                JointType::HingeZ => add_rotation(jp, jw, col, &column(2), &r),
                 JointType::Hinge => add_rotation(jp, jw, col, &axis(j.axis), &r),
-                JointType::TransX => add_translation(jp, col, &axis(Vector3::x())),
-                JointType::TransY => add_translation(jp, col, &axis(Vector3::y())),
-                JointType::TransZ => add_translation(jp, col, &axis(Vector3::z())),
+                JointType::TransX => add_translation(jp, col, &column(0)),
+                JointType::TransY => add_translation(jp, col, &column(1)),
+                JointType::TransZ => add_translation(jp, col, &column(2)),
                 _ => {
                     if j.mimic.is_some() {
                         let mut jc = j.clone();
@@ -1054,14 +1061,15 @@ impl Config {
                 }
             };
             let axis = |a: Vector3<f64>| parent_rot * a * scale;
+            let column = |k: usize| rotation_column(parent_rot, k) * scale;
             match j.kind {
-                JointType::HingeX => put(col, Vector3::zeros(), axis(Vector3::x())),
-                JointType::HingeY => put(col, Vector3::zeros(), axis(Vector3::y())),
-                JointType::HingeZ => put(col, Vector3::zeros(), axis(Vector3::z())),
+                JointType::HingeX => put(col, Vector3::zeros(), column(0)),
+                JointType::HingeY => put(col, Vector3::zeros(), column(1)),
+                JointType::HingeZ => put(col, Vector3::zeros(), column(2)),
                 JointType::Hinge => put(col, Vector3::zeros(), axis(j.axis)),
-                JointType::TransX => put(col, axis(Vector3::x()), Vector3::zeros()),
-                JointType::TransY => put(col, axis(Vector3::y()), Vector3::zeros()),
-                JointType::TransZ => put(col, axis(Vector3::z()), Vector3::zeros()),
+                JointType::TransX => put(col, column(0), Vector3::zeros()),
+                JointType::TransY => put(col, column(1), Vector3::zeros()),
+                JointType::TransZ => put(col, column(2), Vector3::zeros()),
                 _ => {
                     let mut jc;
                     let jr = if j.mimic.is_some() {
@@ -1127,6 +1135,18 @@ impl Config {
     #[must_use]
     pub fn state(&self) -> &State {
         &self.state
+    }
+}
+
+/// Column `k` of the rotation matrix of a unit quaternion (the image of the k-th
+/// coordinate axis), in closed form: a third of the work of rotating the axis vector.
+#[inline(always)]
+fn rotation_column(q: &nalgebra::UnitQuaternion<f64>, k: usize) -> Vector3<f64> {
+    let (w, x, y, z) = (q.w, q.i, q.j, q.k);
+    match k {
+        0 => Vector3::new(1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y)),
+        1 => Vector3::new(2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x)),
+        _ => Vector3::new(2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y)),
     }
 }
 

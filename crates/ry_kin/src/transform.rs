@@ -83,6 +83,14 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 pub fn compose(a: &Pose, b: &Pose) -> Pose {
     let t = &b.translation.vector;
     if t.x == 0.0 && t.y == 0.0 && t.z == 0.0 {
+        let r = b.rotation.quaternion();
+        if r.i == 0.0 && r.j == 0.0 {
+            // A rotation about z (RAI's joint axis): half the products of a general one.
+            let q = a.rotation.quaternion();
+            let (c, s) = (r.w, r.k);
+            let prod = Quaternion::new(q.w * c - q.k * s, q.i * c + q.j * s, q.j * c - q.i * s, q.k * c + q.w * s);
+            return Isometry3::from_parts(a.translation, UnitQuaternion::new_unchecked(prod));
+        }
         Isometry3::from_parts(a.translation, a.rotation * b.rotation)
     } else {
         a * b
