@@ -65,6 +65,20 @@ fn panda_fk(c: &mut Criterion) {
             black_box(cfg.jacobian_pos(gripper, &p))
         });
     });
+
+    // What an embedding Rust user writes for IK: FK of the gripper's chain only and the
+    // position Jacobian into a buffer that is reused (no allocation per call).
+    let mut jp = nalgebra::DMatrix::zeros(3, cfg.joint_dim());
+    g.bench_function("FK (gripper chain) + position Jacobian into a buffer", |b| {
+        b.iter(|| {
+            set(&mut cfg, cy.next());
+            cfg.ensure_frames(&[gripper]);
+            let p = cfg.world_cached(gripper).translation.vector;
+            jp.fill(0.0);
+            cfg.jacobian_into(gripper, &p, Some(&mut jp), None);
+            black_box((p, jp[(0, 0)]))
+        });
+    });
     g.finish();
 }
 

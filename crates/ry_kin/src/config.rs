@@ -10,9 +10,9 @@
 //! (`*_cached`) require [`Config::ensure_kinematics`] to have been called after the last
 //! change.
 
-use crate::joint::{Joint, JointType};
+use crate::joint::{write_axis_rotation, Joint, JointType};
 use crate::shape::{Inertia, Shape};
-use crate::transform::{canonical_sign, compose, pose_to_7, Pose};
+use crate::transform::{canonical_sign, compose, pose_to_7, sin_cos, sin_cos_pair, Pose};
 use crate::{KinError, Result};
 use nalgebra::{DMatrix, Vector3};
 use ry_graph::Graph;
@@ -66,6 +66,10 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// Source of [`Frame::uid`]: unique across all configurations of the process, so a handle
 /// to a frame of one configuration never resolves to a frame of another.
 static NEXT_UID: AtomicU64 = AtomicU64::new(0);
+
+/// Most entries of the precomputed root-to-frame paths (4 MB); deeper or larger trees
+/// walk the parent array instead.
+pub(crate) const MAX_PATH_ENTRIES: usize = 1 << 20;
 
 /// Index of a frame in its configuration (its RAI `ID`). Indices shift when a frame is
 /// deleted; a [`Frame::uid`] never does.
@@ -145,6 +149,12 @@ pub struct Layout {
     /// For each frame: the nearest of itself and its ancestors that has a column in q
     /// (`u32::MAX` if none), so a Jacobian visits only the joints of its chain.
     pub joint_above: Vec<u32>,
+    /// Root-to-frame paths of all frames, flattened (`paths[path_start[i]..path_start[i+1]]`
+    /// for frame i): lazy FK reads a frame's ancestors as one contiguous slice instead of
+    /// chasing parent links. Empty when they would exceed 2^20 entries.
+    pub paths: Vec<u32>,
+    /// Start of each frame's path in `paths` (n + 1 entries).
+    pub path_start: Vec<u32>,
     /// Mimic joint frames (their poses follow their sources').
     pub mimics: Vec<usize>,
     /// Children of each frame, in ID order.
@@ -410,8 +420,43 @@ impl Config {
                 }
             };
         }
+        // Every frame's root-to-frame path, flattened (bounded: very deep, large trees
+        // fall back to walking the parent array).
+        let total: usize = {
+            let mut depth = vec![0_usize; n_frames];
+            for &i in &layout.fk_order {
+                depth[i] = match layout.parent[i] {
+                    u32::MAX => 1,
+                    p => depth[p as usize] + 1,
+                };
+            }
+            depth.iter().sum()
+        };
+        if total <= MAX_PATH_ENTRIES {
+            layout.path_start = Vec::with_capacity(n_frames + 1);
+            layout.paths = Vec::with_capacity(total);
+            let mut buf = Vec::new();
+            for i in 0..n_frames {
+                layout.path_start.push(u32::try_from(layout.paths.len()).unwrap_or(u32::MAX));
+                buf.clear();
+                let mut cur = u32::try_from(i).unwrap_or(u32::MAX);
+                while (cur as usize) < n_frames && buf.len() <= n_frames {
+                    buf.push(cur);
+                    cur = layout.parent[cur as usize];
+                }
+                layout.paths.extend(buf.iter().rev());
+            }
+            layout.path_start.push(u32::try_from(layout.paths.len()).unwrap_or(u32::MAX));
+        }
         self.layout = layout;
         self.state.invalidate();
+    }
+
+    /// The root-to-frame path of frame `i` (root first), if precomputed.
+    fn path(&self, i: usize) -> Option<&[u32]> {
+        let a = *self.layout.path_start.get(i)? as usize;
+        let b = *self.layout.path_start.get(i + 1)? as usize;
+        self.layout.paths.get(a..b)
     }
 
     /// Removes every frame.
@@ -620,7 +665,9 @@ impl Config {
         check_vector("joint state", q, self.layout.n)?;
         let mut k = 0;
         // `active` holds no mimics, so each relative pose is the joint's own transform
-        // (the general `update_joint_rel` also handles mimics; those follow below).
+        // (the general `update_joint_rel` also handles mimics; those follow below). Axis
+        // hinges go through `sin_cos_pair` two at a time: their sin/cos dominate here.
+        let mut pending: Option<(usize, usize, f64)> = None;
         for &i in &self.layout.active {
             let qi = &mut self.state.q[i];
             let d = qi.len();
@@ -631,9 +678,25 @@ impl Config {
                 (_, None) => {}
             }
             k += d;
-            if let Some(j) = &self.frames[i].joint {
-                j.write_transform(qi, &mut self.state.rel[i]);
+            let Some(j) = &self.frames[i].joint else { continue };
+            match j.coordinate_hinge_axis() {
+                Some(axis) => {
+                    let half = 0.5 * self.state.q[i].first().copied().unwrap_or(0.0) * j.scale;
+                    match pending.take() {
+                        None => pending = Some((i, axis, half)),
+                        Some((i0, axis0, half0)) => {
+                            let [(s0, c0), (s1, c1)] = sin_cos_pair(half0, half);
+                            write_axis_rotation(&mut self.state.rel[i0], axis0, s0, c0);
+                            write_axis_rotation(&mut self.state.rel[i], axis, s1, c1);
+                        }
+                    }
+                }
+                None => j.write_transform(&self.state.q[i], &mut self.state.rel[i]),
             }
+        }
+        if let Some((i0, axis0, half0)) = pending {
+            let (s0, c0) = sin_cos(half0);
+            write_axis_rotation(&mut self.state.rel[i0], axis0, s0, c0);
         }
         self.update_mimics();
         self.state.invalidate();
@@ -788,6 +851,10 @@ impl Config {
     /// Computes the world poses of a frame and its stale ancestors only (a pose query
     /// after a state change needs one chain, not the whole tree).
     fn compute_chain(&mut self, i: usize) {
+        if self.path(i).is_some() {
+            self.compute_path(i);
+            return;
+        }
         // The stale part of the chain, collected bottom-up into a scratch buffer kept in
         // the state (no allocation, no zeroing per query).
         let mut chain = std::mem::take(&mut self.state.chain_scratch.0);
@@ -818,6 +885,33 @@ impl Config {
             }
         }
         self.state.chain_scratch.0 = chain;
+    }
+
+    /// [`Config::compute_chain`] along the precomputed root-to-frame path: the first stale
+    /// frame is found with independent loads, then the poses below it are composed.
+    fn compute_path(&mut self, i: usize) {
+        let (Some(&a), Some(&b)) = (self.layout.path_start.get(i), self.layout.path_start.get(i + 1)) else {
+            return;
+        };
+        let Some(path) = self.layout.paths.get(a as usize..b as usize) else { return };
+        let generation = self.state.generation;
+        let clean = &mut self.state.clean;
+        let Some(first) = path.iter().position(|&f| clean.get(f as usize).is_some_and(|g| *g != generation)) else {
+            return;
+        };
+        let world = &mut self.state.world;
+        let rel = &self.state.rel;
+        // The running pose stays in registers (see `compute_chain`).
+        let mut w = match first {
+            0 => Pose::identity(),
+            k => world[path[k - 1] as usize],
+        };
+        for (k, &f) in path.iter().enumerate().skip(first) {
+            let f = f as usize;
+            w = if k == 0 { rel[f] } else { compose(&w, &rel[f]) };
+            world[f] = w;
+            clean[f] = generation;
+        }
     }
 
     /// World pose from the cache. Requires [`Config::ensure_kinematics`] after the last
@@ -945,18 +1039,29 @@ impl Config {
     /// The joint frames whose motion moves frame `id`, with their first q column: the
     /// frame itself and its ancestors that carry an active joint (or a mimic of one).
     pub(crate) fn chain(&self, id: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
-        let above = &self.layout.joint_above;
-        let parents = &self.layout.parent;
-        let mut cur = above.get(id).copied().unwrap_or(u32::MAX);
-        std::iter::from_fn(move || {
-            let i = cur as usize;
-            let col = self.layout.q_index.get(i).copied().flatten()?;
-            cur = match parents.get(i) {
-                Some(&p) if p != u32::MAX => above.get(p as usize).copied().unwrap_or(u32::MAX),
-                _ => u32::MAX,
-            };
-            Some((i, col))
-        })
+        let q_index = &self.layout.q_index;
+        // The precomputed path: independent loads instead of a walk up the parent links.
+        let along_path = self.path(id).map(|path| {
+            path.iter().filter_map(move |&f| {
+                let f = f as usize;
+                q_index.get(f).copied().flatten().map(|col| (f, col))
+            })
+        });
+        let walk = along_path.is_none().then(|| {
+            let above = &self.layout.joint_above;
+            let parents = &self.layout.parent;
+            let mut cur = above.get(id).copied().unwrap_or(u32::MAX);
+            std::iter::from_fn(move || {
+                let i = cur as usize;
+                let col = q_index.get(i).copied().flatten()?;
+                cur = match parents.get(i) {
+                    Some(&p) if p != u32::MAX => above.get(p as usize).copied().unwrap_or(u32::MAX),
+                    _ => u32::MAX,
+                };
+                Some((i, col))
+            })
+        });
+        along_path.into_iter().flatten().chain(walk.into_iter().flatten())
     }
 
     /// Adds `∂p/∂q` (3 × n, into `jp`) and optionally the angular Jacobian (into `jw`) of

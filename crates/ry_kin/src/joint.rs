@@ -312,31 +312,31 @@ impl Joint {
         }
     }
 
+    /// For hinges about a coordinate axis: the axis (0, 1, 2 for x, y, z).
+    #[inline]
+    #[must_use]
+    pub fn coordinate_hinge_axis(&self) -> Option<usize> {
+        match self.kind {
+            JointType::HingeX => Some(0),
+            JointType::HingeY => Some(1),
+            JointType::HingeZ => Some(2),
+            _ => None,
+        }
+    }
+
     /// Writes `T_j(q)` into `out`, the relative pose of the joint's frame. For axis
     /// hinges the fields are written in place: building the pose in a temporary and
     /// copying it stalls on store forwarding (8-byte stores read back as 16-byte loads),
     /// which was the largest cost of setting a joint state.
     #[inline]
     pub fn write_transform(&self, q: &[f64], out: &mut Pose) {
-        let (x, y, z) = match self.kind {
-            JointType::HingeX => (1.0, 0.0, 0.0),
-            JointType::HingeY => (0.0, 1.0, 0.0),
-            JointType::HingeZ => (0.0, 0.0, 1.0),
-            _ => {
-                *out = self.transform(q);
-                return;
+        match self.coordinate_hinge_axis() {
+            Some(axis) => {
+                let (sn, c) = crate::transform::sin_cos(0.5 * q.first().copied().unwrap_or(0.0) * self.scale);
+                write_axis_rotation(out, axis, sn, c);
             }
-        };
-        let (sn, c) = crate::transform::sin_cos(0.5 * q.first().copied().unwrap_or(0.0) * self.scale);
-        let t = &mut out.translation.vector;
-        t.x = 0.0;
-        t.y = 0.0;
-        t.z = 0.0;
-        let r = out.rotation.as_mut_unchecked();
-        r.coords.x = sn * x;
-        r.coords.y = sn * y;
-        r.coords.z = sn * z;
-        r.coords.w = c;
+            None => *out = self.transform(q),
+        }
     }
 
     #[inline(never)]
@@ -590,6 +590,21 @@ pub fn quat_from_coords(c: &[f64]) -> UnitQuaternion<f64> {
         c.get(2).copied().unwrap_or(0.0),
         c.get(3).copied().unwrap_or(0.0),
     )
+}
+
+/// Writes the rotation `(cos θ/2, sin θ/2 · e_axis)` (no translation) into `out`, field by
+/// field (see [`Joint::write_transform`]).
+#[inline]
+pub(crate) fn write_axis_rotation(out: &mut Pose, axis: usize, sin_half: f64, cos_half: f64) {
+    let t = &mut out.translation.vector;
+    t.x = 0.0;
+    t.y = 0.0;
+    t.z = 0.0;
+    let r = out.rotation.as_mut_unchecked();
+    r.coords.x = if axis == 0 { sin_half } else { 0.0 };
+    r.coords.y = if axis == 1 { sin_half } else { 0.0 };
+    r.coords.z = if axis == 2 { sin_half } else { 0.0 };
+    r.coords.w = cos_half;
 }
 
 #[cfg(test)]

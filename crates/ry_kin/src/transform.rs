@@ -15,48 +15,54 @@ use nalgebra::{Isometry3, Quaternion, Translation3, Unit, UnitQuaternion, Vector
 /// A rigid transform: `world_from_frame` or `parent_from_frame`.
 pub type Pose = Isometry3<f64>;
 
-/// `(sin x, cos x)` to within 1.5 ulp of max(|value|, 1) (tested), several times faster than libm's `sincos`
-/// (which dominated setting a joint state). Range reduction by the nearest multiple of
-/// π/2 with a two-part π/2 (exact for |x| < 2^20 · π/2), then the classic minimax
-/// polynomials of fdlibm's `__kernel_sin` / `__kernel_cos` on [−π/4, π/4] (published
-/// coefficients). Large or non-finite arguments go to libm.
+// The constants of `sin_cos`: 2/π; π/2 = PIO2_HI + PIO2_LO, where the high part has 33
+// significant bits so that k · PIO2_HI is exact for |k| < 2^20; fdlibm's published
+// minimax coefficients of `__kernel_sin` (S) and `__kernel_cos` (C) on [−π/4, π/4]; and
+// 1.5 · 2^52, whose addition rounds to an integer held in the low mantissa bits.
+const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
+#[allow(clippy::excessive_precision, reason = "the published constant, digit for digit")]
+const PIO2_HI: f64 = 1.570_796_326_734_125_614_17;
+#[allow(clippy::excessive_precision, reason = "the published constant, digit for digit")]
+const PIO2_LO: f64 = 6.077_100_506_506_192_249_32e-11;
+#[allow(clippy::excessive_precision, reason = "the published coefficients, digit for digit")]
+const S: [f64; 6] = [
+    -1.666_666_666_666_663_243_48e-1,
+    8.333_333_333_322_489_461_24e-3,
+    -1.984_126_982_985_794_931_34e-4,
+    2.755_731_370_707_006_767_89e-6,
+    -2.505_076_025_340_686_341_95e-8,
+    1.589_690_995_211_550_102_21e-10,
+];
+#[allow(clippy::excessive_precision, reason = "the published coefficients, digit for digit")]
+const C: [f64; 6] = [
+    4.166_666_666_666_660_190_37e-2,
+    -1.388_888_888_887_410_957_49e-3,
+    2.480_158_728_947_672_941_78e-5,
+    -2.755_731_435_139_066_330_35e-7,
+    2.087_572_321_298_174_827_90e-9,
+    -1.135_964_755_778_819_482_65e-11,
+];
+const MAGIC: f64 = 6_755_399_441_055_744.0;
+/// Beyond this (and for NaN, infinities) `sin_cos` defers to libm.
+const FAST_LIMIT: f64 = 1.0e5;
+
+/// `(sin x, cos x)` to within 1.5 ulp of max(|value|, 1) (tested), several times faster
+/// than libm's `sincos` (which dominated setting a joint state). Range reduction by the
+/// nearest multiple of π/2 with a two-part π/2, then fdlibm's kernel polynomials (in
+/// Estrin's form: a third of Horner's dependency chain), then the quadrant by bit
+/// selects. Large or non-finite arguments go to libm. [`sin_cos_pair`] computes two at
+/// once with bitwise the same results.
 #[inline]
 #[must_use]
-#[allow(clippy::excessive_precision, reason = "the published coefficients, digit for digit")]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
-    // π/2 = PIO2_HI + PIO2_LO: the high part has 33 significant bits, so k · PIO2_HI is
-    // exact for |k| < 2^20.
-    const PIO2_HI: f64 = 1.570_796_326_734_125_614_17;
-    const PIO2_LO: f64 = 6.077_100_506_506_192_249_32e-11;
-    const S: [f64; 6] = [
-        -1.666_666_666_666_663_243_48e-1,
-        8.333_333_333_322_489_461_24e-3,
-        -1.984_126_982_985_794_931_34e-4,
-        2.755_731_370_707_006_767_89e-6,
-        -2.505_076_025_340_686_341_95e-8,
-        1.589_690_995_211_550_102_21e-10,
-    ];
-    const C: [f64; 6] = [
-        4.166_666_666_666_660_190_37e-2,
-        -1.388_888_888_887_410_957_49e-3,
-        2.480_158_728_947_672_941_78e-5,
-        -2.755_731_435_139_066_330_35e-7,
-        2.087_572_321_298_174_827_90e-9,
-        -1.135_964_755_778_819_482_65e-11,
-    ];
-    // Also NaN and infinities.
-    if x.is_nan() || x.abs() >= 1.0e5 {
+    if x.is_nan() || x.abs() >= FAST_LIMIT {
         return x.sin_cos();
     }
-    // Round to nearest by the 1.5 · 2^52 trick: `f64::round` is a libm call on baseline
-    // x86-64 (no SSE4.1), and this costs two additions.
-    const MAGIC: f64 = 6_755_399_441_055_744.0;
-    let k = (x * FRAC_2_PI + MAGIC) - MAGIC;
+    // Rounding by the magic addition: `f64::round` is a libm call on baseline x86-64.
+    let kr = x * FRAC_2_PI + MAGIC;
+    let k = kr - MAGIC;
     let r = (x - k * PIO2_HI) - k * PIO2_LO;
     let z = r * r;
-    // Estrin's scheme instead of Horner's: the same polynomials with a third of the
-    // dependency chain (joint updates are latency-bound).
     let z2 = z * z;
     let z4 = z2 * z2;
     let sp = (S[0] + z * S[1]) + z2 * (S[2] + z * S[3]) + z4 * (S[4] + z * S[5]);
@@ -66,13 +72,95 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     let w = 1.0 - hz;
     // fdlibm's compensation: w + ((1 − w) − hz) recovers the rounding error of 1 − hz.
     let cs = w + (((1.0 - w) - hz) + z2 * cp);
-    #[allow(clippy::cast_possible_truncation, reason = "|k| < 2^17 here")]
-    match (k as i64) & 3 {
-        0 => (sn, cs),
-        1 => (cs, -sn),
-        2 => (-sn, -cs),
-        _ => (-cs, sn),
+    // Quadrant k mod 4 from the low bits of kr: odd swaps sine and cosine, the signs
+    // follow bit 1 of k (sine) and of k + 1 (cosine).
+    let kb = kr.to_bits();
+    let swap = 0_u64.wrapping_sub(kb & 1);
+    let (snb, csb) = (sn.to_bits(), cs.to_bits());
+    let sb = (snb & !swap) | (csb & swap);
+    let cb = (csb & !swap) | (snb & swap);
+    (
+        f64::from_bits(sb ^ ((kb & 2) << 62)),
+        f64::from_bits(cb ^ ((kb.wrapping_add(1) & 2) << 62)),
+    )
+}
+
+/// `[sin_cos(a), sin_cos(b)]` with both evaluated in the two lanes of an SSE2 register
+/// (baseline on x86-64): setting a robot's joint state is bound by these polynomials.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[must_use]
+#[allow(unsafe_code, reason = "calling an SSE2 function; SSE2 is part of the x86-64 baseline")]
+pub fn sin_cos_pair(a: f64, b: f64) -> [(f64, f64); 2] {
+    if a.is_nan() || a.abs() >= FAST_LIMIT || b.is_nan() || b.abs() >= FAST_LIMIT {
+        return [sin_cos(a), sin_cos(b)];
     }
+    // SAFETY: every x86-64 CPU has SSE2 (it is in the baseline target), and the function
+    // only computes on its arguments.
+    unsafe { sse2::sin_cos_pair(a, b) }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod sse2 {
+    use super::{C, FRAC_2_PI, MAGIC, PIO2_HI, PIO2_LO, S};
+    use std::arch::x86_64::{
+        __m128d, _mm_add_epi64, _mm_add_pd, _mm_and_si128, _mm_andnot_si128, _mm_castpd_si128,
+        _mm_castsi128_pd, _mm_cvtsd_f64, _mm_mul_pd, _mm_or_si128, _mm_set1_epi64x, _mm_set1_pd,
+        _mm_set_pd, _mm_setzero_si128, _mm_slli_epi64, _mm_sub_epi64, _mm_sub_pd, _mm_unpackhi_pd,
+        _mm_xor_si128,
+    };
+
+    /// `(c0 + z c1) + z² (c2 + z c3) + z⁴ (c4 + z c5)`, lane-wise.
+    #[target_feature(enable = "sse2")]
+    fn poly(c: &[f64; 6], z: __m128d, z2: __m128d, z4: __m128d) -> __m128d {
+        let k = _mm_set1_pd;
+        let lo = _mm_add_pd(k(c[0]), _mm_mul_pd(z, k(c[1])));
+        let mid = _mm_mul_pd(z2, _mm_add_pd(k(c[2]), _mm_mul_pd(z, k(c[3]))));
+        let hi = _mm_mul_pd(z4, _mm_add_pd(k(c[4]), _mm_mul_pd(z, k(c[5]))));
+        _mm_add_pd(_mm_add_pd(lo, mid), hi)
+    }
+
+    /// The operations of `super::sin_cos`, in the same order, on two lanes.
+    #[target_feature(enable = "sse2")]
+    pub(super) fn sin_cos_pair(a: f64, b: f64) -> [(f64, f64); 2] {
+        let k = _mm_set1_pd;
+        let x = _mm_set_pd(b, a);
+        let kr = _mm_add_pd(_mm_mul_pd(x, k(FRAC_2_PI)), k(MAGIC));
+        let kf = _mm_sub_pd(kr, k(MAGIC));
+        let r = _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(kf, k(PIO2_HI))), _mm_mul_pd(kf, k(PIO2_LO)));
+        let z = _mm_mul_pd(r, r);
+        let z2 = _mm_mul_pd(z, z);
+        let z4 = _mm_mul_pd(z2, z2);
+        let sn = _mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), poly(&S, z, z2, z4)));
+        let cp = poly(&C, z, z2, z4);
+        let hz = _mm_mul_pd(k(0.5), z);
+        let w = _mm_sub_pd(k(1.0), hz);
+        let cs = _mm_add_pd(w, _mm_add_pd(_mm_sub_pd(_mm_sub_pd(k(1.0), w), hz), _mm_mul_pd(z2, cp)));
+        let kb = _mm_castpd_si128(kr);
+        let one = _mm_set1_epi64x(1);
+        let two = _mm_set1_epi64x(2);
+        let swap = _mm_sub_epi64(_mm_setzero_si128(), _mm_and_si128(kb, one));
+        let (snb, csb) = (_mm_castpd_si128(sn), _mm_castpd_si128(cs));
+        let sb = _mm_or_si128(_mm_andnot_si128(swap, snb), _mm_and_si128(swap, csb));
+        let cb = _mm_or_si128(_mm_andnot_si128(swap, csb), _mm_and_si128(swap, snb));
+        let s = _mm_castsi128_pd(_mm_xor_si128(sb, _mm_slli_epi64::<62>(_mm_and_si128(kb, two))));
+        let c = _mm_castsi128_pd(_mm_xor_si128(
+            cb,
+            _mm_slli_epi64::<62>(_mm_and_si128(_mm_add_epi64(kb, one), two)),
+        ));
+        [
+            (_mm_cvtsd_f64(s), _mm_cvtsd_f64(c)),
+            (_mm_cvtsd_f64(_mm_unpackhi_pd(s, s)), _mm_cvtsd_f64(_mm_unpackhi_pd(c, c))),
+        ]
+    }
+}
+
+/// `[sin_cos(a), sin_cos(b)]` (the scalar fallback off x86-64).
+#[cfg(not(target_arch = "x86_64"))]
+#[inline]
+#[must_use]
+pub fn sin_cos_pair(a: f64, b: f64) -> [(f64, f64); 2] {
+    [sin_cos(a), sin_cos(b)]
 }
 
 /// `a * b`, skipping the rotation of `b`'s translation when it is zero (the relative pose
@@ -331,6 +419,22 @@ pub fn pose_to_text(p: &Pose) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sin_cos_pair_is_bitwise_sin_cos() {
+        let mut x = -20.0_f64;
+        while x < 20.0 {
+            let y = -0.37 * x + 1e-7;
+            let [p, q] = sin_cos_pair(x, y);
+            let (s, c) = (sin_cos(x), sin_cos(y));
+            assert_eq!((p.0.to_bits(), p.1.to_bits()), (s.0.to_bits(), s.1.to_bits()), "{x}");
+            assert_eq!((q.0.to_bits(), q.1.to_bits()), (c.0.to_bits(), c.1.to_bits()), "{y}");
+            x += 0.001_234_5;
+        }
+        let [p, q] = sin_cos_pair(f64::NAN, 2e5);
+        assert!(p.0.is_nan() && p.1.is_nan());
+        assert_eq!(q, 2e5_f64.sin_cos());
+    }
 
     #[test]
     fn sin_cos_matches_libm_to_an_ulp() {
