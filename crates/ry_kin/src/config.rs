@@ -698,7 +698,13 @@ impl Config {
             let (s0, c0) = sin_cos(half0);
             write_axis_rotation(&mut self.state.rel[i0], axis0, s0, c0);
         }
-        self.update_mimics();
+        // Only mimics of active joints can have changed.
+        for k in 0..self.layout.mimics.len() {
+            let i = self.layout.mimics[k];
+            if self.layout.q_index.get(i).is_some_and(Option::is_some) {
+                self.update_joint_rel(i);
+            }
+        }
         self.state.invalidate();
         Ok(())
     }
@@ -1038,30 +1044,18 @@ impl Config {
 
     /// The joint frames whose motion moves frame `id`, with their first q column: the
     /// frame itself and its ancestors that carry an active joint (or a mimic of one).
-    pub(crate) fn chain(&self, id: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
-        let q_index = &self.layout.q_index;
-        // The precomputed path: independent loads instead of a walk up the parent links.
-        let along_path = self.path(id).map(|path| {
-            path.iter().filter_map(move |&f| {
-                let f = f as usize;
-                q_index.get(f).copied().flatten().map(|col| (f, col))
-            })
-        });
-        let walk = along_path.is_none().then(|| {
-            let above = &self.layout.joint_above;
-            let parents = &self.layout.parent;
-            let mut cur = above.get(id).copied().unwrap_or(u32::MAX);
-            std::iter::from_fn(move || {
-                let i = cur as usize;
-                let col = q_index.get(i).copied().flatten()?;
-                cur = match parents.get(i) {
-                    Some(&p) if p != u32::MAX => above.get(p as usize).copied().unwrap_or(u32::MAX),
-                    _ => u32::MAX,
-                };
-                Some((i, col))
-            })
-        });
-        along_path.into_iter().flatten().chain(walk.into_iter().flatten())
+    pub(crate) fn chain(&self, id: usize) -> ChainJoints<'_> {
+        match self.path(id) {
+            // The precomputed path: independent loads instead of a walk up the parents.
+            Some(path) => ChainJoints::Path {
+                path: path.iter(),
+                q_index: &self.layout.q_index,
+            },
+            None => ChainJoints::Walk {
+                cur: self.layout.joint_above.get(id).copied().unwrap_or(u32::MAX),
+                layout: &self.layout,
+            },
+        }
     }
 
     /// Adds `∂p/∂q` (3 × n, into `jp`) and optionally the angular Jacobian (into `jw`) of
@@ -1240,6 +1234,40 @@ impl Config {
     #[must_use]
     pub fn state(&self) -> &State {
         &self.state
+    }
+}
+
+/// The joints moving a frame (see [`Config::chain`]): `(frame, first q column)`.
+pub(crate) enum ChainJoints<'a> {
+    /// Along a precomputed root-to-frame path.
+    Path {
+        path: std::slice::Iter<'a, u32>,
+        q_index: &'a [Option<usize>],
+    },
+    /// Up the nearest-joint-above links.
+    Walk { cur: u32, layout: &'a Layout },
+}
+
+impl Iterator for ChainJoints<'_> {
+    type Item = (usize, usize);
+
+    #[inline]
+    fn next(&mut self) -> Option<(usize, usize)> {
+        match self {
+            ChainJoints::Path { path, q_index } => path.by_ref().find_map(|&f| {
+                let f = f as usize;
+                q_index.get(f).copied().flatten().map(|col| (f, col))
+            }),
+            ChainJoints::Walk { cur, layout } => {
+                let i = *cur as usize;
+                let col = layout.q_index.get(i).copied().flatten()?;
+                *cur = match layout.parent.get(i) {
+                    Some(&p) if p != u32::MAX => layout.joint_above.get(p as usize).copied().unwrap_or(u32::MAX),
+                    _ => u32::MAX,
+                };
+                Some((i, col))
+            }
+        }
     }
 }
 

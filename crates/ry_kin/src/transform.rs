@@ -163,26 +163,50 @@ pub fn sin_cos_pair(a: f64, b: f64) -> [(f64, f64); 2] {
     [sin_cos(a), sin_cos(b)]
 }
 
-/// `a * b`, skipping the rotation of `b`'s translation when it is zero (the relative pose
-/// of every hinge frame is a pure rotation, about half of a robot's FK chain). Always
-/// inlined: FK loops keep the running pose in registers (see `Config::compute_chain`).
+/// `a * b` with the work that zeros in `b` make unnecessary skipped: a zero translation
+/// is not rotated, and a rotation about a coordinate axis (RAI's joints and the `d(...)`
+/// offsets between them: every rotation of the Panda's chain) or none at all needs half
+/// or none of the quaternion products. The zero tests follow the chain's fixed pattern,
+/// so they predict well. Always inlined: FK loops keep the running pose in registers (see
+/// `Config::compute_chain`).
 #[inline(always)]
 #[must_use]
 pub fn compose(a: &Pose, b: &Pose) -> Pose {
     let t = &b.translation.vector;
-    if t.x == 0.0 && t.y == 0.0 && t.z == 0.0 {
-        let r = b.rotation.quaternion();
-        if r.i == 0.0 && r.j == 0.0 {
-            // A rotation about z (RAI's joint axis): half the products of a general one.
-            let q = a.rotation.quaternion();
-            let (c, s) = (r.w, r.k);
-            let prod = Quaternion::new(q.w * c - q.k * s, q.i * c + q.j * s, q.j * c - q.i * s, q.k * c + q.w * s);
-            return Isometry3::from_parts(a.translation, UnitQuaternion::new_unchecked(prod));
-        }
-        Isometry3::from_parts(a.translation, a.rotation * b.rotation)
+    let translation = if t.x == 0.0 && t.y == 0.0 && t.z == 0.0 {
+        a.translation
     } else {
-        a * b
-    }
+        Translation3::from(a.translation.vector + a.rotation * t)
+    };
+    let q = a.rotation.quaternion();
+    let r = b.rotation.quaternion();
+    let (w, x, y, z) = (q.w, q.i, q.j, q.k);
+    let (c, ri, rj, rk) = (r.w, r.i, r.j, r.k);
+    let rotation = match (ri == 0.0, rj == 0.0, rk == 0.0) {
+        (true, true, true) if c == 1.0 => a.rotation,
+        // q · (c + s k), q · (c + s i), q · (c + s j): the Hamilton product with two
+        // components of the right factor zero.
+        (true, true, _) => UnitQuaternion::new_unchecked(Quaternion::new(
+            w * c - z * rk,
+            x * c + y * rk,
+            y * c - x * rk,
+            z * c + w * rk,
+        )),
+        (_, true, true) => UnitQuaternion::new_unchecked(Quaternion::new(
+            w * c - x * ri,
+            x * c + w * ri,
+            y * c + z * ri,
+            z * c - y * ri,
+        )),
+        (true, _, true) => UnitQuaternion::new_unchecked(Quaternion::new(
+            w * c - y * rj,
+            x * c - z * rj,
+            y * c + w * rj,
+            z * c + x * rj,
+        )),
+        _ => a.rotation * b.rotation,
+    };
+    Isometry3::from_parts(translation, rotation)
 }
 
 /// A pose from `[x, y, z, qw, qx, qy, qz]`; the quaternion is normalized (a zero quaternion
@@ -419,6 +443,28 @@ pub fn pose_to_text(p: &Pose) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn compose_equals_the_isometry_product() {
+        // Every zero pattern of the right factor: identity, axis rotations, general ones,
+        // with and without translation.
+        let rots = [
+            UnitQuaternion::identity(),
+            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), 0.7),
+            UnitQuaternion::from_axis_angle(&Vector3::y_axis(), -1.9),
+            UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 2.4),
+            UnitQuaternion::from_euler_angles(0.3, -0.2, 1.1),
+        ];
+        let a = Isometry3::from_parts(Translation3::new(0.1, -0.4, 0.9), UnitQuaternion::from_euler_angles(-0.5, 0.8, 0.25));
+        for r in rots {
+            for t in [Translation3::new(0.0, 0.0, 0.0), Translation3::new(0.3, 0.0, -0.2)] {
+                let b = Isometry3::from_parts(t, r);
+                let (got, want) = (compose(&a, &b), a * b);
+                assert!((got.translation.vector - want.translation.vector).norm() < 1e-15);
+                assert!((got.rotation.coords - want.rotation.coords).norm() < 1e-15, "{r:?}");
+            }
+        }
+    }
 
     #[test]
     fn sin_cos_pair_is_bitwise_sin_cos() {
