@@ -6,6 +6,7 @@ Usage:
     python benches/bench_python.py --quick            # few repetitions
     python benches/bench_python.py --only robotic     # one module
     python benches/bench_python.py --json out.json    # also save the raw numbers
+    python benches/bench_python.py --cases chain,tutorial   # only cases whose name contains one of these
 
 Every case is a function of the module object `ry`, so both packages run
 exactly the same calls (their APIs are identical by design).  Each module runs
@@ -306,6 +307,15 @@ CASES = [
 ]
 
 
+def select_cases(pattern):
+    """The cases whose name contains one of the comma-separated substrings of `pattern`
+    (case-insensitive); all cases for an empty pattern."""
+    keys = [k.strip().lower() for k in (pattern or "").split(",") if k.strip()]
+    if not keys:
+        return list(CASES)
+    return [(name, fn) for name, fn in CASES if any(k in name.lower() for k in keys)]
+
+
 def repetitions(quick):
     if quick:
         return {"load": 3, "fk": 200, "ik_targets": 10, "komo": 1, "chain_targets": 3}
@@ -316,7 +326,7 @@ def repetitions(quick):
 # worker: runs every case on one module, writes JSON after each case
 
 
-def worker(module, quick, out_path, start=0):
+def worker(module, quick, out_path, start=0, pattern=None):
     import importlib
 
     import numpy as np
@@ -334,7 +344,7 @@ def worker(module, quick, out_path, start=0):
         return
     results["version"] = _version(ry)
     reps = repetitions(quick)
-    for name, fn in CASES[start:]:
+    for name, fn in select_cases(pattern)[start:]:
         results["cases"][name] = {"running": True}
         _dump(results, out_path)
         try:
@@ -394,16 +404,19 @@ def pick_python(module, explicit):
     return None
 
 
-def run_worker(python, module, quick):
+def run_worker(python, module, quick, pattern=None):
     """Run the cases in worker subprocesses; after a native crash, restart after the crashed case."""
     merged = {"module": module, "cases": {}}
+    cases = select_cases(pattern)
     start = 0
-    while start < len(CASES):
+    while start < len(cases):
         fd, out = tempfile.mkstemp(prefix=f"bench_{module}_", suffix=".json")
         os.close(fd)
         cmd = [python, os.path.abspath(__file__), "--worker", module, "--out", out, "--start", str(start)]
         if quick:
             cmd.append("--quick")
+        if pattern:
+            cmd += ["--cases", pattern]
         proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         try:
             with open(out) as f:
@@ -427,14 +440,14 @@ def run_worker(python, module, quick):
         crashed = next(
             (
                 i
-                for i, (name, _fn) in enumerate(CASES)
+                for i, (name, _fn) in enumerate(cases)
                 if i >= start and merged["cases"].get(name, {"running": True}).get("running")
             ),
             None,
         )
         if crashed is None:
             break
-        merged["cases"][CASES[crashed][0]] = {"error": why}
+        merged["cases"][cases[crashed][0]] = {"error": why}
         start = crashed + 1
     merged["python"] = python
     return merged
@@ -471,7 +484,7 @@ def fmt_rate(r):
     return "" if r is None else f"{r:.0%}"
 
 
-def print_table(results, modules):
+def print_table(results, modules, cases=None):
     """One row per case: the median time of each module, the ratio robotic_rs / robotic,
     the success rates where the case has one, and the target check."""
     w = 36
@@ -486,7 +499,7 @@ def print_table(results, modules):
     print(head)
     print("-" * len(head))
     notes = []
-    for name, _fn in CASES:
+    for name, _fn in cases if cases is not None else CASES:
         row = f"{name:<{w}}"
         ts, rates = [], []
         for m in modules:
@@ -539,13 +552,16 @@ def main():
     ap.add_argument("--json", help="write all results to this file")
     ap.add_argument("--python-robotic", help="interpreter that can import robotic")
     ap.add_argument("--python-robotic_rs", dest="python_robotic_rs", help="interpreter that can import robotic_rs")
+    ap.add_argument(
+        "--cases", help="comma-separated substrings: run only the cases whose name contains one (case-insensitive)"
+    )
     ap.add_argument("--worker", choices=MODULES, help=argparse.SUPPRESS)
     ap.add_argument("--out", help=argparse.SUPPRESS)
     ap.add_argument("--start", type=int, default=0, help=argparse.SUPPRESS)
     args = ap.parse_args()
 
     if args.worker:
-        worker(args.worker, args.quick, args.out, args.start)
+        worker(args.worker, args.quick, args.out, args.start, args.cases)
         return
 
     modules = [args.only] if args.only else MODULES
@@ -562,8 +578,8 @@ def main():
             )
             continue
         print(f"running {m} with {py} ...", flush=True)
-        results[m] = run_worker(py, m, args.quick)
-    print_table(results, modules)
+        results[m] = run_worker(py, m, args.quick, args.cases)
+    print_table(results, modules, select_cases(args.cases))
     if args.json:
         with open(args.json, "w") as f:
             json.dump(results, f, indent=1)

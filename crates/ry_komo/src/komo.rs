@@ -64,6 +64,9 @@ pub struct Objective {
     /// The frames the report lists when they are not the feature's own (`qItself` on all
     /// joints: the joint frames and their parents, or `#N`).
     pub frame_tag: Option<Vec<String>>,
+    /// For `qItself` on all original joints: those joint frames (evaluated without the
+    /// generic feature machinery: the rows are coordinates, the Jacobian is a selection).
+    pub(crate) joints: Option<Vec<FrameId>>,
 }
 
 /// Per-objective error summary (`KOMO.report`).
@@ -518,6 +521,7 @@ impl Komo {
         deltas: (i64, i64),
     ) -> Result<usize> {
         let mut frame_tag_of = None;
+        let mut joint_list = None;
         let feature: Box<dyn Feature> = if symbol == FeatureSymbol::QItself as i32 && ids.is_empty() {
             let base = &self.original;
             let joints: Vec<FrameId> = base
@@ -535,6 +539,7 @@ impl Komo {
             }
             let tag = frame_tag(&names);
             frame_tag_of = Some(tag.clone());
+            joint_list = Some(joints.clone());
             Box::new(OriginalJointState {
                 inner: make_feature(symbol, joints)?,
                 tag,
@@ -579,6 +584,7 @@ impl Komo {
             dims: Vec::new(),
             nominal_slices: nominal,
             frame_tag: frame_tag_of,
+            joints: joint_list,
         };
         o.dims = self.ground_dims(&o);
         self.objectives.push(o);
@@ -735,6 +741,7 @@ impl Komo {
             dims,
             nominal_slices: nominal,
             frame_tag: None,
+            joints: None,
         });
         Ok(self.objectives.len() - 1)
     }
@@ -1142,6 +1149,16 @@ impl Komo {
     ) -> Result<()> {
         let k = self.k_order;
         let ord = o.order;
+        if ord == 0 {
+            if let ObjectiveKind::Feature(f) = &o.kind {
+                if let Some(joints) = &o.joints {
+                    if self.eval_joint_state(o, joints, t, out, jac, row)? {
+                        return Ok(());
+                    }
+                }
+                return self.eval_order0(o, f.as_ref(), t, out, jac, row);
+            }
+        }
         // Slice indices of the tuple, oldest first: s = k + t − ord … k + t.
         let first = k + t - ord;
         // Column offset of each slice's block in the tuple's Jacobian, and its global map.
@@ -1204,6 +1221,111 @@ impl Komo {
             jac.push(r, c, v);
         }
         Ok(())
+    }
+
+    /// An order-0 feature at step t: its one block scattered straight into `jac`.
+    fn eval_order0(
+        &self,
+        o: &Objective,
+        f: &dyn Feature,
+        t: usize,
+        out: &mut [f64],
+        jac: &mut SparseJacobian,
+        row: usize,
+    ) -> Result<()> {
+        let s = self.k_order + t;
+        let (y, mut blocks) = self.tuple_value(f, &[&self.slices[s]], 0)?;
+        let j = blocks.pop().unwrap_or_else(|| DMatrix::zeros(y.len(), 0));
+        let ev = apply_target_scale(f, y, j, &o.target, &o.scale)?;
+        if ev.y.len() != out.len() {
+            return Err(KomoError::Invalid(format!(
+                "{}: {} entries at step {t}, grounded with {}",
+                o.name,
+                ev.y.len(),
+                out.len()
+            )));
+        }
+        out.copy_from_slice(&ev.y);
+        let map = &self.dofs.cols[s];
+        for c in 0..ev.j.ncols() {
+            let Some(g) = map.get(c).copied().flatten() else {
+                continue;
+            };
+            for (r, &v) in ev.j.column(c).iter().enumerate() {
+                if v != 0.0 {
+                    jac.push(row + r, g, v);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// `qItself` on the original joints at step t (order 0): the coordinates, minus the
+    /// target, times the scale; the Jacobian selects the columns. `false` (nothing
+    /// written) for a matrix scale or a grounding that does not match, which the generic
+    /// path then handles.
+    fn eval_joint_state(
+        &self,
+        o: &Objective,
+        joints: &[FrameId],
+        t: usize,
+        out: &mut [f64],
+        jac: &mut SparseJacobian,
+        row: usize,
+    ) -> Result<bool> {
+        let s = self.k_order + t;
+        let c = &self.slices[s];
+        let map = &self.dofs.cols[s];
+        let q = &c.state().q;
+        let d = out.len();
+        let scale_of = |r: usize| -> Option<f64> {
+            match &o.scale {
+                Scale::None => Some(1.0),
+                Scale::Scalar(v) => Some(*v),
+                Scale::Vector(v) if v.len() == 1 => Some(v[0]),
+                Scale::Vector(v) if v.len() == d => Some(v[r]),
+                _ => None,
+            }
+        };
+        if scale_of(0).is_none() || !(o.target.is_empty() || o.target.len() == 1 || o.target.len() == d) {
+            return Ok(false);
+        }
+        // First pass: the grounding must match (else the generic path reports it).
+        let mut r = 0;
+        for &jf in joints {
+            if let Some(jt) = c.frames().get(jf.0).and_then(|fr| fr.joint.as_ref()) {
+                r += jt.dim();
+            }
+        }
+        if r != d {
+            return Ok(false);
+        }
+        let mut r = 0;
+        for &jf in joints {
+            let i = jf.0;
+            let Some(jt) = c.frames().get(i).and_then(|fr| fr.joint.as_ref()) else {
+                continue;
+            };
+            let jscale = if jt.mimic.is_some() { jt.scale } else { 1.0 };
+            let col = c.layout().q_index.get(i).copied().flatten();
+            for kk in 0..jt.dim() {
+                let sr = scale_of(r).unwrap_or(1.0);
+                let target = match o.target.len() {
+                    0 => 0.0,
+                    1 => o.target[0],
+                    _ => o.target[r],
+                };
+                let qv = q.get(i).and_then(|v| v.get(kk)).copied().unwrap_or(0.0) * jscale;
+                out[r] = sr * (qv - target);
+                if let Some(g) = col.and_then(|col| map.get(col + kk).copied().flatten()) {
+                    if sr * jscale != 0.0 {
+                        jac.push(row + r, g, sr * jscale);
+                    }
+                }
+                r += 1;
+            }
+        }
+        Ok(true)
     }
 
     /// A control cost at step t: on the original joints, columns `offsets[time] + col`.
