@@ -277,3 +277,40 @@ def test_40_slice_path_avoids_an_obstacle() -> None:
         C.computeCollisions()
         worst = max(worst, C.coll_totalViolation())
     assert worst > 0.05, "the obstacle should block the collision-free path"
+
+
+# The 50 reachable targets of benches/bench_python.py ("tutorial IK w/ collisions"): the
+# l_gripper positions of random joint vectors (numpy default_rng(0)) above the table. Some
+# lie where the IK from qHome runs into a self-collision or a joint limit; robotic 0.4.2
+# ends several of them with eq 0.05-0.07 (feasible by its rule eq < 0.1), our solver must
+# reach eq <= 1e-3 on all (restarting from a perturbed start where it gets stuck).
+PANDA_LIMITS = (
+    [-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, 0.5, -2.8973],
+    [2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.0, 2.8973],
+)
+
+
+def test_tutorial_ik_on_the_bench_targets() -> None:
+    ry.rnd_seed(0)
+    C = ry.Config()
+    C.addFile(ry.raiPath("scenarios/pandaSingle.g"))
+    target = C.addFrame("target", "table")
+    qHome = C.getJointState()
+    g = C.getFrame("l_gripper")
+    rng = np.random.default_rng(0)
+    targets: list[np.ndarray] = []
+    while len(targets) < 50:
+        C.setJointState(rng.uniform(PANDA_LIMITS[0], PANDA_LIMITS[1]))
+        p = np.asarray(g.getPosition(), dtype=float)
+        if p[2] > 0.75:
+            targets.append(p)
+    failed = []
+    for i, p in enumerate(targets):
+        C.setJointState(qHome)
+        target.setPosition(list(p))
+        q, ret = IK(C, "target", qHome)
+        C.setJointState(q)
+        err = float(np.linalg.norm(np.asarray(g.getPosition()) - p))
+        if not (ret.feasible and ret.eq <= 1e-3 and err < 5e-3):
+            failed.append((i, ret.eq, err))
+    assert not failed, failed

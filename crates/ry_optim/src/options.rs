@@ -233,6 +233,11 @@ pub struct SolverOptions {
     pub constraint_tolerance: f64,
     /// robotic-rs: the QP engine of [`Method::Sqp`].
     pub qp_backend: QpBackend,
+    /// robotic-rs: [`Method::Sqp`] only. A solve that gets stuck infeasible after removing
+    /// most of the start's violation (a local trap: a joint limit, a contact) is run again
+    /// from the start point plus deterministic noise, at most this many times; the best
+    /// result (feasible, else least violation) is returned. All runs share `stop_evals`.
+    pub restarts: usize,
 }
 
 impl Default for SolverOptions {
@@ -266,6 +271,7 @@ impl Default for SolverOptions {
             finite_difference: -1.0,
             constraint_tolerance: 1e-3,
             qp_backend: QpBackend::Auto,
+            restarts: 5,
         }
     }
 }

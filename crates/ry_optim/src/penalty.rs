@@ -502,6 +502,7 @@ pub(crate) fn solve(
         done: !matches!(stop, StopReason::MaxEvals | StopReason::MaxOuters),
         stop,
         iterations: outer + 1,
+        start_violation: f64::NAN,
     })
 }
 

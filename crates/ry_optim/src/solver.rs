@@ -44,6 +44,8 @@ pub(crate) struct MethodOutcome {
     pub(crate) done: bool,
     pub(crate) stop: StopReason,
     pub(crate) iterations: usize,
+    /// `ineq + eq` at the start point.
+    pub(crate) start_violation: f64,
 }
 
 /// Result of a solve (RAI's `SolverReturn`). `f`, `sos`, `ineq`, `eq` are the sums of
@@ -246,7 +248,7 @@ impl Solver {
         let outcome = if prob.n == 0 {
             trivial(&mut prob, &x0)?
         } else if opts.method == Method::Sqp {
-            sqp::solve(&mut prob, &opts, &x0, dual0)?
+            solve_sqp_with_restarts(&mut prob, &opts, &x0, dual0)?
         } else {
             penalty::solve(&mut prob, &opts, &x0, dual0)?
         };
@@ -277,6 +279,92 @@ impl Solver {
     }
 }
 
+/// A restart runs only after a solve that ended infeasible at a point whose violation is
+/// at most this fraction of the start's: most of it was removed, the rest is held by a
+/// local obstacle (an unreachable target leaves far more).
+const RESTART_VIOLATION_FRACTION: f64 = 0.05;
+/// Standard deviation of a restart's noise per bounded coordinate, relative to the width
+/// of its bounds (unbounded: relative to `1 + |x0_i|`).
+const RESTART_NOISE: f64 = 0.05;
+
+/// [`sqp::solve`], restarted from perturbed start points while it ends stuck infeasible
+/// near feasibility ([`SolverOptions::restarts`]).
+fn solve_sqp_with_restarts(
+    prob: &mut Problem,
+    opts: &SolverOptions,
+    x0: &[f64],
+    dual0: Option<&[f64]>,
+) -> Result<MethodOutcome, OptimError> {
+    let tol = if opts.constraint_tolerance > 0.0 {
+        opts.constraint_tolerance
+    } else {
+        1e-3
+    };
+    let feasible = |p: &Point| p.errs[2] <= tol && p.errs[3] <= tol;
+    let mut best = sqp::solve(prob, opts, x0, dual0)?;
+    let start_violation = best.start_violation;
+    let mut rng = SplitMix(0x0005_EED0_F5A9);
+    let mut iterations = best.iterations;
+    for _ in 0..opts.restarts {
+        let stuck = matches!(
+            best.stop,
+            StopReason::LocallyInfeasible
+                | StopReason::LineSearchFailed
+                | StopReason::TinySteps
+                | StopReason::SmallImprovement
+        );
+        if feasible(&best.point)
+            || !stuck
+            || prob.evals >= opts.stop_evals
+            || best.point.violation() > RESTART_VIOLATION_FRACTION * start_violation
+        {
+            break;
+        }
+        let x: Vec<f64> = x0
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| {
+                let width = prob.hi[i] - prob.lo[i];
+                let sigma = if prob.bounded[i] && width.is_finite() {
+                    RESTART_NOISE * width
+                } else {
+                    2.0 * RESTART_NOISE * (1.0 + v.abs())
+                };
+                v + sigma * rng.gaussian()
+            })
+            .collect();
+        let again = sqp::solve(prob, opts, &x, None)?;
+        iterations += again.iterations;
+        let better = (feasible(&again.point) && !feasible(&best.point))
+            || (feasible(&again.point) == feasible(&best.point)
+                && again.point.violation() < best.point.violation());
+        if better {
+            best = again;
+        }
+    }
+    best.iterations = iterations;
+    Ok(best)
+}
+
+/// SplitMix64 with Box–Muller: the deterministic noise of restarts.
+struct SplitMix(u64);
+
+impl SplitMix {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn gaussian(&mut self) -> f64 {
+        let u1 = self.next().max(1e-300);
+        let u2 = self.next();
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+}
+
 fn trivial(prob: &mut Problem, x0: &[f64]) -> Result<MethodOutcome, OptimError> {
     let mut pt = Point::default();
     if !prob.evaluate(x0, &mut pt)? {
@@ -288,6 +376,7 @@ fn trivial(prob: &mut Problem, x0: &[f64]) -> Result<MethodOutcome, OptimError> 
         done: true,
         stop: StopReason::Trivial,
         iterations: 0,
+        start_violation: 0.0,
     })
 }
 

@@ -14,19 +14,29 @@
 //! with `g = ∇(f + sos)` and `B = 2 J_sosᵀ J_sos + H_f + S`. `S` is a structured secant
 //! estimate (NL2SOL-style PSB updates) of the curvature Gauss-Newton misses, chiefly
 //! multipliers times constraint curvature; it is block diagonal over the groups of
-//! variables that constraint features couple (blocks of at most 64 variables), so it
+//! variables that constraint features couple (blocks of at most 40 variables), so it
 //! stays sparse on KOMO paths. Without it, weakly weighted costs next to curved
-//! constraints (IK, waypoints) converge only linearly. If `B` is not positive definite
-//! it is convexified by `σ Σ_active ∇c_iᵀ∇c_i` plus the matching linear term (the
+//! constraints (IK, waypoints) converge only linearly.
+//!
+//! Solving the QP: first an active-set shortcut, the equality-constrained QP on a working
+//! set (the equality features, the previous QP's active inequalities and bounds, and
+//! coordinates sitting on a bound) solved through its KKT system by one `L D Lᵀ`
+//! factorization, each multiplier ordered after the last variable of its row, so banded
+//! paths stay banded and cost `O(T)` in the number of slices. The KKT matrix holds `B`
+//! itself; the factorization's inertia says whether `B` is positive definite on the
+//! working rows' null space, and if not `B + δI` is factored, `δ` raised as IPOPT does;
+//! since such a shift also shortens the step where the model still descends, the step's
+//! tangential part (from `−g` alone) is then extended to the model's minimizer along it,
+//! within the trust radius. A working bound or inequality with a multiplier of the wrong
+//! sign is released, one the step violates joins, and the system is solved again (at
+//! most four solves). The result is accepted if it is then the elastic QP's solution, or
+//! scaled back into the trust region. Only otherwise, or when a step far beyond a
+//! collapsed trust radius would make no progress scaled back (small QPs only), the QP
+//! engine ([`QpBackend`](crate::QpBackend): Clarabel, or the dense interior point for
+//! small QPs) solves the elastic QP; it needs a convex model, so then (and only then)
+//! `B` is convexified by `σ Σ_active ∇c_iᵀ∇c_i` plus the matching linear term (the
 //! augmented-Lagrangian term `σ|c + ∇c d|²`, zero on the linearized constraints), and
 //! only if that fails by `δI` (then the secant estimate is restarted).
-//!
-//! Solving the QP: first an exact active-set shortcut (the previous QP's active
-//! inequalities and bounds as equalities; one `L D Lᵀ` factorization of the regularized
-//! KKT matrix with each multiplier ordered after the last variable of its row, so banded
-//! paths stay banded and cost `O(T)` in the number of slices; accepted only if primal and
-//! dual feasible, or scaled back into the trust region); otherwise the QP engine
-//! ([`QpBackend`](crate::QpBackend): Clarabel, or the dense interior point for small QPs).
 //!
 //! The QP is always feasible, so inconsistent linearizations (unreachable targets, rank
 //! loss at singularities) need no special mode: the step then reduces the linearized
@@ -36,8 +46,10 @@
 //! `r` starts at `2 · step_max`, is at most `10 · step_max`, and follows the ratio of
 //! actual to predicted merit reduction. The line search backtracks on `F + ν V`
 //! (`V` = ℓ1 violation) with the Armijo constant `wolfe`; a rejected full step first
-//! gets a second-order correction (least-norm step removing `c(x + d)`), against the
-//! Maratos effect.
+//! gets a second-order correction (least-norm step removing `c(x + d)`, through the
+//! Jacobian at `x + d`, which also sees contacts that start there), against the Maratos
+//! effect. A solve that ends stuck infeasible near feasibility is restarted by the
+//! solver ([`SolverOptions::restarts`](crate::SolverOptions::restarts)).
 //!
 //! Convergence: `max |d| <= 0.01 · stop_tolerance` with `eq` and `ineq` within
 //! `constraint_tolerance` (`1e-3` if that is not positive), or an accepted full step as
@@ -68,6 +80,22 @@ const BLOCK_MAX: usize = 40;
 const EQP_MAX_ROWS: usize = 2000;
 /// Largest envelope (stored entries) of the equality-only step's KKT factorization.
 const KKT_MAX_ENVELOPE: usize = 4_000_000;
+/// Most factorizations of the equality-only step's inertia correction.
+const EQP_SHIFTS: usize = 8;
+/// First shift of the equality-only step's model, relative to its largest diagonal entry.
+const SHIFT_INIT: f64 = 1e-4;
+/// Most KKT solves of the active-set iterations of the equality-only step.
+const ACTIVE_SET_ITERS: usize = 4;
+/// Longest equality-only step, relative to a shrunk trust radius, that is scaled back into
+/// it rather than left to the QP engine.
+const SCALE_BACK_MAX: f64 = 4.0;
+/// A trust radius below this fraction of the first one has collapsed.
+const COLLAPSED: f64 = 0.1;
+/// A scaled-back step that removes less than this fraction of the linearized violation
+/// makes no real progress.
+const POOR_PROGRESS: f64 = 0.1;
+/// Largest factor by which a shifted equality-only step's tangential part is extended.
+const EXTEND_MAX: f64 = 10.0;
 /// Most rows for which the second-order correction forms a dense Gram matrix.
 const SOC_MAX_ROWS: usize = 200;
 
@@ -98,6 +126,8 @@ struct Sqp {
     /// ℓ∞ trust radius.
     cap: f64,
     cap_max: f64,
+    /// The first trust radius.
+    cap_init: f64,
     tol_c: f64,
     dual: Vec<f64>,
     secant: BlockSecant,
@@ -112,6 +142,15 @@ struct Sqp {
     soc_steps: usize,
     /// `(coordinate, x_i - bound_i, weight)` of bound terms in the convexification.
     sigma_bounds: Vec<(usize, f64, f64)>,
+    /// `S + H_f` of the current model, the active bound per coordinate, and
+    /// whether `hess_qp`/`grad_qp` are up to date (see `ensure_convex`).
+    extra: Option<Csr>,
+    at_bound: Vec<Option<f64>>,
+    convex: bool,
+    /// The shift δ the last equality-only step needed (the next one starts below it).
+    shift: f64,
+    /// Detailed tracing of the equality-only steps (`verbose > 3`).
+    trace: bool,
 }
 
 /// The step of one QP solve and what the line search needs of it.
@@ -174,6 +213,11 @@ impl Sqp {
             } else {
                 f64::INFINITY
             },
+            cap_init: if opts.step_max > 0.0 {
+                2.0 * opts.step_max
+            } else {
+                f64::INFINITY
+            },
             tol_c,
             dual: vec![0.0; prob.m],
             secant: BlockSecant::default(),
@@ -183,6 +227,11 @@ impl Sqp {
             sky: Skyline::default(),
             eqp_steps: 0,
             soc_steps: 0,
+            extra: None,
+            at_bound: Vec::new(),
+            convex: false,
+            shift: 0.0,
+            trace: opts.verbose > 3,
         }
     }
 
@@ -190,9 +239,11 @@ impl Sqp {
         pt.errs[2] <= self.tol_c && pt.errs[3] <= self.tol_c
     }
 
-    /// Gradient, model Hessian and convexified QP Hessian at `pt`.
+    /// Gradient and model Hessian at `pt` (the convexified QP Hessian follows on demand,
+    /// [`ensure_convex`](Self::ensure_convex)).
     fn build_model(&mut self, prob: &Problem, pt: &Point) {
         let n = self.n;
+        let base = pt.f_hess.as_ref();
         self.grad.iter_mut().for_each(|g| *g = 0.0);
         let coeff: Vec<f64> = prob
             .types
@@ -212,7 +263,7 @@ impl Sqp {
         if let Some((s, y_l)) = self.secant.pending.take() {
             // The curvature B_GN(x+) does not explain is what S must learn.
             self.hess
-                .assign_gauss_newton(&pt.jac, &self.jt, &self.weight, pt.f_hess.as_ref(), &self.zeros);
+                .assign_gauss_newton(&pt.jac, &self.jt, &self.weight, base, &self.zeros);
             let mut bs = vec![0.0; n];
             self.hess.mul(&s, &mut bs);
             let y_sharp: Vec<f64> = y_l.iter().zip(&bs).map(|(a, b)| a - b).collect();
@@ -234,12 +285,29 @@ impl Sqp {
                 }
             })
             .collect();
-        let mut extra = self.secant.with_f_hessian(n, pt.f_hess.as_ref());
+        self.extra = self.secant.with_f_hessian(n, base);
         self.hess
-            .assign_gauss_newton(&pt.jac, &self.jt, &self.weight, extra.as_ref(), &self.zeros);
-        if self.convexify(pt, extra.as_ref(), &at_bound) && !self.secant.is_zero() {
+            .assign_gauss_newton(&pt.jac, &self.jt, &self.weight, self.extra.as_ref(), &self.zeros);
+        self.at_bound = at_bound;
+        self.convex = false;
+    }
+
+    /// Makes `hess_qp`, `grad_qp` the convexified model the QP engine needs (once per
+    /// model: only when the equality-only step does not apply).
+    fn ensure_convex(&mut self, pt: &Point) {
+        if self.convex {
+            return;
+        }
+        self.convex = true;
+        let n = self.n;
+        let at_bound = std::mem::take(&mut self.at_bound);
+        let extra = self.extra.take();
+        let shifted = self.convexify(pt, extra.as_ref(), &at_bound);
+        let mut extra = extra;
+        if shifted && !self.secant.is_zero() {
             // The model is indefinite on the active constraints' null space. A secant
-            // estimate that causes this is distrusted: restart it from zero.
+            // estimate that causes this is distrusted: restart it from zero (the model
+            // the line search predicts with becomes Gauss-Newton too).
             self.secant.reset();
             extra = self.secant.with_f_hessian(n, pt.f_hess.as_ref());
             self.hess
@@ -258,6 +326,8 @@ impl Sqp {
                 self.grad_qp[i] += self.sigma * w * off;
             }
         }
+        self.extra = extra;
+        self.at_bound = at_bound;
     }
 
     /// True if `a + 1e-12·scale·I` has a Cholesky factorization.
@@ -462,6 +532,17 @@ impl Sqp {
         }
     }
 
+    /// Whether the QP engine takes this problem's QPs to the dense interior point.
+    fn engine_is_dense(&self) -> bool {
+        let (ne, ni) = (self.eq_rows.len(), self.in_rows.len());
+        // As the QP `assemble` builds: n + ne + ni variables, two rows per constraint
+        // entry and up to two box rows per coordinate.
+        self.backend != QpBackend::Clarabel
+            && (self.backend == QpBackend::Dense
+                || (self.n + ne + ni <= crate::DENSE_QP_MAX_VARS
+                    && 2 * (ne + ni + self.n) <= crate::DENSE_QP_MAX_ROWS))
+    }
+
     /// Linearized violation `Σ |h + ∇h d| + Σ max(0, g + ∇g d)` at `pt`.
     fn linear_violation(&self, pt: &Point, d: &[f64]) -> f64 {
         let mut v = 0.0;
@@ -474,16 +555,18 @@ impl Sqp {
         v
     }
 
-    /// The QP's solution by one active-set guess: the inequality features and bounds
-    /// active in the previous QP (plus coordinates sitting on a bound) are treated as
-    /// equalities with the equality features, and the equality-constrained QP
-    /// `min ½dᵀPd + qᵀd s.t. a_kᵀd = r_k` is solved through its KKT system by one
+    /// The QP's solution by a few active-set iterations: first the inequality features
+    /// and bounds active in the previous QP (plus coordinates sitting on a bound) are
+    /// treated as equalities with the equality features, and the equality-constrained QP
+    /// `min ½dᵀBd + gᵀd s.t. a_kᵀd = r_k` is solved through its KKT system by one
     /// envelope `L D Lᵀ` factorization (banded paths factor in `O(n b²)` however many
-    /// rows are working; no dense Schur complement).
-    /// If the result satisfies every other inequality (trust region included) and the
-    /// multipliers have the right signs and stay below `ν`, it is the exact solution of
-    /// the elastic QP; otherwise (or for an inconsistent linearization) `None`, and the
-    /// general QP engine decides.
+    /// rows are working; no dense Schur complement). A working bound or inequality whose
+    /// multiplier has the wrong sign is released, a bound or inequality the step violates
+    /// is added, and the system solved again (at most [`ACTIVE_SET_ITERS`] times).
+    /// The result satisfies every other inequality (trust region included) and its
+    /// multipliers have the right signs and stay below `ν`: then it is the solution of
+    /// the elastic QP (for the shifted model, when `B` needed a shift). Otherwise (or for
+    /// an inconsistent linearization) `None`, and the general QP engine decides.
     fn try_equality_step(&mut self, prob: &Problem, pt: &Point, diag_add: f64) -> Option<Step> {
         let n = self.n;
         // Working set: (kind, index, sign) with kind 0 = eq feature, 1 = ineq feature,
@@ -520,6 +603,166 @@ impl Sqp {
         if inconsistent || mw > EQP_MAX_ROWS {
             return None;
         }
+        let mut active_iter = 0;
+        let (d, lambda) = loop {
+            active_iter += 1;
+            let (mut d, lambda) = self.solve_working_set(prob, pt, &work, diag_add)?;
+            // Far beyond a trust radius that has collapsed (a linearization asking for much
+            // more than the model can be trusted with: an unreachable target, nearly
+            // dependent rows), scaling the step back shrinks every row's progress alike,
+            // to next to nothing; the elastic QP within the radius makes the most of it.
+            // Only where the QP engine is the dense interior point: Clarabel would cost
+            // more than the evaluations it saves.
+            let dmax = abs_max(&d);
+            if dmax > SCALE_BACK_MAX * self.cap
+                && self.cap < COLLAPSED * self.cap_init
+                && self.engine_is_dense()
+            {
+                let v = pt.violation();
+                let scaled: Vec<f64> = d.iter().map(|x| x * self.cap / dmax).collect();
+                if v > self.tol_c && self.linear_violation(pt, &scaled) > (1.0 - POOR_PROGRESS) * v {
+                    return None;
+                }
+            }
+            // Multiplier signs (λ ≥ 0 for ineq and upper bounds, ≤ 0 for lower bounds).
+            let wrong: Vec<usize> = work
+                .iter()
+                .zip(&lambda)
+                .enumerate()
+                .filter(|(_, (wk, &l))| match wk.0 {
+                    1 => l < 0.0,
+                    2 => f64::from(wk.2) * l < 0.0,
+                    _ => false,
+                })
+                .map(|(k, _)| k)
+                .collect();
+            if !wrong.is_empty() {
+                if active_iter >= ACTIVE_SET_ITERS {
+                    return None;
+                }
+                // Release them all (most QPs here change their active set little).
+                work = work
+                    .iter()
+                    .enumerate()
+                    .filter(|(k, _)| !wrong.contains(k))
+                    .map(|(_, &wk)| wk)
+                    .collect();
+                continue;
+            }
+            // Beyond the trust region the step is scaled back (as RAI's Newton steps
+            // are): then no longer the QP's solution, but still a descent direction of the
+            // merit for ν > |λ|.
+            let dmax = abs_max(&d);
+            if dmax > self.cap {
+                let s = self.cap / dmax;
+                d.iter_mut().for_each(|v| *v *= s);
+            }
+            // Every other bound and inequality must hold strictly; violated ones join.
+            let mut fixed = vec![false; n];
+            let mut in_work = vec![false; pt.phi.len()];
+            for wk in &work {
+                if wk.0 == 2 {
+                    fixed[wk.1] = true;
+                } else {
+                    in_work[wk.1] = true;
+                }
+            }
+            let mut added = false;
+            for (i, &di) in d.iter().enumerate() {
+                if fixed[i] || !prob.bounded[i] {
+                    continue;
+                }
+                // (A NaN step component counts as violating.)
+                if di.is_nan() || di <= prob.lo[i] - pt.x[i] {
+                    work.push((2, i, -1));
+                    added = true;
+                } else if di >= prob.hi[i] - pt.x[i] {
+                    work.push((2, i, 1));
+                    added = true;
+                }
+            }
+            for &r in &self.in_rows {
+                if in_work[r] {
+                    continue;
+                }
+                let g = pt.phi[r] + pt.jac.row_dot(r, &d);
+                if g.is_nan() {
+                    return None;
+                }
+                if g >= 0.0 {
+                    if pt.jac.row(r).0.is_empty() {
+                        return None;
+                    }
+                    work.push((1, r, 0));
+                    added = true;
+                }
+            }
+            if added {
+                if active_iter >= ACTIVE_SET_ITERS || work.len() > EQP_MAX_ROWS {
+                    return None;
+                }
+                continue;
+            }
+            break (d, lambda);
+        };
+        let mut lambda_max: f64 = 0.0;
+        for (wk, &l) in work.iter().zip(&lambda) {
+            if wk.0 < 2 {
+                lambda_max = lambda_max.max(l.abs());
+            }
+        }
+        if self.trace {
+            println!(
+                "--sqp--   eqp: rows {}  active-set solves {active_iter}  |d|: {:.3e}  |λ|: {lambda_max:.3e}  shift: {:.2e}",
+                work.len(),
+                abs_max(&d),
+                self.shift
+            );
+        }
+        // The elastic QP has this solution iff |λ| <= ν; raise ν where needed.
+        if lambda_max >= self.nu {
+            self.nu = (2.0 * lambda_max).min(NU_MAX);
+            if lambda_max >= self.nu {
+                return None;
+            }
+        }
+        self.dual.iter_mut().for_each(|x| *x = 0.0);
+        self.bound_active.iter_mut().for_each(|b| *b = 0);
+        for (wk, &l) in work.iter().zip(&lambda) {
+            match wk.0 {
+                0 | 1 => self.dual[wk.1] = l,
+                _ => {
+                    if l != 0.0 {
+                        self.bound_active[wk.1] = wk.2;
+                    }
+                }
+            }
+        }
+        let v_lin = self.linear_violation(pt, &d);
+        let gd = dot(&self.grad, &d);
+        let dbd = self.hess.quad(&d);
+        Some(Step {
+            d,
+            v_lin,
+            gd,
+            dbd,
+            lambda_max,
+        })
+    }
+
+    /// The equality-constrained QP step for the working set `work` (see
+    /// [`try_equality_step`](Self::try_equality_step)): `(d, λ)`, or `None` if its KKT
+    /// system cannot be solved accurately. A shifted model's step is extended along its
+    /// tangential part (see the module doc).
+    fn solve_working_set(
+        &mut self,
+        prob: &Problem,
+        pt: &Point,
+        work: &[(u8, usize, i8)],
+        diag_add: f64,
+    ) -> Option<(Vec<f64>, Vec<f64>)> {
+        let n = self.n;
+        let mw = work.len();
         let row_rhs = |&(kind, idx, sign): &(u8, usize, i8)| -> f64 {
             match kind {
                 0 | 1 => -pt.phi[idx],
@@ -534,15 +777,19 @@ impl Sqp {
                 pt.jac.row_dot(idx, v)
             }
         };
-        // The KKT system [P Aᵀ; A −εI] [d; λ] = [−q; r], quasi-definite, so `L D Lᵀ`
-        // exists in any order: each multiplier is placed right after the last variable
-        // its row touches, which keeps the envelope of a banded path banded (one `O(n b²)`
-        // factorization however many rows are working). The −εI regularization is
-        // removed by iterative refinement against the exact system.
-        let p = &self.hess_qp;
+        // The KKT system [B + δI, Aᵀ; A, −εI] [d; λ] = [−g; r] of the model B itself (not
+        // convexified). Each multiplier is placed right after the last variable its row
+        // touches, which keeps the envelope of a banded path banded (one `O(n b²)`
+        // factorization however many rows are working). The signs of the `L D Lᵀ` pivots
+        // are the inertia (Sylvester): n positive ones iff B is positive definite on the
+        // working rows' null space (for rows of full rank); otherwise the shift δ grows.
+        // The −εI regularization is removed by iterative refinement against the exact
+        // system.
+        let p = &self.hess;
+        let grad = &self.grad;
         let mut last = Vec::with_capacity(mw);
         let mut first_col = Vec::with_capacity(mw);
-        for wk in &work {
+        for wk in work {
             if wk.0 == 2 {
                 first_col.push(wk.1);
                 last.push(wk.1);
@@ -587,174 +834,167 @@ impl Sqp {
         if envelope_size > KKT_MAX_ENVELOPE {
             return None;
         }
-        let mut row_norm_max: f64 = 0.0;
+        let p_scale = p.max_diag().max(BETA_FLOOR);
+        // IPOPT's inertia correction: first unshifted, then from a third of the last shift
+        // (or a small multiple of the model's scale) up by factors of 8.
+        let mut delta = 0.0;
         let mut kkt = std::mem::take(&mut self.sky);
-        kkt.envelope(&env);
-        for j in 0..n {
-            for q in p.colptr[j]..p.colptr[j + 1] {
-                let i = p.rowidx[q];
-                *kkt.at(pos_var[j], pos_var[i]) += p.val[q];
-            }
-            *kkt.at(pos_var[j], pos_var[j]) += diag_add;
-        }
-        let p_diag_min = (0..n)
-            .map(|j| p.val[p.diag_pos(j)] + diag_add)
-            .fold(f64::INFINITY, f64::min)
-            .max(1e-300);
-        for (k, wk) in work.iter().enumerate() {
-            if wk.0 == 2 {
-                *kkt.at(pos_row[k], pos_var[wk.1]) += 1.0;
-                row_norm_max = row_norm_max.max(1.0);
-            } else {
-                let (idx, val) = pt.jac.row(wk.1);
-                for (&c, &a) in idx.iter().zip(val) {
-                    *kkt.at(pos_row[k], pos_var[c]) += a;
-                }
-                row_norm_max = row_norm_max.max(dot(val, val));
-            }
-        }
-        let eps = 1e-12 * (1.0 + row_norm_max / p_diag_min);
-        for &pr in &pos_row {
-            *kkt.at(pr, pr) -= eps;
-        }
-        let ok = kkt.factor_ldl()
-            && pos_var.iter().all(|&q| kkt.diag(q) > 0.0)
-            && pos_row.iter().all(|&q| kkt.diag(q) < 0.0);
-        if !ok {
-            self.sky = kkt;
-            return None;
-        }
-        // Right-hand side and residual of the exact KKT system, in the permuted order.
-        let kkt_residual = |d: &[f64], lambda: &[f64]| -> (Vec<f64>, f64) {
-            let mut r = vec![0.0; nk];
-            let mut pd = vec![0.0; n];
-            p.mul(d, &mut pd);
-            for j in 0..n {
-                r[pos_var[j]] = -self.grad_qp[j] - pd[j] - diag_add * d[j];
-            }
-            for (k, wk) in work.iter().enumerate() {
-                let l = lambda[k];
-                if wk.0 == 2 {
-                    r[pos_var[wk.1]] -= l;
-                } else {
-                    let (idx, val) = pt.jac.row(wk.1);
-                    for (&c, &a) in idx.iter().zip(val) {
-                        r[pos_var[c]] -= a * l;
-                    }
-                }
-            }
-            let mut res: f64 = 0.0;
-            for (k, wk) in work.iter().enumerate() {
-                let e = row_rhs(wk) - row_dot(wk, d);
-                r[pos_row[k]] = e;
-                res += e.abs();
-            }
-            (r, res)
-        };
         let mut d = vec![0.0; n];
         let mut lambda = vec![0.0; mw];
         let mut residual: f64 = f64::NAN;
-        for pass in 0..4 {
-            let (mut r, res) = kkt_residual(&d, &lambda);
-            residual = res;
-            if pass > 0 && (pass == 3 || mw == 0 || residual <= 1e-12 * (1.0 + pt.errs[2] + pt.errs[3])) {
+        let mut solved = false;
+        for _attempt in 0..EQP_SHIFTS {
+            let diag = diag_add + delta;
+            kkt.envelope(&env);
+            let mut row_norm_max: f64 = 0.0;
+            for j in 0..n {
+                for q in p.colptr[j]..p.colptr[j + 1] {
+                    let i = p.rowidx[q];
+                    *kkt.at(pos_var[j], pos_var[i]) += p.val[q];
+                }
+                *kkt.at(pos_var[j], pos_var[j]) += diag;
+            }
+            let p_diag_min = (0..n)
+                .map(|j| (p.val[p.diag_pos(j)] + diag).abs())
+                .fold(f64::INFINITY, f64::min)
+                .max(1e-12 * p_scale);
+            for (k, wk) in work.iter().enumerate() {
+                if wk.0 == 2 {
+                    *kkt.at(pos_row[k], pos_var[wk.1]) += 1.0;
+                    row_norm_max = row_norm_max.max(1.0);
+                } else {
+                    let (idx, val) = pt.jac.row(wk.1);
+                    for (&c, &a) in idx.iter().zip(val) {
+                        *kkt.at(pos_row[k], pos_var[c]) += a;
+                    }
+                    row_norm_max = row_norm_max.max(dot(val, val));
+                }
+            }
+            let eps = 1e-12 * (1.0 + row_norm_max / p_diag_min);
+            for &pr in &pos_row {
+                *kkt.at(pr, pr) -= eps;
+            }
+            // Sylvester: the pivots' signs, wherever they sit, are the inertia.
+            let inertia_ok = kkt.factor_ldl() && (0..nk).filter(|&q| kkt.diag(q) > 0.0).count() == n;
+            if !inertia_ok {
+                delta = if delta > 0.0 {
+                    8.0 * delta
+                } else if self.shift > 0.0 {
+                    (self.shift / 3.0).max(SHIFT_INIT * p_scale * 1e-4)
+                } else {
+                    SHIFT_INIT * p_scale
+                };
+                continue;
+            }
+            // Right-hand side and residual of the exact KKT system, in the permuted order.
+            let kkt_residual = |d: &[f64], lambda: &[f64]| -> (Vec<f64>, f64) {
+                let mut r = vec![0.0; nk];
+                let mut pd = vec![0.0; n];
+                p.mul(d, &mut pd);
+                for j in 0..n {
+                    r[pos_var[j]] = -grad[j] - pd[j] - diag * d[j];
+                }
+                for (k, wk) in work.iter().enumerate() {
+                    let l = lambda[k];
+                    if wk.0 == 2 {
+                        r[pos_var[wk.1]] -= l;
+                    } else {
+                        let (idx, val) = pt.jac.row(wk.1);
+                        for (&c, &a) in idx.iter().zip(val) {
+                            r[pos_var[c]] -= a * l;
+                        }
+                    }
+                }
+                let mut res: f64 = 0.0;
+                for (k, wk) in work.iter().enumerate() {
+                    let e = row_rhs(wk) - row_dot(wk, d);
+                    r[pos_row[k]] = e;
+                    res += e.abs();
+                }
+                (r, res)
+            };
+            d.iter_mut().for_each(|v| *v = 0.0);
+            lambda.iter_mut().for_each(|v| *v = 0.0);
+            for pass in 0..4 {
+                let (mut r, res) = kkt_residual(&d, &lambda);
+                residual = res;
+                if pass > 0 && (pass == 3 || mw == 0 || residual <= 1e-12 * (1.0 + pt.errs[2] + pt.errs[3])) {
+                    break;
+                }
+                kkt.solve_ldl(&mut r);
+                for j in 0..n {
+                    d[j] += r[pos_var[j]];
+                }
+                for k in 0..mw {
+                    lambda[k] += r[pos_row[k]];
+                }
+            }
+            if !d.iter().chain(&lambda).all(|v| v.is_finite()) {
                 break;
             }
-            kkt.solve_ldl(&mut r);
-            for j in 0..n {
-                d[j] += r[pos_var[j]];
+            solved = true;
+            if delta > 0.0 && abs_max(&d) < self.cap {
+                // The shift that made the model convex on the working rows' null space also
+                // shortens the step there, though the model (negative curvature, or
+                // curvature below δ) predicts more decrease further on. Split d into the
+                // normal part d_r (the rows' right-hand side) and the tangential part d_g
+                // (from −g alone, in the rows' null space), and extend d_g to the model's
+                // minimizer along it, at most to the trust radius (a trust-region step).
+                let mut rg = vec![0.0; nk];
+                for j in 0..n {
+                    rg[pos_var[j]] = -grad[j];
+                }
+                kkt.solve_ldl(&mut rg);
+                let dg: Vec<f64> = (0..n).map(|j| rg[pos_var[j]]).collect();
+                let dr: Vec<f64> = d.iter().zip(&dg).map(|(a, b)| a - b).collect();
+                let mut bg = vec![0.0; n];
+                p.mul(&dg, &mut bg);
+                let a = 0.5 * dot(&dg, &bg);
+                let b = dot(grad, &dg) + dot(&dr, &bg);
+                // Largest α with |d_r + α d_g|∞ <= cap.
+                let mut alpha_max = f64::INFINITY;
+                for (r, g) in dr.iter().zip(&dg) {
+                    if g.abs() > 0.0 {
+                        let lim = (self.cap - r * g.signum()) / g.abs();
+                        alpha_max = alpha_max.min(lim);
+                    }
+                }
+                let alpha_max = alpha_max.min(EXTEND_MAX);
+                let alpha = if a <= 0.0 {
+                    alpha_max
+                } else {
+                    (-b / (2.0 * a)).min(alpha_max)
+                };
+                if alpha.is_finite() && alpha > 1.0 {
+                    for j in 0..n {
+                        d[j] = dr[j] + alpha * dg[j];
+                    }
+                }
             }
-            for k in 0..mw {
-                lambda[k] += r[pos_row[k]];
-            }
+            break;
         }
         self.sky = kkt;
-        if !d.iter().chain(&lambda).all(|v| v.is_finite()) {
+        if !solved {
             return None;
+        }
+        if delta > 0.0 {
+            self.shift = delta;
         }
         let scale = 1.0 + pt.errs[2] + pt.errs[3] + abs_max(&d);
         if residual.is_nan() || residual > 1e-9 * scale {
             return None;
         }
-        // Multiplier signs (λ ≥ 0 for ineq and upper bounds, ≤ 0 for lower bounds) and
-        // |λ| < ν for the elastic features.
-        let mut lambda_max: f64 = 0.0;
-        for (wk, &l) in work.iter().zip(&lambda) {
-            match wk.0 {
-                0 => lambda_max = lambda_max.max(l.abs()),
-                1 => {
-                    if l < 0.0 {
-                        return None;
-                    }
-                    lambda_max = lambda_max.max(l);
-                }
-                _ => {
-                    if f64::from(wk.2) * l < 0.0 {
-                        return None;
-                    }
-                }
-            }
-        }
-        // Beyond the trust region the step is scaled back (as RAI's Newton steps are):
-        // then no longer the QP's solution, but still a descent direction of the merit
-        // for ν > |λ|.
-        let dmax = abs_max(&d);
-        if dmax > self.cap {
-            let s = self.cap / dmax;
-            d.iter_mut().for_each(|v| *v *= s);
-        }
-        // Every other bound and inequality must hold strictly.
-        let mut fixed = vec![false; n];
-        for wk in work.iter().filter(|wk| wk.0 == 2) {
-            fixed[wk.1] = true;
-        }
-        for (i, &di) in d.iter().enumerate() {
-            if !fixed[i] && prob.bounded[i] && !(di > prob.lo[i] - pt.x[i] && di < prob.hi[i] - pt.x[i]) {
-                return None;
-            }
-        }
-        for &r in &self.in_rows {
-            let g = pt.phi[r] + pt.jac.row_dot(r, &d);
-            if self.dual[r] <= 0.0 && (g.is_nan() || g >= 0.0) {
-                return None;
-            }
-        }
-        // The elastic QP has this solution iff |λ| <= ν; raise ν where needed.
-        if lambda_max >= self.nu {
-            self.nu = (2.0 * lambda_max).min(NU_MAX);
-            if lambda_max >= self.nu {
-                return None;
-            }
-        }
-        self.dual.iter_mut().for_each(|x| *x = 0.0);
-        self.bound_active.iter_mut().for_each(|b| *b = 0);
-        for (wk, &l) in work.iter().zip(&lambda) {
-            match wk.0 {
-                0 | 1 => self.dual[wk.1] = l,
-                _ => {
-                    if l != 0.0 {
-                        self.bound_active[wk.1] = wk.2;
-                    }
-                }
-            }
-        }
-        let v_lin = self.linear_violation(pt, &d);
-        let gd = dot(&self.grad, &d);
-        let dbd = self.hess.quad(&d);
-        Some(Step {
-            d,
-            v_lin,
-            gd,
-            dbd,
-            lambda_max,
-        })
+        Some((d, lambda))
     }
 
     /// Second-order correction for the trial point `trial = x + d`: the least-norm
-    /// `ĉ` with `∇c(x) ĉ = -c(x + d)` over the equality features and the inequality
+    /// `ĉ` with `∇c(x + d) ĉ = -c(x + d)` over the equality features and the inequality
     /// features that are violated at `trial` or active in the QP, so that `x + d + ĉ`
-    /// removes the violation the constraints' curvature added.
-    fn second_order_correction(&self, pt: &Point, trial: &Point) -> Option<Vec<f64>> {
+    /// removes the violation the constraints' curvature added. The trial's own
+    /// Jacobian (evaluated anyway) rather than `∇c(x)`: a feature that is only piecewise
+    /// smooth (a sum of penetrations, where a new contact starts at `x + d`) gets its
+    /// new gradient, which `∇c(x)` does not have.
+    fn second_order_correction(&self, trial: &Point) -> Option<Vec<f64>> {
         let n = self.n;
         let rows: Vec<usize> = self
             .eq_rows
@@ -768,15 +1008,16 @@ impl Sqp {
             )
             .collect();
         let mw = rows.len();
+        let jc = &trial.jac;
         if mw == 0 || mw > SOC_MAX_ROWS {
             return None;
         }
         let mut gram = Skyline::default();
         gram.dense(mw);
         for (k, &rk) in rows.iter().enumerate() {
-            let (ik, vk) = pt.jac.row(rk);
+            let (ik, vk) = jc.row(rk);
             for (l, &rl) in rows.iter().enumerate().take(k + 1) {
-                let (il, vl) = pt.jac.row(rl);
+                let (il, vl) = jc.row(rl);
                 // Sparse dot product of two sorted rows.
                 let (mut a, mut b, mut sum) = (0, 0, 0.0);
                 while a < ik.len() && b < il.len() {
@@ -802,7 +1043,7 @@ impl Sqp {
         gram.solve(&mut mu);
         let mut corr = vec![0.0; n];
         for (&r, &m) in rows.iter().zip(&mu) {
-            let (idx, val) = pt.jac.row(r);
+            let (idx, val) = jc.row(r);
             for (&c, &v) in idx.iter().zip(val) {
                 corr[c] += m * v;
             }
@@ -815,16 +1056,18 @@ impl Sqp {
     /// trust region, found by a feasibility QP). `None` if the QP engine fails.
     fn compute_step(&mut self, prob: &Problem, pt: &Point) -> Option<Step> {
         let n = self.n;
-        let scale = self.hess_qp.max_diag().max(BETA_FLOOR);
         let v = pt.violation();
         let shortcut = self.backend == QpBackend::Auto;
+        let eqp_scale = self.hess.max_diag().max(BETA_FLOOR);
         if let Some(step) = shortcut
-            .then(|| self.try_equality_step(prob, pt, self.beta_rel * scale))
+            .then(|| self.try_equality_step(prob, pt, self.beta_rel * eqp_scale))
             .flatten()
         {
             self.eqp_steps += 1;
             return Some(step);
         }
+        self.ensure_convex(pt);
+        let scale = self.hess_qp.max_diag().max(BETA_FLOOR);
         let mut v_feas: Option<f64> = None;
         let mut raises = 0;
         loop {
@@ -1061,6 +1304,7 @@ pub(crate) fn solve(
     if !prob.evaluate(&x, &mut pt)? {
         return Err(non_finite_at_start(&pt));
     }
+    let start_violation = pt.violation();
     let mut trial = Point::default();
     let mut y = vec![0.0; n];
     let mut iterations = 0;
@@ -1109,7 +1353,9 @@ pub(crate) fn solve(
                 sqp.cap
             );
         }
-        if dmax <= x_tol {
+        // A step this short ends the solve, unless it removes (most of) the remaining
+        // violation: then it is taken.
+        if dmax <= x_tol && (sqp.feasible(&pt) || step.v_lin > 0.5 * v) {
             break if sqp.feasible(&pt) {
                 StopReason::Converged
             } else {
@@ -1160,7 +1406,7 @@ pub(crate) fn solve(
             // Maratos effect: a full step that the constraints' curvature makes look bad
             // gets a second-order correction before any backtracking.
             if alpha >= 1.0 && finite && trial.violation() > step.v_lin && prob.evals < opts.stop_evals {
-                if let Some(corr) = sqp.second_order_correction(&pt, &trial) {
+                if let Some(corr) = sqp.second_order_correction(&trial) {
                     for (i, yi) in y.iter_mut().enumerate() {
                         *yi = pt.x[i] + step.d[i] + corr[i];
                     }
@@ -1269,5 +1515,6 @@ pub(crate) fn solve(
         done,
         stop,
         iterations,
+        start_violation,
     })
 }

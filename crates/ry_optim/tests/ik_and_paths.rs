@@ -148,7 +148,18 @@ fn ik_target_inside_obstacle_is_infeasible() {
     };
     let r = solve(&mut ik, opts(Method::Sqp));
     assert!(!r.feasible && r.done, "{r}");
-    assert!(r.evals < 100, "{r}");
+    // Nearly all of the violation goes, the rest looks like a local trap: the solve is
+    // restarted (`restarts`, 5) and each run ends infeasible quickly.
+    assert!(r.evals < 100 * (1 + SolverOptions::default().restarts), "{r}");
+    let once = solve(
+        &mut ik,
+        SolverOptions {
+            restarts: 0,
+            ..opts(Method::Sqp)
+        },
+    );
+    assert!(!once.feasible && once.done, "{once}");
+    assert!(once.evals < 100, "{once}");
 }
 
 #[test]

@@ -48,6 +48,32 @@ fn floats(obj: Option<&Bound<'_, PyAny>>, what: &str) -> PyResult<Vec<f64>> {
     }
 }
 
+/// The floats of a flat Python list or tuple of numbers, without numpy and without the
+/// exceptions the general conversions raise and swallow on the way (the common
+/// `addObjective` arguments: `[]`, `[1e1]`, `[0.1, 0.2, 0.3]`); `None` for anything else.
+fn flat_floats(obj: &Bound<'_, PyAny>) -> Option<Vec<f64>> {
+    use pyo3::types::{PyFloat, PyInt, PyTuple};
+    let number = |x: &Bound<'_, PyAny>| -> Option<f64> {
+        if x.is_instance_of::<PyFloat>() || x.is_instance_of::<PyInt>() {
+            x.extract::<f64>().ok()
+        } else {
+            None
+        }
+    };
+    if let Ok(l) = obj.cast::<PyList>() {
+        return l.iter().map(|x| number(&x)).collect();
+    }
+    if let Ok(t) = obj.cast::<PyTuple>() {
+        return t.iter().map(|x| number(&x)).collect();
+    }
+    None
+}
+
+/// A 1-D float64 numpy array's values (the usual `target`), else `None`.
+fn array_floats(obj: &Bound<'_, PyAny>) -> Option<Vec<f64>> {
+    obj.cast::<PyArray1<f64>>().ok().and_then(|a| a.to_vec().ok())
+}
+
 fn rows_2d<'py>(py: Python<'py>, rows: &[Vec<f64>], cols: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let flat: Vec<f64> = rows.iter().flatten().copied().collect();
     arr2(py, rows.len(), cols, &flat)
@@ -116,9 +142,24 @@ impl Komo {
         target: Option<&Bound<'_, PyAny>>,
         order: i32,
     ) -> PyResult<()> {
-        let times = vec_f64(times, "addObjective: times")?;
-        let scale = scale_arg(py, scale)?;
-        let target = target_arg(py, target)?;
+        let times = match flat_floats(times) {
+            Some(t) => t,
+            None => vec_f64(times, "addObjective: times")?,
+        };
+        // Flat lists and float vectors directly; everything else (matrices, bare numbers,
+        // nested lists) through the general conversions.
+        let scale = match scale.filter(|s| !s.is_none()).and_then(flat_floats) {
+            Some(v) if v.is_empty() => ry_kin::Scale::None,
+            Some(v) if v.iter().all(|x| x.is_finite()) => ry_kin::Scale::Vector(v),
+            _ => scale_arg(py, scale)?,
+        };
+        let target = match target
+            .filter(|t| !t.is_none())
+            .and_then(|t| flat_floats(t).or_else(|| array_floats(t)))
+        {
+            Some(v) if v.iter().all(|x| x.is_finite()) => v,
+            _ => target_arg(py, target)?,
+        };
         let ot = ObjectiveType::from_value(r#type).ok_or_else(|| {
             pyo3::exceptions::PyValueError::new_err(format!(
                 "addObjective: unknown objective type {}",
@@ -147,7 +188,10 @@ impl Komo {
         deltaFromSlice: i64,
         deltaToSlice: i64,
     ) -> PyResult<()> {
-        let times = vec_f64(times, "addControlObjective: times")?;
+        let times = match flat_floats(times) {
+            Some(t) => t,
+            None => vec_f64(times, "addControlObjective: times")?,
+        };
         let target = floats(target, "addControlObjective: target")?;
         let k = self.get()?;
         guard(|| {
@@ -969,6 +1013,7 @@ fn set_option(o: &mut SolverOptions, key: &str, v: &Bound<'_, PyAny>) -> PyResul
         "boundedNewton" => o.bounded_newton = v.extract()?,
         "finiteDifference" => o.finite_difference = f()?,
         "constraintTolerance" => o.constraint_tolerance = f()?,
+        "restarts" => o.restarts = u()?,
         "method" => {
             let m: i64 = v.extract()?;
             o.method = Method::from_value(m)
