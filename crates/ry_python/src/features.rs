@@ -2,7 +2,7 @@
 //! and `ry_kin::collision`.
 
 use crate::config::{frame_ids, Config};
-use crate::conv::{arr1, arr2, arr2_with, mat_f64, vec_f64};
+use crate::conv::{arr1, arr2_with, mat_f64, vec_f64};
 use crate::errors::{guard, CoreError};
 use pyo3::prelude::*;
 use ry_kin::features::{self, Scale};
