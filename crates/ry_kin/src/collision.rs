@@ -59,6 +59,9 @@ fn key_of(s: &Shape) -> ColliderKey {
     }
 }
 
+/// A collidable frame and its collider.
+type ColliderEntry = (usize, Arc<Collider>);
+
 /// Collision caches of a configuration.
 #[derive(Debug, Clone, Default)]
 pub struct CollisionCache {
@@ -70,7 +73,7 @@ pub struct CollisionCache {
     /// Results of the last narrow-phase queries, with the poses they were computed at.
     pair_cache: std::collections::HashMap<(usize, usize), (Pose, Pose, PairQuery)>,
     /// The broadphase of the last proxy computation: its margin, entries and state.
-    broadphase: Option<(f64, Vec<(usize, Arc<Collider>)>, Broadphase)>,
+    broadphase: Option<(f64, Vec<ColliderEntry>, Broadphase)>,
     /// The topology version the broadphase's entries were collected at.
     entries_version: Option<u64>,
     /// The topology version and margin (bits) the proxies were computed with.
@@ -212,7 +215,11 @@ impl Config {
             return Ok(());
         }
         let reuse = self.coll.entries_version == Some(self.topology_version)
-            && self.coll.broadphase.as_ref().is_some_and(|(m, _, _)| *m == margin);
+            && self
+                .coll
+                .broadphase
+                .as_ref()
+                .is_some_and(|(m, _, _)| *m == margin);
         if reuse {
             let world = &self.state.world;
             if let Some((_, _, bp)) = self.coll.broadphase.as_mut() {

@@ -406,7 +406,10 @@ impl Config {
         layout.parent = self
             .frames
             .iter()
-            .map(|f| f.parent.map_or(u32::MAX, |p| u32::try_from(p.0).unwrap_or(u32::MAX)))
+            .map(|f| {
+                f.parent
+                    .map_or(u32::MAX, |p| u32::try_from(p.0).unwrap_or(u32::MAX))
+            })
             .collect();
         // Parents come before children in `fk_order`, so one pass fills `joint_above`.
         layout.joint_above = vec![u32::MAX; n_frames];
@@ -437,7 +440,9 @@ impl Config {
             layout.paths = Vec::with_capacity(total);
             let mut buf = Vec::new();
             for i in 0..n_frames {
-                layout.path_start.push(u32::try_from(layout.paths.len()).unwrap_or(u32::MAX));
+                layout
+                    .path_start
+                    .push(u32::try_from(layout.paths.len()).unwrap_or(u32::MAX));
                 buf.clear();
                 let mut cur = u32::try_from(i).unwrap_or(u32::MAX);
                 while (cur as usize) < n_frames && buf.len() <= n_frames {
@@ -446,7 +451,9 @@ impl Config {
                 }
                 layout.paths.extend(buf.iter().rev());
             }
-            layout.path_start.push(u32::try_from(layout.paths.len()).unwrap_or(u32::MAX));
+            layout
+                .path_start
+                .push(u32::try_from(layout.paths.len()).unwrap_or(u32::MAX));
         }
         self.layout = layout;
         self.state.invalidate();
@@ -882,10 +889,18 @@ impl Config {
             let p = parents[top as usize];
             // The running pose stays in registers: re-reading the parent's pose just
             // stored (a 16-byte load over 8-byte stores) cannot be store-forwarded.
-            let mut w = if p == u32::MAX { Pose::identity() } else { world[p as usize] };
+            let mut w = if p == u32::MAX {
+                Pose::identity()
+            } else {
+                world[p as usize]
+            };
             for &f in chain.iter().rev() {
                 let f = f as usize;
-                w = if parents[f] == u32::MAX { rel[f] } else { compose(&w, &rel[f]) };
+                w = if parents[f] == u32::MAX {
+                    rel[f]
+                } else {
+                    compose(&w, &rel[f])
+                };
                 world[f] = w;
                 self.state.clean[f] = generation;
             }
@@ -899,10 +914,15 @@ impl Config {
         let (Some(&a), Some(&b)) = (self.layout.path_start.get(i), self.layout.path_start.get(i + 1)) else {
             return;
         };
-        let Some(path) = self.layout.paths.get(a as usize..b as usize) else { return };
+        let Some(path) = self.layout.paths.get(a as usize..b as usize) else {
+            return;
+        };
         let generation = self.state.generation;
         let clean = &mut self.state.clean;
-        let Some(first) = path.iter().position(|&f| clean.get(f as usize).is_some_and(|g| *g != generation)) else {
+        let Some(first) = path
+            .iter()
+            .position(|&f| clean.get(f as usize).is_some_and(|g| *g != generation))
+        else {
             return;
         };
         let world = &mut self.state.world;
@@ -925,7 +945,12 @@ impl Config {
     #[must_use]
     pub fn world_cached(&self, id: FrameId) -> Pose {
         debug_assert!(
-            self.state.world_valid || self.state.clean.get(id.0).is_none_or(|g| *g == self.state.generation),
+            self.state.world_valid
+                || self
+                    .state
+                    .clean
+                    .get(id.0)
+                    .is_none_or(|g| *g == self.state.generation),
             "world pose read before ensure_kinematics / ensure_frames"
         );
         self.state.world.get(id.0).copied().unwrap_or_else(Pose::identity)
@@ -1262,7 +1287,9 @@ impl Iterator for ChainJoints<'_> {
                 let i = *cur as usize;
                 let col = layout.q_index.get(i).copied().flatten()?;
                 *cur = match layout.parent.get(i) {
-                    Some(&p) if p != u32::MAX => layout.joint_above.get(p as usize).copied().unwrap_or(u32::MAX),
+                    Some(&p) if p != u32::MAX => {
+                        layout.joint_above.get(p as usize).copied().unwrap_or(u32::MAX)
+                    }
                     _ => u32::MAX,
                 };
                 Some((i, col))
@@ -1277,9 +1304,21 @@ impl Iterator for ChainJoints<'_> {
 fn rotation_column(q: &nalgebra::UnitQuaternion<f64>, k: usize) -> Vector3<f64> {
     let (w, x, y, z) = (q.w, q.i, q.j, q.k);
     match k {
-        0 => Vector3::new(1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y)),
-        1 => Vector3::new(2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x)),
-        _ => Vector3::new(2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y)),
+        0 => Vector3::new(
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y + w * z),
+            2.0 * (x * z - w * y),
+        ),
+        1 => Vector3::new(
+            2.0 * (x * y - w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z + w * x),
+        ),
+        _ => Vector3::new(
+            2.0 * (x * z + w * y),
+            2.0 * (y * z - w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ),
     }
 }
 
@@ -1296,7 +1335,13 @@ fn add_column(m: &mut DMatrix<f64>, c: usize, v: &Vector3<f64>) {
 
 /// A rotation about world axis `w` through a point `r` away from the point of interest.
 #[inline(always)]
-fn add_rotation(jp: Option<&mut DMatrix<f64>>, jw: Option<&mut DMatrix<f64>>, c: usize, w: &Vector3<f64>, r: &Vector3<f64>) {
+fn add_rotation(
+    jp: Option<&mut DMatrix<f64>>,
+    jw: Option<&mut DMatrix<f64>>,
+    c: usize,
+    w: &Vector3<f64>,
+    r: &Vector3<f64>,
+) {
     if let Some(jp) = jp {
         add_column(jp, c, &w.cross(r));
     }

@@ -557,8 +557,11 @@ impl Feature for JointStateFeature {
 #[derive(Debug, Clone)]
 pub struct JointLimitsFeature;
 
+/// Per limited dof: (q column, limits, joint scale).
+type LimitedDof = (usize, Option<(f64, f64)>, f64);
+
 impl JointLimitsFeature {
-    fn dofs(c: &Config) -> Vec<(usize, Option<(f64, f64)>, f64)> {
+    fn dofs(c: &Config) -> Vec<LimitedDof> {
         let mut out = Vec::new();
         for &i in &c.layout().active {
             let Some(jt) = &c.frames()[i].joint else { continue };

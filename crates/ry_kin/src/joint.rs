@@ -519,10 +519,13 @@ fn quat_twists(q: &[f64; 4], s: f64, out: &mut Vec<(Vector3<f64>, Vector3<f64>)>
     }
 }
 
+/// A local twist `(linear, angular)` of one coordinate.
+type Twist = (Vector3<f64>, Vector3<f64>);
+
 /// The transform of a generic code and its twists: letters apply left to right in the
 /// current frame; `x y z` translate, `X Y Z` translate negatively, `a b c` rotate about
 /// x/y/z, `A B C` negatively, `wwww` a normalized quaternion, `t` nothing.
-fn generic_transform(code: &str, q: &[f64], s: f64) -> (Pose, Vec<(Vector3<f64>, Vector3<f64>)>) {
+fn generic_transform(code: &str, q: &[f64], s: f64) -> (Pose, Vec<Twist>) {
     let mut pose = Pose::identity();
     // For each coordinate: (kind, pose before it, local direction).
     let mut marks: Vec<(u8, Pose, Vector3<f64>)> = Vec::new();

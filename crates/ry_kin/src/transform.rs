@@ -20,11 +20,20 @@ pub type Pose = Isometry3<f64>;
 // minimax coefficients of `__kernel_sin` (S) and `__kernel_cos` (C) on [−π/4, π/4]; and
 // 1.5 · 2^52, whose addition rounds to an integer held in the low mantissa bits.
 const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
-#[allow(clippy::excessive_precision, reason = "the published constant, digit for digit")]
+#[allow(
+    clippy::excessive_precision,
+    reason = "the published constant, digit for digit"
+)]
 const PIO2_HI: f64 = 1.570_796_326_734_125_614_17;
-#[allow(clippy::excessive_precision, reason = "the published constant, digit for digit")]
+#[allow(
+    clippy::excessive_precision,
+    reason = "the published constant, digit for digit"
+)]
 const PIO2_LO: f64 = 6.077_100_506_506_192_249_32e-11;
-#[allow(clippy::excessive_precision, reason = "the published coefficients, digit for digit")]
+#[allow(
+    clippy::excessive_precision,
+    reason = "the published coefficients, digit for digit"
+)]
 const S: [f64; 6] = [
     -1.666_666_666_666_663_243_48e-1,
     8.333_333_333_322_489_461_24e-3,
@@ -33,7 +42,10 @@ const S: [f64; 6] = [
     -2.505_076_025_340_686_341_95e-8,
     1.589_690_995_211_550_102_21e-10,
 ];
-#[allow(clippy::excessive_precision, reason = "the published coefficients, digit for digit")]
+#[allow(
+    clippy::excessive_precision,
+    reason = "the published coefficients, digit for digit"
+)]
 const C: [f64; 6] = [
     4.166_666_666_666_660_190_37e-2,
     -1.388_888_888_887_410_957_49e-3,
@@ -90,7 +102,10 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 #[cfg(target_arch = "x86_64")]
 #[inline]
 #[must_use]
-#[allow(unsafe_code, reason = "calling an SSE2 function; SSE2 is part of the x86-64 baseline")]
+#[allow(
+    unsafe_code,
+    reason = "calling an SSE2 function; SSE2 is part of the x86-64 baseline"
+)]
 pub fn sin_cos_pair(a: f64, b: f64) -> [(f64, f64); 2] {
     if a.is_nan() || a.abs() >= FAST_LIMIT || b.is_nan() || b.abs() >= FAST_LIMIT {
         return [sin_cos(a), sin_cos(b)];
@@ -105,9 +120,8 @@ mod sse2 {
     use super::{C, FRAC_2_PI, MAGIC, PIO2_HI, PIO2_LO, S};
     use std::arch::x86_64::{
         __m128d, _mm_add_epi64, _mm_add_pd, _mm_and_si128, _mm_andnot_si128, _mm_castpd_si128,
-        _mm_castsi128_pd, _mm_cvtsd_f64, _mm_mul_pd, _mm_or_si128, _mm_set1_epi64x, _mm_set1_pd,
-        _mm_set_pd, _mm_setzero_si128, _mm_slli_epi64, _mm_sub_epi64, _mm_sub_pd, _mm_unpackhi_pd,
-        _mm_xor_si128,
+        _mm_castsi128_pd, _mm_cvtsd_f64, _mm_mul_pd, _mm_or_si128, _mm_set1_epi64x, _mm_set1_pd, _mm_set_pd,
+        _mm_setzero_si128, _mm_slli_epi64, _mm_sub_epi64, _mm_sub_pd, _mm_unpackhi_pd, _mm_xor_si128,
     };
 
     /// `(c0 + z c1) + z² (c2 + z c3) + z⁴ (c4 + z c5)`, lane-wise.
@@ -127,7 +141,10 @@ mod sse2 {
         let x = _mm_set_pd(b, a);
         let kr = _mm_add_pd(_mm_mul_pd(x, k(FRAC_2_PI)), k(MAGIC));
         let kf = _mm_sub_pd(kr, k(MAGIC));
-        let r = _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(kf, k(PIO2_HI))), _mm_mul_pd(kf, k(PIO2_LO)));
+        let r = _mm_sub_pd(
+            _mm_sub_pd(x, _mm_mul_pd(kf, k(PIO2_HI))),
+            _mm_mul_pd(kf, k(PIO2_LO)),
+        );
         let z = _mm_mul_pd(r, r);
         let z2 = _mm_mul_pd(z, z);
         let z4 = _mm_mul_pd(z2, z2);
@@ -135,7 +152,10 @@ mod sse2 {
         let cp = poly(&C, z, z2, z4);
         let hz = _mm_mul_pd(k(0.5), z);
         let w = _mm_sub_pd(k(1.0), hz);
-        let cs = _mm_add_pd(w, _mm_add_pd(_mm_sub_pd(_mm_sub_pd(k(1.0), w), hz), _mm_mul_pd(z2, cp)));
+        let cs = _mm_add_pd(
+            w,
+            _mm_add_pd(_mm_sub_pd(_mm_sub_pd(k(1.0), w), hz), _mm_mul_pd(z2, cp)),
+        );
         let kb = _mm_castpd_si128(kr);
         let one = _mm_set1_epi64x(1);
         let two = _mm_set1_epi64x(2);
@@ -150,7 +170,10 @@ mod sse2 {
         ));
         [
             (_mm_cvtsd_f64(s), _mm_cvtsd_f64(c)),
-            (_mm_cvtsd_f64(_mm_unpackhi_pd(s, s)), _mm_cvtsd_f64(_mm_unpackhi_pd(c, c))),
+            (
+                _mm_cvtsd_f64(_mm_unpackhi_pd(s, s)),
+                _mm_cvtsd_f64(_mm_unpackhi_pd(c, c)),
+            ),
         ]
     }
 }
@@ -455,13 +478,22 @@ mod tests {
             UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 2.4),
             UnitQuaternion::from_euler_angles(0.3, -0.2, 1.1),
         ];
-        let a = Isometry3::from_parts(Translation3::new(0.1, -0.4, 0.9), UnitQuaternion::from_euler_angles(-0.5, 0.8, 0.25));
+        let a = Isometry3::from_parts(
+            Translation3::new(0.1, -0.4, 0.9),
+            UnitQuaternion::from_euler_angles(-0.5, 0.8, 0.25),
+        );
         for r in rots {
-            for t in [Translation3::new(0.0, 0.0, 0.0), Translation3::new(0.3, 0.0, -0.2)] {
+            for t in [
+                Translation3::new(0.0, 0.0, 0.0),
+                Translation3::new(0.3, 0.0, -0.2),
+            ] {
                 let b = Isometry3::from_parts(t, r);
                 let (got, want) = (compose(&a, &b), a * b);
                 assert!((got.translation.vector - want.translation.vector).norm() < 1e-15);
-                assert!((got.rotation.coords - want.rotation.coords).norm() < 1e-15, "{r:?}");
+                assert!(
+                    (got.rotation.coords - want.rotation.coords).norm() < 1e-15,
+                    "{r:?}"
+                );
             }
         }
     }
@@ -473,8 +505,16 @@ mod tests {
             let y = -0.37 * x + 1e-7;
             let [p, q] = sin_cos_pair(x, y);
             let (s, c) = (sin_cos(x), sin_cos(y));
-            assert_eq!((p.0.to_bits(), p.1.to_bits()), (s.0.to_bits(), s.1.to_bits()), "{x}");
-            assert_eq!((q.0.to_bits(), q.1.to_bits()), (c.0.to_bits(), c.1.to_bits()), "{y}");
+            assert_eq!(
+                (p.0.to_bits(), p.1.to_bits()),
+                (s.0.to_bits(), s.1.to_bits()),
+                "{x}"
+            );
+            assert_eq!(
+                (q.0.to_bits(), q.1.to_bits()),
+                (c.0.to_bits(), c.1.to_bits()),
+                "{y}"
+            );
             x += 0.001_234_5;
         }
         let [p, q] = sin_cos_pair(f64::NAN, 2e5);
@@ -491,7 +531,11 @@ mod tests {
         let mut worst = 0.0_f64;
         let mut count = 0;
         while x < 2.0e5 {
-            for &v in &[x, x * 1e-6, std::f64::consts::FRAC_PI_2 * (x / 1.0e3).round() + x * 1e-12] {
+            for &v in &[
+                x,
+                x * 1e-6,
+                std::f64::consts::FRAC_PI_2 * (x / 1.0e3).round() + x * 1e-12,
+            ] {
                 let (s, c) = sin_cos(v);
                 let (s0, c0) = v.sin_cos();
                 let ulp = |t: f64| (t.abs().max(1.0) * f64::EPSILON).max(f64::EPSILON);
@@ -505,7 +549,10 @@ mod tests {
         for v in [0.0, -0.0, f64::NAN, f64::INFINITY, 1e300] {
             let (s, c) = sin_cos(v);
             let (s0, c0) = v.sin_cos();
-            assert!(s.to_bits() == s0.to_bits() || (s.is_nan() && s0.is_nan()) || s == s0, "{v}");
+            assert!(
+                s.to_bits() == s0.to_bits() || (s.is_nan() && s0.is_nan()) || s == s0,
+                "{v}"
+            );
             assert!(c.to_bits() == c0.to_bits() || (c.is_nan() && c0.is_nan()), "{v}");
         }
     }

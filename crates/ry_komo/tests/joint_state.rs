@@ -62,14 +62,27 @@ fn order_0_equals_the_generic_feature() {
         for target in [vec![], vec![0.3], (0..14).map(|i| 0.01 * f64::from(i)).collect()] {
             let c = chain();
             let mut komo = Komo::new(&c, 1.0, 1, 0, false, 1.0).expect("komo");
-            komo.add_objective(&[], FS::QItself as i32, &[], OT::Sos, scale.clone(), target.clone(), 0)
-                .expect("qItself");
+            komo.add_objective(
+                &[],
+                FS::QItself as i32,
+                &[],
+                OT::Sos,
+                scale.clone(),
+                target.clone(),
+                0,
+            )
+            .expect("qItself");
             let x = x_of(komo.x_dim());
             let (phi, jac) = komo_eval(&mut komo, &x);
             // The generic feature on the slice (RAI grounds qItself on the joints of the
             // configuration as given, mimics included).
             let s = komo.slice(0).expect("slice");
-            let joints: Vec<FrameId> = s.layout().active_with_mimics.iter().map(|&i| FrameId(i)).collect();
+            let joints: Vec<FrameId> = s
+                .layout()
+                .active_with_mimics
+                .iter()
+                .map(|&i| FrameId(i))
+                .collect();
             let f = make_feature(FS::QItself as i32, joints).expect("feature");
             let d = f.dim(s);
             let mut y = vec![0.0; d];
@@ -79,10 +92,16 @@ fn order_0_equals_the_generic_feature() {
             assert_eq!(phi.len(), ev.y.len(), "{scale:?} {target:?}");
             let n = komo.x_dim();
             for (r, (a, b)) in phi.iter().zip(&ev.y).enumerate() {
-                assert!((a - b).abs() < 1e-14, "row {r}: {a} vs {b} ({scale:?}, {target:?})");
+                assert!(
+                    (a - b).abs() < 1e-14,
+                    "row {r}: {a} vs {b} ({scale:?}, {target:?})"
+                );
                 for col in 0..n {
                     let (ja, jb) = (jac[r * n + col], ev.j[(r, col)]);
-                    assert!((ja - jb).abs() < 1e-14, "J[{r},{col}]: {ja} vs {jb} ({scale:?}, {target:?})");
+                    assert!(
+                        (ja - jb).abs() < 1e-14,
+                        "J[{r},{col}]: {ja} vs {jb} ({scale:?}, {target:?})"
+                    );
                 }
             }
         }
@@ -93,10 +112,26 @@ fn order_0_equals_the_generic_feature() {
 fn on_a_path_the_jacobian_matches_finite_differences() {
     let c = chain();
     let mut komo = Komo::new(&c, 1.0, 4, 2, false, 1.0).expect("komo");
-    komo.add_objective(&[], FS::QItself as i32, &[], OT::Sos, Scale::Vector(vec![2.0]), vec![0.1], 0)
-        .expect("order 0");
-    komo.add_objective(&[0.5, 1.0], FS::QItself as i32, &[], OT::Eq, Scale::None, vec![], 1)
-        .expect("order 1");
+    komo.add_objective(
+        &[],
+        FS::QItself as i32,
+        &[],
+        OT::Sos,
+        Scale::Vector(vec![2.0]),
+        vec![0.1],
+        0,
+    )
+    .expect("order 0");
+    komo.add_objective(
+        &[0.5, 1.0],
+        FS::QItself as i32,
+        &[],
+        OT::Eq,
+        Scale::None,
+        vec![],
+        1,
+    )
+    .expect("order 1");
     let x = x_of(komo.x_dim());
     let mut nlp = KomoNlp::new(&mut komo);
     let check = check_jacobian(&mut nlp, &x, 1e-6).expect("check");

@@ -7,6 +7,11 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use ry_graph::{Graph, Value};
 
+/// A float64 numpy vector handed to Python.
+pub(crate) type Vec1<'py> = Bound<'py, PyArray1<f64>>;
+/// A float64 numpy matrix handed to Python.
+pub(crate) type Vec2<'py> = Bound<'py, PyArray2<f64>>;
+
 /// Any array-like (numpy array, list, tuple, scalar) as a flat f64 vector.
 pub(crate) fn vec_f64(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
     // The common case, a contiguous float64 vector: copied at once. `to_vec` skips the

@@ -3,7 +3,7 @@
 //! frame is gone. Every setter returns the frame so calls chain.
 
 use crate::config::{frame_id, Config};
-use crate::conv::{arr1, arr2, dict_to_graph, graph_to_dict, vec_f64, vec_finite, vec_n};
+use crate::conv::{arr1, arr2, dict_to_graph, graph_to_dict, vec_f64, vec_finite, vec_n, Vec1, Vec2};
 use crate::errors::{guard, CoreError};
 use nalgebra::{Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use numpy::PyArrayMethods;
@@ -550,10 +550,7 @@ impl Frame {
     }
 
     /// (mass, com, 3 × 3 inertia tensor).
-    fn getInertia<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(f64, Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    fn getInertia<'py>(&self, py: Python<'py>) -> PyResult<(f64, Vec1<'py>, Vec2<'py>)> {
         let m = self.with(py, |c, id| Ok(c.frame(id)?.inertia.clone()))?;
         let m = m.unwrap_or(ry_kin::Inertia {
             mass: 0.0,

@@ -2,7 +2,7 @@
 //! `ry_komo` and `ry_optim`. Solving a KOMO problem releases the GIL.
 
 use crate::config::Config;
-use crate::conv::{arr1, arr2, vec_f64};
+use crate::conv::{arr1, arr2, vec_f64, Vec1, Vec2};
 use crate::errors::{guard, CoreError, SolverError};
 use crate::features::{scale_arg, target_arg};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
@@ -769,11 +769,7 @@ impl Nlpy {
         self.getTypes(py)
     }
     /// `(phi, J)`; J as (nnz × 3) triplets (row, col, value), as robotic returns it.
-    fn evaluate<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'_, PyAny>,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    fn evaluate<'py>(&self, py: Python<'py>, x: &Bound<'_, PyAny>) -> PyResult<(Vec1<'py>, Vec2<'py>)> {
         let x = vec_f64(x, "evaluate: x")?;
         let (phi, jac) = with_nlp(py, &self.source, |n| {
             if x.len() != n.dimension() {
@@ -796,11 +792,7 @@ impl Nlpy {
         Ok((arr1(py, &phi), arr2(py, jac.triplets.len(), 3, &flat)?))
     }
     /// The dense Jacobian at x (m × n), for checks.
-    fn evaluateDense<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'_, PyAny>,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    fn evaluateDense<'py>(&self, py: Python<'py>, x: &Bound<'_, PyAny>) -> PyResult<(Vec1<'py>, Vec2<'py>)> {
         let x = vec_f64(x, "evaluate: x")?;
         let (phi, dense, m, n) = with_nlp(py, &self.source, |nlp| {
             let mut phi = Vec::new();

@@ -59,7 +59,14 @@ impl Camera {
             0.737_743_48,
             -0.648_053_16,
         ]);
-        Camera { world_from_camera: pose, width: 600, height: 500, focal_length: 3f64.sqrt(), z_range: [0.1, 100.0], frame: None }
+        Camera {
+            world_from_camera: pose,
+            width: 600,
+            height: 500,
+            focal_length: 3f64.sqrt(),
+            z_range: [0.1, 100.0],
+            frame: None,
+        }
     }
 
     /// A camera with the given intrinsics, checked.
@@ -67,8 +74,21 @@ impl Camera {
     /// # Errors
     /// [`RenderError::InvalidCamera`] for a zero or huge image size, a non-positive or
     /// non-finite focal length, or a z range that is not `0 < near < far`.
-    pub fn new(world_from_camera: Isometry3<f64>, width: usize, height: usize, focal_length: f64, z_range: [f64; 2]) -> Result<Camera> {
-        let c = Camera { world_from_camera, width, height, focal_length, z_range, frame: None };
+    pub fn new(
+        world_from_camera: Isometry3<f64>,
+        width: usize,
+        height: usize,
+        focal_length: f64,
+        z_range: [f64; 2],
+    ) -> Result<Camera> {
+        let c = Camera {
+            world_from_camera,
+            width,
+            height,
+            focal_length,
+            z_range,
+            frame: None,
+        };
         c.check("camera")?;
         Ok(c)
     }
@@ -103,7 +123,10 @@ impl Camera {
             Some(other) => {
                 return Err(RenderError::InvalidCamera {
                     camera: frame.name.clone(),
-                    message: format!("zRange must be two numbers [near far], given a {}", other.type_name()),
+                    message: format!(
+                        "zRange must be two numbers [near far], given a {}",
+                        other.type_name()
+                    ),
                 })
             }
         };
@@ -120,18 +143,38 @@ impl Camera {
     }
 
     fn check(&self, name: &str) -> Result<()> {
-        let bad = |message: String| Err(RenderError::InvalidCamera { camera: name.to_string(), message });
-        if self.width == 0 || self.height == 0 || self.width > MAX_IMAGE_SIDE || self.height > MAX_IMAGE_SIDE {
-            return bad(format!("image size {} × {} is not in [1, {MAX_IMAGE_SIDE}]", self.width, self.height));
+        let bad = |message: String| {
+            Err(RenderError::InvalidCamera {
+                camera: name.to_string(),
+                message,
+            })
+        };
+        if self.width == 0 || self.height == 0 || self.width > MAX_IMAGE_SIDE || self.height > MAX_IMAGE_SIDE
+        {
+            return bad(format!(
+                "image size {} × {} is not in [1, {MAX_IMAGE_SIDE}]",
+                self.width, self.height
+            ));
         }
         if !(self.focal_length.is_finite() && self.focal_length > 0.0) {
-            return bad(format!("focalLength must be positive, given {}", self.focal_length));
+            return bad(format!(
+                "focalLength must be positive, given {}",
+                self.focal_length
+            ));
         }
         let [near, far] = self.z_range;
         if !(near.is_finite() && far.is_finite() && near > 0.0 && far > near) {
-            return bad(format!("zRange must satisfy 0 < near < far, given [{near}, {far}]"));
+            return bad(format!(
+                "zRange must satisfy 0 < near < far, given [{near}, {far}]"
+            ));
         }
-        if !self.world_from_camera.translation.vector.iter().all(|x| x.is_finite()) {
+        if !self
+            .world_from_camera
+            .translation
+            .vector
+            .iter()
+            .all(|x| x.is_finite())
+        {
             return bad("the camera pose is not finite".to_string());
         }
         Ok(())
@@ -178,7 +221,10 @@ impl Camera {
             };
             let y = z.cross(&x);
             let rot = nalgebra::Rotation3::from_basis_unchecked(&[x, y, z]);
-            self.world_from_camera = Isometry3::from_parts(eye.coords.into(), nalgebra::UnitQuaternion::from_rotation_matrix(&rot));
+            self.world_from_camera = Isometry3::from_parts(
+                eye.coords.into(),
+                nalgebra::UnitQuaternion::from_rotation_matrix(&rot),
+            );
         }
         self
     }

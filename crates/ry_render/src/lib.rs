@@ -69,7 +69,11 @@ impl RenderOptions {
     #[must_use]
     pub fn camera(visuals_only: bool) -> RenderOptions {
         RenderOptions {
-            transparent: if visuals_only { Transparent::Skip } else { Transparent::Opaque },
+            transparent: if visuals_only {
+                Transparent::Skip
+            } else {
+                Transparent::Opaque
+            },
             markers: false,
             floor: true,
             background: [255; 3],
@@ -80,7 +84,13 @@ impl RenderOptions {
     /// The viewer's image: transparent shapes blended, markers as axes, floor.
     #[must_use]
     pub fn viewer() -> RenderOptions {
-        RenderOptions { transparent: Transparent::Blend, markers: true, floor: true, background: [255; 3], threads: 0 }
+        RenderOptions {
+            transparent: Transparent::Blend,
+            markers: true,
+            floor: true,
+            background: [255; 3],
+            threads: 0,
+        }
     }
 }
 
@@ -142,7 +152,10 @@ impl Renderer {
     }
 
     fn marker_of(&mut self, size: f64) -> Arc<TriMesh> {
-        self.marker_cache.entry(size.to_bits()).or_insert_with(|| Arc::new(tessellate::marker_axes(size))).clone()
+        self.marker_cache
+            .entry(size.to_bits())
+            .or_insert_with(|| Arc::new(tessellate::marker_axes(size)))
+            .clone()
     }
 
     /// Renders `config` as seen by `camera`. Requires [`Config::ensure_kinematics`] after
@@ -164,7 +177,10 @@ impl Renderer {
             let rgba = shape.rgba();
             let alpha = rgba[3] as f32;
             let (mesh, alpha) = match shape.kind {
-                ShapeType::Marker if options.markers => (Some(self.marker_of(shape.size.first().copied().unwrap_or(0.1))), 1.0),
+                ShapeType::Marker if options.markers => (
+                    Some(self.marker_of(shape.size.first().copied().unwrap_or(0.1))),
+                    1.0,
+                ),
                 ShapeType::Marker | ShapeType::Camera => continue,
                 _ if alpha < 1.0 => match options.transparent {
                     Transparent::Skip => continue,
@@ -224,16 +240,32 @@ fn push_mesh(scene: &mut Scene, job: &Job, scratch: &mut Vec<CamVertex>) {
     let r = to_f32(&job.camera_from_shape.rotation.to_rotation_matrix().into_inner());
     let t = job.camera_from_shape.translation.vector.map(|x| x as f32);
     let base = Vector3::from(job.base);
-    let colors = if job.own_colors { mesh.colors.as_deref() } else { None };
+    let colors = if job.own_colors {
+        mesh.colors.as_deref()
+    } else {
+        None
+    };
     // Each vertex is transformed once, then shared by its triangles.
     scratch.clear();
-    scratch.extend(mesh.positions.iter().zip(&mesh.normals).enumerate().map(|(i, (p, n))| CamVertex {
-        p: r * Vector3::from(*p) + t,
-        n: r * Vector3::from(*n),
-        c: colors.and_then(|cs| cs.get(i)).map_or(base, |c| Vector3::from(*c)),
-    }));
+    scratch.extend(
+        mesh.positions
+            .iter()
+            .zip(&mesh.normals)
+            .enumerate()
+            .map(|(i, (p, n))| CamVertex {
+                p: r * Vector3::from(*p) + t,
+                n: r * Vector3::from(*n),
+                c: colors
+                    .and_then(|cs| cs.get(i))
+                    .map_or(base, |c| Vector3::from(*c)),
+            }),
+    );
     for tri in &mesh.triangles {
-        if let (Some(a), Some(b), Some(c)) = (scratch.get(tri[0] as usize), scratch.get(tri[1] as usize), scratch.get(tri[2] as usize)) {
+        if let (Some(a), Some(b), Some(c)) = (
+            scratch.get(tri[0] as usize),
+            scratch.get(tri[1] as usize),
+            scratch.get(tri[2] as usize),
+        ) {
             scene.push([*a, *b, *c], job.seg, job.alpha);
         }
     }
@@ -242,7 +274,11 @@ fn push_mesh(scene: &mut Scene, job: &Job, scratch: &mut Vec<CamVertex>) {
 /// Builds the scene's triangles from the jobs on `threads` workers (jobs split into
 /// groups of about equal triangle counts).
 fn build_scene(scene: &mut Scene, camera: &Camera, jobs: &[Job], threads: usize) {
-    let workers = if threads == 0 { std::thread::available_parallelism().map_or(1, std::num::NonZero::get) } else { threads };
+    let workers = if threads == 0 {
+        std::thread::available_parallelism().map_or(1, std::num::NonZero::get)
+    } else {
+        threads
+    };
     let total: usize = jobs.iter().map(|j| j.mesh.triangles.len()).sum();
     if workers <= 1 || total < 20_000 {
         let mut scratch = Vec::new();
@@ -290,7 +326,11 @@ fn push_floor(scene: &mut Scene, camera_from_world: &Isometry3<f64>) {
     let s = FLOOR_HALF_SIZE;
     let n = r * Vector3::z();
     let c = Vector3::from(FLOOR_COLOR);
-    let v = |x: f32, y: f32| CamVertex { p: r * Vector3::new(x, y, 0.0) + t, n, c };
+    let v = |x: f32, y: f32| CamVertex {
+        p: r * Vector3::new(x, y, 0.0) + t,
+        n,
+        c,
+    };
     let (a, b, cc, d) = (v(-s, -s), v(s, -s), v(s, s), v(-s, s));
     scene.push([a, b, cc], SEG_BACKGROUND, 1.0);
     scene.push([a, cc, d], SEG_BACKGROUND, 1.0);

@@ -48,7 +48,11 @@ pub(crate) struct CamVertex {
 
 impl CamVertex {
     fn lerp(&self, o: &CamVertex, t: f32) -> CamVertex {
-        CamVertex { p: self.p + (o.p - self.p) * t, n: self.n + (o.n - self.n) * t, c: self.c + (o.c - self.c) * t }
+        CamVertex {
+            p: self.p + (o.p - self.p) * t,
+            n: self.n + (o.n - self.n) * t,
+            c: self.c + (o.c - self.c) * t,
+        }
     }
 }
 
@@ -96,7 +100,9 @@ impl Lighting {
     }
 
     fn shade(&self, n: Vector3<f32>, albedo: Vector3<f32>) -> [f32; 3] {
-        let l = self.ambient + self.key_intensity * n.dot(&self.key).max(0.0) + self.fill_intensity * n.dot(&self.fill).max(0.0);
+        let l = self.ambient
+            + self.key_intensity * n.dot(&self.key).max(0.0)
+            + self.fill_intensity * n.dot(&self.fill).max(0.0);
         [albedo.x * l, albedo.y * l, albedo.z * l]
     }
 }
@@ -175,7 +181,14 @@ impl Scene {
 
     fn project(&mut self, v: [CamVertex; 3], seg: u32, alpha: f32) {
         let [fx, fy, cx, cy] = self.fxycxy;
-        let mut t = Tri { sx: [0.0; 3], sy: [0.0; 3], iz: [0.0; 3], c: [[0.0; 3]; 3], seg, alpha };
+        let mut t = Tri {
+            sx: [0.0; 3],
+            sy: [0.0; 3],
+            iz: [0.0; 3],
+            c: [[0.0; 3]; 3],
+            seg,
+            alpha,
+        };
         for (k, vk) in v.iter().enumerate() {
             let p = vk.p;
             let iz = 1.0 / p.z;
@@ -345,14 +358,22 @@ struct Chunk<'a> {
 /// Rasterizes a scene with `threads` workers (0: as many as the machine has cores).
 pub(crate) fn rasterize(scene: &Scene, threads: usize) -> Images {
     let (w, h) = (scene.width, scene.height);
-    let mut images = Images { width: w, height: h, rgb: vec![0; w * h * 3], depth: vec![-1.0; w * h], segmentation: vec![SEG_BACKGROUND; w * h] };
+    let mut images = Images {
+        width: w,
+        height: h,
+        rgb: vec![0; w * h * 3],
+        depth: vec![-1.0; w * h],
+        segmentation: vec![SEG_BACKGROUND; w * h],
+    };
     let n_bands = h.div_ceil(BAND_ROWS);
     // Bin triangles to bands once: each band then visits only its own triangles.
     let bin = |tris: &[Tri]| {
         let mut bins: Vec<Vec<u32>> = vec![Vec::new(); n_bands];
         for (i, t) in tris.iter().enumerate() {
             let y0 = (t.sy[0].min(t.sy[1]).min(t.sy[2]) - 0.5).ceil().max(0.0) as usize;
-            let y1 = (t.sy[0].max(t.sy[1]).max(t.sy[2]) - 0.5).floor().min(h as f32 - 1.0);
+            let y1 = (t.sy[0].max(t.sy[1]).max(t.sy[2]) - 0.5)
+                .floor()
+                .min(h as f32 - 1.0);
             if y1 < 0.0 {
                 continue;
             }
@@ -372,13 +393,27 @@ pub(crate) fn rasterize(scene: &Scene, threads: usize) -> Images {
         .zip(images.depth.chunks_mut(BAND_ROWS * w))
         .zip(images.segmentation.chunks_mut(BAND_ROWS * w))
         .enumerate()
-        .map(|(k, ((rgb, depth), seg))| Chunk { row0: k * BAND_ROWS, rgb, depth, seg })
+        .map(|(k, ((rgb, depth), seg))| Chunk {
+            row0: k * BAND_ROWS,
+            rgb,
+            depth,
+            seg,
+        })
         .collect();
     let queue = Mutex::new(chunks);
-    let workers = if threads == 0 { std::thread::available_parallelism().map_or(1, std::num::NonZero::get) } else { threads };
+    let workers = if threads == 0 {
+        std::thread::available_parallelism().map_or(1, std::num::NonZero::get)
+    } else {
+        threads
+    };
     let workers = workers.clamp(1, n_bands.max(1));
     let work = || {
-        let mut band = Band { iz: vec![0.0; BAND_ROWS * w], tri: vec![0; BAND_ROWS * w], w1: vec![0.0; BAND_ROWS * w], w2: vec![0.0; BAND_ROWS * w] };
+        let mut band = Band {
+            iz: vec![0.0; BAND_ROWS * w],
+            tri: vec![0; BAND_ROWS * w],
+            w1: vec![0.0; BAND_ROWS * w],
+            w2: vec![0.0; BAND_ROWS * w],
+        };
         loop {
             let chunk = match queue.lock() {
                 Ok(mut q) => q.pop(),
@@ -386,7 +421,13 @@ pub(crate) fn rasterize(scene: &Scene, threads: usize) -> Images {
             };
             let Some(chunk) = chunk else { break };
             let k = chunk.row0 / BAND_ROWS;
-            render_band(scene, &mut band, chunk, opaque_bins.get(k).map_or(&[], Vec::as_slice), transparent_bins.get(k).map_or(&[], Vec::as_slice));
+            render_band(
+                scene,
+                &mut band,
+                chunk,
+                opaque_bins.get(k).map_or(&[], Vec::as_slice),
+                transparent_bins.get(k).map_or(&[], Vec::as_slice),
+            );
         }
     };
     if workers == 1 {
@@ -412,7 +453,9 @@ fn render_band(scene: &Scene, band: &mut Band, chunk: Chunk<'_>, opaque: &[u32],
     // pixels (0) never pass.
     let inv_far = (1.0 / scene.far).max(f32::MIN_POSITIVE);
     for &ti in opaque {
-        let Some(t) = scene.opaque.get(ti as usize) else { continue };
+        let Some(t) = scene.opaque.get(ti as usize) else {
+            continue;
+        };
         let Some(s) = setup(t, w, (r0, r1)) else { continue };
         for y in s.y0..=s.y1 {
             let row = (y - r0) * w;
@@ -449,7 +492,9 @@ fn render_band(scene: &Scene, band: &mut Band, chunk: Chunk<'_>, opaque: &[u32],
     // Transparent triangles, back to front, over the shaded opaque image; they write no
     // depth or segmentation. Back faces were culled, so a closed shape blends once.
     for &ti in transparent {
-        let Some(t) = scene.transparent.get(ti as usize) else { continue };
+        let Some(t) = scene.transparent.get(ti as usize) else {
+            continue;
+        };
         let Some(s) = setup(t, w, (r0, r1)) else { continue };
         for y in s.y0..=s.y1 {
             let row = (y - r0) * w;

@@ -49,15 +49,18 @@ struct Builder {
 impl Builder {
     fn vertex(&mut self, p: Point3<f64>, n: Vector3<f64>) -> u32 {
         self.positions.push(p);
-        self.normals.push(n.try_normalize(1e-12).unwrap_or_else(Vector3::z));
+        self.normals
+            .push(n.try_normalize(1e-12).unwrap_or_else(Vector3::z));
         (self.positions.len() - 1) as u32
     }
 
     /// Adds a triangle unless its area is (numerically) zero.
     fn triangle(&mut self, a: u32, b: u32, c: u32) {
-        let (Some(pa), Some(pb), Some(pc)) =
-            (self.positions.get(a as usize), self.positions.get(b as usize), self.positions.get(c as usize))
-        else {
+        let (Some(pa), Some(pb), Some(pc)) = (
+            self.positions.get(a as usize),
+            self.positions.get(b as usize),
+            self.positions.get(c as usize),
+        ) else {
             return;
         };
         if (pb - pa).cross(&(pc - pa)).norm() > 1e-14 {
@@ -160,7 +163,10 @@ fn revolve(profile: &[(f64, f64, f64, f64)], segments: usize) -> TriMesh {
         for j in 0..s {
             let phi = 2.0 * PI * j as f64 / s as f64;
             let (c, si) = (phi.cos(), phi.sin());
-            index.push(b.vertex(Point3::new(rho * c, rho * si, z), Vector3::new(nr * c, nr * si, nz)));
+            index.push(b.vertex(
+                Point3::new(rho * c, rho * si, z),
+                Vector3::new(nr * c, nr * si, nz),
+            ));
         }
     }
     for i in 0..profile.len().saturating_sub(1) {
@@ -179,7 +185,17 @@ fn revolve(profile: &[(f64, f64, f64, f64)], segments: usize) -> TriMesh {
 #[must_use]
 pub fn cylinder(h: f64, r: f64, segments: usize) -> TriMesh {
     let z = h / 2.0;
-    revolve(&[(0.0, z, 0.0, 1.0), (r, z, 0.0, 1.0), (r, z, 1.0, 0.0), (r, -z, 1.0, 0.0), (r, -z, 0.0, -1.0), (0.0, -z, 0.0, -1.0)], segments)
+    revolve(
+        &[
+            (0.0, z, 0.0, 1.0),
+            (r, z, 0.0, 1.0),
+            (r, z, 1.0, 0.0),
+            (r, -z, 1.0, 0.0),
+            (r, -z, 0.0, -1.0),
+            (0.0, -z, 0.0, -1.0),
+        ],
+        segments,
+    )
 }
 
 /// A cylinder of outer height h and radius big_r whose rim is rounded with radius r.
@@ -191,11 +207,21 @@ pub fn rounded_cylinder(h: f64, big_r: f64, r: f64, segments: usize) -> TriMesh 
     let mut profile = vec![(0.0, h / 2.0, 0.0, 1.0)];
     for i in 0..=k {
         let alpha = FRAC_PI_2 * (1.0 - i as f64 / k as f64);
-        profile.push((rho + r * alpha.cos(), zt + r * alpha.sin(), alpha.cos(), alpha.sin()));
+        profile.push((
+            rho + r * alpha.cos(),
+            zt + r * alpha.sin(),
+            alpha.cos(),
+            alpha.sin(),
+        ));
     }
     for i in 0..=k {
         let alpha = -FRAC_PI_2 * i as f64 / k as f64;
-        profile.push((rho + r * alpha.cos(), -zt + r * alpha.sin(), alpha.cos(), alpha.sin()));
+        profile.push((
+            rho + r * alpha.cos(),
+            -zt + r * alpha.sin(),
+            alpha.cos(),
+            alpha.sin(),
+        ));
     }
     profile.push((0.0, -h / 2.0, 0.0, -1.0));
     revolve(&profile, segments)
@@ -207,7 +233,10 @@ pub fn quad(w: f64, h: f64) -> TriMesh {
     let mut b = Builder::default();
     let n = Vector3::z();
     let (x, y) = (w / 2.0, h / 2.0);
-    let v: Vec<u32> = [(-x, -y), (x, -y), (x, y), (-x, y)].iter().map(|&(px, py)| b.vertex(Point3::new(px, py, 0.0), n)).collect();
+    let v: Vec<u32> = [(-x, -y), (x, -y), (x, y), (-x, y)]
+        .iter()
+        .map(|&(px, py)| b.vertex(Point3::new(px, py, 0.0), n))
+        .collect();
     b.quad(v[0], v[1], v[2], v[3]);
     b.finish()
 }
@@ -220,9 +249,11 @@ pub fn from_mesh(mesh: &ry_geo::Mesh) -> TriMesh {
     let mut normals = vec![Vector3::<f64>::zeros(); n];
     let mut triangles = Vec::with_capacity(mesh.triangles.len());
     for t in &mesh.triangles {
-        let (Some(a), Some(b), Some(c)) =
-            (mesh.vertices.get(t[0] as usize), mesh.vertices.get(t[1] as usize), mesh.vertices.get(t[2] as usize))
-        else {
+        let (Some(a), Some(b), Some(c)) = (
+            mesh.vertices.get(t[0] as usize),
+            mesh.vertices.get(t[1] as usize),
+            mesh.vertices.get(t[2] as usize),
+        ) else {
             continue;
         };
         // The cross product's length is twice the area: larger faces weigh more.
@@ -233,7 +264,11 @@ pub fn from_mesh(mesh: &ry_geo::Mesh) -> TriMesh {
         triangles.push(*t);
     }
     TriMesh {
-        positions: mesh.vertices.iter().map(|p| [p.x as f32, p.y as f32, p.z as f32]).collect(),
+        positions: mesh
+            .vertices
+            .iter()
+            .map(|p| [p.x as f32, p.y as f32, p.z as f32])
+            .collect(),
         normals: normals
             .iter()
             .map(|v| {
@@ -252,7 +287,10 @@ pub fn from_mesh(mesh: &ry_geo::Mesh) -> TriMesh {
 pub fn marker_axes(size: f64) -> TriMesh {
     let len = if size.is_finite() && size > 0.0 { size } else { 0.1 };
     let w = (len / 25.0).max(1e-4);
-    let mut out = TriMesh { colors: Some(Vec::new()), ..TriMesh::default() };
+    let mut out = TriMesh {
+        colors: Some(Vec::new()),
+        ..TriMesh::default()
+    };
     for axis in 0..3 {
         let mut half = [w / 2.0; 3];
         half[axis] = len / 2.0;
@@ -272,7 +310,8 @@ pub fn marker_axes(size: f64) -> TriMesh {
         }
         out.positions.extend(part.positions);
         out.normals.extend(part.normals);
-        out.triangles.extend(part.triangles.iter().map(|t| t.map(|i| i + base)));
+        out.triangles
+            .extend(part.triangles.iter().map(|t| t.map(|i| i + base)));
     }
     out
 }
@@ -294,7 +333,11 @@ fn length_radius(size: &[f64]) -> Option<(f64, f64)> {
 pub fn tessellate(shape: &Shape, segments: usize) -> Option<TriMesh> {
     let s = &shape.size;
     let mesh = match shape.kind {
-        ShapeType::Box => rounded_box([size_at(s, 0)? / 2.0, size_at(s, 1)? / 2.0, size_at(s, 2)? / 2.0], 0.0, 4),
+        ShapeType::Box => rounded_box(
+            [size_at(s, 0)? / 2.0, size_at(s, 1)? / 2.0, size_at(s, 2)? / 2.0],
+            0.0,
+            4,
+        ),
         // RAI also accepts the long forms `[.. .. .. r]` and `[.. .. L r]`.
         ShapeType::Sphere => rounded_box([0.0; 3], size_at(s, s.len().checked_sub(1)?)?, segments),
         ShapeType::Capsule => {
@@ -306,18 +349,34 @@ pub fn tessellate(shape: &Shape, segments: usize) -> Option<TriMesh> {
             cylinder(l, r, segments)
         }
         ShapeType::SsBox | ShapeType::SsBoxElip => {
-            let r = if shape.kind == ShapeType::SsBox { size_at(s, 3)? } else { size_at(s, 6).unwrap_or(0.0) };
+            let r = if shape.kind == ShapeType::SsBox {
+                size_at(s, 3)?
+            } else {
+                size_at(s, 6).unwrap_or(0.0)
+            };
             let half = |i: usize| size_at(s, i).map(|x| (x / 2.0 - r).max(0.0));
             rounded_box([half(0)?, half(1)?, half(2)?], r, segments)
         }
-        ShapeType::SsCylinder => rounded_cylinder(size_at(s, 0)?, size_at(s, 1)?, size_at(s, 2).unwrap_or(0.0), segments),
+        ShapeType::SsCylinder => rounded_cylinder(
+            size_at(s, 0)?,
+            size_at(s, 1)?,
+            size_at(s, 2).unwrap_or(0.0),
+            segments,
+        ),
         ShapeType::Quad => quad(size_at(s, 0)?, size_at(s, 1)?),
         ShapeType::Mesh => from_mesh(shape.mesh.as_deref()?),
         ShapeType::SsCvx => match (&shape.mesh, &shape.core) {
             (Some(m), _) => from_mesh(&m.convex_hull()),
             (None, Some(core)) => {
                 let pts = core.iter().map(|p| Point3::new(p[0], p[1], p[2])).collect();
-                from_mesh(&ry_geo::Mesh { vertices: pts, triangles: Vec::new(), colors: None }.convex_hull())
+                from_mesh(
+                    &ry_geo::Mesh {
+                        vertices: pts,
+                        triangles: Vec::new(),
+                        colors: None,
+                    }
+                    .convex_hull(),
+                )
             }
             (None, None) => return None,
         },
@@ -355,10 +414,18 @@ mod tests {
     fn sphere_and_capsule_volumes_approach_closed_form() {
         let m = rounded_box([0.0; 3], 1.0, 64);
         let exact = 4.0 / 3.0 * PI;
-        assert!(volume(&m) < exact && volume(&m) > 0.98 * exact, "sphere volume {}", volume(&m));
+        assert!(
+            volume(&m) < exact && volume(&m) > 0.98 * exact,
+            "sphere volume {}",
+            volume(&m)
+        );
         let c = rounded_box([0.0, 0.0, 1.0], 0.5, 64);
         let exact = PI * 0.25 * 2.0 + 4.0 / 3.0 * PI * 0.125;
-        assert!((volume(&c) - exact).abs() < 0.02 * exact, "capsule volume {}", volume(&c));
+        assert!(
+            (volume(&c) - exact).abs() < 0.02 * exact,
+            "capsule volume {}",
+            volume(&c)
+        );
     }
 
     #[test]
@@ -366,9 +433,16 @@ mod tests {
         // Box core ⊕ ball: core volume + faces·r + edges·πr²/4 + ball.
         let (a, b, c, r) = (0.6f64, 0.4f64, 0.2f64, 0.05f64);
         let (x, y, z) = (a - 2.0 * r, b - 2.0 * r, c - 2.0 * r);
-        let exact = x * y * z + 2.0 * r * (x * y + y * z + x * z) + PI * r * r * (x + y + z) + 4.0 / 3.0 * PI * r.powi(3);
+        let exact = x * y * z
+            + 2.0 * r * (x * y + y * z + x * z)
+            + PI * r * r * (x + y + z)
+            + 4.0 / 3.0 * PI * r.powi(3);
         let m = rounded_box([x / 2.0, y / 2.0, z / 2.0], r, 64);
-        assert!((volume(&m) - exact).abs() < 0.005 * exact, "ssBox volume {} vs {exact}", volume(&m));
+        assert!(
+            (volume(&m) - exact).abs() < 0.005 * exact,
+            "ssBox volume {} vs {exact}",
+            volume(&m)
+        );
     }
 
     #[test]
@@ -384,7 +458,11 @@ mod tests {
 
     #[test]
     fn normals_point_outwards() {
-        for m in [rounded_box([0.2, 0.1, 0.3], 0.05, 16), cylinder(1.0, 0.3, 16), rounded_box([0.0; 3], 1.0, 16)] {
+        for m in [
+            rounded_box([0.2, 0.1, 0.3], 0.05, 16),
+            cylinder(1.0, 0.3, 16),
+            rounded_box([0.0; 3], 1.0, 16),
+        ] {
             for t in &m.triangles {
                 let p = t.map(|i| {
                     let v = m.positions[i as usize];

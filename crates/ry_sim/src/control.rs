@@ -840,7 +840,10 @@ box (world): { Q: \"t(.3 0 1.15)\", shape: ssBox, size: [.04 .04 .04 .005] }
         // the thread steps without being asked: peek at the step without catching up
         let start = Instant::now();
         while lp.shared.inner.lock().unwrap().robot.time() <= t0 {
-            assert!(start.elapsed() < Duration::from_secs(5), "the control thread does not step");
+            assert!(
+                start.elapsed() < Duration::from_secs(5),
+                "the control thread does not step"
+            );
             std::thread::sleep(Duration::from_millis(5));
         }
         lp.sleep(0.2).unwrap();
