@@ -227,7 +227,15 @@ def test_headless_chromium_draws_the_scene(server, tmp_path):
         "--use-angle=swiftshader", "--window-size=900,650", "--virtual-time-budget=8000",
         f"--screenshot={shot}", server.url,
     ]
-    subprocess.run(cmd, capture_output=True, timeout=120)
+    # A cold first start of chromium (swiftshader, empty page cache) has taken over two
+    # minutes on a loaded machine; the second start is fast. One retry, then it counts.
+    for attempt in range(2):
+        try:
+            subprocess.run(cmd, capture_output=True, timeout=150)
+            break
+        except subprocess.TimeoutExpired:
+            if attempt == 1:
+                raise
     assert shot.exists()
     from PIL import Image  # a dependency of viser (through imageio)
 
