@@ -300,7 +300,7 @@ class _WebServer:
         if _in_notebook() and not self.shown_in_notebook:
             self.shown_in_notebook = True
             try:
-                from IPython.display import IFrame, display
+                from IPython.display import IFrame, display  # type: ignore[import-not-found,unused-ignore]
 
                 display(IFrame(self.url, width="100%", height=500))
             except Exception:
