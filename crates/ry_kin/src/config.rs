@@ -698,7 +698,7 @@ impl Config {
                         }
                     }
                 }
-                None => j.write_transform(&self.state.q[i], &mut self.state.rel[i]),
+                None => self.state.rel[i] = j.transform(&self.state.q[i]),
             }
         }
         if let Some((i0, axis0, half0)) = pending {
@@ -864,12 +864,29 @@ impl Config {
     /// Computes the world poses of a frame and its stale ancestors only (a pose query
     /// after a state change needs one chain, not the whole tree).
     fn compute_chain(&mut self, i: usize) {
-        if self.path(i).is_some() {
-            self.compute_path(i);
+        let (Some(&a), Some(&b)) = (self.layout.path_start.get(i), self.layout.path_start.get(i + 1)) else {
+            return self.compute_chain_by_walking(i);
+        };
+        // Along the precomputed root-to-frame path: the first stale frame is found with
+        // independent loads (clean frames have clean ancestors), then composed down.
+        let Some(path) = self.layout.paths.get(a as usize..b as usize) else {
             return;
-        }
-        // The stale part of the chain, collected bottom-up into a scratch buffer kept in
-        // the state (no allocation, no zeroing per query).
+        };
+        let generation = self.state.generation;
+        let clean = &self.state.clean;
+        let Some(first) = path
+            .iter()
+            .position(|&f| clean.get(f as usize).is_some_and(|g| *g != generation))
+        else {
+            return;
+        };
+        compose_down(&self.layout.parent, &path[first..], &mut self.state);
+    }
+
+    /// [`Config::compute_chain`] without a precomputed path (very large, deep trees): the
+    /// stale frames are collected walking up the parents into a scratch buffer kept in
+    /// the state (no allocation per query).
+    fn compute_chain_by_walking(&mut self, i: usize) {
         let mut chain = std::mem::take(&mut self.state.chain_scratch.0);
         chain.clear();
         let parents = &self.layout.parent;
@@ -883,61 +900,9 @@ impl Config {
             }
             cur = parents[cur as usize];
         }
-        if let Some(&top) = chain.last() {
-            let world = &mut self.state.world;
-            let rel = &self.state.rel;
-            let p = parents[top as usize];
-            // The running pose stays in registers: re-reading the parent's pose just
-            // stored (a 16-byte load over 8-byte stores) cannot be store-forwarded.
-            let mut w = if p == u32::MAX {
-                Pose::identity()
-            } else {
-                world[p as usize]
-            };
-            for &f in chain.iter().rev() {
-                let f = f as usize;
-                w = if parents[f] == u32::MAX {
-                    rel[f]
-                } else {
-                    compose(&w, &rel[f])
-                };
-                world[f] = w;
-                self.state.clean[f] = generation;
-            }
-        }
+        chain.reverse();
+        compose_down(parents, &chain, &mut self.state);
         self.state.chain_scratch.0 = chain;
-    }
-
-    /// [`Config::compute_chain`] along the precomputed root-to-frame path: the first stale
-    /// frame is found with independent loads, then the poses below it are composed.
-    fn compute_path(&mut self, i: usize) {
-        let (Some(&a), Some(&b)) = (self.layout.path_start.get(i), self.layout.path_start.get(i + 1)) else {
-            return;
-        };
-        let Some(path) = self.layout.paths.get(a as usize..b as usize) else {
-            return;
-        };
-        let generation = self.state.generation;
-        let clean = &mut self.state.clean;
-        let Some(first) = path
-            .iter()
-            .position(|&f| clean.get(f as usize).is_some_and(|g| *g != generation))
-        else {
-            return;
-        };
-        let world = &mut self.state.world;
-        let rel = &self.state.rel;
-        // The running pose stays in registers (see `compute_chain`).
-        let mut w = match first {
-            0 => Pose::identity(),
-            k => world[path[k - 1] as usize],
-        };
-        for (k, &f) in path.iter().enumerate().skip(first) {
-            let f = f as usize;
-            w = if k == 0 { rel[f] } else { compose(&w, &rel[f]) };
-            world[f] = w;
-            clean[f] = generation;
-        }
     }
 
     /// World pose from the cache. Requires [`Config::ensure_kinematics`] after the last
@@ -1090,15 +1055,52 @@ impl Config {
         &self,
         id: FrameId,
         p: &Vector3<f64>,
-        jp: Option<&mut DMatrix<f64>>,
-        jw: Option<&mut DMatrix<f64>>,
+        mut jp: Option<&mut DMatrix<f64>>,
+        mut jw: Option<&mut DMatrix<f64>>,
     ) {
-        let mut jp = jp;
-        let mut jw = jw;
+        self.for_each_column(id, p, |c, linear, angular| {
+            if let Some(jp) = jp.as_deref_mut() {
+                add_column(jp, c, &linear);
+            }
+            if let Some(jw) = jw.as_deref_mut() {
+                add_column(jw, c, &angular);
+            }
+        });
+    }
+
+    /// Adds `factor · dirᵀ ∂p/∂q` to `row` (length n): the Jacobian of the point's
+    /// displacement along a direction, without forming the 3 × n matrix (collision
+    /// features sum many of these). Requires [`Config::ensure_kinematics`].
+    pub fn jacobian_dot_into(
+        &self,
+        id: FrameId,
+        p: &Vector3<f64>,
+        dir: &Vector3<f64>,
+        factor: f64,
+        row: &mut [f64],
+    ) {
+        self.for_each_column(id, p, |c, linear, _| {
+            if let Some(x) = row.get_mut(c) {
+                *x += factor * dir.dot(&linear);
+            }
+        });
+    }
+
+    /// Calls `f(column, ∂p/∂q_c, ∂ω/∂q_c)` for every joint coordinate that moves the world
+    /// point `p` attached to frame `id`: the one walk over the chain behind both Jacobian
+    /// forms. Axis joints (nearly every robot joint) take their world axis from a column
+    /// of the parent's rotation matrix; other joints go through their local twists.
+    #[inline]
+    fn for_each_column(
+        &self,
+        id: FrameId,
+        p: &Vector3<f64>,
+        mut f: impl FnMut(usize, Vector3<f64>, Vector3<f64>),
+    ) {
         let mut twists = Vec::new();
         for (i, col) in self.chain(id.0) {
-            let f = &self.frames[i];
-            let (Some(j), Some(parent)) = (&f.joint, f.parent) else {
+            let fr = &self.frames[i];
+            let (Some(j), Some(parent)) = (&fr.joint, fr.parent) else {
                 continue;
             };
             let parent_rot = &self.state.world[parent.0].rotation;
@@ -1115,19 +1117,16 @@ impl Config {
                 }
                 None => j.scale,
             };
-            // 1-dof joints (nearly every robot joint) without the general twist machinery;
-            // a coordinate axis in world is a column of the parent's rotation matrix.
-            let axis = |a: Vector3<f64>| parent_rot * a * scale;
             let column = |k: usize| rotation_column(parent_rot, k) * scale;
-            let (jp, jw) = (jp.as_deref_mut(), jw.as_deref_mut());
+            let mut rotation = |w: Vector3<f64>| f(col, w.cross(&r), w);
             match j.kind {
-                JointType::HingeX => add_rotation(jp, jw, col, &column(0), &r),
-                JointType::HingeY => add_rotation(jp, jw, col, &column(1), &r),
-                JointType::HingeZ => add_rotation(jp, jw, col, &column(2), &r),
-                JointType::Hinge => add_rotation(jp, jw, col, &axis(j.axis), &r),
-                JointType::TransX => add_translation(jp, col, &column(0)),
-                JointType::TransY => add_translation(jp, col, &column(1)),
-                JointType::TransZ => add_translation(jp, col, &column(2)),
+                JointType::HingeX => rotation(column(0)),
+                JointType::HingeY => rotation(column(1)),
+                JointType::HingeZ => rotation(column(2)),
+                JointType::Hinge => rotation(parent_rot * j.axis * scale),
+                JointType::TransX => f(col, column(0), Vector3::zeros()),
+                JointType::TransY => f(col, column(1), Vector3::zeros()),
+                JointType::TransZ => f(col, column(2), Vector3::zeros()),
                 _ => {
                     if j.mimic.is_some() {
                         let mut jc = j.clone();
@@ -1136,76 +1135,9 @@ impl Config {
                     } else {
                         j.local_twists(&self.state.q[i], &mut twists);
                     }
-                    let (mut jp, mut jw) = (jp, jw);
                     for (k, (v, w)) in twists.iter().enumerate() {
                         let (v, w) = (parent_rot * v, parent_rot * w);
-                        add_translation(jp.as_deref_mut(), col + k, &(v + w.cross(&r)));
-                        if let Some(jw) = jw.as_deref_mut() {
-                            add_column(jw, col + k, &w);
-                        }
-                    }
-                }
-            }
-        }
-    }
-
-    /// Adds `factor · dirᵀ ∂p/∂q` to `row` (length n): the Jacobian of the point's
-    /// displacement along a direction, without forming the 3 × n matrix (collision
-    /// features sum many of these). Requires [`Config::ensure_kinematics`].
-    pub fn jacobian_dot_into(
-        &self,
-        id: FrameId,
-        p: &Vector3<f64>,
-        dir: &Vector3<f64>,
-        factor: f64,
-        row: &mut [f64],
-    ) {
-        let mut twists = Vec::new();
-        for (i, col) in self.chain(id.0) {
-            let f = &self.frames[i];
-            let (Some(j), Some(parent)) = (&f.joint, f.parent) else {
-                continue;
-            };
-            let parent_rot = &self.state.world[parent.0].rotation;
-            let r = p - self.state.world[i].translation.vector;
-            let scale = match j.mimic {
-                Some(src) => {
-                    j.scale
-                        * self
-                            .frames
-                            .get(src.0)
-                            .and_then(|s| s.joint.as_ref())
-                            .map_or(1.0, |s| s.scale)
-                }
-                None => j.scale,
-            };
-            let mut put = |c: usize, v: Vector3<f64>, w: Vector3<f64>| {
-                if let Some(x) = row.get_mut(c) {
-                    *x += factor * dir.dot(&(v + w.cross(&r)));
-                }
-            };
-            let axis = |a: Vector3<f64>| parent_rot * a * scale;
-            let column = |k: usize| rotation_column(parent_rot, k) * scale;
-            match j.kind {
-                JointType::HingeX => put(col, Vector3::zeros(), column(0)),
-                JointType::HingeY => put(col, Vector3::zeros(), column(1)),
-                JointType::HingeZ => put(col, Vector3::zeros(), column(2)),
-                JointType::Hinge => put(col, Vector3::zeros(), axis(j.axis)),
-                JointType::TransX => put(col, column(0), Vector3::zeros()),
-                JointType::TransY => put(col, column(1), Vector3::zeros()),
-                JointType::TransZ => put(col, column(2), Vector3::zeros()),
-                _ => {
-                    let mut jc;
-                    let jr = if j.mimic.is_some() {
-                        jc = j.clone();
-                        jc.scale = scale;
-                        &jc
-                    } else {
-                        j
-                    };
-                    jr.local_twists(&self.state.q[i], &mut twists);
-                    for (k, (v, w)) in twists.iter().enumerate() {
-                        put(col + k, parent_rot * v, parent_rot * w);
+                        f(col + k, v + w.cross(&r), w);
                     }
                 }
             }
@@ -1259,6 +1191,29 @@ impl Config {
     #[must_use]
     pub fn state(&self) -> &State {
         &self.state
+    }
+}
+
+/// World poses of `frames` (top-down: each one's parent is the previous one or already
+/// current) from their relative poses, marked current. The running pose stays in
+/// registers: re-reading the parent's pose just stored (a 16-byte load over 8-byte
+/// stores) cannot be store-forwarded and stalled every step.
+fn compose_down(parents: &[u32], frames: &[u32], state: &mut State) {
+    let Some(&top) = frames.first() else { return };
+    let (world, rel, clean) = (&mut state.world, &state.rel, &mut state.clean);
+    let mut w = match parents.get(top as usize) {
+        Some(&p) if p != u32::MAX => world[p as usize],
+        _ => Pose::identity(),
+    };
+    for &f in frames {
+        let f = f as usize;
+        w = if parents[f] == u32::MAX {
+            rel[f]
+        } else {
+            compose(&w, &rel[f])
+        };
+        world[f] = w;
+        clean[f] = state.generation;
     }
 }
 
@@ -1330,31 +1285,6 @@ fn add_column(m: &mut DMatrix<f64>, c: usize, v: &Vector3<f64>) {
         col[0] += v.x;
         col[1] += v.y;
         col[2] += v.z;
-    }
-}
-
-/// A rotation about world axis `w` through a point `r` away from the point of interest.
-#[inline(always)]
-fn add_rotation(
-    jp: Option<&mut DMatrix<f64>>,
-    jw: Option<&mut DMatrix<f64>>,
-    c: usize,
-    w: &Vector3<f64>,
-    r: &Vector3<f64>,
-) {
-    if let Some(jp) = jp {
-        add_column(jp, c, &w.cross(r));
-    }
-    if let Some(jw) = jw {
-        add_column(jw, c, w);
-    }
-}
-
-/// A translation along world axis `v`.
-#[inline(always)]
-fn add_translation(jp: Option<&mut DMatrix<f64>>, c: usize, v: &Vector3<f64>) {
-    if let Some(jp) = jp {
-        add_column(jp, c, v);
     }
 }
 

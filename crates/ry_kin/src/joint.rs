@@ -295,20 +295,15 @@ impl Joint {
     #[inline]
     #[must_use]
     pub fn transform_scaled(&self, q: &[f64], s: f64) -> Pose {
-        // Axis hinges (nearly every robot joint) inline, so that setting a joint state
-        // overlaps the joints' sin/cos; the rest out of line.
-        let axis_quat = |x: f64, y: f64, z: f64| {
-            let (sn, c) = crate::transform::sin_cos(0.5 * q.first().copied().unwrap_or(0.0) * s);
-            Pose::from_parts(
-                Translation3::identity(),
-                UnitQuaternion::new_unchecked(Quaternion::new(c, sn * x, sn * y, sn * z)),
-            )
-        };
-        match self.kind {
-            JointType::HingeX => axis_quat(1.0, 0.0, 0.0),
-            JointType::HingeY => axis_quat(0.0, 1.0, 0.0),
-            JointType::HingeZ => axis_quat(0.0, 0.0, 1.0),
-            _ => self.transform_general(q, s),
+        // Axis hinges (nearly every robot joint) inline; the rest out of line.
+        match self.coordinate_hinge_axis() {
+            Some(axis) => {
+                let (sn, c) = crate::transform::sin_cos(0.5 * q.first().copied().unwrap_or(0.0) * s);
+                let mut out = Pose::identity();
+                write_axis_rotation(&mut out, axis, sn, c);
+                out
+            }
+            None => self.transform_general(q, s),
         }
     }
 
@@ -321,21 +316,6 @@ impl Joint {
             JointType::HingeY => Some(1),
             JointType::HingeZ => Some(2),
             _ => None,
-        }
-    }
-
-    /// Writes `T_j(q)` into `out`, the relative pose of the joint's frame. For axis
-    /// hinges the fields are written in place: building the pose in a temporary and
-    /// copying it stalls on store forwarding (8-byte stores read back as 16-byte loads),
-    /// which was the largest cost of setting a joint state.
-    #[inline]
-    pub fn write_transform(&self, q: &[f64], out: &mut Pose) {
-        match self.coordinate_hinge_axis() {
-            Some(axis) => {
-                let (sn, c) = crate::transform::sin_cos(0.5 * q.first().copied().unwrap_or(0.0) * self.scale);
-                write_axis_rotation(out, axis, sn, c);
-            }
-            None => *out = self.transform(q),
         }
     }
 
@@ -596,7 +576,9 @@ pub fn quat_from_coords(c: &[f64]) -> UnitQuaternion<f64> {
 }
 
 /// Writes the rotation `(cos θ/2, sin θ/2 · e_axis)` (no translation) into `out`, field by
-/// field (see [`Joint::write_transform`]).
+/// field: building the pose in a temporary and copying it stalls on store forwarding
+/// (8-byte stores read back as 16-byte loads), once the largest cost of setting a joint
+/// state.
 #[inline]
 pub(crate) fn write_axis_rotation(out: &mut Pose, axis: usize, sin_half: f64, cos_half: f64) {
     let t = &mut out.translation.vector;
