@@ -1,26 +1,27 @@
 //! `Config`: the Python face of `ry_kin::Config`. No algorithms here; each method checks
 //! its arguments, calls the core and converts the result.
 
-use crate::conv::{arr1, arr2, graph_to_dict, vec_f64, vec_n};
+use crate::conv::{arr1, arr2, arr2_with, graph_to_dict, scale_arg, target_arg, vec_f64, vec_n};
 use crate::errors::{guard, CoreError};
-use crate::frame::Frame;
+use crate::frame::PyFrame;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
+use ry_kin::features;
 use ry_kin::transform::pose_from_7;
 use ry_kin::FrameId;
 use std::path::PathBuf;
 
 /// A configuration: a tree of frames with joints and shapes (RAI's `Config`).
-#[pyclass(module = "robotic_rs._native", subclass)]
+#[pyclass(module = "robotic_rs._native", name = "Config", subclass)]
 #[derive(Debug, Default)]
-pub struct Config {
+pub struct PyConfig {
     pub(crate) inner: ry_kin::Config,
 }
 
 /// A frame given by name or as a `Frame` object.
 pub(crate) fn frame_id(c: &ry_kin::Config, obj: &Bound<'_, PyAny>) -> PyResult<FrameId> {
-    if let Ok(f) = obj.cast::<Frame>() {
+    if let Ok(f) = obj.cast::<PyFrame>() {
         let uid = f.borrow().uid;
         return c.by_uid(uid).map_err(|_| {
             crate::errors::RyError::new_err(format!(
@@ -42,7 +43,7 @@ pub(crate) fn frame_ids(c: &ry_kin::Config, obj: &Bound<'_, PyAny>) -> PyResult<
     if obj.is_none() {
         return Ok(Vec::new());
     }
-    if obj.is_instance_of::<pyo3::types::PyString>() || obj.is_instance_of::<Frame>() {
+    if obj.is_instance_of::<pyo3::types::PyString>() || obj.is_instance_of::<PyFrame>() {
         return Ok(vec![frame_id(c, obj)?]);
     }
     // Lists (the common case) without the generic iterator protocol.
@@ -52,12 +53,12 @@ pub(crate) fn frame_ids(c: &ry_kin::Config, obj: &Bound<'_, PyAny>) -> PyResult<
     obj.try_iter()?.map(|o| frame_id(c, &o?)).collect()
 }
 
-impl Config {
-    pub(crate) fn frame_obj(slf: &Bound<'_, Config>, id: FrameId) -> PyResult<Py<Frame>> {
+impl PyConfig {
+    pub(crate) fn frame_obj(slf: &Bound<'_, PyConfig>, id: FrameId) -> PyResult<Py<PyFrame>> {
         let uid = guard(|| Ok(slf.borrow().inner.frame(id)?.uid))?;
         Py::new(
             slf.py(),
-            Frame {
+            PyFrame {
                 config: slf.clone().unbind(),
                 uid,
             },
@@ -72,17 +73,17 @@ impl Config {
 }
 
 #[pymethods]
-impl Config {
+impl PyConfig {
     /// An empty configuration.
     #[new]
-    fn new() -> Config {
-        Config::default()
+    fn new() -> PyConfig {
+        PyConfig::default()
     }
 
     /// Adds a frame (child of `parent` with identity relative pose; `args` is `.g`
     /// attribute text). An existing name returns the existing frame.
     #[pyo3(signature = (name, parent = "", args = ""))]
-    fn addFrame(slf: &Bound<'_, Config>, name: &str, parent: &str, args: &str) -> PyResult<Py<Frame>> {
+    fn addFrame(slf: &Bound<'_, PyConfig>, name: &str, parent: &str, args: &str) -> PyResult<Py<PyFrame>> {
         let id = {
             let mut c = slf.borrow_mut();
             if let Some(id) = c.inner.find(name) {
@@ -112,34 +113,34 @@ impl Config {
                 id
             }
         };
-        Config::frame_obj(slf, id)
+        PyConfig::frame_obj(slf, id)
     }
 
     /// Loads a `.g` file; `namePrefix` is prepended to every frame name. Returns the first
     /// added frame (None if the file has none).
     #[pyo3(signature = (filename, namePrefix = None))]
     fn addFile(
-        slf: &Bound<'_, Config>,
+        slf: &Bound<'_, PyConfig>,
         filename: PathBuf,
         namePrefix: Option<&str>,
-    ) -> PyResult<Option<Py<Frame>>> {
+    ) -> PyResult<Option<Py<PyFrame>>> {
         let first = {
             let mut c = slf.borrow_mut();
             let r = guard(|| Ok(c.inner.add_file(&filename, namePrefix.unwrap_or(""))?));
             c.print_warnings();
             r?
         };
-        first.map(|id| Config::frame_obj(slf, id)).transpose()
+        first.map(|id| PyConfig::frame_obj(slf, id)).transpose()
     }
 
     /// Appends a copy of another configuration, every name prefixed. Returns its first frame.
     #[pyo3(signature = (config, prefix = "", tau = 1.0))]
     fn addConfigurationCopy(
-        slf: &Bound<'_, Config>,
-        config: &Bound<'_, Config>,
+        slf: &Bound<'_, PyConfig>,
+        config: &Bound<'_, PyConfig>,
         prefix: &str,
         tau: f64,
-    ) -> PyResult<Option<Py<Frame>>> {
+    ) -> PyResult<Option<Py<PyFrame>>> {
         let _ = tau;
         let graph = config.borrow().inner.to_graph();
         let q_other = config.borrow().inner.clone();
@@ -160,7 +161,7 @@ impl Config {
             }
             first
         };
-        first.map(|id| Config::frame_obj(slf, id)).transpose()
+        first.map(|id| PyConfig::frame_obj(slf, id)).transpose()
     }
 
     /// Evaluates a feature: `(y, J)` with J = ∂y/∂q (d × n), after `target` and `scale`.
@@ -174,29 +175,76 @@ impl Config {
         target: Option<&Bound<'_, PyAny>>,
         order: i32,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-        crate::features::eval(self, py, featureSymbol, frames, scale, target, order)
+        let ids = match frames {
+            Some(f) => frame_ids(&self.inner, f)?,
+            None => Vec::new(),
+        };
+        let scale = scale_arg(py, scale)?;
+        let target = target_arg(py, target)?;
+        let ev = guard(|| {
+            let f = features::make_feature(featureSymbol, ids)?;
+            if order > 0 || f.min_order() > 0 {
+                return Err(CoreError::Runtime(format!(
+                "{}: order {} needs several configurations (use it in KOMO); Config.eval evaluates order 0 only",
+                f.name(&self.inner),
+                order.max(i32::try_from(f.min_order()).unwrap_or(1))
+            )));
+            }
+            Ok(features::eval(&mut self.inner, f.as_ref(), &target, &scale)?)
+        })?;
+        let (d, n) = (ev.y.len(), ev.j.ncols());
+        if d == 0 || n == 0 {
+            // The reference returns an empty array for degenerate Jacobians.
+            return Ok((arr1(py, &ev.y).into_any(), arr1(py, &[]).into_any()));
+        }
+        // nalgebra is column-major; numpy wants rows.
+        let j = arr2_with(py, d, n, |out| {
+            for (k, col) in ev.j.column_iter().enumerate() {
+                for (r, v) in col.iter().enumerate() {
+                    out[r * n + k] = *v;
+                }
+            }
+        })?;
+        Ok((arr1(py, &ev.y).into_any(), j.into_any()))
     }
 
     /// Runs the collision check on the current state (fills the proxies).
     fn computeCollisions(&mut self) -> PyResult<()> {
-        crate::features::compute_collisions(self)
+        guard(|| Ok(self.inner.compute_proxies(0.0)?))
     }
 
     /// Pairs closer than `belowMargin`: list of (name1, name2, signed distance).
     #[pyo3(signature = (belowMargin = 0.0))]
     fn getCollisions(&mut self, belowMargin: f64) -> PyResult<Vec<(String, String, f64)>> {
-        crate::features::get_collisions(self, belowMargin)
+        guard(|| {
+            self.inner.compute_proxies(belowMargin.max(0.0))?;
+            let names = self.inner.frames();
+            Ok(self
+                .inner
+                .proxies()
+                .iter()
+                .filter(|p| p.distance <= belowMargin)
+                .map(|p| (names[p.a.0].name.clone(), names[p.b.0].name.clone(), p.distance))
+                .collect())
+        })
     }
 
     /// Sum (or maximum) of penetration depths over all collidable pairs.
     #[pyo3(signature = (return_maximal = false))]
     fn coll_totalViolation(&mut self, return_maximal: bool) -> PyResult<f64> {
-        crate::features::total_violation(self, return_maximal)
+        guard(|| Ok(self.inner.total_violation(return_maximal)?))
     }
 
     /// Flat list [A1, B1, A2, B2, ...] of the pairs the contact flags allow.
     fn getCollidablePairs(&mut self) -> PyResult<Vec<String>> {
-        crate::features::collidable_pairs(self)
+        guard(|| {
+            let pairs = self.inner.collidable_pairs();
+            let f = self.inner.frames();
+            Ok(pairs
+                .into_iter()
+                .flat_map(|(a, b)| [f[a.0].name.clone(), f[b.0].name.clone()])
+                .collect())
+        })
     }
 
     /// Removes all frames.
@@ -220,13 +268,13 @@ impl Config {
     /// The frame of this name (None with a warning if it does not exist).
     #[pyo3(signature = (frameName, warnIfNotExist = true))]
     fn getFrame(
-        slf: &Bound<'_, Config>,
+        slf: &Bound<'_, PyConfig>,
         frameName: &str,
         warnIfNotExist: bool,
-    ) -> PyResult<Option<Py<Frame>>> {
+    ) -> PyResult<Option<Py<PyFrame>>> {
         let id = slf.borrow().inner.find(frameName);
         match id {
-            Some(id) => Ok(Some(Config::frame_obj(slf, id)?)),
+            Some(id) => Ok(Some(PyConfig::frame_obj(slf, id)?)),
             None => {
                 if warnIfNotExist {
                     eprintln!("-- robotic_rs warning: frame '{frameName}' doesn't exist");
@@ -237,20 +285,20 @@ impl Config {
     }
 
     /// The frame with this ID.
-    fn frame(slf: &Bound<'_, Config>, frameID: usize) -> PyResult<Py<Frame>> {
+    fn frame(slf: &Bound<'_, PyConfig>, frameID: usize) -> PyResult<Py<PyFrame>> {
         let n = slf.borrow().inner.frame_count();
         if frameID >= n {
             return Err(pyo3::exceptions::PyIndexError::new_err(format!(
                 "frame ID {frameID} out of range: the configuration has {n} frames"
             )));
         }
-        Config::frame_obj(slf, FrameId(frameID))
+        PyConfig::frame_obj(slf, FrameId(frameID))
     }
 
     /// All frames in ID order.
-    fn getFrames(slf: &Bound<'_, Config>) -> PyResult<Vec<Py<Frame>>> {
+    fn getFrames(slf: &Bound<'_, PyConfig>) -> PyResult<Vec<Py<PyFrame>>> {
         let n = slf.borrow().inner.frame_count();
-        (0..n).map(|i| Config::frame_obj(slf, FrameId(i))).collect()
+        (0..n).map(|i| PyConfig::frame_obj(slf, FrameId(i))).collect()
     }
 
     /// Frame names in ID order.
@@ -300,10 +348,10 @@ impl Config {
     }
 
     /// Active joint frames (incl. mimics).
-    fn getJoints(slf: &Bound<'_, Config>) -> PyResult<Vec<Py<Frame>>> {
+    fn getJoints(slf: &Bound<'_, PyConfig>) -> PyResult<Vec<Py<PyFrame>>> {
         let ids = slf.borrow().inner.layout().active_with_mimics.clone();
         ids.into_iter()
-            .map(|i| Config::frame_obj(slf, FrameId(i)))
+            .map(|i| PyConfig::frame_obj(slf, FrameId(i)))
             .collect()
     }
 
@@ -390,7 +438,7 @@ impl Config {
     }
 
     /// Frames without a parent.
-    fn getRoots(slf: &Bound<'_, Config>) -> PyResult<Vec<Py<Frame>>> {
+    fn getRoots(slf: &Bound<'_, PyConfig>) -> PyResult<Vec<Py<PyFrame>>> {
         let ids: Vec<usize> = slf
             .borrow()
             .inner
@@ -401,13 +449,13 @@ impl Config {
             .map(|(i, _)| i)
             .collect();
         ids.into_iter()
-            .map(|i| Config::frame_obj(slf, FrameId(i)))
+            .map(|i| PyConfig::frame_obj(slf, FrameId(i)))
             .collect()
     }
 
     /// Frames that have a shape.
     #[pyo3(signature = (shared_only_once = true))]
-    fn getShapes(slf: &Bound<'_, Config>, shared_only_once: bool) -> PyResult<Vec<Py<Frame>>> {
+    fn getShapes(slf: &Bound<'_, PyConfig>, shared_only_once: bool) -> PyResult<Vec<Py<PyFrame>>> {
         let _ = shared_only_once;
         let ids: Vec<usize> = slf
             .borrow()
@@ -419,7 +467,7 @@ impl Config {
             .map(|(i, _)| i)
             .collect();
         ids.into_iter()
-            .map(|i| Config::frame_obj(slf, FrameId(i)))
+            .map(|i| PyConfig::frame_obj(slf, FrameId(i)))
             .collect()
     }
 

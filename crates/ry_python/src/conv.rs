@@ -1,11 +1,20 @@
 //! Conversions at the Python boundary: array-likes to vectors with shape checks, vectors
-//! to numpy arrays, `.g` values to Python objects and back.
+//! to numpy arrays, `.g` values to Python objects and back, rotations and poses, feature
+//! arguments, spline and path arguments, camera images. Every conversion of the binding
+//! lives here; the class files only call them.
 
 use crate::errors::CoreError;
-use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion};
+use numpy::{
+    PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods,
+};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use ry_graph::{Graph, Value};
+use ry_kin::features::Scale;
+use ry_kin::transform::{quat_normalized, Pose};
+use ry_optim::ObjectiveType;
+use ry_render::Images;
 
 /// A float64 numpy vector handed to Python.
 pub(crate) type Vec1<'py> = Bound<'py, PyArray1<f64>>;
@@ -195,4 +204,253 @@ pub(crate) fn dict_to_graph(d: &Bound<'_, PyDict>) -> PyResult<Graph> {
         g.push(key, py_to_value(&v)?);
     }
     Ok(g)
+}
+
+// Feature arguments (`scale`, `target`) of `Config.eval` and `KOMO.addObjective`.
+
+/// A `scale` or `target` argument. A bare Python float (or 0-d array) is ignored, as the
+/// reference does (it converts it to an empty array), with a warning so that the slip does
+/// not go unnoticed; lists and arrays act.
+pub(crate) fn bare_scalar(py: Python<'_>, obj: &Bound<'_, PyAny>, what: &str) -> PyResult<bool> {
+    let ndim0 = obj.getattr("ndim").ok().and_then(|d| d.extract::<usize>().ok()) == Some(0);
+    if obj.is_instance_of::<pyo3::types::PyFloat>() || obj.is_instance_of::<pyo3::types::PyInt>() || ndim0 {
+        let warnings = py.import("warnings")?;
+        warnings.call_method1(
+            "warn",
+            (format!(
+                "{what} given as a bare number is ignored (as in robotic); pass a list, e.g. [{}]",
+                obj.str()?
+            ),),
+        )?;
+        return Ok(true);
+    }
+    Ok(false)
+}
+
+pub(crate) fn scale_arg(py: Python<'_>, scale: Option<&Bound<'_, PyAny>>) -> PyResult<Scale> {
+    let Some(s) = scale.filter(|s| !s.is_none()) else {
+        return Ok(Scale::None);
+    };
+    if bare_scalar(py, s, "scale")? {
+        return Ok(Scale::None);
+    }
+    let (rows, cols, data) = mat_f64(s, "scale")?;
+    ry_kin::check_vector("scale", &data, data.len()).map_err(|e| PyErr::from(CoreError::from(e)))?;
+    let ndim: usize = s
+        .getattr("ndim")
+        .ok()
+        .and_then(|d| d.extract().ok())
+        .unwrap_or_else(|| if rows > 1 || nested_list(s) { 2 } else { 1 });
+    Ok(match (ndim, rows, cols) {
+        (_, _, 0) => Scale::None,
+        (2, r, _) => Scale::Matrix { rows: r, data },
+        _ => Scale::Vector(data),
+    })
+}
+
+pub(crate) fn nested_list(obj: &Bound<'_, PyAny>) -> bool {
+    obj.get_item(0).is_ok_and(|first| {
+        first.is_instance_of::<pyo3::types::PyList>() || first.is_instance_of::<pyo3::types::PyTuple>()
+    })
+}
+
+pub(crate) fn target_arg(py: Python<'_>, target: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>> {
+    let Some(t) = target.filter(|t| !t.is_none()) else {
+        return Ok(Vec::new());
+    };
+    if bare_scalar(py, t, "target")? {
+        return Ok(Vec::new());
+    }
+    let v = vec_f64(t, "target")?;
+    ry_kin::check_vector("target", &v, v.len()).map_err(|e| PyErr::from(CoreError::from(e)))?;
+    Ok(v)
+}
+
+// Float lists of KOMO arguments, and rows back to numpy.
+
+pub(crate) fn floats(obj: Option<&Bound<'_, PyAny>>, what: &str) -> PyResult<Vec<f64>> {
+    match obj {
+        None => Ok(Vec::new()),
+        Some(o) if o.is_none() => Ok(Vec::new()),
+        Some(o) => vec_f64(o, what),
+    }
+}
+
+/// The floats of a flat Python list or tuple of numbers, without numpy and without the
+/// exceptions the general conversions raise and swallow on the way (the common
+/// `addObjective` arguments: `[]`, `[1e1]`, `[0.1, 0.2, 0.3]`); `None` for anything else.
+pub(crate) fn flat_floats(obj: &Bound<'_, PyAny>) -> Option<Vec<f64>> {
+    use pyo3::types::{PyFloat, PyInt, PyTuple};
+    let number = |x: &Bound<'_, PyAny>| -> Option<f64> {
+        if x.is_instance_of::<PyFloat>() || x.is_instance_of::<PyInt>() {
+            x.extract::<f64>().ok()
+        } else {
+            None
+        }
+    };
+    if let Ok(l) = obj.cast::<PyList>() {
+        return l.iter().map(|x| number(&x)).collect();
+    }
+    if let Ok(t) = obj.cast::<PyTuple>() {
+        return t.iter().map(|x| number(&x)).collect();
+    }
+    None
+}
+
+/// A 1-D float64 numpy array's values (the usual `target`), else `None`.
+pub(crate) fn array_floats(obj: &Bound<'_, PyAny>) -> Option<Vec<f64>> {
+    obj.cast::<PyArray1<f64>>().ok().and_then(|a| a.to_vec().ok())
+}
+
+pub(crate) fn rows_2d<'py>(
+    py: Python<'py>,
+    rows: &[Vec<f64>],
+    cols: usize,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let flat: Vec<f64> = rows.iter().flatten().copied().collect();
+    arr2(py, rows.len(), cols, &flat)
+}
+
+pub(crate) fn ot_name(t: ObjectiveType) -> &'static str {
+    t.name()
+}
+
+// Rotations and poses of `Frame` setters and getters.
+
+pub(crate) fn quat4(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<UnitQuaternion<f64>> {
+    let q = vec_n(obj, what, 4)?;
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    if n == 0.0 {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: the zero quaternion is not a rotation"
+        )));
+    }
+    Ok(quat_normalized(q[0], q[1], q[2], q[3]))
+}
+
+pub(crate) fn pose7(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Pose> {
+    let v = vec_n(obj, what, 7)?;
+    if v[3..].iter().all(|x| *x == 0.0) {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: the zero quaternion is not a rotation"
+        )));
+    }
+    Ok(ry_kin::transform::pose_from_7(&[
+        v[0], v[1], v[2], v[3], v[4], v[5], v[6],
+    ]))
+}
+
+pub(crate) fn rot3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<UnitQuaternion<f64>> {
+    let v = vec_n(obj, what, 9)?;
+    let m = Matrix3::from_row_slice(&v);
+    let det = m.determinant();
+    if det.is_nan() || det <= 0.0 {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: not a rotation matrix (determinant {det})"
+        )));
+    }
+    // The direct conversion is exact for a rotation matrix; the iteration only projects a
+    // slightly non-orthonormal input onto the nearest rotation.
+    let guess =
+        UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m)).to_rotation_matrix();
+    let r = Rotation3::from_matrix_eps(&m, f64::EPSILON, 100, guess);
+    Ok(UnitQuaternion::from_rotation_matrix(&r))
+}
+
+pub(crate) fn rot_rows(q: &UnitQuaternion<f64>) -> Vec<f64> {
+    let m = q.to_rotation_matrix();
+    let m = m.matrix();
+    (0..3).flat_map(|r| (0..3).map(move |c| m[(r, c)])).collect()
+}
+
+pub(crate) fn transform_rows(p: &Pose) -> Vec<f64> {
+    let m = p.to_homogeneous();
+    (0..4).flat_map(|r| (0..4).map(move |c| m[(r, c)])).collect()
+}
+
+/// The member of `robotic_rs.ST`/`JT` with this value, as the reference returns; a plain
+/// int for the types the Python enum does not list (circleZ, path, direction).
+pub(crate) fn rai_enum<'py>(py: Python<'py>, enum_name: &str, v: i32) -> PyResult<Bound<'py, PyAny>> {
+    let cls = py.import("robotic_rs._enums")?.getattr(enum_name)?;
+    match cls.call1((v,)) {
+        Ok(member) => Ok(member),
+        Err(_) => Ok(v.into_pyobject(py)?.into_any()),
+    }
+}
+
+// Spline points, paths and rows of the simulation classes.
+
+/// A points argument of a spline: 2-D `K × n`, or 1-D (K points of dimension 1).
+pub(crate) fn spline_points(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<(usize, usize, Vec<f64>)> {
+    let np = obj.py().import("numpy")?;
+    let arr = np.call_method1("asarray", (obj, "float64"))?;
+    let ndim: usize = arr.getattr("ndim")?.extract()?;
+    match ndim {
+        1 => {
+            let v = vec_f64(&arr, what)?;
+            Ok((v.len(), 1, v))
+        }
+        2 => mat_f64(&arr, what),
+        d => Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: points must be a K × n array, given {d} dimensions"
+        ))),
+    }
+}
+
+/// An optional velocity argument (None or empty: not given).
+pub(crate) fn opt_vec(obj: Option<&Bound<'_, PyAny>>, what: &str) -> PyResult<Option<Vec<f64>>> {
+    match obj {
+        Some(o) if !o.is_none() => Ok(Some(vec_finite(o, what)?).filter(|v| !v.is_empty())),
+        _ => Ok(None),
+    }
+}
+
+/// A path argument: `K × n` (a 1-D array is one waypoint), checked against n.
+pub(crate) fn path_arg(obj: &Bound<'_, PyAny>, n: usize, what: &str) -> PyResult<Vec<f64>> {
+    let (rows, cols, data) = mat_f64(obj, what)?;
+    if cols != n || rows == 0 {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: path must be K × {n}, given shape ({rows}, {cols})"
+        )));
+    }
+    Ok(data)
+}
+
+pub(crate) fn rows<const K: usize>(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<[f64; K]>> {
+    let v = vec_finite(obj, what)?;
+    if v.len() % K != 0 {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: expected rows of {K} values, given {} values",
+            v.len()
+        )));
+    }
+    Ok(v.chunks(K).map(|c| std::array::from_fn(|k| c[k])).collect())
+}
+
+pub(crate) fn vel_array<'py>(py: Python<'py>, v: &[[f64; 6]]) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    let flat: Vec<f64> = v.iter().flatten().copied().collect();
+    PyArray1::from_vec(py, flat).reshape([v.len(), 2, 3])
+}
+
+// Camera images to numpy arrays.
+
+pub(crate) fn rgb_array<'py>(py: Python<'py>, img: &Images) -> PyResult<Bound<'py, PyArray3<u8>>> {
+    PyArray1::from_slice(py, &img.rgb).reshape([img.height, img.width, 3])
+}
+
+pub(crate) fn depth_array<'py>(py: Python<'py>, img: &Images) -> PyResult<Bound<'py, PyArray2<f32>>> {
+    PyArray1::from_slice(py, &img.depth).reshape([img.height, img.width])
+}
+
+pub(crate) fn seg_array<'py>(py: Python<'py>, img: &Images) -> PyResult<Bound<'py, PyArray2<u32>>> {
+    PyArray1::from_slice(py, &img.segmentation).reshape([img.height, img.width])
+}
+
+pub(crate) fn seg_image<'py>(py: Python<'py>, img: &Images) -> PyResult<Bound<'py, PyArray3<u8>>> {
+    let rgb: Vec<u8> = img
+        .segmentation
+        .iter()
+        .flat_map(|&id| ry_render::segmentation_color(id))
+        .collect();
+    PyArray1::from_vec(py, rgb).reshape([img.height, img.width, 3])
 }

@@ -4,7 +4,9 @@
 //! `except RuntimeError` keeps working. Shape and NaN errors are `ValueError`s (with
 //! expected versus given); a deleted frame handle is a `RyError`. Core errors pass through
 //! the local wrapper [`CoreError`] because the orphan rule forbids `From<KinError> for
-//! PyErr` here.
+//! PyErr` here; its one `From<CoreError> for PyErr` is the map of every core error type
+//! (`GraphError`, `KinError`, `KomoError`, `OptimError`, `RenderError`, `SimError`) onto
+//! the exceptions.
 
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
@@ -39,6 +41,10 @@ pyo3::create_exception!(
 pub(crate) enum CoreError {
     Kin(ry_kin::KinError),
     Graph(ry_graph::GraphError),
+    Komo(ry_komo::KomoError),
+    Optim(ry_optim::OptimError),
+    Render(ry_render::RenderError),
+    Sim(ry_sim::SimError),
     Value(String),
     Runtime(String),
 }
@@ -55,6 +61,30 @@ impl From<ry_graph::GraphError> for CoreError {
     }
 }
 
+impl From<ry_komo::KomoError> for CoreError {
+    fn from(e: ry_komo::KomoError) -> Self {
+        CoreError::Komo(e)
+    }
+}
+
+impl From<ry_optim::OptimError> for CoreError {
+    fn from(e: ry_optim::OptimError) -> Self {
+        CoreError::Optim(e)
+    }
+}
+
+impl From<ry_render::RenderError> for CoreError {
+    fn from(e: ry_render::RenderError) -> Self {
+        CoreError::Render(e)
+    }
+}
+
+impl From<ry_sim::SimError> for CoreError {
+    fn from(e: ry_sim::SimError) -> Self {
+        CoreError::Sim(e)
+    }
+}
+
 impl From<CoreError> for PyErr {
     fn from(e: CoreError) -> PyErr {
         use ry_kin::KinError as K;
@@ -67,6 +97,14 @@ impl From<CoreError> for PyErr {
                 PyValueError::new_err(e.to_string())
             }
             CoreError::Kin(e) => RyError::new_err(e.to_string()),
+            CoreError::Komo(ry_komo::KomoError::Kin(k))
+            | CoreError::Render(ry_render::RenderError::Kin(k))
+            | CoreError::Sim(ry_sim::SimError::Kin(k)) => PyErr::from(CoreError::Kin(k)),
+            CoreError::Komo(e) => RyError::new_err(e.to_string()),
+            CoreError::Optim(e) => SolverError::new_err(e.to_string()),
+            CoreError::Render(e) => PyValueError::new_err(e.to_string()),
+            CoreError::Sim(e @ ry_sim::SimError::Invalid { .. }) => PyValueError::new_err(e.to_string()),
+            CoreError::Sim(e) => RyError::new_err(e.to_string()),
             CoreError::Value(m) => PyValueError::new_err(m),
             CoreError::Runtime(m) => RyError::new_err(m),
         }
@@ -96,6 +134,16 @@ pub(crate) fn guard<T>(f: impl FnOnce() -> Result<T, CoreError>) -> PyResult<T> 
             )))
         }
     }
+}
+
+/// A `Config` (or other object) borrowed elsewhere at the moment, e.g. by another thread.
+pub(crate) fn borrow_err(e: impl std::fmt::Display) -> PyErr {
+    RyError::new_err(e.to_string())
+}
+
+/// Runs core simulation code under the panic guard, mapping its errors.
+pub(crate) fn guard_sim<T>(f: impl FnOnce() -> ry_sim::Result<T>) -> PyResult<T> {
+    guard(|| f().map_err(CoreError::from))
 }
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

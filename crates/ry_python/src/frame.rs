@@ -2,26 +2,29 @@
 //! frame's uid, so it stays valid when other frames are deleted, and raises when its own
 //! frame is gone. Every setter returns the frame so calls chain.
 
-use crate::config::{frame_id, Config};
-use crate::conv::{arr1, arr2, dict_to_graph, graph_to_dict, vec_f64, vec_finite, vec_n, Vec1, Vec2};
+use crate::config::{frame_id, PyConfig};
+use crate::conv::{
+    arr1, arr2, dict_to_graph, graph_to_dict, pose7, quat4, rai_enum, rot3, rot_rows, transform_rows,
+    vec_f64, vec_finite, vec_n, Vec1, Vec2,
+};
 use crate::errors::{guard, CoreError};
-use nalgebra::{Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Translation3, Vector3};
 use numpy::PyArrayMethods;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use ry_kin::transform::{parse_transform, pose_to_7, quat_normalized, quat_to_4, Pose};
+use ry_kin::transform::{parse_transform, pose_to_7, quat_to_4, Pose};
 use ry_kin::{FrameId, Joint, JointType, Shape, ShapeType};
 
 /// A frame of a configuration.
-#[pyclass(module = "robotic_rs._native")]
+#[pyclass(module = "robotic_rs._native", name = "Frame")]
 #[derive(Debug)]
-pub struct Frame {
-    pub(crate) config: Py<Config>,
+pub struct PyFrame {
+    pub(crate) config: Py<PyConfig>,
     pub(crate) uid: u64,
 }
 
-type Slf<'py> = PyRef<'py, Frame>;
+type Slf<'py> = PyRef<'py, PyFrame>;
 
 /// Which pose a setter edits.
 #[derive(Debug, Clone, Copy)]
@@ -30,7 +33,7 @@ enum Space {
     Parent,
 }
 
-impl Frame {
+impl PyFrame {
     /// Runs `f` on the core configuration and this frame's current index.
     fn with<T>(
         &self,
@@ -84,74 +87,13 @@ impl Frame {
         frame_id(&c.inner, obj)
     }
 
-    fn handle(&self, py: Python<'_>, id: FrameId) -> PyResult<Py<Frame>> {
-        Config::frame_obj(self.config.bind(py), id)
-    }
-}
-
-fn quat4(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<UnitQuaternion<f64>> {
-    let q = vec_n(obj, what, 4)?;
-    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
-    if n == 0.0 {
-        return Err(pyo3::exceptions::PyValueError::new_err(format!(
-            "{what}: the zero quaternion is not a rotation"
-        )));
-    }
-    Ok(quat_normalized(q[0], q[1], q[2], q[3]))
-}
-
-fn pose7(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Pose> {
-    let v = vec_n(obj, what, 7)?;
-    if v[3..].iter().all(|x| *x == 0.0) {
-        return Err(pyo3::exceptions::PyValueError::new_err(format!(
-            "{what}: the zero quaternion is not a rotation"
-        )));
-    }
-    Ok(ry_kin::transform::pose_from_7(&[
-        v[0], v[1], v[2], v[3], v[4], v[5], v[6],
-    ]))
-}
-
-fn rot3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<UnitQuaternion<f64>> {
-    let v = vec_n(obj, what, 9)?;
-    let m = Matrix3::from_row_slice(&v);
-    let det = m.determinant();
-    if det.is_nan() || det <= 0.0 {
-        return Err(pyo3::exceptions::PyValueError::new_err(format!(
-            "{what}: not a rotation matrix (determinant {det})"
-        )));
-    }
-    // The direct conversion is exact for a rotation matrix; the iteration only projects a
-    // slightly non-orthonormal input onto the nearest rotation.
-    let guess =
-        UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m)).to_rotation_matrix();
-    let r = Rotation3::from_matrix_eps(&m, f64::EPSILON, 100, guess);
-    Ok(UnitQuaternion::from_rotation_matrix(&r))
-}
-
-fn rot_rows(q: &UnitQuaternion<f64>) -> Vec<f64> {
-    let m = q.to_rotation_matrix();
-    let m = m.matrix();
-    (0..3).flat_map(|r| (0..3).map(move |c| m[(r, c)])).collect()
-}
-
-fn transform_rows(p: &Pose) -> Vec<f64> {
-    let m = p.to_homogeneous();
-    (0..4).flat_map(|r| (0..4).map(move |c| m[(r, c)])).collect()
-}
-
-/// The member of `robotic_rs.ST`/`JT` with this value, as the reference returns; a plain
-/// int for the types the Python enum does not list (circleZ, path, direction).
-fn rai_enum<'py>(py: Python<'py>, enum_name: &str, v: i32) -> PyResult<Bound<'py, PyAny>> {
-    let cls = py.import("robotic_rs._enums")?.getattr(enum_name)?;
-    match cls.call1((v,)) {
-        Ok(member) => Ok(member),
-        Err(_) => Ok(v.into_pyobject(py)?.into_any()),
+    fn handle(&self, py: Python<'_>, id: FrameId) -> PyResult<Py<PyFrame>> {
+        PyConfig::frame_obj(self.config.bind(py), id)
     }
 }
 
 #[pymethods]
-impl Frame {
+impl PyFrame {
     /// The frame's name.
     #[getter]
     fn get_name(&self, py: Python<'_>) -> PyResult<String> {
@@ -184,7 +126,7 @@ impl Frame {
     }
 
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
-        other.cast::<Frame>().is_ok_and(|o| {
+        other.cast::<PyFrame>().is_ok_and(|o| {
             let o = o.borrow();
             o.uid == self.uid && o.config.is(&self.config)
         })
@@ -654,7 +596,7 @@ impl Frame {
         normals: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Slf<'py>> {
         let _ = (colors, normals, py);
-        let slf = Frame::setMesh(slf, points, None, None, None)?;
+        let slf = PyFrame::setMesh(slf, points, None, None, None)?;
         Ok(slf)
     }
 
@@ -790,13 +732,13 @@ impl Frame {
     }
 
     /// The parent frame (None for a root).
-    fn getParent(&self, py: Python<'_>) -> PyResult<Option<Py<Frame>>> {
+    fn getParent(&self, py: Python<'_>) -> PyResult<Option<Py<PyFrame>>> {
         let p = self.with(py, |c, id| Ok(c.frame(id)?.parent))?;
         p.map(|p| self.handle(py, p)).transpose()
     }
 
     /// The children, in ID order.
-    fn getChildren(&self, py: Python<'_>) -> PyResult<Vec<Py<Frame>>> {
+    fn getChildren(&self, py: Python<'_>) -> PyResult<Vec<Py<PyFrame>>> {
         let ch = self.with(py, |c, id| {
             Ok(c.layout().children.get(id.0).cloned().unwrap_or_default())
         })?;
@@ -804,7 +746,7 @@ impl Frame {
     }
 
     /// This frame and all frames below it.
-    fn getSubtree(&self, py: Python<'_>) -> PyResult<Vec<Py<Frame>>> {
+    fn getSubtree(&self, py: Python<'_>) -> PyResult<Vec<Py<PyFrame>>> {
         // Depth first, children in ID order (the reference's order).
         let ids = self.with(py, |c, id| {
             let mut out = Vec::new();
@@ -831,7 +773,7 @@ impl Frame {
 
     /// Adds one attribute.
     fn addAttributes<'py>(slf: Slf<'py>, dict: &Bound<'_, PyDict>) -> PyResult<Slf<'py>> {
-        Frame::setAttributes(slf, dict)
+        PyFrame::setAttributes(slf, dict)
     }
 
     /// The attributes as read or set.

@@ -1,37 +1,76 @@
 //! `robotic_rs._native`: the PyO3 binding of robotic-rs.
 //!
-//! A thin layer: argument checks and conversions (`conv`), the exception tree (`errors`),
-//! one module per Python class or group (`config`, `frame`, `komo`, `render`, `sim`).
-//! Algorithms live in the core crates.
+//! A thin layer, one file per Python class or function (pinocchio's `expose-*.cpp`
+//! layout), plus the conversions (`conv`) and the exception tree with the map of every
+//! core error onto it (`errors`). Algorithms live in the core crates.
+//!
+//! | Python name | file |
+//! |---|---|
+//! | `Config` | `config.rs` |
+//! | `Frame` | `frame.rs` |
+//! | `KOMO` | `komo.rs` |
+//! | `NLP` | `nlp.rs` |
+//! | `NLP_Factory` | `nlp_factory.rs` |
+//! | `NLP_Solver` | `nlp_solver.rs` |
+//! | `SolverReturn` | `solver_return.rs` |
+//! | `rnd_seed`, `rnd_seed_random` | `rnd_seed.rs` |
+//! | `solveKOMOsParallel` | `solve_komos_parallel.rs` |
+//! | `CameraView` | `camera_view.rs` |
+//! | `_Renderer` | `renderer.rs` |
+//! | `_view_signature`, `_view_frames`, `_view_rel_poses`, `_view_mesh` | `view.rs` |
+//! | `BSpline` | `bspline.rs` |
+//! | `SimulationState` | `simulation_state.rs` |
+//! | `_Simulation` | `simulation.rs` |
+//! | `_BotSim` | `bot_sim.rs` |
+//! | `RyError`, `FrameNotFoundError`, `ParseError`, `SolverError` | `errors.rs` |
 
 #![allow(non_snake_case, reason = "Python names are robotic's camelCase exactly")]
 
+mod bot_sim;
+mod bspline;
+mod camera_view;
 mod config;
 mod conv;
 mod errors;
-mod features;
 mod frame;
 mod komo;
-mod render;
-mod sim;
+mod nlp;
+mod nlp_factory;
+mod nlp_solver;
+mod renderer;
+mod rnd_seed;
+mod simulation;
+mod simulation_state;
+mod solve_komos_parallel;
+mod solver_return;
+mod view;
 
 use pyo3::prelude::*;
 
 /// The native module.
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_class::<config::Config>()?;
-    m.add_class::<frame::Frame>()?;
-    m.add_class::<komo::Komo>()?;
-    m.add_class::<komo::Nlpy>()?;
-    m.add_class::<komo::NlpFactory>()?;
-    m.add_class::<komo::NlpSolver>()?;
-    m.add_class::<komo::PySolverReturn>()?;
-    m.add_function(wrap_pyfunction!(komo::rnd_seed, m)?)?;
-    m.add_function(wrap_pyfunction!(komo::solveKOMOsParallel, m)?)?;
-    m.add_function(wrap_pyfunction!(komo::rnd_seed_random, m)?)?;
-    render::register(m)?;
-    sim::register(m)?;
+    m.add_class::<config::PyConfig>()?;
+    m.add_class::<frame::PyFrame>()?;
+    m.add_class::<komo::PyKomo>()?;
+    m.add_class::<nlp::PyNlp>()?;
+    m.add_class::<nlp_factory::PyNlpFactory>()?;
+    m.add_class::<nlp_solver::PyNlpSolver>()?;
+    m.add_class::<solver_return::PySolverReturn>()?;
+    m.add_function(wrap_pyfunction!(rnd_seed::rnd_seed, m)?)?;
+    m.add_function(wrap_pyfunction!(solve_komos_parallel::solveKOMOsParallel, m)?)?;
+    m.add_function(wrap_pyfunction!(rnd_seed::rnd_seed_random, m)?)?;
+    m.add_class::<camera_view::PyCameraView>()?;
+    m.add_class::<renderer::PyRenderer>()?;
+    m.add_function(wrap_pyfunction!(view::_view_signature, m)?)?;
+    m.add_function(wrap_pyfunction!(view::_view_frames, m)?)?;
+    m.add_function(wrap_pyfunction!(view::_view_rel_poses, m)?)?;
+    m.add_function(wrap_pyfunction!(view::_view_mesh, m)?)?;
+    m.add("_SEGMENTATION_BACKGROUND", view::SEGMENTATION_BACKGROUND)?;
+    m.add_class::<bspline::PyBSpline>()?;
+    m.add_class::<simulation_state::PySimulationState>()?;
+    m.add_class::<simulation::PySimulation>()?;
+    m.add_class::<bot_sim::PyBotSim>()?;
     errors::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -1,0 +1,295 @@
+//! `NLP`: a nonlinear program, from `komo.nlp()` or written in Python, and the
+//! problem an `NLP_Solver` solves.
+
+use crate::conv::{arr1, arr2, vec_f64, Vec1, Vec2};
+use crate::errors::CoreError;
+use crate::komo::PyKomo;
+use crate::nlp_factory::PyNlpFactory;
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use ry_komo::KomoNlp;
+use ry_optim::{Nlp, ObjectiveType, OptimError, SparseJacobian};
+
+/// Where an NLP comes from.
+#[derive(Debug)]
+pub(crate) enum NlpSource {
+    Komo(Py<PyKomo>),
+    Python(Py<PyAny>),
+}
+
+impl Clone for NlpSource {
+    fn clone(&self) -> Self {
+        Python::attach(|py| match self {
+            NlpSource::Komo(k) => NlpSource::Komo(k.clone_ref(py)),
+            NlpSource::Python(p) => NlpSource::Python(p.clone_ref(py)),
+        })
+    }
+}
+
+/// A nonlinear program (`komo.nlp()` or a Python-defined one).
+#[pyclass(module = "robotic_rs._native", name = "NLP")]
+#[derive(Debug)]
+pub struct PyNlp {
+    pub(crate) source: NlpSource,
+}
+
+/// An NLP written in Python: `dimension`, `bounds`, `types` and `evaluate(x) -> (phi, J)`.
+#[derive(Debug)]
+pub(crate) struct PyProblem {
+    obj: Py<PyAny>,
+    dim: usize,
+    bounds: (Vec<f64>, Vec<f64>),
+    types: Vec<ObjectiveType>,
+}
+
+impl PyProblem {
+    pub(crate) fn from_obj(py: Python<'_>, obj: &Py<PyAny>) -> PyResult<PyProblem> {
+        let o = obj.bind(py);
+        let get = |name: &str| -> PyResult<Bound<'_, PyAny>> {
+            let a = o.getattr(name)?;
+            if a.is_callable() {
+                a.call0()
+            } else {
+                Ok(a)
+            }
+        };
+        let dim: usize = get(if o.hasattr("getDimension")? {
+            "getDimension"
+        } else {
+            "dimension"
+        })?
+        .extract()?;
+        let b = get(if o.hasattr("getBounds")? {
+            "getBounds"
+        } else {
+            "bounds"
+        })?;
+        let bv = vec_f64(&b, "bounds")?;
+        let bounds = if bv.len() == 2 * dim {
+            (bv[..dim].to_vec(), bv[dim..].to_vec())
+        } else {
+            (vec![0.0; dim], vec![-1.0; dim])
+        };
+        let types_obj = get(if o.hasattr("getTypes")? {
+            "getTypes"
+        } else {
+            "types"
+        })?;
+        let types = types_obj
+            .try_iter()?
+            .map(|t| {
+                let v: i64 = t?.extract()?;
+                ObjectiveType::from_value(v).ok_or_else(|| {
+                    pyo3::exceptions::PyValueError::new_err(format!("unknown objective type {v}"))
+                })
+            })
+            .collect::<PyResult<Vec<_>>>()?;
+        Ok(PyProblem {
+            obj: obj.clone_ref(py),
+            dim,
+            bounds,
+            types,
+        })
+    }
+}
+
+impl Nlp for PyProblem {
+    fn dimension(&self) -> usize {
+        self.dim
+    }
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        self.bounds.clone()
+    }
+    fn feature_types(&self) -> Vec<ObjectiveType> {
+        self.types.clone()
+    }
+    fn evaluate(
+        &mut self,
+        x: &[f64],
+        phi: &mut Vec<f64>,
+        jac: &mut SparseJacobian,
+    ) -> Result<(), OptimError> {
+        Python::attach(|py| {
+            let r = (|| -> PyResult<()> {
+                let res = self.obj.bind(py).call_method1("evaluate", (arr1(py, x),))?;
+                let (p, j): (Bound<'_, PyAny>, Bound<'_, PyAny>) = res.extract()?;
+                *phi = vec_f64(&p, "evaluate: phi")?;
+                let m = phi.len();
+                let (rows, cols, data) = crate::conv::mat_f64(&j, "evaluate: J")?;
+                jac.reset(m, self.dim);
+                if cols == 3 && rows != m {
+                    for t in data.chunks_exact(3) {
+                        jac.push(t[0] as usize, t[1] as usize, t[2]);
+                    }
+                } else if rows == m && cols == self.dim {
+                    jac.push_dense_block(0, 0, cols, &data);
+                } else {
+                    return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                        "evaluate: J must be {m} × {} (or triplets), given {rows} × {cols}",
+                        self.dim
+                    )));
+                }
+                Ok(())
+            })();
+            r.map_err(|e| OptimError::Evaluation {
+                message: e.to_string(),
+            })
+        })
+    }
+    fn initialization(&mut self) -> Vec<f64> {
+        Python::attach(|py| {
+            let o = self.obj.bind(py);
+            if o.hasattr("getInitializationSample").unwrap_or(false) {
+                if let Ok(v) = o
+                    .call_method0("getInitializationSample")
+                    .and_then(|v| vec_f64(&v, "init"))
+                {
+                    if v.len() == self.dim {
+                        return v;
+                    }
+                }
+            }
+            (0..self.dim)
+                .map(|i| {
+                    if self.bounds.0[i] <= self.bounds.1[i] {
+                        0.5 * (self.bounds.0[i] + self.bounds.1[i])
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        })
+    }
+}
+
+fn with_nlp<T>(py: Python<'_>, src: &NlpSource, f: impl FnOnce(&mut dyn Nlp) -> PyResult<T>) -> PyResult<T> {
+    match src {
+        NlpSource::Komo(k) => {
+            let mut k = k.bind(py).borrow_mut();
+            let komo = k.get()?;
+            let mut nlp = KomoNlp::new(komo);
+            f(&mut nlp)
+        }
+        NlpSource::Python(obj) => {
+            let mut p = PyProblem::from_obj(py, obj)?;
+            f(&mut p)
+        }
+    }
+}
+
+#[pymethods]
+impl PyNlp {
+    /// Dimension of x.
+    fn getDimension(&self, py: Python<'_>) -> PyResult<usize> {
+        with_nlp(py, &self.source, |n| Ok(n.dimension()))
+    }
+    /// Dimension of x.
+    #[getter]
+    fn dimension(&self, py: Python<'_>) -> PyResult<usize> {
+        self.getDimension(py)
+    }
+    /// Bounds as 2 × n (row 0 lower, row 1 upper).
+    fn getBounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (mut lo, hi) = with_nlp(py, &self.source, |n| Ok(n.bounds()))?;
+        let d = lo.len();
+        lo.extend(hi);
+        arr2(py, 2, d, &lo)
+    }
+    /// Bounds as 2 × n.
+    #[getter]
+    fn bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        self.getBounds(py)
+    }
+    /// The type of every φ entry (as `ry.OT` integers).
+    fn getTypes(&self, py: Python<'_>) -> PyResult<Vec<Py<PyAny>>> {
+        let types = with_nlp(py, &self.source, |n| Ok(n.feature_types()))?;
+        let ot = py.import("robotic_rs._enums")?.getattr("OT")?;
+        types
+            .into_iter()
+            .map(|t| Ok(ot.call1((t.value(),))?.unbind()))
+            .collect()
+    }
+    /// The types.
+    #[getter]
+    fn types(&self, py: Python<'_>) -> PyResult<Vec<Py<PyAny>>> {
+        self.getTypes(py)
+    }
+    /// `(phi, J)`; J as (nnz × 3) triplets (row, col, value), as robotic returns it.
+    fn evaluate<'py>(&self, py: Python<'py>, x: &Bound<'_, PyAny>) -> PyResult<(Vec1<'py>, Vec2<'py>)> {
+        let x = vec_f64(x, "evaluate: x")?;
+        let (phi, jac) = with_nlp(py, &self.source, |n| {
+            if x.len() != n.dimension() {
+                return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                    "evaluate: x must have {} entries, given {}",
+                    n.dimension(),
+                    x.len()
+                )));
+            }
+            let mut phi = Vec::new();
+            let mut jac = SparseJacobian::default();
+            n.evaluate(&x, &mut phi, &mut jac).map_err(CoreError::from)?;
+            Ok((phi, jac))
+        })?;
+        let flat: Vec<f64> = jac
+            .triplets
+            .iter()
+            .flat_map(|&(r, c, v)| [r as f64, c as f64, v])
+            .collect();
+        Ok((arr1(py, &phi), arr2(py, jac.triplets.len(), 3, &flat)?))
+    }
+    /// The dense Jacobian at x (m × n), for checks.
+    fn evaluateDense<'py>(&self, py: Python<'py>, x: &Bound<'_, PyAny>) -> PyResult<(Vec1<'py>, Vec2<'py>)> {
+        let x = vec_f64(x, "evaluate: x")?;
+        let (phi, dense, m, n) = with_nlp(py, &self.source, |nlp| {
+            let mut phi = Vec::new();
+            let mut jac = SparseJacobian::default();
+            nlp.evaluate(&x, &mut phi, &mut jac).map_err(CoreError::from)?;
+            let d = jac.to_dense().map_err(CoreError::from)?;
+            Ok((phi, d, jac.rows, jac.cols))
+        })?;
+        Ok((arr1(py, &phi), arr2(py, m, n, &dense)?))
+    }
+    /// The start point with initialization noise.
+    fn getInitializationSample<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let x = with_nlp(py, &self.source, |n| Ok(n.initialization()))?;
+        Ok(arr1(py, &x))
+    }
+    /// [f, sos, ineq, eq] of a φ vector.
+    fn summarizeErrors<'py>(
+        &self,
+        py: Python<'py>,
+        phi: &Bound<'_, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let phi = vec_f64(phi, "phi")?;
+        let types = with_nlp(py, &self.source, |n| Ok(n.feature_types()))?;
+        Ok(arr1(py, &ry_optim::summarize_errors(&types, &phi)))
+    }
+    /// Max finite-difference error of the Jacobian at x.
+    #[pyo3(signature = (x, tolerance = 1e-4, featureNames = None))]
+    fn checkJacobian(
+        &self,
+        py: Python<'_>,
+        x: &Bound<'_, PyAny>,
+        tolerance: f64,
+        featureNames: Option<Vec<String>>,
+    ) -> PyResult<bool> {
+        let _ = featureNames;
+        let x = vec_f64(x, "x")?;
+        with_nlp(py, &self.source, |n| {
+            let r = ry_optim::check_jacobian(n, &x, tolerance).map_err(CoreError::from)?;
+            Ok(r.max_error <= tolerance)
+        })
+    }
+}
+
+/// The problem behind an `NLP` (KOMO or Python) or an `NLP_Factory` (which RAI derives from
+/// `NLP`: its `dimension`, `bounds`, `types` and `evaluate` make it a Python problem).
+pub(crate) fn nlp_source(problem: &Bound<'_, PyAny>) -> PyResult<NlpSource> {
+    if let Ok(n) = problem.cast::<PyNlp>() {
+        return Ok(n.borrow().source.clone());
+    }
+    if problem.cast::<PyNlpFactory>().is_ok() {
+        return Ok(NlpSource::Python(problem.clone().unbind()));
+    }
+    Err(pyo3::exceptions::PyTypeError::new_err("NLP_Solver: the problem must be an NLP (komo.nlp()) or an NLP_Factory; use setPyProblem for other Python objects"))
+}

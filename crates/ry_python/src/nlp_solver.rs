@@ -1,0 +1,265 @@
+//! `NLP_Solver`: solves an `NLP`, with RAI's option names.
+
+use crate::conv::{arr1, rows_2d, vec_f64};
+use crate::errors::CoreError;
+use crate::nlp::NlpSource;
+use crate::nlp::{nlp_source, PyProblem};
+use crate::solver_return::PySolverReturn;
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use ry_komo::KomoNlp;
+use ry_optim::{Method, Nlp, SolverOptions};
+
+/// Option names of `setOptions`, in RAI's spelling, mapped onto the Rust options.
+fn set_option(o: &mut SolverOptions, key: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
+    let f = || -> PyResult<f64> { v.extract::<f64>() };
+    let u = || -> PyResult<usize> { v.extract::<f64>().map(|x| x.max(0.0) as usize) };
+    match key {
+        "verbose" => o.verbose = v.extract()?,
+        "stopTolerance" => o.stop_tolerance = f()?,
+        "stopFTolerance" => o.stop_f_tolerance = f()?,
+        "stopGTolerance" => o.stop_g_tolerance = f()?,
+        "stopEvals" => o.stop_evals = u()?,
+        "stopInners" => o.stop_inners = u()?,
+        "stopOuters" => o.stop_outers = u()?,
+        "stopLineSteps" => o.stop_line_steps = u()?,
+        "stopTinySteps" => o.stop_tiny_steps = u()?,
+        "stepInit" => o.step_init = f()?,
+        "stepMin" => o.step_min = f()?,
+        "stepMax" => o.step_max = f()?,
+        "stepInc" => o.step_inc = f()?,
+        "stepDec" => o.step_dec = f()?,
+        "damping" => o.damping = f()?,
+        "wolfe" => o.wolfe = f()?,
+        "muInit" => o.mu_init = f()?,
+        "muInc" => o.mu_inc = f()?,
+        "muMax" => o.mu_max = f()?,
+        "muLBInit" => o.mu_lb_init = f()?,
+        "muLBDec" => o.mu_lb_dec = f()?,
+        "lambdaMax" => o.lambda_max = f()?,
+        "interiorPadding" => o.interior_padding = f()?,
+        "boundedNewton" => o.bounded_newton = v.extract()?,
+        "finiteDifference" => o.finite_difference = f()?,
+        "constraintTolerance" => o.constraint_tolerance = f()?,
+        "restarts" => o.restarts = u()?,
+        "method" => {
+            let m: i64 = v.extract()?;
+            o.method = Method::from_value(m)
+                .ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("unknown method {m}")))?;
+        }
+        other => {
+            return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                "setOptions: unknown option '{other}'"
+            )))
+        }
+    }
+    Ok(())
+}
+
+/// The default options of `NLP_Solver`: RAI's values, with our SQP method, which reaches
+/// constraint errors ≤ 1e-3 (RAI's augmented Lagrangian stops near 1e-2).
+pub(crate) fn default_options(verbose: i32) -> SolverOptions {
+    let mut o = SolverOptions::with_method(Method::Sqp);
+    o.verbose = verbose;
+    o
+}
+
+/// Solves an NLP.
+#[pyclass(module = "robotic_rs._native", name = "NLP_Solver")]
+#[derive(Debug)]
+pub struct PyNlpSolver {
+    problem: Option<NlpSource>,
+    solver: ry_optim::Solver,
+    x: Option<Vec<f64>>,
+    dual: Vec<f64>,
+}
+
+#[pymethods]
+impl PyNlpSolver {
+    #[new]
+    #[pyo3(signature = (problem = None, verbose = None))]
+    fn new(problem: Option<&Bound<'_, PyAny>>, verbose: Option<i32>) -> PyResult<Self> {
+        let verbose = verbose.unwrap_or(if problem.is_some() { 0 } else { 1 });
+        let problem = problem.map(nlp_source).transpose()?;
+        Ok(PyNlpSolver {
+            problem,
+            solver: ry_optim::Solver::new(default_options(verbose)),
+            x: None,
+            dual: Vec::new(),
+        })
+    }
+
+    /// Sets the problem (`komo.nlp()` or an `NLP_Factory`; chainable).
+    fn setProblem<'py>(
+        mut slf: PyRefMut<'py, Self>,
+        problem: &Bound<'_, PyAny>,
+    ) -> PyResult<PyRefMut<'py, Self>> {
+        slf.problem = Some(nlp_source(problem)?);
+        Ok(slf)
+    }
+
+    /// A Python object with `dimension`, `bounds`, `types`, `evaluate(x)` as the problem.
+    fn setPyProblem<'py>(mut slf: PyRefMut<'py, Self>, problem: Py<PyAny>) -> PyRefMut<'py, Self> {
+        slf.problem = Some(NlpSource::Python(problem));
+        slf
+    }
+
+    /// Sets all options: the given ones, the others back to their defaults (as RAI).
+    #[pyo3(signature = (**kwargs))]
+    fn setOptions<'py>(
+        mut slf: PyRefMut<'py, Self>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<PyRefMut<'py, Self>> {
+        let mut o = default_options(1);
+        if let Some(k) = kwargs {
+            for (key, v) in k.iter() {
+                set_option(&mut o, key.extract::<&str>()?, &v)?;
+            }
+        }
+        slf.solver.set_options(o);
+        Ok(slf)
+    }
+
+    /// Chooses the method (`ry.OptMethod`).
+    fn setSolver<'py>(mut slf: PyRefMut<'py, Self>, solverID: i64) -> PyResult<PyRefMut<'py, Self>> {
+        slf.solver.options_mut().method = Method::from_value(solverID)
+            .ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("unknown method {solverID}")))?;
+        Ok(slf)
+    }
+
+    /// The start point of the next solve.
+    fn setInitialization<'py>(
+        mut slf: PyRefMut<'py, Self>,
+        x: &Bound<'_, PyAny>,
+    ) -> PyResult<PyRefMut<'py, Self>> {
+        slf.x = Some(vec_f64(x, "setInitialization")?);
+        Ok(slf)
+    }
+
+    /// The options as an `NLP_SolverOptions` object (`.dict()`, `set_<name>(v)`).
+    fn getOptions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let d = options_dict(self.solver.options(), py)?;
+        py.import("robotic_rs._options")?
+            .getattr("NLP_SolverOptions")?
+            .call1((d,))
+    }
+
+    /// Runs the solver. The start point is the initialization sample (with noise) when
+    /// `resampleInitialization == 1` or no x is set yet, else the last solution.
+    #[pyo3(signature = (resampleInitialization = -1, verbose = -100))]
+    fn solve(
+        &mut self,
+        py: Python<'_>,
+        resampleInitialization: i32,
+        verbose: i32,
+    ) -> PyResult<PySolverReturn> {
+        let src = self.problem.clone().ok_or_else(|| {
+            crate::errors::RyError::new_err("NLP_Solver has no problem: call setProblem(komo.nlp())")
+        })?;
+        let saved = self.solver.options().verbose;
+        if verbose > -100 {
+            self.solver.options_mut().verbose = verbose;
+        }
+        let resample = resampleInitialization == 1 || self.x.is_none();
+        let x0 = self.x.clone();
+        let solver = &mut self.solver;
+        let result = match &src {
+            NlpSource::Komo(k) => {
+                let mut kb = k.bind(py).borrow_mut();
+                let komo = kb.get()?;
+                // Pure Rust from here on: release the GIL.
+                py.detach(|| {
+                    let mut nlp = KomoNlp::new(komo);
+                    let start = if resample {
+                        nlp.initialization()
+                    } else {
+                        x0.unwrap_or_default()
+                    };
+                    let r = solver.solve(&mut nlp, Some(&start));
+                    if let Ok(ret) = &r {
+                        // Leave the path at the solution (getPath reads it).
+                        let _ = nlp.komo.set_x(&ret.x);
+                    }
+                    r
+                })
+            }
+            NlpSource::Python(obj) => {
+                let mut p = PyProblem::from_obj(py, obj)?;
+                let start = if resample {
+                    p.initialization()
+                } else {
+                    x0.unwrap_or_default()
+                };
+                solver.solve(&mut p, Some(&start))
+            }
+        };
+        self.solver.options_mut().verbose = saved;
+        let ret = result.map_err(CoreError::from)?;
+        self.x = Some(ret.x.clone());
+        self.dual.clone_from(&ret.dual);
+        Ok(PySolverReturn { inner: ret })
+    }
+
+    /// The current primal point.
+    #[getter]
+    fn x<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        arr1(py, self.x.as_deref().unwrap_or(&[]))
+    }
+
+    /// The Lagrange multipliers of the last solve.
+    #[getter]
+    fn dual<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        arr1(py, &self.dual)
+    }
+
+    /// Every evaluated x (evals × n).
+    fn getTrace_x<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let t = self.solver.trace_x();
+        let n = t.first().map_or(0, Vec::len);
+        rows_2d(py, t, n)
+    }
+
+    /// [f, sos, ineq, eq] per evaluation.
+    fn getTrace_errs<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let t: Vec<Vec<f64>> = self.solver.trace_errs().iter().map(|r| r.to_vec()).collect();
+        rows_2d(py, &t, 4)
+    }
+
+    /// Empties the traces.
+    fn clearTracing(&mut self) {
+        self.solver.clear_tracing();
+    }
+
+    /// Turns tracing on or off.
+    #[pyo3(signature = (trace_x = true, trace_errs = true, trace_phi = false, trace_J = false))]
+    fn setTracing(&mut self, trace_x: bool, trace_errs: bool, trace_phi: bool, trace_J: bool) {
+        let _ = (trace_phi, trace_J);
+        self.solver.set_tracing(trace_x, trace_errs);
+    }
+}
+
+/// RAI's option names and values.
+fn options_dict<'py>(o: &SolverOptions, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("verbose", o.verbose)?;
+    d.set_item("stopTolerance", o.stop_tolerance)?;
+    d.set_item("stopFTolerance", o.stop_f_tolerance)?;
+    d.set_item("stopGTolerance", o.stop_g_tolerance)?;
+    d.set_item("stopEvals", o.stop_evals)?;
+    d.set_item("stopInners", o.stop_inners)?;
+    d.set_item("stopOuters", o.stop_outers)?;
+    d.set_item("stepMax", o.step_max)?;
+    d.set_item("damping", o.damping)?;
+    d.set_item("stepInc", o.step_inc)?;
+    d.set_item("stepDec", o.step_dec)?;
+    d.set_item("wolfe", o.wolfe)?;
+    d.set_item("muInit", o.mu_init)?;
+    d.set_item("muInc", o.mu_inc)?;
+    d.set_item("muMax", o.mu_max)?;
+    d.set_item("muLBInit", o.mu_lb_init)?;
+    d.set_item("muLBDec", o.mu_lb_dec)?;
+    d.set_item("lambdaMax", o.lambda_max)?;
+    d.set_item("method", o.method.value())?;
+    Ok(d)
+}

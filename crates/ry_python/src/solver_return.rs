@@ -1,0 +1,73 @@
+//! `SolverReturn`: the results of a solve.
+
+use crate::conv::arr1;
+use numpy::PyArray1;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+/// Results of a solve.
+#[pyclass(module = "robotic_rs._native", name = "SolverReturn", skip_from_py_object)]
+#[derive(Debug, Clone)]
+pub struct PySolverReturn {
+    pub(crate) inner: ry_optim::SolverReturn,
+}
+
+#[pymethods]
+impl PySolverReturn {
+    #[getter]
+    fn x<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        arr1(py, &self.inner.x)
+    }
+    #[getter]
+    fn dual<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        arr1(py, &self.inner.dual)
+    }
+    #[getter]
+    fn f(&self) -> f64 {
+        self.inner.f
+    }
+    #[getter]
+    fn sos(&self) -> f64 {
+        self.inner.sos
+    }
+    #[getter]
+    fn eq(&self) -> f64 {
+        self.inner.eq
+    }
+    #[getter]
+    fn ineq(&self) -> f64 {
+        self.inner.ineq
+    }
+    #[getter]
+    fn feasible(&self) -> bool {
+        self.inner.feasible
+    }
+    #[getter]
+    fn done(&self) -> bool {
+        self.inner.done
+    }
+    #[getter]
+    fn evals(&self) -> usize {
+        self.inner.evals
+    }
+    #[getter]
+    fn time(&self) -> f64 {
+        self.inner.time_secs
+    }
+    /// `{evals, time, done, feasible, f, sos, ineq, eq}`.
+    fn dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        d.set_item("evals", self.inner.evals)?;
+        d.set_item("time", self.inner.time_secs)?;
+        d.set_item("done", self.inner.done)?;
+        d.set_item("feasible", self.inner.feasible)?;
+        d.set_item("f", self.inner.f)?;
+        d.set_item("sos", self.inner.sos)?;
+        d.set_item("ineq", self.inner.ineq)?;
+        d.set_item("eq", self.inner.eq)?;
+        Ok(d)
+    }
+    fn __str__(&self) -> String {
+        self.inner.to_string()
+    }
+}
