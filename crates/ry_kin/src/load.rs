@@ -11,10 +11,12 @@ use crate::config::{Config, FrameId};
 use crate::joint::{Joint, JointType};
 use crate::shape::{Inertia, Shape, ShapeType};
 use crate::transform::{parse_transform, pose_from_numbers, Pose};
+use crate::urdf;
 use crate::{KinError, Result};
 use nalgebra::Vector3;
 use ry_graph::{Graph, Node, Value};
 use std::collections::HashMap;
+use std::path::Path;
 
 /// Keys whose meaning the loader interprets (all others are kept verbatim only).
 pub const INTERPRETED_KEYS: &[&str] = &[
@@ -498,4 +500,86 @@ pub(crate) fn interpret_frame<'a>(
 
 fn is_identity(p: &Pose) -> bool {
     p.translation.vector.norm() == 0.0 && (p.rotation.w.abs() - 1.0).abs() < 1e-15
+}
+
+impl Config {
+    /// Reads a `.g` file (or, by its extension, a `.urdf` file: see [`urdf`]) and appends
+    /// its frames (RAI's `addFile`); returns the first new frame.
+    ///
+    /// # Errors
+    /// The file cannot be read or parsed, or an attribute is invalid.
+    pub fn add_file(&mut self, path: &Path, prefix: &str) -> Result<Option<FrameId>> {
+        if urdf::is_urdf_path(path) {
+            return self.add_urdf_file(path, prefix, &urdf::UrdfOptions::default());
+        }
+        let graph = ry_graph::read_file(path)?;
+        self.add_graph_atomic(&graph, prefix)
+    }
+
+    /// Parses `.g` text and appends its frames.
+    ///
+    /// # Errors
+    /// As [`Config::add_file`].
+    pub fn add_str(&mut self, text: &str, file: Option<&Path>, prefix: &str) -> Result<Option<FrameId>> {
+        let graph = ry_graph::read_str(text, file)?;
+        self.add_graph_atomic(&graph, prefix)
+    }
+
+    /// Adds a graph; on error the configuration is left as it was before the call.
+    pub(crate) fn add_graph_atomic(
+        &mut self,
+        graph: &ry_graph::Graph,
+        prefix: &str,
+    ) -> Result<Option<FrameId>> {
+        let backup = self.clone();
+        match add_graph(self, graph, prefix) {
+            Ok(f) => Ok(f),
+            Err(e) => {
+                *self = backup;
+                Err(e)
+            }
+        }
+    }
+
+    /// Interprets `.g` attribute text (`"shape: box, size: [.1 .2 .3]"`) on an existing
+    /// frame, as `addFrame(name, parent, args)` does.
+    ///
+    /// # Errors
+    /// Text that does not parse or attributes that are invalid.
+    pub fn set_frame_attributes_text(&mut self, id: FrameId, text: &str) -> Result<()> {
+        let attrs = ry_graph::parse_str(text, None)?;
+        self.set_frame_attributes(id, &attrs)
+    }
+
+    /// Merges attributes into a frame and interprets them (shape, joint, pose, ...).
+    ///
+    /// # Errors
+    /// Invalid attributes.
+    pub fn set_frame_attributes(&mut self, id: FrameId, attrs: &ry_graph::Graph) -> Result<()> {
+        self.frame(id)?;
+        let mut merged = self.frames[id.0].attributes.clone();
+        for n in &attrs.nodes {
+            merged.set(&n.key, n.value.clone());
+        }
+        let node = ry_graph::Node {
+            key: self.frames[id.0].name.clone(),
+            tags: Vec::new(),
+            parents: Vec::new(),
+            value: ry_graph::Value::Graph(merged.clone()),
+            location: ry_graph::Location::default(),
+        };
+        // Only the new keys are re-interpreted; the merged dict is what the frame keeps.
+        let mut mimics = Vec::new();
+        let mut posts = Vec::new();
+        interpret_frame(self, id.0, attrs, &node, "", &mut mimics, &mut posts)?;
+        self.frames[id.0].attributes = merged;
+        for (i, target, _) in mimics {
+            let src = self.get(&target)?;
+            if let Some(j) = &mut self.frames[i].joint {
+                j.mimic = Some(src);
+            }
+        }
+        self.structure_changed();
+        Ok(())
+    }
 }

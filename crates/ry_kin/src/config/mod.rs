@@ -1,0 +1,302 @@
+//! The configuration: frames in an arena, the joint layout, and forward kinematics.
+//!
+//! Topology (frames with their parents, joints, shapes) is kept apart from [`State`] (the
+//! relative poses, the joint coordinates and the cached world poses), so that an optimizer
+//! can hold many states of one tree. The joint vector q of RAI is the concatenation of the
+//! coordinates of the *active, non-mimic* joint frames in frame-ID order ([`Layout`]).
+//!
+//! Prerequisites: world poses are computed lazily; every method that reads them through
+//! `&mut self` computes them first. Methods taking `&self` that read world poses
+//! (`*_cached`) require [`Config::ensure_kinematics`] to have been called after the last
+//! change.
+//!
+//! Files: this one holds the types and lookups; `topology` edits the tree and rebuilds
+//! the [`Layout`], `joints` reads and writes q, `kinematics` computes world poses, and
+//! `jacobian` the Jacobians.
+
+mod jacobian;
+mod joints;
+mod kinematics;
+mod topology;
+
+use crate::fast_map::FastMap;
+use crate::joint::Joint;
+use crate::shape::{Inertia, Shape};
+use crate::transform::Pose;
+use crate::{KinError, Result};
+use ry_graph::Graph;
+
+use std::sync::atomic::AtomicU64;
+
+/// Source of [`Frame::uid`]: unique across all configurations of the process, so a handle
+/// to a frame of one configuration never resolves to a frame of another.
+static NEXT_UID: AtomicU64 = AtomicU64::new(0);
+
+/// Most entries of the precomputed root-to-frame paths (4 MB); deeper or larger trees
+/// walk the parent array instead.
+pub(crate) const MAX_PATH_ENTRIES: usize = 1 << 20;
+
+/// Index of a frame in its configuration (its RAI `ID`). Indices shift when a frame is
+/// deleted; a [`Frame::uid`] never does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct FrameId(pub usize);
+
+/// One frame: name, parent, and what is attached to it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    /// The name (not necessarily unique; lookups return the first).
+    pub name: String,
+    /// A handle that stays valid across deletions of other frames.
+    pub uid: u64,
+    /// The parent, `None` for a root.
+    pub parent: Option<FrameId>,
+    /// The joint that makes the relative pose variable.
+    pub joint: Option<Joint>,
+    /// The shape.
+    pub shape: Option<Shape>,
+    /// Mass properties.
+    pub inertia: Option<Inertia>,
+    /// The attributes as read or set, verbatim (also the ones not interpreted).
+    pub attributes: Graph,
+}
+
+/// The variable part of a configuration.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct State {
+    /// Relative pose of every frame in its parent (`parent_from_frame`); identity for roots
+    /// is not required: a root's relative pose is its world pose.
+    pub rel: Vec<Pose>,
+    /// Coordinates of every frame's joint (empty without a joint; a mimic's copy of its
+    /// source's coordinates).
+    pub q: Vec<Vec<f64>>,
+    /// Cached world poses (`world_from_frame`).
+    pub(crate) world: Vec<Pose>,
+    world_valid: bool,
+    /// Per frame: its cached world pose is current (a subset of frames can be computed
+    /// for a single pose query without a full FK pass).
+    clean: Vec<u64>,
+    /// The generation of `clean`: frame i is current iff `clean[i] == generation` (or
+    /// `world_valid`), so invalidating is O(1).
+    generation: u64,
+    /// Scratch space of `Config::compute_chain` (not part of the state's value).
+    chain_scratch: Scratch,
+}
+
+/// A reusable buffer that is not part of a value: it compares equal to any other.
+#[derive(Debug, Clone, Default)]
+struct Scratch(Vec<u32>);
+
+impl PartialEq for Scratch {
+    fn eq(&self, _: &Scratch) -> bool {
+        true
+    }
+}
+
+impl State {
+    /// Marks the cached world poses stale.
+    pub fn invalidate(&mut self) {
+        self.generation += 1;
+        self.world_valid = false;
+    }
+}
+
+/// Derived structure: evaluation order, the joint vector layout, name lookup.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Layout {
+    /// Parents before children.
+    pub fk_order: Vec<usize>,
+    /// `(frame, parent or u32::MAX)` in FK order: the FK loop reads only this, not the
+    /// (large) frame records.
+    pub fk_pairs: Vec<(u32, u32)>,
+    /// Parent of each frame (`u32::MAX` for roots): the chain walks of lazy FK and of the
+    /// Jacobians read this dense array instead of the large frame records.
+    pub parent: Vec<u32>,
+    /// For each frame: the nearest of itself and its ancestors that has a column in q
+    /// (`u32::MAX` if none), so a Jacobian visits only the joints of its chain.
+    pub joint_above: Vec<u32>,
+    /// Root-to-frame paths of all frames, flattened (`paths[path_start[i]..path_start[i+1]]`
+    /// for frame i): lazy FK reads a frame's ancestors as one contiguous slice instead of
+    /// chasing parent links. Empty when they would exceed 2^20 entries.
+    pub paths: Vec<u32>,
+    /// Start of each frame's path in `paths` (n + 1 entries).
+    pub path_start: Vec<u32>,
+    /// Mimic joint frames (their poses follow their sources').
+    pub mimics: Vec<usize>,
+    /// Children of each frame, in ID order.
+    pub children: Vec<Vec<usize>>,
+    /// For each frame: the first column of its joint in q (mimics: their source's column).
+    pub q_index: Vec<Option<usize>>,
+    /// Active non-mimic joint frames, in ID order.
+    pub active: Vec<usize>,
+    /// Active joint frames including mimics, in ID order (RAI's `getJoints`).
+    pub active_with_mimics: Vec<usize>,
+    /// Joint frames that are not active (and not mimics of active ones).
+    pub inactive: Vec<usize>,
+    /// Index into the inactive vector for inactive joints.
+    pub inactive_index: Vec<Option<usize>>,
+    /// The joint dimension n.
+    pub n: usize,
+    /// First frame of each name.
+    pub by_name: FastMap<String, usize>,
+    /// Frame index of each uid.
+    pub by_uid: FastMap<u64, usize>,
+}
+
+/// A kinematic configuration (RAI's `Configuration`).
+#[derive(Debug, Clone, Default)]
+pub struct Config {
+    pub(crate) frames: Vec<Frame>,
+    pub(crate) state: State,
+    pub(crate) layout: Layout,
+    /// Incremented each time world poses are recomputed (keys the collision proxies).
+    kin_version: u64,
+    /// Incremented on every structural change and every mutable access to a frame record
+    /// (shapes may have changed): keys the collision broadphase's list of shapes.
+    pub(crate) topology_version: u64,
+    pub(crate) coll: crate::collision::CollisionCache,
+    /// Diagnostics of loading (unknown parents, ignored edits), oldest first.
+    pub warnings: Vec<String>,
+}
+
+impl Config {
+    /// An empty configuration.
+    #[must_use]
+    pub fn new() -> Config {
+        Config::default()
+    }
+
+    /// Number of frames.
+    #[must_use]
+    pub fn frame_count(&self) -> usize {
+        self.frames.len()
+    }
+
+    /// The frame at an index.
+    ///
+    /// # Errors
+    /// An index past the end.
+    pub fn frame(&self, id: FrameId) -> Result<&Frame> {
+        self.frames.get(id.0).ok_or_else(|| {
+            KinError::Unsupported(format!(
+                "frame index {} out of range (have {})",
+                id.0,
+                self.frames.len()
+            ))
+        })
+    }
+
+    /// Mutable access to topology fields. Call [`Config::structure_changed`] after changing
+    /// `parent` or `joint`.
+    ///
+    /// # Errors
+    /// An index past the end.
+    pub fn frame_mut(&mut self, id: FrameId) -> Result<&mut Frame> {
+        self.topology_version += 1;
+        let n = self.frames.len();
+        self.frames
+            .get_mut(id.0)
+            .ok_or_else(|| KinError::Unsupported(format!("frame index {} out of range (have {n})", id.0)))
+    }
+
+    /// All frames in ID order.
+    #[must_use]
+    pub fn frames(&self) -> &[Frame] {
+        &self.frames
+    }
+
+    /// The derived layout.
+    #[must_use]
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    /// The first frame with this name.
+    #[must_use]
+    pub fn find(&self, name: &str) -> Option<FrameId> {
+        self.layout.by_name.get(name).copied().map(FrameId)
+    }
+
+    /// The first frame with this name, or an error naming it.
+    ///
+    /// # Errors
+    /// [`KinError::FrameNotFound`].
+    pub fn get(&self, name: &str) -> Result<FrameId> {
+        self.find(name).ok_or_else(|| KinError::FrameNotFound {
+            name: name.to_string(),
+        })
+    }
+
+    /// The frame with this uid.
+    ///
+    /// # Errors
+    /// [`KinError::FrameDeleted`] when the frame is gone.
+    pub fn by_uid(&self, uid: u64) -> Result<FrameId> {
+        self.layout
+            .by_uid
+            .get(&uid)
+            .copied()
+            .map(FrameId)
+            .ok_or(KinError::FrameDeleted { id: uid })
+    }
+
+    /// Frame names in ID order.
+    #[must_use]
+    pub fn frame_names(&self) -> Vec<String> {
+        self.frames.iter().map(|f| f.name.clone()).collect()
+    }
+
+    /// Joint coordinates of one frame's joint.
+    #[must_use]
+    pub fn frame_joint_state(&self, id: FrameId) -> Vec<f64> {
+        self.state.q.get(id.0).cloned().unwrap_or_default()
+    }
+
+    /// The version of the current world poses; changes whenever they are recomputed.
+    #[must_use]
+    pub fn kin_version(&self) -> u64 {
+        self.kin_version
+    }
+
+    /// A short summary line as RAI's `report`.
+    #[must_use]
+    pub fn report(&self) -> String {
+        let shapes = self.frames.iter().filter(|f| f.shape.is_some()).count();
+        let inactive: usize = self.layout.inactive.iter().map(|&i| self.state.q[i].len()).sum();
+        format!(
+            "Configuration: q.N={} #frames={} #dofs={} #qInactive.N={} #shapes={} #proxies=0 #forces=0 #evals=0",
+            self.layout.n,
+            self.frames.len(),
+            self.layout.active.len(),
+            inactive,
+            shapes
+        )
+    }
+
+    /// The state (relative poses and coordinates).
+    #[must_use]
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+}
+
+/// Checks a vector's length and finiteness.
+///
+/// # Errors
+/// [`KinError::Shape`] or [`KinError::NotFinite`].
+pub fn check_vector(what: &str, v: &[f64], expected: usize) -> Result<()> {
+    if v.len() != expected {
+        return Err(KinError::Shape {
+            what: what.into(),
+            expected: format!("{expected} values"),
+            given: v.len(),
+        });
+    }
+    if let Some((index, &value)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        return Err(KinError::NotFinite {
+            what: what.into(),
+            index,
+            value,
+        });
+    }
+    Ok(())
+}
