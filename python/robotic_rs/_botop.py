@@ -1,6 +1,6 @@
 """`BotOp` in simulation, `Simulation`, `SimulationState` and `BSpline`: RAI's
 robot-operation interface without a robot, as thin wrappers over the native types of
-`ry_sim` (crates/ry_sim; the binding is crates/ry_python/src/sim.rs).
+`ry_sim` (crates/ry_sim; the bindings are crates/ry_python/src/bot_sim.rs and simulation.rs).
 
 Map of the module:
 
