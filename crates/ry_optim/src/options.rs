@@ -226,10 +226,12 @@ pub struct SolverOptions {
     /// If `> 0`, Jacobians are replaced by forward differences with this step.
     pub finite_difference: f64,
     /// robotic-rs: the result is `feasible` iff `eq <= constraint_tolerance` and
-    /// `ineq <= constraint_tolerance` (the sums of §1.2 of the spec, evaluated at the
-    /// returned `x`). The penalty methods continue their outer loop while this is not
-    /// met (unless their progress stalls); Sqp uses it as its convergence test.
-    /// `<= 0` restores RAI's `feasible = ineq < 0.1 && eq < 0.1` and stopping rules.
+    /// `ineq <= constraint_tolerance` (the summed errors of the returned `x`: `Σ|h|` over
+    /// equality entries, `Σ max(0, g)` over inequality entries). The default `1e-2` is ten
+    /// times tighter than RAI's `0.1`; Sqp's solutions usually end near `1e-6`, and the
+    /// penalty methods stop by RAI's rules whatever this is. Sqp also uses it as the
+    /// feasibility gate of its convergence test. `<= 0` restores RAI's
+    /// `feasible = ineq < 0.1 && eq < 0.1`.
     pub constraint_tolerance: f64,
     /// robotic-rs: the QP engine of [`Method::Sqp`].
     pub qp_backend: QpBackend,
@@ -269,7 +271,7 @@ impl Default for SolverOptions {
             bounded_newton: true,
             method: Method::AugmentedLag,
             finite_difference: -1.0,
-            constraint_tolerance: 1e-3,
+            constraint_tolerance: 1e-2,
             qp_backend: QpBackend::Auto,
             restarts: 5,
         }

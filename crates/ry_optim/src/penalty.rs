@@ -5,9 +5,10 @@
 //! All of them minimize a scalar function `L(x)` (the Lagrangian of
 //! [`Lagrangian::value`]) with a damped Gauss-Newton loop ([`Newton`]) and update the
 //! multipliers and penalty weights between runs (the outer loop of [`solve`]), as
-//! specified in §4 of the KOMO spec. The one deliberate change: with
-//! `constraint_tolerance > 0` the outer loop does not stop while the constraint errors
-//! exceed it (unless progress stalls), so that `feasible` can be honest.
+//! RAI specifies them (docs/behaviour.md, "The augmented Lagrangian"), stopping rules
+//! included: these methods reproduce RAI's iterates and evaluation counts. Whether the
+//! result is `feasible` is decided afterwards by the solver's tolerance
+//! ([`SolverOptions::constraint_tolerance`]), not by a longer outer loop.
 
 use crate::eval::{Point, Problem};
 use crate::linalg::{abs_max, dot, Csr, Skyline, SymUpper};
@@ -410,12 +411,9 @@ pub(crate) fn solve(
         newton.stop_f_tolerance = if f > 0.0 { f } else { 1e-3 };
     }
 
-    let honest = opts.constraint_tolerance > 0.0 && !single;
     let mut x_before = newton.pt.x.clone();
     let mut outer = 0usize;
     let mut num_bad = 0usize;
-    let mut prev_violation = f64::INFINITY;
-    let mut extra_outers = 0usize;
     let stop = loop {
         let crit = newton.step(prob, &lag, opts)?;
         if crit == NewtonStop::None {
@@ -454,18 +452,7 @@ pub(crate) fn solve(
         if outer >= 1 && step < opts.stop_tolerance {
             let g_ok = opts.stop_g_tolerance < 0.0 || errs[2] + errs[3] < opts.stop_g_tolerance;
             if g_ok {
-                let violation = errs[2] + errs[3];
-                let within = errs[2] <= opts.constraint_tolerance && errs[3] <= opts.constraint_tolerance;
-                if !honest || within {
-                    break StopReason::Converged;
-                }
-                // Keep improving the constraints while the penalty still grows or the
-                // violation still shrinks noticeably.
-                let stalled = lag.mu >= opts.mu_max && violation > 0.9 * prev_violation;
-                if stalled || extra_outers >= 50 {
-                    break StopReason::Stalled;
-                }
-                extra_outers += 1;
+                break StopReason::Converged;
             } else if num_bad > 6 {
                 break StopReason::Stalled;
             }
@@ -479,17 +466,13 @@ pub(crate) fn solve(
         if opts.stop_outers > 0 && outer >= opts.stop_outers {
             break StopReason::MaxOuters;
         }
-        prev_violation = errs[2] + errs[3];
         outer += 1;
         update_multipliers(&mut lag, prob, &newton.pt.phi, opts, method);
         newton.refresh(prob, &lag);
         x_before.clone_from(&newton.pt.x);
         newton.alpha = newton.alpha.clamp(0.01, 1.0);
-        // While only the honest tolerance keeps the loop going, the inner loop must
-        // resolve steps below RAI's x-tolerance, or it stops without moving.
-        let refine = if extra_outers > 0 { 0.01 } else { 1.0 };
-        newton.stop_tolerance = refine * opts.stop_tolerance;
-        newton.stop_f_tolerance = refine * opts.stop_f_tolerance;
+        newton.stop_tolerance = opts.stop_tolerance;
+        newton.stop_f_tolerance = opts.stop_f_tolerance;
     };
     let dual = if method == Method::AugmentedLag {
         lag.lambda

@@ -72,41 +72,30 @@ fn textbook_augmented_lagrangian_reproduces_rai() {
 #[test]
 fn textbook_penalty_variants() {
     // RAI: LogBarrier → [0.595146, 0.403947] (18 evals); SquaredPenalty → [0.601607, 0.40241]
-    // (10 evals). With the honest tolerance both continue until eq, ineq <= 1e-3.
-    let lb = solve(&mut textbook(), opts(Method::LogBarrier));
-    assert!(close(&lb.x, &[0.6, 0.4], 6e-3), "{:?} {lb}", lb.x);
-    assert!(lb.ineq == 0.0, "log barrier stays strictly feasible: {lb}");
-    assert!(lb.feasible, "{lb}");
-    let sp = solve(&mut textbook(), opts(Method::SquaredPenalty));
-    assert!(close(&sp.x, &[0.6, 0.4], 3e-3), "{:?} {sp}", sp.x);
-    assert!(sp.feasible && sp.eq <= 1e-3 && sp.ineq <= 1e-3, "{sp}");
-    // RAI's own stopping rules reproduce RAI's iterates.
-    let sp_rai = solve(
-        &mut textbook(),
-        SolverOptions {
-            constraint_tolerance: -1.0,
-            ..opts(Method::SquaredPenalty)
-        },
-    );
-    assert!(
-        close(&sp_rai.x, &[0.601607, 0.40241], 3e-4),
-        "{:?} {sp_rai}",
-        sp_rai.x
-    );
-    assert_eq!(sp_rai.evals, 10);
-    let lb_rai = solve(
-        &mut textbook(),
-        SolverOptions {
-            constraint_tolerance: -1.0,
-            ..opts(Method::LogBarrier)
-        },
-    );
-    assert!(
-        close(&lb_rai.x, &[0.595146, 0.403947], 3e-4),
-        "{:?} {lb_rai}",
-        lb_rai.x
-    );
-    assert_eq!(lb_rai.evals, 18);
+    // (10 evals). Both stop by RAI's rules, whatever the feasibility tolerance.
+    for tol in [1e-2, -1.0] {
+        let sp = solve(
+            &mut textbook(),
+            SolverOptions {
+                constraint_tolerance: tol,
+                ..opts(Method::SquaredPenalty)
+            },
+        );
+        assert!(close(&sp.x, &[0.601607, 0.40241], 3e-4), "{:?} {sp}", sp.x);
+        assert_eq!(sp.evals, 10);
+        assert!(sp.feasible && sp.eq <= 1e-2 && sp.ineq <= 1e-2, "{sp}");
+        let lb = solve(
+            &mut textbook(),
+            SolverOptions {
+                constraint_tolerance: tol,
+                ..opts(Method::LogBarrier)
+            },
+        );
+        assert!(close(&lb.x, &[0.595146, 0.403947], 3e-4), "{:?} {lb}", lb.x);
+        assert_eq!(lb.evals, 18);
+        assert!(lb.ineq == 0.0, "log barrier stays strictly feasible: {lb}");
+        assert!(lb.feasible, "{lb}");
+    }
 }
 
 #[test]
@@ -123,7 +112,9 @@ fn bound_active() {
 fn equality_only() {
     for m in [Method::Sqp, Method::AugmentedLag, Method::SquaredPenalty] {
         let r = solve(&mut common::equality_only(), opts(m));
-        assert!(r.eq <= 1e-3 && r.feasible, "{m:?} {r}");
+        // The penalty methods stop by RAI's rules (steps below 0.01), Sqp converges.
+        let eq_tol = if m == Method::Sqp { 1e-3 } else { 1e-2 };
+        assert!(r.eq <= eq_tol && r.feasible, "{m:?} {r}");
         let tol = if m == Method::Sqp { 1e-4 } else { 2e-3 };
         assert!(close(&r.x, &[0.2, 0.4], tol), "{m:?} {:?}", r.x);
     }

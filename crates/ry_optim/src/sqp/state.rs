@@ -122,8 +122,10 @@ impl Sqp {
                 _ => {}
             }
         }
+        // The convergence gate stays at least as tight as 1e-3 whatever the tolerance of
+        // the `feasible` flag: tiny steps above it are a stall, not a solution.
         let tol_c = if opts.constraint_tolerance > 0.0 {
-            opts.constraint_tolerance
+            opts.constraint_tolerance.min(1e-3)
         } else {
             1e-3
         };
