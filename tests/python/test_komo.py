@@ -384,3 +384,42 @@ def test_init_with_waypoints(tmp_path: Path, ref: dict[str, Any]) -> None:
     assert_close(komo.getPath().ravel(), [1, 1, 1, 1, 2, 2, 2, 2], 0.0)
     komo.initWithWaypoints([[1.0], [2.0]], 1, True)
     assert_close(komo.getPath().ravel(), [0.625, 0.75, 0.875, 1.0, 1.25, 1.5, 1.75, 2.0], 1e-12)
+
+
+def _waypoint_problem(y: float) -> ry.KOMO:
+    C = ry.Config()
+    C.addFile(ry.raiPath("scenarios/pandaSingle.g"))
+    komo = ry.KOMO(C, 1.0, 8, 2, True)
+    komo.addControlObjective([], 2, 1.0)
+    komo.addObjective([], ry.FS.accumulatedCollisions, [], ry.OT.eq)
+    komo.addObjective([1.0], ry.FS.position, ["l_gripper"], ry.OT.eq, [1e1], [0.3, y, 1.0])
+    return komo
+
+
+def test_threaded_solves_do_not_depend_on_thread_timing() -> None:
+    """Each solve draws its initialization noise from a stream keyed by its own problem,
+    so solves on Python threads (the GIL is released while solving) give, problem by
+    problem, the serial results bit for bit."""
+    import threading
+
+    ys = [0.1, 0.2, 0.3, -0.1, -0.2, 0.0]
+
+    def run(y: float) -> np.ndarray:
+        ret = ry.NLP_Solver(_waypoint_problem(y).nlp(), verbose=0).solve()
+        return np.asarray(ret.x)
+
+    ry.rnd_seed(5)
+    serial = [run(y) for y in ys]
+    for _ in range(3):
+        ry.rnd_seed(5)
+        out: dict[int, np.ndarray] = {}
+        threads = [threading.Thread(target=lambda i=i: out.__setitem__(i, run(ys[i]))) for i in range(len(ys))]
+        for t in reversed(threads):
+            t.start()
+        for t in threads:
+            t.join()
+        for i, x in enumerate(serial):
+            assert np.array_equal(out[i], x), f"problem {i} differs: {np.abs(out[i] - x).max()}"
+    # The noise follows the seed.
+    ry.rnd_seed(6)
+    assert not np.array_equal(run(ys[0]), serial[0])

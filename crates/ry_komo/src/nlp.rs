@@ -52,10 +52,19 @@ impl Nlp for KomoNlp<'_> {
         self.komo.evaluate(phi, jac).map_err(to_optim)
     }
     /// The current path plus Gaussian noise (σ = `init_noise`), clipped to the bounds.
+    /// The noise comes from a stream of its own ([`rng::stream`]) keyed by the path, the
+    /// problem's size and how often it has drawn before, so that solves running on
+    /// several threads give the same results whatever their timing.
     fn initialization(&mut self) -> Vec<f64> {
         let mut x = self.komo.x();
         let (lo, hi) = self.komo.bounds();
-        let noise = rng::gaussian(x.len());
+        let key = rng::key_of(x.iter().map(|v| v.to_bits()).chain([
+            x.len() as u64,
+            self.komo.phi_dim() as u64,
+            self.komo.init_draws,
+        ]));
+        self.komo.init_draws += 1;
+        let noise = rng::stream(key).gaussian(x.len());
         for (i, v) in x.iter_mut().enumerate() {
             *v += self.init_noise * noise[i];
             if lo[i] <= hi[i] {

@@ -1,6 +1,8 @@
-//! Same seed → bit-identical solve (komo.md §4 "Randomness": the initialization noise comes
-//! from one process-wide generator, `rnd_seed` reseeds it). The generator is global, so this
-//! file holds a single test: parallel tests of the same binary would interleave draws.
+//! Same seed → bit-identical solve: `rnd_seed` reseeds; each problem draws its
+//! initialization noise from a stream of its own, keyed by its content and its earlier
+//! draws, so neither the order of problems nor thread timing changes a result. The seed
+//! is process-wide, so this file holds a single test: parallel tests of the same binary
+//! would reseed under each other.
 
 #![allow(
     clippy::expect_used,
@@ -47,6 +49,25 @@ fn solve(seed: u64, method: Method) -> (Vec<f64>, SolverReturn) {
     });
     let ret = solver.solve(&mut nlp, Some(&x0)).expect("solves");
     (x0, ret)
+}
+
+fn problem_to(target: [f64; 3]) -> Komo {
+    let mut k = problem();
+    k.add_objective(
+        &[1.0],
+        FS::Position as i32,
+        &["gripper".to_string()],
+        OT::Sos,
+        Scale::Vector(vec![1.0]),
+        target.to_vec(),
+        -1,
+    )
+    .expect("second target");
+    k
+}
+
+fn init_of(k: &mut Komo) -> Vec<f64> {
+    KomoNlp::new(k).initialization()
 }
 
 fn bits(v: &[f64]) -> Vec<u64> {
@@ -100,4 +121,56 @@ fn same_seed_gives_bit_identical_solves() {
     // Reseeding restarts the sequence.
     rng::seed(1);
     assert_eq!(bits(&rng::gaussian(5)), bits(&g[..5]));
+
+    // Per-problem streams: the order of two problems does not change either's noise;
+    // a second initialization of the same problem draws new noise.
+    let (ta, tb) = ([0.3, 0.3, 0.6], [0.2, -0.3, 0.7]);
+    rng::seed(7);
+    let (mut a, mut b) = (problem_to(ta), problem_to(tb));
+    let (a1, b1, a2) = (init_of(&mut a), init_of(&mut b), init_of(&mut a));
+    rng::seed(7);
+    let (mut a, mut b) = (problem_to(ta), problem_to(tb));
+    let (b1r, a1r) = (init_of(&mut b), init_of(&mut a));
+    assert_eq!(bits(&a1), bits(&a1r), "problem order changed a's noise");
+    assert_eq!(bits(&b1), bits(&b1r), "problem order changed b's noise");
+    assert_ne!(bits(&a1), bits(&a2), "a second draw repeats the first");
+
+    // Solves on threads give, problem by problem, the serial results bit for bit.
+    rng::seed(3);
+    let serial: Vec<(Vec<u64>, Vec<u64>)> = (0..4)
+        .map(|i| {
+            let mut k = problem_to([0.3, 0.1 * f64::from(i), 0.6]);
+            let x0 = init_of(&mut k);
+            let r = Solver::new(SolverOptions {
+                verbose: 0,
+                ..SolverOptions::with_method(Method::Sqp)
+            })
+            .solve(&mut KomoNlp::new(&mut k), Some(&x0))
+            .expect("solves");
+            (bits(&x0), bits(&r.x))
+        })
+        .collect();
+    rng::seed(3);
+    let threaded: Vec<(Vec<u64>, Vec<u64>)> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..4)
+            .rev()
+            .map(|i| {
+                s.spawn(move || {
+                    let mut k = problem_to([0.3, 0.1 * f64::from(i), 0.6]);
+                    let x0 = init_of(&mut k);
+                    let r = Solver::new(SolverOptions {
+                        verbose: 0,
+                        ..SolverOptions::with_method(Method::Sqp)
+                    })
+                    .solve(&mut KomoNlp::new(&mut k), Some(&x0))
+                    .expect("solves");
+                    (bits(&x0), bits(&r.x))
+                })
+            })
+            .collect();
+        let mut out: Vec<_> = handles.into_iter().map(|h| h.join().expect("thread")).collect();
+        out.reverse();
+        out
+    });
+    assert_eq!(serial, threaded, "thread timing changed a result");
 }

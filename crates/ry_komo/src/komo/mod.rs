@@ -50,6 +50,9 @@ pub struct Komo {
     pub(crate) dofs: DofMap,
     /// Non-fatal diagnostics (objectives beyond the end of time, ...).
     pub warnings: Vec<String>,
+    /// How many initializations this problem has drawn: the key of its next noise stream
+    /// includes it, so repeated solves draw new noise while staying reproducible.
+    pub(crate) init_draws: u64,
 }
 impl Komo {
     /// A path problem of `ceil(phases · slices_per_phase)` slices over a copy of `config`;
@@ -90,6 +93,7 @@ impl Komo {
             switch_joints,
             dofs,
             warnings: Vec::new(),
+            init_draws: 0,
         })
     }
 
