@@ -105,13 +105,10 @@ def test_textbook_rai_methods_match_reference(ref: dict[str, Any], method: str) 
     ret = s.setInitialization([0.0, 0.0]).solve()
     assert ret.feasible == want["ret"]["feasible"]
     assert ret.eq < 1e-2 and ret.ineq < 1e-2, str(ret)
-    if method == "LogBarrier":
-        # robotic's LogBarrier stops 5e-3 away from the optimum (its eq is 0.0088); ours
-        # gets closer: compare with the exact optimum at the README tolerance instead.
-        assert_close(ret.x, [0.6, 0.4], X_TOL, "x")
-    else:
-        assert_close(ret.x, want["ret"]["x"], X_TOL, "x")
-        assert ret.sos == pytest.approx(want["ret"]["sos"], rel=0.05)
+    # The penalty methods stop by robotic's rules, so they end where robotic ends (its
+    # LogBarrier 5e-3 away from the optimum).
+    assert_close(ret.x, want["ret"]["x"], X_TOL, "x")
+    assert ret.sos == pytest.approx(want["ret"]["sos"], rel=0.05)
     if method == "AugmentedLag":
         assert_close(s.dual, want["dual"], 1e-2, "dual")
 
