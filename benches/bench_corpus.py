@@ -1,0 +1,466 @@
+"""The optimizer problem corpus (benches/corpus/), robotic_rs side by side with robotic 0.4.2.
+
+Usage:
+
+    python benches/bench_corpus.py                       # both packages, every class
+    python benches/bench_corpus.py --quick               # every 4th problem of each class
+    python benches/bench_corpus.py --classes grasp_box,ik
+    python benches/bench_corpus.py --only robotic_rs     # robotic_rs live, robotic from the recorded file
+    python benches/bench_corpus.py --problems all        # per-problem table of every problem (default: failing ones)
+    python benches/bench_corpus.py --json out.json       # also save the raw records
+    /opt/rai-venv/bin/python benches/bench_corpus.py --only robotic --record benches/corpus/reference_robotic.json
+
+Both packages run the same calls (the problem classes take the module object `ry`), each in
+its own worker subprocess and interpreter (robotic lives in its own venv, found at
+/opt/rai-venv/bin/python unless `--python-robotic` says otherwise).  A worker runs one class;
+the classes alternate between the packages so that load on the machine hits both alike.  A
+problem that raises is recorded as an error (n/a) and the class goes on; a worker that dies
+(RAI aborts the process on some inputs) is restarted after the problem it died on.
+
+Per problem and package the record holds the build and solve wall times, evaluations, eq,
+ineq, sos, the package's own `feasible` flag, robotic's rule (eq < 0.1 and ineq < 0.1), the
+geometric measures re-computed from the returned path and their verdict, and whether the
+package's flag agrees with that verdict.  The class table checks issue 11's targets:
+
+* feas: robotic_rs feasible (robotic's rule) at least as often as robotic;
+* time: median build + solve time at most 1/2 of robotic's;
+* evals: no problem takes more than 2x robotic's evaluations (count of those that do);
+* infeas: every truly infeasible problem ends with feasible = False within 3x robotic's evals;
+* agree: robotic_rs's own flag agrees with the geometry on every problem.
+"""
+
+import argparse
+import atexit
+import json
+import os
+import platform
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+
+import corpus
+
+MODULES = ["robotic_rs", "robotic"]
+REFERENCE_VENV_PYTHON = "/opt/rai-venv/bin/python"
+REFERENCE_FILE = os.path.join(HERE, "corpus", "reference_robotic.json")
+
+
+# --------------------------------------------------------------------------
+# worker: one module, one class, from spec index `start` on
+
+
+def worker(module, cls, quick, out_path, start):
+    import importlib
+
+    results = {"module": module, "class": cls, "records": {}, "errors": {}, "running": None}
+    scratch = tempfile.mkdtemp(prefix="corpus_cwd_")  # RAI writes z.log.global into the cwd
+    atexit.register(shutil.rmtree, scratch, True)
+    os.chdir(scratch)
+    try:
+        ry = importlib.import_module(module)
+    except Exception as e:
+        results["import_error"] = f"{type(e).__name__}: {e}"
+        _dump(results, out_path)
+        return
+    results["version"] = _version(ry)
+    specs = corpus.specs(cls, quick)
+    solve = corpus.CLASSES[cls][1]
+    for i in range(start, len(specs)):
+        spec = specs[i]
+        results["running"] = i
+        _dump(results, out_path)
+
+        def emit(iid, rec, _results=results, _sid=spec["id"], _hash=corpus.spec_hash(spec)):
+            rec["spec"] = _sid
+            rec["spec_hash"] = _hash
+            _results["records"][iid] = rec
+            _dump(_results, out_path)
+
+        try:
+            solve(ry, spec, emit)
+        except Exception as e:
+            msg = " ".join(str(e).split())
+            results["errors"][spec["id"]] = f"{type(e).__name__}: {msg[:300]}"
+    results["running"] = None
+    _dump(results, out_path)
+
+
+def _version(ry):
+    for attr in ("__version__", "version"):
+        v = getattr(ry, attr, None)
+        if callable(v):
+            try:
+                return str(v())
+            except Exception:
+                continue
+        if v is not None:
+            return str(v)
+    return "?"
+
+
+def _dump(results, path):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(results, f)
+    os.replace(tmp, path)
+
+
+# --------------------------------------------------------------------------
+# parent: interpreters, workers
+
+
+def can_import(python, module):
+    try:
+        r = subprocess.run(
+            [python, "-c", f"import {module}"], check=False, capture_output=True, timeout=120, cwd=tempfile.gettempdir()
+        )
+    except (OSError, subprocess.TimeoutExpired):
+        return False
+    return r.returncode == 0
+
+
+def pick_python(module, explicit):
+    candidates = [explicit] if explicit else [sys.executable]
+    if not explicit and module == "robotic":
+        candidates.append(REFERENCE_VENV_PYTHON)
+    for py in candidates:
+        if py and os.path.exists(py) and can_import(py, module):
+            return py
+    return None
+
+
+def run_class(python, module, cls, quick):
+    """All problems of a class on one module; after a native crash, go on after the problem."""
+    merged = {"records": {}, "errors": {}}
+    specs = corpus.specs(cls, quick)
+    start = 0
+    while start < len(specs):
+        fd, out = tempfile.mkstemp(prefix=f"corpus_{module}_", suffix=".json")
+        os.close(fd)
+        cmd = [python, os.path.abspath(__file__), "--worker", module, "--cls", cls, "--out", out, "--start", str(start)]
+        if quick:
+            cmd.append("--quick")
+        proc = subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        try:
+            with open(out) as f:
+                res = json.load(f)
+        except (OSError, json.JSONDecodeError):
+            res = {"records": {}, "errors": {}, "running": start}
+        finally:
+            for p in (out, out + ".tmp"):
+                if os.path.exists(p):
+                    os.remove(p)
+        for key in ("version", "import_error"):
+            if key in res:
+                merged[key] = res[key]
+        merged["records"].update(res["records"])
+        merged["errors"].update(res["errors"])
+        if "import_error" in res or proc.returncode == 0:
+            break
+        crashed = res.get("running")
+        if crashed is None:
+            break
+        tail = [ln for ln in proc.stderr.splitlines() if ln.strip() and not ln.startswith("STACK")]
+        merged["errors"][specs[crashed]["id"]] = f"worker died (rc {proc.returncode}): {tail[-1][:200] if tail else ''}"
+        start = crashed + 1
+    return merged
+
+
+# --------------------------------------------------------------------------
+# tables
+
+
+def median(xs):
+    s = sorted(x for x in xs if x is not None)
+    n = len(s)
+    if n == 0:
+        return None
+    return s[n // 2] if n % 2 else 0.5 * (s[n // 2 - 1] + s[n // 2])
+
+
+def fmt_time(t):
+    if t is None:
+        return "n/a"
+    if t < 1e-3:
+        return f"{t * 1e6:.0f}us"
+    if t < 1.0:
+        return f"{t * 1e3:.2f}ms"
+    return f"{t:.2f}s"
+
+
+def rate(recs, key):
+    vals = [bool(r.get(key)) if r is not None and "evals" in r else False for r in recs]
+    return sum(vals) / len(vals) if vals else None
+
+
+def pct(r):
+    return "n/a" if r is None else f"{100 * r:.0f}%"
+
+
+def total_time(r):
+    if r is None or "solve_s" not in r:
+        return None
+    return r["solve_s"] + r.get("build_s", 0.0)
+
+
+def class_summary(cls, rs, rai):
+    """rs, rai: {iid: record} (missing or errored instances count as failures)."""
+    ids = sorted(set(rs) | set(rai))
+    a = [rs.get(i) for i in ids]
+    b = [rai.get(i) for i in ids]
+    s = {"class": cls, "n": len(ids)}
+    for tag, recs in (("rs", a), ("rai", b)):
+        s[f"rule_{tag}"] = rate(recs, "rai_rule")
+        s[f"flag_{tag}"] = rate(recs, "feasible")
+        s[f"geom_{tag}"] = rate(recs, "geom_ok")
+        s[f"agree_{tag}"] = rate(recs, "agree")
+        s[f"time_{tag}"] = median([total_time(r) for r in recs])
+        s[f"build_{tag}"] = median([r.get("build_s") for r in recs if r])
+        s[f"evals_{tag}"] = median([r.get("evals") for r in recs if r])
+        s[f"na_{tag}"] = sum(1 for r in recs if r is None or "evals" not in r)
+    both = [(x, y) for x, y in zip(a, b) if x and y and "evals" in x and "evals" in y]
+    s["evals_over"] = sum(1 for x, y in both if x["evals"] > 2 * y["evals"])
+    inf = [(x, y) for x, y in zip(a, b) if (x or y or {}).get("expect") is False]
+    s["infeas_n"] = len(inf)
+    s["infeas_bad"] = sum(
+        1
+        for x, y in inf
+        if not (
+            x and "evals" in x and not x["feasible"] and (not y or "evals" not in y or x["evals"] <= 3 * y["evals"])
+        )
+    )
+    if s["time_rs"] and s["time_rai"]:
+        s["time_ratio"] = s["time_rs"] / s["time_rai"]
+    if s["evals_rs"] and s["evals_rai"]:
+        s["evals_ratio"] = s["evals_rs"] / s["evals_rai"]
+    checks = {}
+    if s["rule_rs"] is not None and s["rule_rai"] is not None:
+        checks["feas"] = s["rule_rs"] >= s["rule_rai"]
+    if "time_ratio" in s:
+        checks["time"] = s["time_ratio"] <= 0.5
+    checks["evals"] = s["evals_over"] == 0
+    if s["infeas_n"]:
+        checks["infeas"] = s["infeas_bad"] == 0
+    checks["agree"] = s["agree_rs"] == 1.0
+    s["checks"] = checks
+    return s
+
+
+def print_class_table(summaries, markdown=False):
+    cols = [
+        ("class", lambda s: s["class"]),
+        ("n", lambda s: str(s["n"])),
+        ("feas rs/rai", lambda s: f"{pct(s['rule_rs'])}/{pct(s['rule_rai'])}"),
+        ("flag rs/rai", lambda s: f"{pct(s['flag_rs'])}/{pct(s['flag_rai'])}"),
+        ("geom rs/rai", lambda s: f"{pct(s['geom_rs'])}/{pct(s['geom_rai'])}"),
+        ("agree rs/rai", lambda s: f"{pct(s['agree_rs'])}/{pct(s['agree_rai'])}"),
+        ("time rs", lambda s: fmt_time(s["time_rs"])),
+        ("time rai", lambda s: fmt_time(s["time_rai"])),
+        ("t rs/rai", lambda s: f"{s['time_ratio']:.2f}" if "time_ratio" in s else "n/a"),
+        ("evals rs/rai", lambda s: f"{s['evals_rs'] or 'n/a'}/{s['evals_rai'] or 'n/a'}"),
+        (">2x ev", lambda s: str(s["evals_over"])),
+        ("n/a rs/rai", lambda s: f"{s['na_rs']}/{s['na_rai']}"),
+        ("checks", lambda s: " ".join(f"{k}:{'ok' if v else 'MISS'}" for k, v in s["checks"].items())),
+    ]
+    rows = [[fn(s) for _, fn in cols] for s in summaries]
+    heads = [h for h, _ in cols]
+    if markdown:
+        print("| " + " | ".join(heads) + " |")
+        print("|" + "|".join("---" for _ in heads) + "|")
+        for r in rows:
+            print("| " + " | ".join(r) + " |")
+        return
+    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(heads)]
+    line = "  ".join(h.ljust(w) if i == 0 else h.rjust(w) for i, (h, w) in enumerate(zip(heads, widths)))
+    print(line)
+    print("-" * len(line))
+    for r in rows:
+        print("  ".join(c.ljust(w) if i == 0 else c.rjust(w) for i, (c, w) in enumerate(zip(r, widths))))
+
+
+def problem_failures(x, y):
+    """Why a problem is listed in the failing table (empty: it meets the targets)."""
+    why = []
+    if x is None or "evals" not in x:
+        return ["rs n/a"]
+    ok_y = y is not None and "evals" in y
+    if ok_y and y["rai_rule"] and not x["rai_rule"]:
+        why.append("rs infeasible where rai is feasible")
+    if ok_y and x["evals"] > 2 * y["evals"]:
+        why.append("evals > 2x")
+    if not x.get("agree", True):
+        why.append("flag != geometry")
+    if x.get("expect") is False and x["feasible"]:
+        why.append("infeasible reported feasible")
+    return why
+
+
+def print_problem_table(cls, rs, rai, errors_rs, errors_rai, only_failing):
+    ids = sorted(set(rs) | set(rai))
+    rows = []
+    for i in ids:
+        x, y = rs.get(i), rai.get(i)
+        why = problem_failures(x, y)
+        if only_failing and not why:
+            continue
+
+        def cell(r):
+            if r is None or "evals" not in r:
+                return "n/a"
+            g = r.get("geom", {})
+            return (
+                f"{r['evals']:>4} {fmt_time(total_time(r)):>8} eq {r['eq']:.2g} in {r['ineq']:.2g} "
+                f"{'F' if r['feasible'] else '-'}{'R' if r['rai_rule'] else '-'}{'G' if r['geom_ok'] else '-'} "
+                f"pos {g.get('pos', float('nan')):.2g} pen {g.get('pen', float('nan')):.2g}"
+            )
+
+        rows.append(f"  {cls}/{i:<16} rs: {cell(x):<62} rai: {cell(y):<62} {'; '.join(why)}")
+    for sid, e in sorted(errors_rs.items()):
+        rows.append(f"  {cls}/{sid:<16} rs: n/a -- {e}")
+    for sid, e in sorted(errors_rai.items()):
+        rows.append(f"  {cls}/{sid:<16} rai: n/a -- {e}")
+    return rows
+
+
+def load_reference(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument(
+        "--only", choices=MODULES, help="run one package live (robotic_rs: compare with the recorded robotic file)"
+    )
+    ap.add_argument("--quick", action="store_true", help="every 4th problem of each class")
+    ap.add_argument("--classes", help="comma-separated class names (default: all): " + ",".join(corpus.CLASSES))
+    ap.add_argument("--json", help="write the raw records to this file")
+    ap.add_argument("--record", help="with --only robotic: write the reference file here")
+    ap.add_argument("--reference", default=REFERENCE_FILE, help="the recorded robotic results (for --only robotic_rs)")
+    ap.add_argument("--problems", choices=["failing", "all", "none"], default="failing", help="per-problem table")
+    ap.add_argument("--markdown", action="store_true", help="print the class table as markdown")
+    ap.add_argument("--python-robotic", help="interpreter that can import robotic")
+    ap.add_argument("--python-robotic_rs", dest="python_robotic_rs", help="interpreter that can import robotic_rs")
+    ap.add_argument("--worker", choices=MODULES, help=argparse.SUPPRESS)
+    ap.add_argument("--cls", help=argparse.SUPPRESS)
+    ap.add_argument("--out", help=argparse.SUPPRESS)
+    ap.add_argument("--start", type=int, default=0, help=argparse.SUPPRESS)
+    args = ap.parse_args()
+
+    if args.worker:
+        worker(args.worker, args.cls, args.quick, args.out, args.start)
+        return
+
+    classes = [c.strip() for c in args.classes.split(",")] if args.classes else list(corpus.CLASSES)
+    for c in classes:
+        if c not in corpus.CLASSES:
+            ap.error(f"unknown class {c!r}; classes: {', '.join(corpus.CLASSES)}")
+    live = [args.only] if args.only else MODULES
+    pythons = {}
+    for m in live:
+        explicit = args.python_robotic if m == "robotic" else args.python_robotic_rs
+        py = pick_python(m, explicit)
+        if py is None:
+            print(f"{m}: not importable (tried {explicit or sys.executable})", file=sys.stderr)
+            sys.exit(2)
+        pythons[m] = py
+        print(f"{m}: {py}", flush=True)
+
+    reference = None
+    if args.only == "robotic_rs":
+        if os.path.exists(args.reference):
+            reference = load_reference(args.reference)
+            print(
+                f"robotic: recorded results from {os.path.relpath(args.reference)} ({reference['generator'].get('robotic', '?')})"
+            )
+        else:
+            print(f"robotic: no recorded file at {args.reference}; robotic_rs alone")
+
+    results = {m: {} for m in MODULES}
+    t_start = time.perf_counter()
+    for cls in classes:
+        for m in live:
+            t0 = time.perf_counter()
+            results[m][cls] = run_class(pythons[m], m, cls, args.quick)
+            n = len(results[m][cls]["records"])
+            print(
+                f"  {cls:<16} {m:<11} {n:>4} solves, {len(results[m][cls]['errors'])} errors, {time.perf_counter() - t0:.1f} s",
+                flush=True,
+            )
+        if reference is not None:
+            ref = reference["classes"].get(cls, {"records": {}, "errors": {}})
+            hashes = {s["id"]: corpus.spec_hash(s) for s in corpus.specs(cls, args.quick)}
+            keep = {k: v for k, v in ref["records"].items() if hashes.get(v.get("spec")) == v.get("spec_hash")}
+            stale = sum(1 for v in ref["records"].values() if v.get("spec") in hashes) - len(keep)
+            if stale:
+                print(f"  {cls}: {stale} recorded robotic results are for other problems (the corpus changed): re-record")
+            errors = {k: v for k, v in ref["errors"].items() if k in hashes}
+            results["robotic"][cls] = {"records": keep, "errors": errors}
+    print(f"total {time.perf_counter() - t_start:.0f} s")
+
+    if args.record:
+        if args.only != "robotic":
+            ap.error("--record needs --only robotic")
+        import numpy
+
+        out = {
+            "generator": {
+                "script": "benches/bench_corpus.py --only robotic --record",
+                "robotic": results["robotic"][classes[0]].get("version", "?"),
+                "numpy": numpy.__version__,
+                "python": platform.python_version(),
+                "quick": args.quick,
+            },
+            "description": "robotic's per-problem results on the corpus of benches/corpus/ (see its module docs); "
+            "times are wall-clock seconds on the machine that recorded them, everything else is deterministic.",
+            "classes": {
+                c: {"records": results["robotic"][c]["records"], "errors": results["robotic"][c]["errors"]}
+                for c in classes
+            },
+        }
+        with open(args.record, "w") as f:
+            json.dump(out, f, indent=0, sort_keys=True)
+            f.write("\n")
+        print(f"recorded {args.record}")
+
+    shown = [m for m in MODULES if any(results[m].get(c, {}).get("records") for c in classes)]
+    print()
+    summaries = []
+    for cls in classes:
+        rs = results["robotic_rs"].get(cls, {"records": {}})["records"]
+        rai = results["robotic"].get(cls, {"records": {}})["records"]
+        summaries.append(class_summary(cls, rs, rai))
+    print_class_table(summaries, args.markdown)
+    for m in MODULES:
+        vs = {results[m][c].get("version") for c in classes if c in results[m] and results[m][c].get("version")}
+        if vs:
+            print(f"{m}: version {', '.join(sorted(vs))}")
+    if args.problems != "none" and len(shown) >= 1:
+        print(
+            "\nproblems"
+            + (" failing a target (F own flag, R robotic's rule, G geometry)" if args.problems == "failing" else "")
+        )
+        for cls in classes:
+            rs = results["robotic_rs"].get(cls, {"records": {}, "errors": {}})
+            rai = results["robotic"].get(cls, {"records": {}, "errors": {}})
+            for row in print_problem_table(
+                cls,
+                rs["records"],
+                rai["records"],
+                rs.get("errors", {}),
+                rai.get("errors", {}),
+                args.problems == "failing",
+            ):
+                print(row)
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({"results": results, "summaries": summaries}, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
