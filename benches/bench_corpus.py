@@ -247,7 +247,7 @@ def class_summary(cls, rs, rai):
     if s["infeas_n"]:
         checks["infeas"] = s["infeas_bad"] == 0
     checks["agree"] = s["agree_rs"] == 1.0
-    s["checks"] = checks
+    s["checks"] = checks if rs and rai else {}
     return s
 
 
@@ -356,6 +356,8 @@ def main():
         worker(args.worker, args.cls, args.quick, args.out, args.start)
         return
 
+    if args.record and (args.only != "robotic" or args.quick):
+        ap.error("--record needs --only robotic and the full corpus (no --quick)")
     classes = [c.strip() for c in args.classes.split(",")] if args.classes else list(corpus.CLASSES)
     for c in classes:
         if c not in corpus.CLASSES:
@@ -398,31 +400,31 @@ def main():
             keep = {k: v for k, v in ref["records"].items() if hashes.get(v.get("spec")) == v.get("spec_hash")}
             stale = sum(1 for v in ref["records"].values() if v.get("spec") in hashes) - len(keep)
             if stale:
-                print(f"  {cls}: {stale} recorded robotic results are for other problems (the corpus changed): re-record")
+                print(
+                    f"  {cls}: {stale} recorded robotic results are for other problems (the corpus changed): re-record"
+                )
             errors = {k: v for k, v in ref["errors"].items() if k in hashes}
             results["robotic"][cls] = {"records": keep, "errors": errors}
     print(f"total {time.perf_counter() - t_start:.0f} s")
 
     if args.record:
-        if args.only != "robotic":
-            ap.error("--record needs --only robotic")
         import numpy
 
-        out = {
-            "generator": {
-                "script": "benches/bench_corpus.py --only robotic --record",
-                "robotic": results["robotic"][classes[0]].get("version", "?"),
-                "numpy": numpy.__version__,
-                "python": platform.python_version(),
-                "quick": args.quick,
-            },
-            "description": "robotic's per-problem results on the corpus of benches/corpus/ (see its module docs); "
-            "times are wall-clock seconds on the machine that recorded them, everything else is deterministic.",
-            "classes": {
-                c: {"records": results["robotic"][c]["records"], "errors": results["robotic"][c]["errors"]}
-                for c in classes
-            },
+        out = {"classes": {}}
+        if os.path.exists(args.record):  # re-recording some classes keeps the others
+            out = load_reference(args.record)
+        out["generator"] = {
+            "script": "benches/bench_corpus.py --only robotic --record",
+            "robotic": results["robotic"][classes[0]].get("version", "?"),
+            "numpy": numpy.__version__,
+            "python": platform.python_version(),
         }
+        out["description"] = (
+            "robotic's per-problem results on the corpus of benches/corpus/ (see its module docs); "
+            "times are wall-clock seconds on the machine that recorded them, everything else is deterministic."
+        )
+        for c in classes:
+            out["classes"][c] = {"records": results["robotic"][c]["records"], "errors": results["robotic"][c]["errors"]}
         with open(args.record, "w") as f:
             json.dump(out, f, indent=0, sort_keys=True)
             f.write("\n")

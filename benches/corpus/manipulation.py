@@ -6,7 +6,7 @@
   jointLimits ineq, `addModeSwitch([1, 2], SY.stable, [gripper, box])` and
   `addModeSwitch([2, -1], SY.stableOn, [table, box], False)`; at time 1 the grasp of
   grasps.py (positionDiff, the best-of-k axes, palm distance), at time 2 positionDiff
-  box-marker eq and the box's z axis up.  Boxes are 3-7 cm wide: no finger contact.
+  box-marker eq and the box's z axis up.  Boxes are 3-6.5 cm wide: no finger contact.
 * push: a box on the table is pushed 8-20 cm along a line (its own x axis): KOMO(C, 2, 10, 2,
   True); at time 1 the gripper stands behind the box with the finger faces 1 mm off its back
   face, 1.5 cm under its top (the palm clears it), `addModeSwitch([1, 2], SY.stable,
@@ -44,7 +44,7 @@ def problems_pnp(seed, count=20):
     rng = np.random.default_rng(seed)
     out = []
     for i in range(count):
-        size = rng.uniform(0.03, 0.07, 3)
+        size = rng.uniform(0.03, grasps.MAX_SIDE, 3)
         p = _on_table(rng, 0.5 * size[2])
         while True:
             goal = _on_table(rng, 0.5 * size[2])
