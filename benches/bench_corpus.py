@@ -3,7 +3,7 @@
 Usage:
 
     python benches/bench_corpus.py                       # both packages, every class
-    python benches/bench_corpus.py --quick               # every 4th problem of each class
+    python benches/bench_corpus.py --quick               # a quarter of each class
     python benches/bench_corpus.py --classes grasp_box,ik
     python benches/bench_corpus.py --only robotic_rs     # robotic_rs live, robotic from the recorded file
     python benches/bench_corpus.py --problems all        # per-problem table of every problem (default: failing ones)
@@ -20,7 +20,16 @@ problem that raises is recorded as an error (n/a) and the class goes on; a worke
 Per problem and package the record holds the build and solve wall times, evaluations, eq,
 ineq, sos, the package's own `feasible` flag, robotic's rule (eq < 0.1 and ineq < 0.1), the
 geometric measures re-computed from the returned path and their verdict, and whether the
-package's flag agrees with that verdict.  The class table checks issue 11's targets:
+package's flag agrees with that verdict.  One judge measures both packages' paths: the
+workers return them (frame poses per slice), and robotic_rs's collision engine, whose
+penetration depths are exact for these convex shapes, re-measures robotic's (robotic's own
+report of a deep penetration between rounded boxes can be a fraction of the true depth; its
+own measure stays in the record as geom_own; `--judge own` keeps each package's own).
+
+The class table: feas = feasible by robotic's rule, flag = the package's own flag, geom =
+geometrically feasible, agree = flag == geom, time = median build + solve wall time, evals =
+median evaluations, >2x ev = problems where robotic_rs needs more than twice robotic's
+evaluations, n/a = problems a package could not run.  The checks are issue 11's targets:
 
 * feas: robotic_rs feasible (robotic's rule) at least as often as robotic;
 * time: median build + solve time at most 1/2 of robotic's;
@@ -44,18 +53,24 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
 import corpus
+from corpus import common
 
 MODULES = ["robotic_rs", "robotic"]
 REFERENCE_VENV_PYTHON = "/opt/rai-venv/bin/python"
 REFERENCE_FILE = os.path.join(HERE, "corpus", "reference_robotic.json")
+REPO_VENV_PYTHON = os.path.join(os.path.dirname(HERE), ".venv", "bin", "python")
 
 
 # --------------------------------------------------------------------------
 # worker: one module, one class, from spec index `start` on
 
 
-def worker(module, cls, quick, out_path, start):
+def worker(module, cls, quick, out_path, start, paths_path):
+    """Solve the class's problems from index `start` on; records go to out_path (rewritten after
+    each solve), the returned paths to paths_path (appended, one JSON line per solve)."""
     import importlib
+
+    import numpy as np
 
     results = {"module": module, "class": cls, "records": {}, "errors": {}, "running": None}
     scratch = tempfile.mkdtemp(prefix="corpus_cwd_")  # RAI writes z.log.global into the cwd
@@ -69,25 +84,65 @@ def worker(module, cls, quick, out_path, start):
         return
     results["version"] = _version(ry)
     specs = corpus.specs(cls, quick)
-    solve = corpus.CLASSES[cls][1]
-    for i in range(start, len(specs)):
-        spec = specs[i]
-        results["running"] = i
-        _dump(results, out_path)
+    _make, solve, check = corpus.CLASSES[cls]
+    with open(paths_path, "a") as paths_file:
+        for i in range(start, len(specs)):
+            spec = specs[i]
+            results["running"] = i
+            _dump(results, out_path)
 
-        def emit(iid, rec, _results=results, _sid=spec["id"], _hash=corpus.spec_hash(spec)):
-            rec["spec"] = _sid
-            rec["spec_hash"] = _hash
-            _results["records"][iid] = rec
-            _dump(_results, out_path)
+            def emit(iid, rec, komo, _spec=spec):
+                rec["spec"] = _spec["id"]
+                rec["spec_hash"] = corpus.spec_hash(_spec)
+                X, q = common.path_arrays(komo)
+                try:
+                    geom, tols = check(ry, _spec, rec, X, q)
+                    common.judge(rec, geom, tols)
+                    rec["judge"] = module
+                except Exception as e:
+                    rec["geom_error"] = f"{type(e).__name__}: {' '.join(str(e).split())[:300]}"
+                results["records"][iid] = rec
+                paths_file.write(json.dumps({"iid": iid, "X": np.round(X, 12).tolist(), "q": q.tolist()}) + "\n")
+                paths_file.flush()
+                _dump(results, out_path)
 
-        try:
-            solve(ry, spec, emit)
-        except Exception as e:
-            msg = " ".join(str(e).split())
-            results["errors"][spec["id"]] = f"{type(e).__name__}: {msg[:300]}"
+            try:
+                solve(ry, spec, emit)
+            except Exception as e:
+                msg = " ".join(str(e).split())
+                results["errors"][spec["id"]] = f"{type(e).__name__}: {msg[:300]}"
     results["running"] = None
     _dump(results, out_path)
+
+
+def judge_worker(module, cls, records_path, paths_path, out_path):
+    """Re-measure other solves' paths with this module's collision engine."""
+    import importlib
+
+    scratch = tempfile.mkdtemp(prefix="corpus_cwd_")
+    atexit.register(shutil.rmtree, scratch, True)
+    os.chdir(scratch)
+    ry = importlib.import_module(module)
+    with open(records_path) as f:
+        records = json.load(f)
+    specs = {s["id"]: s for s in corpus.specs(cls)}
+    check = corpus.CLASSES[cls][2]
+    out = {}
+    with open(paths_path) as f:
+        for line in f:
+            p = json.loads(line)
+            rec = records.get(p["iid"])
+            if rec is None:
+                continue
+            try:
+                geom, tols = check(ry, specs[rec["spec"]], rec, p["X"], p["q"])
+                out[p["iid"]] = {
+                    "geom": common.judge(dict(rec), geom, tols)["geom"],
+                    "geom_ok": common.verdict(geom, tols),
+                }
+            except Exception as e:
+                out[p["iid"]] = {"error": f"{type(e).__name__}: {' '.join(str(e).split())[:300]}"}
+    _dump(out, out_path)
 
 
 def _version(ry):
@@ -124,18 +179,21 @@ def can_import(python, module):
     return r.returncode == 0
 
 
-def pick_python(module, explicit):
+def pick_python(module, explicit, fallback=None):
     candidates = [explicit] if explicit else [sys.executable]
     if not explicit and module == "robotic":
         candidates.append(REFERENCE_VENV_PYTHON)
+    if not explicit and fallback:
+        candidates.append(fallback)
     for py in candidates:
         if py and os.path.exists(py) and can_import(py, module):
             return py
     return None
 
 
-def run_class(python, module, cls, quick):
-    """All problems of a class on one module; after a native crash, go on after the problem."""
+def run_class(python, module, cls, quick, paths_path):
+    """All problems of a class on one module; after a native crash, go on after the problem.
+    The returned paths are appended to paths_path."""
     merged = {"records": {}, "errors": {}}
     specs = corpus.specs(cls, quick)
     start = 0
@@ -143,6 +201,7 @@ def run_class(python, module, cls, quick):
         fd, out = tempfile.mkstemp(prefix=f"corpus_{module}_", suffix=".json")
         os.close(fd)
         cmd = [python, os.path.abspath(__file__), "--worker", module, "--cls", cls, "--out", out, "--start", str(start)]
+        cmd += ["--paths", paths_path]
         if quick:
             cmd.append("--quick")
         proc = subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -169,6 +228,40 @@ def run_class(python, module, cls, quick):
         merged["errors"][specs[crashed]["id"]] = f"worker died (rc {proc.returncode}): {tail[-1][:200] if tail else ''}"
         start = crashed + 1
     return merged
+
+
+def run_judge(python, cls, merged, paths_path):
+    """Replace the records' geometry by robotic_rs's measure of the same paths (the solving
+    package's own measure stays as geom_own)."""
+    fd, rec_path = tempfile.mkstemp(prefix="corpus_judge_", suffix=".json")
+    os.close(fd)
+    out = rec_path + ".out"
+    try:
+        with open(rec_path, "w") as f:
+            json.dump(merged["records"], f)
+        cmd = [python, os.path.abspath(__file__), "--judge", "robotic_rs", "--cls", cls]
+        cmd += ["--records", rec_path, "--paths", paths_path, "--out", out]
+        proc = subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if proc.returncode != 0 or not os.path.exists(out):
+            tail = [ln for ln in proc.stderr.splitlines() if ln.strip()]
+            print(f"  {cls}: the judge failed (rc {proc.returncode}): {tail[-1][:200] if tail else ''}")
+            return
+        with open(out) as f:
+            judged = json.load(f)
+    finally:
+        for p in (rec_path, out, out + ".tmp"):
+            if os.path.exists(p):
+                os.remove(p)
+    for iid, j in judged.items():
+        rec = merged["records"][iid]
+        if "error" in j:
+            rec["judge_error"] = j["error"]
+            continue
+        if "geom" in rec:
+            rec["geom_own"], rec["geom_own_ok"] = rec["geom"], rec["geom_ok"]
+        rec["geom"], rec["geom_ok"] = j["geom"], bool(j["geom_ok"])
+        rec["agree"] = bool(rec["feasible"] == rec["geom_ok"])
+        rec["judge"] = "robotic_rs"
 
 
 # --------------------------------------------------------------------------
@@ -337,7 +430,7 @@ def main():
     ap.add_argument(
         "--only", choices=MODULES, help="run one package live (robotic_rs: compare with the recorded robotic file)"
     )
-    ap.add_argument("--quick", action="store_true", help="every 4th problem of each class")
+    ap.add_argument("--quick", action="store_true", help="a quarter of the problems of each class")
     ap.add_argument("--classes", help="comma-separated class names (default: all): " + ",".join(corpus.CLASSES))
     ap.add_argument("--json", help="write the raw records to this file")
     ap.add_argument("--record", help="with --only robotic: write the reference file here")
@@ -346,14 +439,25 @@ def main():
     ap.add_argument("--markdown", action="store_true", help="print the class table as markdown")
     ap.add_argument("--python-robotic", help="interpreter that can import robotic")
     ap.add_argument("--python-robotic_rs", dest="python_robotic_rs", help="interpreter that can import robotic_rs")
+    ap.add_argument(
+        "--judge",
+        choices=["robotic_rs", "own"],
+        default="robotic_rs",
+        help="whose collision engine measures the geometry of robotic's paths (default robotic_rs: exact depths)",
+    )
     ap.add_argument("--worker", choices=MODULES, help=argparse.SUPPRESS)
+    ap.add_argument("--paths", help=argparse.SUPPRESS)
+    ap.add_argument("--records", help=argparse.SUPPRESS)
     ap.add_argument("--cls", help=argparse.SUPPRESS)
     ap.add_argument("--out", help=argparse.SUPPRESS)
     ap.add_argument("--start", type=int, default=0, help=argparse.SUPPRESS)
     args = ap.parse_args()
 
     if args.worker:
-        worker(args.worker, args.cls, args.quick, args.out, args.start)
+        worker(args.worker, args.cls, args.quick, args.out, args.start, args.paths)
+        return
+    if args.records:
+        judge_worker(args.judge, args.cls, args.records, args.paths, args.out)
         return
 
     if args.record and (args.only != "robotic" or args.quick):
@@ -372,6 +476,12 @@ def main():
             sys.exit(2)
         pythons[m] = py
         print(f"{m}: {py}", flush=True)
+    judge_py = None
+    if args.judge == "robotic_rs" and "robotic" in live:
+        judge_py = pythons.get("robotic_rs") or pick_python("robotic_rs", args.python_robotic_rs, REPO_VENV_PYTHON)
+        print(
+            f"geometry judge: robotic_rs ({judge_py})" if judge_py else "geometry judge: none found, each package's own"
+        )
 
     reference = None
     if args.only == "robotic_rs":
@@ -388,7 +498,14 @@ def main():
     for cls in classes:
         for m in live:
             t0 = time.perf_counter()
-            results[m][cls] = run_class(pythons[m], m, cls, args.quick)
+            fd, paths_path = tempfile.mkstemp(prefix=f"corpus_paths_{m}_", suffix=".jsonl")
+            os.close(fd)
+            try:
+                results[m][cls] = run_class(pythons[m], m, cls, args.quick, paths_path)
+                if m == "robotic" and judge_py:
+                    run_judge(judge_py, cls, results[m][cls], paths_path)
+            finally:
+                os.remove(paths_path)
             n = len(results[m][cls]["records"])
             print(
                 f"  {cls:<16} {m:<11} {n:>4} solves, {len(results[m][cls]['errors'])} errors, {time.perf_counter() - t0:.1f} s",
@@ -442,7 +559,7 @@ def main():
         vs = {results[m][c].get("version") for c in classes if c in results[m] and results[m][c].get("version")}
         if vs:
             print(f"{m}: version {', '.join(sorted(vs))}")
-    if args.problems != "none" and len(shown) >= 1:
+    if args.problems != "none" and "robotic_rs" in shown:
         print(
             "\nproblems"
             + (" failing a target (F own flag, R robotic's rule, G geometry)" if args.problems == "failing" else "")

@@ -1,14 +1,15 @@
 """A corpus of optimization problems posed through the public KOMO API, for side-by-side runs.
 
-Each class is a module-level entry of CLASSES: a name, a function making the specs (plain,
-seeded data, no module needed), and a function `solve(ry, spec, emit)` that builds the scene
-and the KOMO problem with the module `ry`, solves it, checks the result geometrically and calls
-`emit(instance_id, record)` once per solve (a moving-object sequence emits one record per move).
+Each class is an entry of CLASSES: a name, a function making the specs (plain, seeded data, no
+module needed), a function `solve(ry, spec, emit)` that builds the scene and the KOMO problem
+with the module `ry`, solves it and calls `emit(instance_id, record, komo)` once per solve (a
+moving-object sequence emits one record per move), and a function `check(ry, spec, record, X,
+q)` that measures a returned path (frame poses X, joint path q) geometrically.
 
 | class | module | what |
 |---|---|---|
 | grasp_box | grasps | box grasps, fingers possibly in contact, best-of-k axes |
-| grasp_cylinder | grasps | cylinder grasps, side or end approach |
+| grasp_cylinder | grasps | cylinder grasps on the upper half of the axis |
 | grasp_moving | grasps | a grasp re-solved after 10 object moves (updateRootObjects, warm start) |
 | ik | reach | IK to reachable targets with collisions |
 | infeasible | reach | unreachable / self-colliding / out-of-limits targets (expect infeasible) |
@@ -18,8 +19,9 @@ and the KOMO problem with the module `ry`, solves it, checks the result geometri
 | push | manipulation | a straight push with addModeSwitch (stable) |
 
 A record holds build_s, solve_s, evals, eq, ineq, sos, feasible (the package's flag),
-rai_rule (eq < 0.1 and ineq < 0.1), geom (the measures), geom_ok, agree (feasible == geom_ok)
-and, for truly infeasible problems, expect = False.
+rai_rule (eq < 0.1 and ineq < 0.1), geom (the measures), geom_ok, agree (feasible == geom_ok),
+judge (the package whose collision engine measured geom), geom_own (the same measured by the
+solving package itself), and, for truly infeasible problems, expect = False.
 """
 
 import hashlib
@@ -27,24 +29,24 @@ import json
 
 from . import grasps, manipulation, paths, reach
 
-# name -> (specs() -> list, solve(ry, spec, emit))
+# name -> (specs() -> list, solve(ry, spec, emit), check(ry, spec, record, X, q) -> (measures, tolerances))
 CLASSES = {
-    "grasp_box": (lambda: grasps.problems_grasp("box", 48, seed=101), grasps.solve_grasp),
-    "grasp_cylinder": (lambda: grasps.problems_grasp("cylinder", 32, seed=102), grasps.solve_grasp),
-    "grasp_moving": (lambda: grasps.problems_moving(12, seed=103), grasps.solve_moving),
-    "ik": (lambda: reach.problems_ik(240, seed=104), reach.solve_ik),
-    "infeasible": (lambda: reach.problems_infeasible(seed=105), reach.solve_infeasible),
-    "contact": (lambda: reach.problems_contact(seed=106), reach.solve_contact),
-    "paths": (lambda: paths.problems(seed=107), paths.solve),
-    "pnp": (lambda: manipulation.problems_pnp(seed=108), manipulation.solve_pnp),
-    "push": (lambda: manipulation.problems_push(seed=109), manipulation.solve_push),
+    "grasp_box": (lambda: grasps.problems_grasp("box", 48, seed=101), grasps.solve_grasp, grasps.check),
+    "grasp_cylinder": (lambda: grasps.problems_grasp("cylinder", 32, seed=102), grasps.solve_grasp, grasps.check),
+    "grasp_moving": (lambda: grasps.problems_moving(12, seed=103), grasps.solve_moving, grasps.check),
+    "ik": (lambda: reach.problems_ik(240, seed=104), reach.solve_ik, reach.check),
+    "infeasible": (lambda: reach.problems_infeasible(seed=105), reach.solve_infeasible, reach.check),
+    "contact": (lambda: reach.problems_contact(seed=106), reach.solve_contact, reach.check),
+    "paths": (lambda: paths.problems(seed=107), paths.solve, paths.check),
+    "pnp": (lambda: manipulation.problems_pnp(seed=108), manipulation.solve_pnp, manipulation.check_pnp),
+    "push": (lambda: manipulation.problems_push(seed=109), manipulation.solve_push, manipulation.check_push),
 }
 
 
 def specs(name, quick=False):
     """The specs of a class; quick: a quarter of them, one of every 4 consecutive, its position
     in the group rotating so that alternating kinds of problem all appear."""
-    make, _solve = CLASSES[name]
+    make = CLASSES[name][0]
     out = make()
     return [s for j, s in enumerate(out) if j % 4 == (j // 4) % 4] if quick else out
 

@@ -4,11 +4,14 @@ Everything here takes the module object `ry` as an argument, so `robotic_rs` and
 run the same calls.  Inputs come from `numpy.random.default_rng` with fixed seeds; a problem's
 spec is plain data (lists of floats), made before any module is called.
 
-The geometric check re-measures a solution from the returned path, the same way for both
-packages: the frame poses of every slice (`komo.getPathFrames()`) are set on a fresh copy of
+The geometric check re-measures a solution from the returned path: the frame poses of every
+slice (`komo.getPathFrames()`) and the joint path (`komo.getPath()`) are set on a fresh copy of
 the scene (`setFrameState`), collisions are recomputed there (`computeCollisions` +
 `getCollisions`), and the distances and angles the problem asks for are computed in numpy.
-A solution is geometrically feasible when every measure is within GEOM_TOL.
+A solution is geometrically feasible when every measure is within GEOM_TOL.  The check works
+on plain arrays, so the runner can apply one judge to both packages' paths (see
+bench_corpus.py: robotic_rs's collision engine, whose penetration depths are exact; robotic's
+own report underestimates deep penetrations of rounded boxes).
 """
 
 import time
@@ -38,9 +41,21 @@ RAI_RULE = 0.1
 GEOM_TOL = {"pos": 1e-2, "align": 2e-2, "pen": 1e-2, "limits": 1e-2}
 
 
+_BASE = {}
+
+
 def load_scene(ry):
+    """A fresh copy of pandaSingle.g (loaded once per module: robotic takes ~0.2-0.5 s to load
+    its meshes, a copy takes 0.1 ms)."""
+    base = _BASE.get(ry.__name__)
+    if base is None:
+        base = _BASE[ry.__name__] = ry.Config()
+        base.addFile(ry.raiPath("scenarios/pandaSingle.g"))
     C = ry.Config()
-    C.addFile(ry.raiPath("scenarios/pandaSingle.g"))
+    C.addConfigurationCopy(base)
+    # robotic's getCollisions raises (array range error) on an unmodified copy that has
+    # collisions; adding a frame resets what it indexes.  A marker changes no problem.
+    C.addFrame("origin").setShape(ry.ST.marker, [0.05])
     return C
 
 
@@ -162,19 +177,24 @@ def timed(fn):
 # geometric checks
 
 
-class PathGeometry:
-    """The returned path as frame poses per slice, re-measured on a fresh scene copy."""
+def path_arrays(komo):
+    """(frame poses per slice T x nFrames x 7, joint path T x n) of a solved KOMO."""
+    return np.asarray(komo.getPathFrames(), dtype=float), np.asarray(komo.getPath(), dtype=float)
 
-    def __init__(self, ry, komo, C_check):
-        self.C = C_check
-        self.names = C_check.getFrameNames()
-        X = np.asarray(komo.getPathFrames(), dtype=float)
+
+class PathGeometry:
+    """A returned path (frame poses per slice, joint path), re-measured on a scene copy C."""
+
+    def __init__(self, C, X, q):
+        self.C = C
+        self.names = C.getFrameNames()
+        X = np.asarray(X, dtype=float)
         if X.ndim != 3 or X.shape[1] != len(self.names) or X.shape[2] != 7:
             raise RuntimeError(f"getPathFrames() shape {X.shape}, scene has {len(self.names)} frames")
         self.X = X
         self.T = X.shape[0]
         self.index = {n: i for i, n in enumerate(self.names)}
-        self.q = np.asarray(komo.getPath(), dtype=float)
+        self.q = np.asarray(q, dtype=float)
 
     def pos(self, name, t):
         return self.X[t, self.index[name], :3]
@@ -210,14 +230,11 @@ def verdict(measures, tolerances):
     return all(measures[k] <= tol for k, tol in tolerances.items() if k in measures)
 
 
-def finish(record, geom, tols, expect=None):
-    """Attach the geometric measures, the verdict, and whether the own flag agrees with it."""
+def judge(record, geom, tols):
+    """Attach the geometric measures, their verdict, and whether the package's own flag agrees."""
     record["geom"] = {k: (float(v) if isinstance(v, (int, float, np.floating)) else v) for k, v in geom.items()}
-    ok = verdict(geom, tols)
-    record["geom_ok"] = bool(ok)
-    record["agree"] = bool(record["feasible"] == ok)
-    if expect is not None:
-        record["expect"] = bool(expect)
+    record["geom_ok"] = bool(verdict(geom, tols))
+    record["agree"] = bool(record["feasible"] == record["geom_ok"])
     return record
 
 

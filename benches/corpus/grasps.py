@@ -169,16 +169,15 @@ def grasp_measures(g, t, obj, axes):
     return pos, align
 
 
-def grasp_geometry(ry, komo, C_check, obj, axes):
-    """Grasp position and alignment errors, deepest penetration, joint limits."""
-    g = cm.PathGeometry(ry, komo, C_check)
+def check(ry, spec, rec, X, q):
+    """Grasp position and alignment errors, deepest penetration, joint limits at the solution."""
+    obj = spec["obj"]
+    g = cm.PathGeometry(cm.make_scene(ry, [obj]), X, q)
     t = g.T - 1
-    pos, align = grasp_measures(g, t, obj, axes)
+    pos, align = grasp_measures(g, t, obj, rec["axes"])
     pen, pair, _ = g.max_penetration([t])
-    return {"pos": pos, "align": align, "pen": pen, "pen_pair": pair, "limits": g.limit_violation()}
-
-
-GRASP_TOLS = dict(cm.GEOM_TOL)
+    geom = {"pos": pos, "align": align, "pen": pen, "pen_pair": pair, "limits": g.limit_violation()}
+    return geom, cm.GEOM_TOL
 
 
 def problems_grasp(shape, count, seed):
@@ -195,8 +194,7 @@ def solve_grasp(ry, spec, emit):
     build_s, komo = cm.timed(lambda: build_grasp(ry, C, obj, axes, qHome))
     rec = {"build_s": build_s, "axes": axes}
     rec.update(cm.solve(ry, komo))
-    geom = grasp_geometry(ry, komo, cm.make_scene(ry, [obj]), obj, axes)
-    emit(spec["id"], cm.finish(rec, geom, GRASP_TOLS))
+    emit(spec["id"], rec, komo)
 
 
 # --------------------------------------------------------------------------
@@ -235,7 +233,6 @@ def solve_moving(ry, spec, emit):
     C = cm.make_scene(ry, [obj])
     qHome = C.getJointState()
     axes = grasp_axes(obj, np.asarray(C.getFrame(cm.GRIPPER).getRotationMatrix()))
-    C_check = cm.make_scene(ry, [obj])
     build_s, komo = cm.timed(lambda: build_grasp(ry, C, obj, axes, qHome))
     f = C.getFrame(obj["name"])
     for k in range(len(spec["moves"]) + 1):
@@ -250,5 +247,4 @@ def solve_moving(ry, spec, emit):
             build_s, _ = cm.timed(update)
         rec = {"build_s": build_s, "axes": axes, "move": k}
         rec.update(cm.solve(ry, komo))
-        geom = grasp_geometry(ry, komo, C_check, obj, axes)
-        emit(f"{spec['id']}.{k:02d}", cm.finish(rec, geom, GRASP_TOLS))
+        emit(f"{spec['id']}.{k:02d}", rec, komo)

@@ -90,7 +90,15 @@ def solve_pnp(ry, spec, emit):
     build_s, komo = cm.timed(build)
     rec = {"build_s": build_s, "axes": axes}
     rec.update(cm.solve(ry, komo))
-    g = cm.PathGeometry(ry, komo, cm.make_scene(ry, objs))
+    emit(spec["id"], rec, komo)
+
+
+def check_pnp(ry, spec, rec, X, q):
+    """Gripper at the box at time 1, box at the goal at time 2, box fixed in the hand between
+    (position errors); grasp axes at 1 and the box upright at 2; penetration over the path."""
+    obj, axes, name = spec["obj"], rec["axes"], spec["obj"]["name"]
+    S = 1 if spec["kind"] == "waypoints" else 10
+    g = cm.PathGeometry(cm.make_scene(ry, [obj, _marker("goal", spec["goal"])]), X, q)
     t1, t2 = S - 1, g.T - 1
     Rg, Ro = g.R(cm.GRIPPER, t1), g.R(name, t1)
     align = max(abs(float(Rg[:, "XYZ".index(a)] @ Ro[:, "XYZ".index(b)])) for a, b in axes)
@@ -114,7 +122,7 @@ def solve_pnp(ry, spec, emit):
         "pen_slice": at,
         "limits": g.limit_violation(),
     }
-    emit(spec["id"], cm.finish(rec, geom, cm.GEOM_TOL))
+    return geom, cm.GEOM_TOL
 
 
 # --------------------------------------------------------------------------
@@ -154,14 +162,19 @@ def problems_push(seed, count=16):
 PUSH_OFFSET = 0.011
 
 
+def push_start(obj):
+    """The gripper's position at the start of the push, in the line frame."""
+    sx, _sy, sz = obj["size"]
+    return [-(0.5 * sx + PUSH_OFFSET), 0.0, 0.5 * sz - 0.015]
+
+
 def solve_push(ry, spec, emit):
     obj = spec["obj"]
-    sx, _sy, sz = obj["size"]
     L = spec["length"]
     objs = [obj, _marker("line", obj["pos"], obj["quat"])]
     C = cm.make_scene(ry, objs)
     name = obj["name"]
-    start = [-(0.5 * sx + PUSH_OFFSET), 0.0, 0.5 * sz - 0.015]
+    start = push_start(obj)
 
     def build():
         komo = ry.KOMO(C, 2, 10, 2, True)
@@ -186,7 +199,15 @@ def solve_push(ry, spec, emit):
     build_s, komo = cm.timed(build)
     rec = {"build_s": build_s}
     rec.update(cm.solve(ry, komo))
-    g = cm.PathGeometry(ry, komo, cm.make_scene(ry, objs))
+    emit(spec["id"], rec, komo)
+
+
+def check_push(ry, spec, rec, X, q):
+    """Box at the end of the line, off the line at most, gripper at its start point (position
+    errors); gripper orientation over the push; finger-box gap at the start; penetration."""
+    obj, name, L = spec["obj"], spec["obj"]["name"], spec["length"]
+    start = push_start(obj)
+    g = cm.PathGeometry(cm.make_scene(ry, [obj, _marker("line", obj["pos"], obj["quat"])]), X, q)
     t1, t2 = 9, g.T - 1
     p0 = np.asarray(obj["pos"])
     R = cm.quat_to_R(obj["quat"])
@@ -216,4 +237,4 @@ def solve_push(ry, spec, emit):
         "pen_slice": at,
         "limits": g.limit_violation(),
     }
-    emit(spec["id"], cm.finish(rec, geom, dict(cm.GEOM_TOL, gap=1e-2)))
+    return geom, dict(cm.GEOM_TOL, gap=1e-2)

@@ -97,13 +97,14 @@ def _points(ry, qs, count, zmin=0.8):
     return None
 
 
-def path_geometry(ry, komo, C_check, goals):
-    """goals: (slice, marker name) pairs; worst gripper error over them, deepest penetration
-    over all slices, limits."""
-    g = cm.PathGeometry(ry, komo, C_check)
-    err = max(float(np.linalg.norm(g.pos(cm.GRIPPER, t) - g.pos(n, t))) for t, n in goals)
+def check(ry, spec, rec, X, q):
+    """Worst gripper error over the goals (slice, marker), deepest penetration over all
+    slices, joint limits."""
+    g = cm.PathGeometry(cm.make_scene(ry, rec["objects"]), X, q)
+    err = max(float(np.linalg.norm(g.pos(cm.GRIPPER, t) - g.pos(n, t))) for t, n in rec["goals"])
     pen, pair, at = g.max_penetration()
-    return {"pos": err, "pen": pen, "pen_pair": pair, "pen_slice": at, "limits": g.limit_violation()}
+    geom = {"pos": err, "pen": pen, "pen_pair": pair, "pen_slice": at, "limits": g.limit_violation()}
+    return geom, cm.GEOM_TOL
 
 
 def solve(ry, spec, emit):
@@ -154,6 +155,6 @@ def solve(ry, spec, emit):
         goals = [((i + 1) * slices - 1, f"way{i + 1}") for i in range(phases)]
     C = cm.make_scene(ry, objs)
     build_s, komo = cm.timed(build)
-    rec = {"build_s": build_s, "obstacle_clear": all(_clear(p, obs) for p in pts)}
+    rec = {"build_s": build_s, "objects": objs, "goals": goals, "obstacle_clear": all(_clear(p, obs) for p in pts)}
     rec.update(cm.solve(ry, komo))
-    emit(spec["id"], cm.finish(rec, path_geometry(ry, komo, cm.make_scene(ry, objs), goals), cm.GEOM_TOL))
+    emit(spec["id"], rec, komo)

@@ -38,14 +38,26 @@ def build_ik(ry, C, qHome, extra=()):
     return komo
 
 
-def reach_geometry(ry, komo, C_check, target=True):
-    g = cm.PathGeometry(ry, komo, C_check)
+def _objects(spec, rec):
+    """The scene objects of a problem (the target marker where there is one)."""
+    if "target" in rec:
+        return [dict(TARGET, pos=rec["target"])] + spec.get("objects", [])
+    return []
+
+
+def check(ry, spec, rec, X, q):
+    """Gripper-target distance (or joint error to a joint target), deepest penetration, limits."""
+    g = cm.PathGeometry(cm.make_scene(ry, _objects(spec, rec)), X, q)
     t = g.T - 1
     pen, pair, _ = g.max_penetration([t])
-    out = {"pen": pen, "pen_pair": pair, "limits": g.limit_violation()}
-    if target:
-        out["pos"] = float(np.linalg.norm(g.pos(cm.GRIPPER, t) - g.pos("target", t)))
-    return out
+    geom = {"pen": pen, "pen_pair": pair, "limits": g.limit_violation()}
+    tols = dict(cm.GEOM_TOL)
+    if "target" in rec:
+        geom["pos"] = float(np.linalg.norm(g.pos(cm.GRIPPER, t) - g.pos("target", t)))
+    else:
+        geom["q_err"] = float(np.max(np.abs(g.q[-1] - np.asarray(rec["q_target"]))))
+        tols["q_err"] = 1e-2
+    return geom, tols
 
 
 # --------------------------------------------------------------------------
@@ -70,8 +82,7 @@ def solve_ik(ry, spec, emit):
     build_s, komo = cm.timed(lambda: build_ik(ry, C, qHome))
     rec = {"build_s": build_s, "target": cm.flist(p)}
     rec.update(cm.solve(ry, komo))
-    C_check = cm.make_scene(ry, [TARGET])
-    emit(spec["id"], cm.finish(rec, reach_geometry(ry, komo, C_check), cm.GEOM_TOL))
+    emit(spec["id"], rec, komo)
 
 
 # --------------------------------------------------------------------------
@@ -128,10 +139,9 @@ def solve_infeasible(ry, spec, emit):
         C = cm.make_scene(ry, [dict(TARGET, pos=spec["target"])])
         qHome = C.getJointState()
         build_s, komo = cm.timed(lambda: build_ik(ry, C, qHome))
-        rec = {"build_s": build_s}
+        rec = {"build_s": build_s, "target": spec["target"], "expect": False}
         rec.update(cm.solve(ry, komo))
-        geom = reach_geometry(ry, komo, cm.make_scene(ry, [dict(TARGET, pos=spec["target"])]))
-        emit(spec["id"], cm.finish(rec, geom, cm.GEOM_TOL, expect=False))
+        emit(spec["id"], rec, komo)
         return
     q = _self_q(ry, spec) if kind == "self_q" else spec["q"]
     if q is None:
@@ -148,13 +158,9 @@ def solve_infeasible(ry, spec, emit):
         return komo
 
     build_s, komo = cm.timed(build)
-    rec = {"build_s": build_s, "q_target": cm.flist(q)}
+    rec = {"build_s": build_s, "q_target": cm.flist(q), "expect": False}
     rec.update(cm.solve(ry, komo))
-    geom = reach_geometry(ry, komo, cm.load_scene(ry), target=False)
-    geom["q_err"] = float(np.max(np.abs(np.asarray(komo.getPath(), dtype=float)[-1] - np.asarray(q))))
-    tols = dict(cm.GEOM_TOL, q_err=1e-2)
-    tols.pop("pos")
-    emit(spec["id"], cm.finish(rec, geom, tols, expect=False))
+    emit(spec["id"], rec, komo)
 
 
 # --------------------------------------------------------------------------
@@ -197,7 +203,6 @@ def solve_contact(ry, spec, emit):
     C = cm.make_scene(ry, objs)
     qHome = C.getJointState()
     build_s, komo = cm.timed(lambda: build_ik(ry, C, qHome))
-    rec = {"build_s": build_s}
+    rec = {"build_s": build_s, "target": spec["target"]}
     rec.update(cm.solve(ry, komo))
-    geom = reach_geometry(ry, komo, cm.make_scene(ry, objs))
-    emit(spec["id"], cm.finish(rec, geom, cm.GEOM_TOL))
+    emit(spec["id"], rec, komo)

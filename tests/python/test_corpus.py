@@ -46,6 +46,7 @@ def test_recorded_robotic_file_matches_the_corpus():
             for key in ("evals", "eq", "ineq", "sos", "feasible", "rai_rule", "geom_ok", "agree", "solve_s", "build_s"):
                 assert key in rec, (name, iid, key)
             assert rec["rai_rule"] == (rec["eq"] < 0.1 and rec["ineq"] < 0.1)
+            assert rec["judge"] == "robotic_rs" and "geom_own" in rec, (name, iid)
         # every problem of the class has a record or a recorded error (IK skips low targets)
         seen = {r["spec"] for r in data["records"].values()} | set(data["errors"])
         if name != "ik":
@@ -102,19 +103,27 @@ def test_segment_distance_against_sampling():
 
 
 @pytest.mark.parametrize("name", ["ik", "infeasible"])
-def test_robotic_rs_records_a_problem(name, tmp_path, monkeypatch):
+def test_robotic_rs_records_and_checks_a_problem(name, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     out = {}
     for spec in corpus.specs(name):
         if name == "infeasible" and spec["kind"] != "limits":
             continue
-        corpus.CLASSES[name][1](ry, spec, lambda iid, rec: out.setdefault(iid, rec))
+        corpus.CLASSES[name][1](ry, spec, lambda iid, rec, komo, s=spec: out.setdefault(iid, (s, rec, komo)))
         if out:
             break  # (IK skips targets below z = 0.75)
-    (rec,) = out.values()
-    assert rec["evals"] > 0 and rec["solve_s"] > 0 and rec["geom_ok"] in (True, False)
+    ((spec, rec, komo),) = out.values()
+    assert rec["evals"] > 0 and rec["solve_s"] > 0
+    X, q = common.path_arrays(komo)
+    geom, tols = corpus.CLASSES[name][2](ry, spec, rec, X, q)
+    common.judge(rec, geom, tols)
     if name == "ik":
-        assert rec["feasible"] and rec["geom_ok"] and rec["geom"]["pos"] < 1e-2
+        assert rec["feasible"] and rec["geom_ok"] and rec["agree"] and geom["pos"] < 1e-2
+        C = common.make_scene(ry, [])
+        C.setJointState(q[-1])
+        assert np.linalg.norm(C.getFrame("l_gripper").getPosition() - rec["target"]) == pytest.approx(
+            geom["pos"], abs=1e-9
+        )
     else:
         # a joint target outside the limits: nothing can meet both
-        assert rec["expect"] is False and not rec["feasible"] and not rec["geom_ok"]
+        assert rec["expect"] is False and not rec["feasible"] and not rec["geom_ok"] and geom["q_err"] > 0.05
