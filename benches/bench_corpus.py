@@ -8,6 +8,7 @@ Usage:
     python benches/bench_corpus.py --only robotic_rs     # robotic_rs live, robotic from the recorded file
     python benches/bench_corpus.py --problems all        # per-problem table of every problem (default: failing ones)
     python benches/bench_corpus.py --json out.json       # also save the raw records
+    python benches/bench_corpus.py --load out.json --markdown   # the tables of a saved run
     /opt/rai-venv/bin/python benches/bench_corpus.py --only robotic --record benches/corpus/reference_robotic.json
 
 Both packages run the same calls (the problem classes take the module object `ry`), each in
@@ -27,7 +28,8 @@ report of a deep penetration between rounded boxes can be a fraction of the true
 own measure stays in the record as geom_own; `--judge own` keeps each package's own).
 
 The class table: feas = feasible by robotic's rule, flag = the package's own flag, geom =
-geometrically feasible, agree = flag == geom, time = median build + solve wall time, evals =
+geometrically feasible, agree = flag == geom, time = median build + solve wall time (build:
+median of the build alone: KOMO construction and objectives, or updateRootObjects), evals =
 median evaluations, >2x ev = problems where robotic_rs needs more than twice robotic's
 evaluations, n/a = problems a package could not run.  The checks are issue 11's targets:
 
@@ -355,6 +357,7 @@ def print_class_table(summaries, markdown=False):
         ("time rs", lambda s: fmt_time(s["time_rs"])),
         ("time rai", lambda s: fmt_time(s["time_rai"])),
         ("t rs/rai", lambda s: f"{s['time_ratio']:.2f}" if "time_ratio" in s else "n/a"),
+        ("build rs/rai", lambda s: f"{fmt_time(s['build_rs'])}/{fmt_time(s['build_rai'])}"),
         ("evals rs/rai", lambda s: f"{s['evals_rs'] or 'n/a'}/{s['evals_rai'] or 'n/a'}"),
         (">2x ev", lambda s: str(s["evals_over"])),
         ("n/a rs/rai", lambda s: f"{s['na_rs']}/{s['na_rai']}"),
@@ -425,6 +428,40 @@ def load_reference(path):
         return json.load(f)
 
 
+def print_tables(results, classes, args):
+    """The class table, versions, and the per-problem table; returns the class summaries."""
+    shown = [m for m in MODULES if any(results[m].get(c, {}).get("records") for c in classes)]
+    print()
+    summaries = []
+    for cls in classes:
+        rs = results["robotic_rs"].get(cls, {"records": {}})["records"]
+        rai = results["robotic"].get(cls, {"records": {}})["records"]
+        summaries.append(class_summary(cls, rs, rai))
+    print_class_table(summaries, args.markdown)
+    for m in MODULES:
+        vs = {results[m][c].get("version") for c in classes if c in results[m] and results[m][c].get("version")}
+        if vs:
+            print(f"{m}: version {', '.join(sorted(vs))}")
+    if args.problems != "none" and "robotic_rs" in shown:
+        print(
+            "\nproblems"
+            + (" failing a target (F own flag, R robotic's rule, G geometry)" if args.problems == "failing" else "")
+        )
+        for cls in classes:
+            rs = results["robotic_rs"].get(cls, {"records": {}, "errors": {}})
+            rai = results["robotic"].get(cls, {"records": {}, "errors": {}})
+            for row in print_problem_table(
+                cls,
+                rs["records"],
+                rai["records"],
+                rs.get("errors", {}),
+                rai.get("errors", {}),
+                args.problems == "failing",
+            ):
+                print(row)
+    return summaries
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument(
@@ -433,6 +470,7 @@ def main():
     ap.add_argument("--quick", action="store_true", help="a quarter of the problems of each class")
     ap.add_argument("--classes", help="comma-separated class names (default: all): " + ",".join(corpus.CLASSES))
     ap.add_argument("--json", help="write the raw records to this file")
+    ap.add_argument("--load", help="print the tables of a run saved with --json (runs nothing)")
     ap.add_argument("--record", help="with --only robotic: write the reference file here")
     ap.add_argument("--reference", default=REFERENCE_FILE, help="the recorded robotic results (for --only robotic_rs)")
     ap.add_argument("--problems", choices=["failing", "all", "none"], default="failing", help="per-problem table")
@@ -466,6 +504,12 @@ def main():
     for c in classes:
         if c not in corpus.CLASSES:
             ap.error(f"unknown class {c!r}; classes: {', '.join(corpus.CLASSES)}")
+    if args.load:  # tables of a saved run
+        with open(args.load) as f:
+            results = json.load(f)["results"]
+        classes = [c for c in classes if any(c in results[m] for m in MODULES)]
+        print_tables(results, classes, args)
+        return
     live = [args.only] if args.only else MODULES
     pythons = {}
     for m in live:
@@ -547,35 +591,7 @@ def main():
             f.write("\n")
         print(f"recorded {args.record}")
 
-    shown = [m for m in MODULES if any(results[m].get(c, {}).get("records") for c in classes)]
-    print()
-    summaries = []
-    for cls in classes:
-        rs = results["robotic_rs"].get(cls, {"records": {}})["records"]
-        rai = results["robotic"].get(cls, {"records": {}})["records"]
-        summaries.append(class_summary(cls, rs, rai))
-    print_class_table(summaries, args.markdown)
-    for m in MODULES:
-        vs = {results[m][c].get("version") for c in classes if c in results[m] and results[m][c].get("version")}
-        if vs:
-            print(f"{m}: version {', '.join(sorted(vs))}")
-    if args.problems != "none" and "robotic_rs" in shown:
-        print(
-            "\nproblems"
-            + (" failing a target (F own flag, R robotic's rule, G geometry)" if args.problems == "failing" else "")
-        )
-        for cls in classes:
-            rs = results["robotic_rs"].get(cls, {"records": {}, "errors": {}})
-            rai = results["robotic"].get(cls, {"records": {}, "errors": {}})
-            for row in print_problem_table(
-                cls,
-                rs["records"],
-                rai["records"],
-                rs.get("errors", {}),
-                rai.get("errors", {}),
-                args.problems == "failing",
-            ):
-                print(row)
+    summaries = print_tables(results, classes, args)
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"results": results, "summaries": summaries}, f, indent=1)
