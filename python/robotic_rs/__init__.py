@@ -23,7 +23,7 @@ from . import test
 from ._native import FrameNotFoundError, ParseError, RyError, SolverError
 
 Frame = _native.Frame
-KOMO = _native.KOMO
+from ._komo import KOMO  # noqa: E402
 CameraView = _native.CameraView
 NLP = _native.NLP
 NLP_Factory = _native.NLP_Factory

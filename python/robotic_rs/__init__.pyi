@@ -25,7 +25,7 @@ from ._enums import OptMethod as OptMethod
 from ._enums import SimulationEngine as SimulationEngine
 from ._enums import _left as _left
 from ._enums import _right as _right
-from ._native import KOMO as KOMO
+from ._komo import KOMO as KOMO
 from ._native import NLP as NLP
 from ._native import NLP_Factory as NLP_Factory
 from ._native import NLP_Solver as NLP_Solver

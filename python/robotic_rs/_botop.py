@@ -43,7 +43,7 @@ from typing import Any
 
 import numpy as np
 
-from . import _native
+from . import _native, _viewer
 from ._native import BSpline, SimulationState
 
 # CameraView is not in the stub of _native
@@ -161,11 +161,9 @@ class BotOp:
     def _sync(self, C: Any, waitTime: float, viewMsg: str) -> tuple[float, float, bool]:
         self._bot.sleep(float(waitTime))
         state = self._bot.syncInto(C)
-        from . import _viewer
-
-        # only a viewer that is already open is updated: sync never starts a server
-        if _viewer._SERVER is not None and hasattr(C, "view"):
-            C.view(False, viewMsg or None)
+        # an open viewer shows C soon, from its display thread: the caller's loop never
+        # waits for it (and sync never starts a viewer)
+        _viewer.show_later(C, viewMsg or None)
         return state
 
     def sync(self, C: Any, waitTime: float = 0.1, viewMsg: str = "") -> int:
@@ -292,7 +290,8 @@ class Simulation:
     engines (physx, bullet) are simulated kinematically too (a warning says so)."""
 
     def __init__(self, C: Any, engine: Any = 3, verbose: int = 2) -> None:
-        del verbose
+        # robotic's simulation with verbose > 1 has a display thread showing C
+        self._display = int(verbose) > 1
         if _value(engine) != 3:
             warnings.warn("Simulation: only the kinematic engine exists in robotic_rs; simulating kinematically", stacklevel=2)
         self._C = C
@@ -305,10 +304,18 @@ class Simulation:
         q = u, `velocity` (2) integrates q += u·tau, `acceleration` (3) integrates qDot,
         `none` (0) keeps q."""
         self._sim.step(u_control, float(tau), _value(u_mode))
+        if self._display and _viewer._SERVER is not None:
+            self._show()
 
     def multi_step(self, tau_step: float, tau_sim: float) -> None:
         """Steps with the spline reference for `tau_step` in steps of `tau_sim`."""
         self._sim.multi_step(float(tau_step), float(tau_sim))
+        if self._display and _viewer._SERVER is not None:
+            self._show()
+
+    def _show(self) -> None:
+        """Has the viewer's display thread show C (at its rate; the step never waits)."""
+        _viewer.show_later(self._C, f"Kin/Simulation [kinematic] - time: {self._sim.get_t():.3f}")
 
     def setSplineRef(self, path: Any, times: Any, append: bool = True) -> None:
         """Sets the reference: waypoints at times after the end of the current reference
@@ -413,5 +420,5 @@ class Simulation:
         del on
 
     def setVerbose(self, verbose: int) -> None:
-        """Accepted; the simulation prints nothing."""
-        del verbose
+        """The simulation prints nothing; verbose > 1 shows C in an open viewer as it steps."""
+        self._display = int(verbose) > 1

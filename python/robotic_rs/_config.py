@@ -8,9 +8,10 @@ and need no display. See `robotic_rs._viewer`.
 
 from __future__ import annotations
 
+import weakref
 from typing import Any
 
-from . import _native, _viewer
+from . import _animate, _native, _viewer
 
 
 class Config(_native.Config):
@@ -39,10 +40,11 @@ class Config(_native.Config):
 
     def set_viewer(self, viewer: Any) -> None:
         """Shares another configuration's viewer handle (its camera and settings)."""
-        if isinstance(viewer, _viewer.ConfigurationViewer):
-            self.__dict__["_ry_viewer"] = viewer
-            viewer._config = __import__("weakref").ref(self)
-            viewer._invalidate()
+        if not isinstance(viewer, _viewer.ConfigurationViewer):
+            raise TypeError(f"set_viewer: expected a ConfigurationViewer (from get_viewer()), given {type(viewer).__name__}")
+        self.__dict__["_ry_viewer"] = viewer
+        viewer._config = weakref.ref(self)
+        viewer._invalidate()
 
     def view_recopyMeshes(self) -> None:
         """Makes the next `view()` send every shape again."""
@@ -60,14 +62,16 @@ class Config(_native.Config):
         return _viewer.snapshot(self, format)
 
     def watchFile(self, filename: str) -> None:
-        """Loads a file for display: checks that it loads, shows it once."""
-        check = Config()
-        check.addFile(filename)
-        check.view()
+        """Loads the file into this configuration and shows it; in an interactive session
+        re-loads it whenever it changes (parse errors are shown, the last configuration
+        that loaded stays) until 'Stop watching' or Ctrl-C. See `robotic_rs._animate`."""
+        _animate.watch_file(self, filename)
 
     def animateSpline(self, T: int = 3) -> None:
-        """Displays a random spline motion (no-op)."""
-        del T
+        """Shows a random spline motion through T random joint states and back, over
+        T + 1 seconds."""
+        _animate.animate_spline(self, T)
 
-    def animate(self) -> None:
-        """Displays each dof articulated (no-op)."""
+    def animate(self) -> int:
+        """Swings each degree of freedom through its range in the viewer; returns 0."""
+        return _animate.animate(self)

@@ -193,7 +193,7 @@ class Frame:
     def asDict(self) -> dict[str, _AttrValue]: ...
     def write(self) -> str: ...
 
-@final
+@disjoint_base
 class KOMO:
     """A KOMO path optimization problem over a copy of a configuration."""
 

@@ -173,7 +173,7 @@ def test_another_configuration_replaces_the_scene(server):
     assert set(server.scene.nodes) == set(uids(server, D))
     assert server.message.content == "just a ball"
     D.view_close()
-    assert server.scene.nodes == {}
+    assert server.scene.nodes == {} and server.message.content == ""
 
 
 def test_pause_returns_at_once_without_a_client(server):
@@ -187,13 +187,16 @@ def test_komo_view_and_play(server):
     C = panda_single()
     komo = ry.KOMO(C, 1, 5, 0, False)
     komo.addObjective([], ry.FS.jointState, [], ry.OT.sos, [1e-1], C.getJointState())
-    assert _viewer.komo_view(komo) == 0
+    assert komo.view() == 0
     t = time.perf_counter()
-    assert _viewer.komo_view_play(komo, delay=0.5) == 0
+    assert komo.view_play(False, None, 0.5) == 0
     assert time.perf_counter() - t < 2.0, "no client watches: no delays"
     X = komo.getPathFrames()
-    shown = [world_pose_on_server(server, u) for u in uids(server, komo.getConfig(0))]
-    assert same_pose(shown[5], X[-1][5], tol=1e-6)
+    path = server.path_scene
+    assert server.mode == "path" and path.shown_slice == len(X) - 1
+    # each shape shows its frame's pose at the last slice
+    for item in path.items:
+        assert same_pose(np.atleast_2d(item.sent)[0], X[-1][item.frame], tol=1e-6)
 
 
 def test_view_update_time_after_a_joint_change(server):

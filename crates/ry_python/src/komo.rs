@@ -12,7 +12,7 @@ use pyo3::types::{PyDict, PyList};
 use ry_optim::ObjectiveType;
 
 /// A KOMO path optimization problem over a copy of a configuration.
-#[pyclass(module = "robotic_rs._native", name = "KOMO")]
+#[pyclass(module = "robotic_rs._native", name = "KOMO", subclass)]
 #[derive(Debug, Default)]
 pub struct PyKomo {
     pub(crate) inner: Option<ry_komo::Komo>,
