@@ -8,6 +8,14 @@ cd "$(dirname "$0")/.."
 # shellcheck source=scripts/venv.sh
 source scripts/venv.sh
 
+# The viewer's browser tests drive Debian's chromium over the DevTools protocol (a
+# browser that downloads its own build cannot be fetched here).
+if ! command -v chromium >/dev/null 2>&1 && [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+  echo "== apt-get install chromium (for the viewer's browser tests)"
+  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends chromium) >/dev/null 2>&1 \
+    || echo "   chromium could not be installed: the browser tests will skip"
+fi
+
 echo "== cargo test (workspace, without the Python binding crate)"
 cargo test --workspace --exclude ry_python 2>&1 | tail -n +1
 

@@ -6,8 +6,10 @@ fi
 source .venv/bin/activate
 python -m pip install --quiet --disable-pip-version-check --upgrade pip >/dev/null
 python -m pip install --quiet --disable-pip-version-check "maturin>=1.9.4,<2" "numpy>=1.22" "pytest>=7"
-# The viewer extra (viser, client prebuilt in its wheel), so the viewer tests run too.
-python -m pip install --quiet --disable-pip-version-check "viser>=1.0"
+# The viewer extra (viser, client prebuilt in its wheel), so the viewer tests run too, and
+# what the notebook tests need: a kernel, nbclient, a Jupyter server with its proxy.
+python -m pip install --quiet --disable-pip-version-check "viser>=1.0" \
+  "ipykernel>=6" "nbclient>=0.7" "nbformat>=5" "jupyter-server>=2" "jupyter-server-proxy>=4"
 # The URDF tests' registry robot: a UR5 from example-robot-data (a data-only wheel of
 # ~130 MB; --no-deps skips its C++ toolchain packages). The Pinocchio cross-check runs
 # when `pin` is installed (~900 MB); CI relies on the FK computed by hand from the URDF.

@@ -95,9 +95,9 @@ class PathScene:
                 import trimesh
 
                 tm = trimesh.Trimesh(vertices=positions, faces=triangles, vertex_colors=vertex_rgba, process=False)
-                return _Item(index, scene.add_batched_meshes_trimesh(path, tm, wxyz, pos, lod="off"), "batched")
+                return _Item(index, scene.add_batched_meshes_trimesh(path, tm, wxyz, pos, lod="off", cast_shadow=False), "batched")
             h = scene.add_batched_meshes_simple(
-                path, positions, triangles, wxyz, pos, batched_colors=rgb, opacity=opacity, side=side, lod="off", cast_shadow=opacity is None
+                path, positions, triangles, wxyz, pos, batched_colors=rgb, opacity=opacity, side=side, lod="off", cast_shadow=False
             )
             return _Item(index, h, "batched")
         if kind == "axes":

@@ -41,7 +41,7 @@ FLAGS = [
     "--disable-background-timer-throttling",
     "--disable-renderer-backgrounding",
     "--disable-backgrounding-occluded-windows",
-    "--window-size=900,650",
+    "--window-size=640,480",
 ]
 
 
@@ -146,7 +146,8 @@ class Chromium:
         deadline = time.monotonic() + start_timeout
         while True:
             if os.path.exists(port_file):
-                lines = open(port_file).read().split()
+                with open(port_file) as f:
+                    lines = f.read().split()
                 if len(lines) >= 2:
                     self.port = int(lines[0])
                     break

@@ -1,12 +1,10 @@
 """The web viewer: without viser (one warning, view() returns 0), and with viser the
 scene state on the server after view() (shapes, poses, colors, deletions), pauses that
-do not block without a client, KOMO display, and one end-to-end check in headless
-Chromium (skipped when chromium is absent)."""
+do not block without a client, KOMO display. The browser side is test_viewer_browser.py."""
 
 from __future__ import annotations
 
 import os
-import shutil
 import subprocess
 import sys
 import textwrap
@@ -218,33 +216,3 @@ def test_html_snapshot(server):
     snap = C.view_snapshot("html")
     assert "<html" in snap.html.lower()
     assert snap._repr_html_().startswith("<iframe srcdoc=")
-
-
-@pytest.mark.skipif(shutil.which("chromium") is None, reason="needs Debian's chromium (apt-get install -y chromium)")
-def test_headless_chromium_draws_the_scene(server, tmp_path):
-    C = panda_single()
-    C.view()
-    shot = tmp_path / "page.png"
-    cmd = [
-        "chromium", "--headless=new", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
-        "--use-angle=swiftshader", "--window-size=900,650", "--virtual-time-budget=8000",
-        f"--screenshot={shot}", server.url,
-    ]
-    # A cold first start of chromium (swiftshader, empty page cache) has taken over two
-    # minutes on a loaded machine; the second start is fast. One retry, then it counts.
-    for attempt in range(2):
-        try:
-            subprocess.run(cmd, capture_output=True, timeout=150)
-            break
-        except subprocess.TimeoutExpired:
-            if attempt == 1:
-                raise
-    assert shot.exists()
-    from PIL import Image  # a dependency of viser (through imageio)
-
-    img = np.asarray(Image.open(shot).convert("RGB")).astype(int)
-    centre = img[img.shape[0] // 4 : 3 * img.shape[0] // 4, img.shape[1] // 6 : 5 * img.shape[1] // 6]
-    gray = (np.ptp(centre, axis=2) < 12) & (centre.mean(axis=2) > 100) & (centre.mean(axis=2) < 230)
-    # The table fills a good part of the centre; an empty or failed page is white.
-    assert gray.mean() > 0.1, f"the page shows no table ({gray.mean():.3f} of the centre is table gray)"
-    assert (centre.mean(axis=2) > 250).mean() < 0.9
