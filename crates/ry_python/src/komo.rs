@@ -1,4 +1,6 @@
 //! `KOMO`: the Python face of `ry_komo::Komo`. Solving a KOMO problem releases the GIL.
+//! Its display calls (`view`, `view_slice`, `view_play`, ...) are those of the Python
+//! subclass `robotic_rs.KOMO` (python/robotic_rs/_komo.py).
 
 use crate::config::PyConfig;
 use crate::conv::{
@@ -473,42 +475,4 @@ impl PyKomo {
         obj.cast::<PyConfig>()?.borrow_mut().inner = c;
         Ok(obj.unbind())
     }
-
-    /// Display (headless: returns 0 at once).
-    #[pyo3(signature = (pause = false, txt = None))]
-    fn view(slf: &Bound<'_, PyKomo>, pause: bool, txt: Option<&str>) -> PyResult<i32> {
-        // The viewer lives in Python (robotic_rs._viewer); it never raises for lack of one.
-        slf.py()
-            .import("robotic_rs._viewer")?
-            .getattr("komo_view")?
-            .call1((slf, pause, txt))?
-            .extract()
-    }
-
-    /// Display one slice (headless: returns 0).
-    #[pyo3(signature = (t, pause = false))]
-    fn view_slice(&self, t: i64, pause: bool) -> i32 {
-        let _ = (t, pause);
-        0
-    }
-
-    /// Play the path slice by slice (headless or without a watching client: returns 0).
-    #[pyo3(signature = (pause = false, txt = None, delay = 0.1, saveVideoPath = None))]
-    fn view_play(
-        slf: &Bound<'_, PyKomo>,
-        pause: bool,
-        txt: Option<&str>,
-        delay: f64,
-        saveVideoPath: Option<&str>,
-    ) -> PyResult<i32> {
-        let _ = saveVideoPath;
-        slf.py()
-            .import("robotic_rs._viewer")?
-            .getattr("komo_view_play")?
-            .call1((slf, pause, delay, txt))?
-            .extract()
-    }
-
-    /// Close the display (nothing to close headless).
-    fn view_close(&self) {}
 }
