@@ -1,22 +1,50 @@
-"""Benchmark of `C.view()` updates (needs the viewer extra: `pip install robotic-rs[viewer]`).
+"""Benchmark of the web viewer with a browser connected (needs the viewer extra and
+Debian's chromium; without chromium it measures without a browser and says so).
 
-Times, on pandaSingle, the update after a joint-state change (only poses change) and a call
-with nothing changed; prints medians in ms. Usage: python benches/bench_viewer.py [N]
+1. `C.view()` on pandaSingle after a joint-state change (only poses change) and with
+   nothing changed: medians and 90th percentiles in ms, in this Python process.
+2. `komo.view_play` of a 40-slice path (plus its 2 prefix slices) timed for 25 frames per
+   second: the achieved frame rate, the spread of the frame intervals, and the Python
+   time each frame costs.
+
+Usage: python benches/bench_viewer.py [N]  (N view() updates, default 300)
 """
 
+from __future__ import annotations
+
+import os
 import sys
 import time
 
 import numpy as np
 
 import robotic_rs as ry
+from robotic_rs import _komo, _viewer
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "python"))
+import browser  # noqa: E402
+
+
+def ms(x) -> str:
+    return f"{1e3 * x:.3f} ms"
 
 
 def main() -> int:
-    n = int(sys.argv[1]) if len(sys.argv) > 1 else 200
+    n = int(sys.argv[1]) if len(sys.argv) > 1 else 300
     C = ry.Config()
     C.addFile(ry.raiPath("scenarios/pandaSingle.g"))
     C.view()  # starts the server and sends the whole scene once
+    server = _viewer._SERVER
+    assert server is not None
+    chromium = None
+    if browser.find_chromium() is not None:
+        chromium = browser.Chromium()
+        page = chromium.open(server.url)
+        page.wait_for("window.__viserMutable && Object.keys(window.__viserMutable.nodeRefFromName).length > 40", timeout=300)
+        print(f"browser: {browser.find_chromium()} connected ({server.clients()} client)")
+    else:
+        print("browser: none found (apt-get install chromium); measuring without one")
+
     lo, hi = C.getJointLimits()
     rng = np.random.default_rng(0)
     qs = rng.uniform(lo, hi, size=(n, len(lo)))
@@ -29,9 +57,46 @@ def main() -> int:
         t0 = time.perf_counter()
         C.view()
         unchanged.append(time.perf_counter() - t0)
-    print(f"view() after setJointState: median {1e3 * np.median(changed):.3f} ms (target < 2 ms)")
-    print(f"view() with nothing changed: median {1e3 * np.median(unchanged):.3f} ms")
+        time.sleep(0.005)  # let the server's thread send, as between frames of a real loop
+    print(f"view() after setJointState: median {ms(np.median(changed))}, p90 {ms(np.percentile(changed, 90))} (target < 2 ms)")
+    print(f"view() with nothing changed: median {ms(np.median(unchanged))}")
+
+    komo = ry.KOMO(C, 1, 40, 2, False)
+    q0 = C.getJointState()
+    path = np.array([q0 + 0.5 * np.sin(np.pi * s / 40) * np.ones_like(q0) for s in range(1, 41)])
+    komo.initWithPath(path)
+    stamps: list[float] = []
+    costs: list[float] = []
+    real_show = _komo.PathScene.show
+
+    def timed(self, t):
+        t0 = time.perf_counter()
+        r = real_show(self, t)
+        stamps.append(t0)
+        costs.append(time.perf_counter() - t0)
+        return r
+
+    _komo.PathScene.show = timed
+    S = 42
+    duration = float(np.sum(komo.getPathTau()))
+    delay = 0.04 * S / duration  # 40 ms a frame
+    komo.view()
+    stamps.clear()
+    costs.clear()
+    t0 = time.perf_counter()
+    komo.view_play(False, None, delay)
+    total = time.perf_counter() - t0
+    _komo.PathScene.show = real_show
+    intervals = np.diff(stamps)
+    print(
+        f"view_play of {S} slices at 25 fps: {len(stamps)} frames in {total:.3f} s = {(len(stamps) - 1) / (stamps[-1] - stamps[0]):.2f} fps; "
+        f"interval median {ms(np.median(intervals))}, max {ms(intervals.max())}; Python per frame median {ms(np.median(costs))}, max {ms(max(costs))}"
+        + ("" if server.clients() else " (no browser: waits skipped)")
+    )
     C.view_close()
+    if chromium is not None:
+        chromium.close()
+    _viewer.shutdown()
     return 0
 
 
