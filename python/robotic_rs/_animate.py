@@ -14,7 +14,9 @@ As in robotic 0.4.2:
   file that fails to load (a parse error names file:line:column) is reported in the
   viewer and on stderr, and the last configuration that loaded stays shown. It returns
   when 'Stop watching' is pressed in the viewer or on Ctrl-C (in Jupyter: interrupt the
-  kernel); without an interactive session it returns after the first load.
+  kernel); without an interactive session it returns after the first load. A file
+  that does not exist, or fails to load when no one can fix it (not interactive),
+  raises.
 
 Waits are skipped when no browser watches (a script or test runs through at once).
 """
@@ -110,7 +112,7 @@ def _stamp(path: str) -> tuple | None:
     return (s.st_ino, s.st_mtime_ns, s.st_size)
 
 
-def _load_into(C: Any, filename: str) -> str | None:
+def _load_into(C: Any, filename: str) -> Exception | None:
     """Replaces C's frames by the file's; returns None, or the error (C unchanged)."""
     from ._config import Config
 
@@ -118,10 +120,14 @@ def _load_into(C: Any, filename: str) -> str | None:
     try:
         fresh.addFile(filename)
     except Exception as e:
-        return f"{type(e).__name__}: {e}"
+        return e
     C.clear()
     C.addConfigurationCopy(fresh)
     return None
+
+
+def _text(e: Exception) -> str:
+    return f"{type(e).__name__}: {e}"
 
 
 def _report(C: Any, filename: str) -> None:
@@ -140,10 +146,14 @@ def watch_file(C: Any, filename: str, interactive: bool | None = None, stop: thr
     if error is None:
         _report(C, filename)
         _viewer.view(C, False, f"{os.path.basename(filename)}: {WATCHING}")
-    else:
-        print(f"-- watchFile: loading '{filename}' failed: {error}", file=sys.stderr, flush=True)
-        _viewer.view(C, False, _failed(filename, error))
-    if not (_viewer._interactive() if interactive is None else interactive):
+    interactive = _viewer._interactive() if interactive is None else interactive
+    if error is not None:
+        # nothing to watch, or no one to fix the file: the caller gets the error
+        if stamp is None or not interactive:
+            raise error
+        print(f"-- watchFile: loading '{filename}' failed: {_text(error)}", file=sys.stderr, flush=True)
+        _viewer.view(C, False, _failed(filename, _text(error)))
+    if not interactive:
         return
     stop = stop or threading.Event()
     server = _viewer._SERVER
@@ -166,8 +176,8 @@ def watch_file(C: Any, filename: str, interactive: bool | None = None, stop: thr
                 _report(C, filename)
                 _viewer.view(C, False, f"{os.path.basename(filename)} re-loaded: {WATCHING}")
             else:
-                print(f"-- watchFile: re-loading '{filename}' failed, showing the last configuration that loaded: {error}", file=sys.stderr, flush=True)
-                _viewer.view(C, False, _failed(filename, error))
+                print(f"-- watchFile: re-loading '{filename}' failed, showing the last configuration that loaded: {_text(error)}", file=sys.stderr, flush=True)
+                _viewer.view(C, False, _failed(filename, _text(error)))
     except KeyboardInterrupt:
         pass
     finally:

@@ -39,7 +39,10 @@ class Config(_native.Config):
         return _viewer.viewer_of(self)
 
     def set_viewer(self, viewer: Any) -> None:
-        """Shares another configuration's viewer handle (its camera and settings)."""
+        """Shares another configuration's viewer handle (its camera and settings); `None`
+        keeps this one's."""
+        if viewer is None:
+            return
         if not isinstance(viewer, _viewer.ConfigurationViewer):
             raise TypeError(f"set_viewer: expected a ConfigurationViewer (from get_viewer()), given {type(viewer).__name__}")
         self.__dict__["_ry_viewer"] = viewer

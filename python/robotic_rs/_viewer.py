@@ -316,10 +316,20 @@ class _WebServer:
 
         port = int(os.environ.get("RY_VIEWER_PORT", "8080"))
         host = os.environ.get("RY_VIEWER_HOST", "").strip() or "127.0.0.1"
-        # viser prints a banner of its own; ours is the one line below.
+        # viser prints a banner of its own through rich (in Jupyter as a display output,
+        # which redirecting stdout does not catch); ours is the one line below.
+        import rich
+
+        quiet = rich.print
+        rich.print = lambda *args, **kwargs: None
+        try:
+            with warnings.catch_warnings(), contextlib.redirect_stdout(io.StringIO()):
+                warnings.simplefilter("ignore")
+                self.server = viser.ViserServer(host=host, port=port, verbose=False)
+        finally:
+            rich.print = quiet
         with warnings.catch_warnings(), contextlib.redirect_stdout(io.StringIO()):
             warnings.simplefilter("ignore")
-            self.server = viser.ViserServer(host=host, port=port, verbose=False)
             self.server.scene.set_up_direction("+z")
             cam = self.server.initial_camera
             cam.position = DEFAULT_CAMERA_POSE[:3]

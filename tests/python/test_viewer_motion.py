@@ -261,3 +261,14 @@ def test_simulation_shows_its_steps_when_verbose(server):
     quiet.step(q, 0.01, ry.ControlMode.position)
     time.sleep(0.1)
     assert _viewer._PUMP.shown == before
+
+
+def test_watch_file_raises_when_no_one_can_fix_the_file(server, tmp_path):
+    f = tmp_path / "broken.g"
+    f.write_text("a { shape: box, size: [1 2 }\n")
+    C = ry.Config()
+    with pytest.raises(ry.ParseError, match="broken.g:1:"):
+        C.watchFile(str(f))
+    with pytest.raises(ry.RyError, match="missing.g"):
+        C.watchFile(str(tmp_path / "missing.g"))
+    assert C.getFrameNames() == []
