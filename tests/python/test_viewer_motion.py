@@ -228,6 +228,7 @@ def test_botop_sync_updates_the_viewer_from_the_display_thread(server):
         bot.sync(C, 0.0)
         n += 1
     loop = time.perf_counter() - t0
+    bot.sync(C, 0.0)  # the reference has ended by now: C at rest at q
     time.sleep(0.2)
     updates = _viewer._PUMP.shown - shown_before
     assert updates >= 1
