@@ -11,6 +11,8 @@ q)` that measures a returned path (frame poses X, joint path q) geometrically.
 | grasp_box | grasps | box grasps, fingers possibly in contact, best-of-k axes |
 | grasp_cylinder | grasps | cylinder grasps on the upper half of the axis |
 | grasp_moving | grasps | a grasp re-solved after 10 object moves (updateRootObjects, warm start) |
+| grasp_offset | grasp_variants | box grasps anywhere on a face's mid-plane (ineqs), large boxes |
+| grasp_top | grasp_variants | top grasps with all three axes aligned |
 | ik | reach | IK to reachable targets with collisions |
 | infeasible | reach | unreachable / self-colliding / out-of-limits targets (expect infeasible) |
 | contact | reach | targets inside the table or an obstacle: a residual that cannot reach 0 |
@@ -27,13 +29,19 @@ solving package itself), and, for truly infeasible problems, expect = False.
 import hashlib
 import json
 
-from . import grasps, manipulation, paths, reach
+from . import grasp_variants, grasps, manipulation, paths, reach
 
 # name -> (specs() -> list, solve(ry, spec, emit), check(ry, spec, record, X, q) -> (measures, tolerances))
 CLASSES = {
     "grasp_box": (lambda: grasps.problems_grasp("box", 48, seed=101), grasps.solve_grasp, grasps.check),
     "grasp_cylinder": (lambda: grasps.problems_grasp("cylinder", 32, seed=102), grasps.solve_grasp, grasps.check),
     "grasp_moving": (lambda: grasps.problems_moving(12, seed=103), grasps.solve_moving, grasps.check),
+    "grasp_offset": (
+        lambda: grasp_variants.problems("offset", 32, seed=110),
+        grasp_variants.solve,
+        grasp_variants.check,
+    ),
+    "grasp_top": (lambda: grasp_variants.problems("top", 24, seed=111), grasp_variants.solve, grasp_variants.check),
     "ik": (lambda: reach.problems_ik(240, seed=104), reach.solve_ik, reach.check),
     "infeasible": (lambda: reach.problems_infeasible(seed=105), reach.solve_infeasible, reach.check),
     "contact": (lambda: reach.problems_contact(seed=106), reach.solve_contact, reach.check),
