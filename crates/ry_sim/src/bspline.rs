@@ -41,7 +41,7 @@ fn check_finite(what: &str, v: &[f64]) -> Result<()> {
 
 /// The number of rows of a row-major `K × dim` array, checked.
 fn rows_of(what: &str, points: &[f64], dim: usize) -> Result<usize> {
-    if dim == 0 || points.is_empty() || points.len() % dim != 0 {
+    if dim == 0 || points.is_empty() || !points.len().is_multiple_of(dim) {
         return Err(SimError::invalid(
             what,
             format!(

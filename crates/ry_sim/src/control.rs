@@ -369,7 +369,7 @@ impl SimRobot {
         cut_time: Option<f64>,
     ) -> Result<()> {
         let n = self.dim();
-        if path.is_empty() || path.len() % n != 0 {
+        if path.is_empty() || !path.len().is_multiple_of(n) {
             return Err(SimError::invalid(
                 "BotOp.move",
                 format!("path must be K × {n}, given {} values", path.len()),

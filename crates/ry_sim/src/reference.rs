@@ -127,7 +127,7 @@ impl Reference {
 
     fn check(&self, path: &[f64], times_rel: &[f64], who: &str) -> Result<()> {
         let n = self.dim();
-        if path.is_empty() || path.len() % n != 0 || path.len() / n != times_rel.len() {
+        if path.is_empty() || !path.len().is_multiple_of(n) || path.len() / n != times_rel.len() {
             return Err(SimError::invalid(
                 who,
                 format!(

@@ -260,7 +260,7 @@ impl Simulation {
     /// Shapes that do not fit, times that are not positive and increasing.
     pub fn set_spline_ref(&mut self, path: &[f64], times: &[f64], append: bool) -> Result<()> {
         let n = self.q.len();
-        if n == 0 || path.is_empty() || path.len() % n != 0 {
+        if n == 0 || path.is_empty() || !path.len().is_multiple_of(n) {
             return Err(SimError::invalid(
                 "Simulation.setSplineRef",
                 format!("path must be K × {n}, given {} values", path.len()),
