@@ -303,7 +303,7 @@ CASES = [
     ("KOMO 20 slices order 2 coll", case_komo20),
     ("KOMO 40 slices order 2 coll", case_komo40),
 ] + [
-    (f"chain IK {n} hinges", (lambda n: lambda ry, np, reps: _case_chain(ry, np, reps, n))(n)) for n in (7, 20, 50, 100)
+    (f"chain IK {n} hinges", (lambda n: lambda ry, np, reps: _case_chain(ry, np, reps, n))(n)) for n in (7, 20, 50, 100)  # noqa: B023 (the factory binds n)
 ]
 
 

@@ -17,7 +17,6 @@ import sys
 import time
 
 import numpy as np
-
 import robotic_rs as ry
 from robotic_rs import _komo, _viewer
 

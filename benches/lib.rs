@@ -289,7 +289,7 @@ pub fn solve(komo: &mut Komo) -> Result<SolverReturn> {
 
 /// The seed tutorial's `IK(C, target, qHome)`: `KOMO(C, 1, 1, 0, collisions)` with
 /// accumulatedCollisions eq (if `collisions`), jointState sos [1e-1] to the current state
-/// and to `q_home`, positionDiff(`gripper`, `target`) eq [1e1]; solved.
+/// and to `q_home`, positionDiff(`gripper`, `target`) eq `[1e1]`; solved.
 ///
 /// # Errors
 /// Unknown frames, evaluation or solver failures.
@@ -349,7 +349,7 @@ pub fn tutorial_ik(
 
 /// The KOMO path problem of `bench_python.py`: `KOMO(C, 1, slices, 2, true)`, control
 /// costs of order 0 (scale 0.1) and 2 (scale 1), accumulatedCollisions eq, positionDiff
-/// (`l_gripper`, `goal`) eq [1e1] at t = 1, zero joint velocity eq [1e1] at t = 1.
+/// (`l_gripper`, `goal`) eq `[1e1]` at t = 1, zero joint velocity eq `[1e1]` at t = 1.
 ///
 /// # Errors
 /// The configuration lacks `l_gripper` or `goal`.

@@ -7,7 +7,6 @@ import os
 import time
 
 import numpy as np
-
 import robotic_rs as ry
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -85,7 +84,7 @@ print("gripper at:", C.getFrame("l_gripper").getPosition(), "target:", target.ge
 C.view()
 
 np.random.seed(0)
-for t in range(20):
+for _ in range(20):
     time.sleep(0.01)
     pos = cen + 0.98 * (pos - cen) + 0.02 * np.random.randn(3)
     target.setPosition(pos)
@@ -102,7 +101,7 @@ q = K.getJointState()
 w = 1e-1
 W = w * np.identity(n)
 y_target = [0.0, 0.7, 0.7]
-for i in range(10):
+for _ in range(10):
     y, J = K.eval(ry.FS.position, ["end-effector"])
     q += np.linalg.inv(J.T @ J + W) @ J.T @ (y_target - y)
     K.setJointState(q)

@@ -37,7 +37,6 @@ import argparse
 import hashlib
 import importlib.metadata
 import io
-import struct
 import subprocess
 import sys
 import tempfile

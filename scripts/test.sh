@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Installs what the tests need (a venv in .venv with maturin, numpy, pytest; the
-# extension built from this checkout) and runs every test: the Rust workspace
-# (unit, integration, doc and property tests, incl. the bounded .g parser fuzzing),
-# then pytest. Usage: bash scripts/test.sh
+# Installs what the tests need (a venv in .venv with maturin, numpy, pytest, ruff; the
+# extension built from this checkout) and runs every gate CI runs: rustfmt, clippy with
+# warnings denied, rustdoc with warnings denied, ruff, the Rust workspace (unit,
+# integration, doc and property tests, incl. the bounded .g parser fuzzing), then pytest
+# (with stubtest). Usage: bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # shellcheck source=scripts/venv.sh
@@ -15,6 +16,18 @@ if ! command -v chromium >/dev/null 2>&1 && [ "$(id -u)" = 0 ] && command -v apt
   (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends chromium) >/dev/null 2>&1 \
     || echo "   chromium could not be installed: the browser tests will skip"
 fi
+
+echo "== cargo fmt --check"
+cargo fmt --all --check
+
+echo "== cargo clippy (warnings denied)"
+cargo clippy --workspace --all-targets --quiet -- -D warnings
+
+echo "== cargo doc (warnings denied)"
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
+
+echo "== ruff"
+ruff check python tests scripts benches examples
 
 echo "== cargo test (workspace, without the Python binding crate)"
 cargo test --workspace --exclude ry_python 2>&1 | tail -n +1

@@ -14,5 +14,6 @@ python -m pip install --quiet --disable-pip-version-check "viser>=1.0" \
 # ~130 MB; --no-deps skips its C++ toolchain packages). The Pinocchio cross-check runs
 # when `pin` is installed (~900 MB); CI relies on the FK computed by hand from the URDF.
 python -m pip install --quiet --disable-pip-version-check --no-deps "example-robot-data>=4"
-# mypy's stubtest checks the hand-written .pyi stubs against the built module.
-python -m pip install --quiet --disable-pip-version-check "mypy>=1.10"
+# mypy's stubtest checks the hand-written .pyi stubs against the built module; ruff lints
+# the Python sources (its rules are in pyproject.toml).
+python -m pip install --quiet --disable-pip-version-check "mypy>=1.10" "ruff>=0.6"

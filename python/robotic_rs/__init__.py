@@ -15,11 +15,10 @@ from __future__ import annotations
 
 import os as _os
 
-from . import _native
-from ._enums import FS, JT, OT, ST, SY, ArgWord, ControlMode, OptMethod, SimulationEngine, _left, _right
-from ._config import Config
+from . import _native, test
 from ._botop import BotOp, BSpline, Simulation, SimulationState
-from . import test
+from ._config import Config
+from ._enums import FS, JT, OT, ST, SY, ArgWord, ControlMode, OptMethod, SimulationEngine, _left, _right
 from ._native import FrameNotFoundError, ParseError, RyError, SolverError
 
 Frame = _native.Frame
@@ -30,6 +29,7 @@ NLP_Factory = _native.NLP_Factory
 NLP_Solver = _native.NLP_Solver
 SolverReturn = _native.SolverReturn
 from ._options import NLP_SolverOptions  # noqa: E402
+
 rnd_seed = _native.rnd_seed
 solveKOMOsParallel = _native.solveKOMOsParallel
 rnd_seed_random = _native.rnd_seed_random

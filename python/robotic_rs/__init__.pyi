@@ -9,11 +9,11 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _native as _native
 from . import test as test
-from ._config import Config as Config
-from ._botop import BSpline as BSpline
 from ._botop import BotOp as BotOp
+from ._botop import BSpline as BSpline
 from ._botop import Simulation as Simulation
 from ._botop import SimulationState as SimulationState
+from ._config import Config as Config
 from ._enums import FS as FS
 from ._enums import JT as JT
 from ._enums import OT as OT
@@ -27,10 +27,11 @@ from ._enums import _left as _left
 from ._enums import _right as _right
 from ._komo import KOMO as KOMO
 from ._native import NLP as NLP
-from ._native import NLP_Factory as NLP_Factory
-from ._native import NLP_Solver as NLP_Solver
+from ._native import CameraView as CameraView
 from ._native import Frame as Frame
 from ._native import FrameNotFoundError as FrameNotFoundError
+from ._native import NLP_Factory as NLP_Factory
+from ._native import NLP_Solver as NLP_Solver
 from ._native import ParseError as ParseError
 from ._native import RyError as RyError
 from ._native import SolverError as SolverError
@@ -45,7 +46,9 @@ __all__ = [
     "JT",
     "OT",
     "ST",
+    "SY",
     "ArgWord",
+    "CameraView",
     "Config",
     "ControlMode",
     "Frame",

@@ -19,6 +19,7 @@ _FrameRef: TypeAlias = Frame | str
 _FrameList: TypeAlias = Sequence[Frame | str] | str | None
 _AttrValue: TypeAlias = Any
 
+# PyO3 fills the module's __all__ with every name the module adds, private ones too.
 __all__ = [
     "Config",
     "Frame",
@@ -27,11 +28,20 @@ __all__ = [
     "NLP_Factory",
     "NLP_Solver",
     "SolverReturn",
-    "BSpline",
-    "SimulationState",
     "rnd_seed",
     "solveKOMOsParallel",
     "rnd_seed_random",
+    "CameraView",
+    "_Renderer",
+    "_view_signature",
+    "_view_frames",
+    "_view_rel_poses",
+    "_view_mesh",
+    "_SEGMENTATION_BACKGROUND",
+    "BSpline",
+    "SimulationState",
+    "_Simulation",
+    "_BotSim",
     "RyError",
     "FrameNotFoundError",
     "ParseError",
@@ -469,7 +479,23 @@ class _BotSim:
     def stop(self) -> None: ...
     def isRunning(self) -> bool: ...
 
+@final
+class CameraView:
+    """Simulated camera images of a configuration (RAI's `CameraView`), drawn on the CPU:
+    RGB, depth (metres, camera-frame z, -1 where nothing is hit) and segmentation (frame IDs)."""
+
+    def __new__(cls, config: Config, offscreen: bool = True) -> Self: ...
+    def setCamera(self, cameraFrameName: _FrameRef) -> None: ...
+    def computeImageAndDepth(
+        self, config: Config, simulateDepthNoise: bool = False, visualsOnly: bool = True
+    ) -> tuple[NDArray[np.uint8], NDArray[np.float32]]: ...
+    def computeSegmentationID(self) -> NDArray[np.uint32]: ...
+    def computeSegmentationImage(self) -> NDArray[np.uint8]: ...
+    def getFxycxy(self) -> NDArray[np.float64]: ...
+
 # Private helpers of the viewer and renderer (robotic_rs._viewer).
+_SEGMENTATION_BACKGROUND: int
+
 def _view_signature(config: Config) -> int: ...
 def _view_frames(config: Config) -> tuple[int, list[tuple[Any, ...]]]: ...
 def _view_rel_poses(config: Config) -> NDArray[np.float64]: ...

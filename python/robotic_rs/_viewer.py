@@ -254,7 +254,7 @@ class _Scene:
                 self._remove(uid)
         scene = self.server.scene
         order: list[_Node] = []
-        for index, (uid, name, _parent, shape) in sorted(enumerate(frames), key=lambda e: paths[e[1][0]].count("/")):
+        for index, (uid, _name, _parent, shape) in sorted(enumerate(frames), key=lambda e: paths[e[1][0]].count("/")):
             node = self.nodes.get(uid)
             if node is None:
                 node = _Node(paths[uid], scene.add_frame(paths[uid], show_axes=False))

@@ -13,7 +13,6 @@ from typing import Any
 
 import numpy as np
 import pytest
-
 import robotic_rs as ry
 
 ROOT = Path(__file__).resolve().parents[2]

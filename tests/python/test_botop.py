@@ -21,7 +21,6 @@ import math
 
 import numpy as np
 import pytest
-
 import robotic_rs as ry
 
 FAST = 100.0

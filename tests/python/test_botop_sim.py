@@ -23,7 +23,6 @@ import os
 
 import numpy as np
 import pytest
-
 import robotic_rs as ry
 
 FAST = 100.0

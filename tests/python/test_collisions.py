@@ -21,10 +21,9 @@ from typing import Any
 
 import numpy as np
 import pytest
+import robotic_rs as ry
 from conftest import assert_close, load_reference, rotation_from_quaternion
 from test_features import cores_intersect_in_rai, feature_config, frame, parallel
-
-import robotic_rs as ry
 
 TOL = 1e-6
 

@@ -11,9 +11,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import assert_close, get_frame, load_file, load_model, parent_name
-
 import robotic_rs as ry
+from conftest import assert_close, get_frame, load_file, load_model, parent_name
 
 PANDA_Q_HOME = [0, -0.5, 0, -2, 0, 2, -0.5]
 PANDA_LO = [-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, 0.5, -2.8973]

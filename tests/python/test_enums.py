@@ -6,7 +6,6 @@ from __future__ import annotations
 import enum
 
 import pytest
-
 import robotic_rs as ry
 
 # api.md, in the order listed there (values as in robotic 0.4.2).

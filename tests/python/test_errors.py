@@ -20,9 +20,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import FIXTURES_DIR, load_model
-
 import robotic_rs as ry
+from conftest import FIXTURES_DIR, load_model
 
 INVALID = sorted((FIXTURES_DIR / "invalid").glob("*.g"))
 

@@ -27,9 +27,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import assert_close, load_reference
-
 import robotic_rs as ry
+from conftest import assert_close, load_reference
 
 TOL = 1e-6
 PAIR_FS = {

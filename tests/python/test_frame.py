@@ -10,9 +10,8 @@ from collections.abc import Callable
 
 import numpy as np
 import pytest
-from conftest import assert_close, quat_axis_angle, quat_mul, rotation_from_quaternion, same_rotation
-
 import robotic_rs as ry
+from conftest import assert_close, quat_axis_angle, quat_mul, rotation_from_quaternion, same_rotation
 
 RNG_SEED = 7
 
@@ -492,7 +491,7 @@ def test_set_parent_keeps_q_or_x() -> None:
 def test_set_parent_rejects_loops() -> None:
     C = ry.Config()
     a = C.addFrame("a")
-    b = C.addFrame("b", "a")
+    C.addFrame("b", "a")
     c = C.addFrame("c", "b")
     with pytest.raises(ry.RyError, match="loop"):
         a.setParent(c, checkForLoop=True)

@@ -8,9 +8,17 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import FIXTURES_DIR, FK_TOL, GFORMAT_EXAMPLE, assert_close, load_file, load_reference, parent_name, quat_axis_angle
-
 import robotic_rs as ry
+from conftest import (
+    FIXTURES_DIR,
+    FK_TOL,
+    GFORMAT_EXAMPLE,
+    assert_close,
+    load_file,
+    load_reference,
+    parent_name,
+    quat_axis_angle,
+)
 
 VALID = FIXTURES_DIR / "valid"
 H = 0.5**0.5

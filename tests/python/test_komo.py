@@ -16,9 +16,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import assert_close, load_reference
-
 import robotic_rs as ry
+from conftest import assert_close, load_reference
 
 # README.md: NLP / KOMO evaluation (phi, J, types) is deterministic → 1e-9.
 EVAL_TOL = 1e-9

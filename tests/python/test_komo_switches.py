@@ -17,9 +17,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import assert_close, load_reference, quat_mul
-
 import robotic_rs as ry
+from conftest import assert_close, load_reference, quat_mul
 
 # Exact structure (dimensions, bounds, FK of unsolved paths) → 1e-9; solved paths: RAI stops
 # at stopTolerance 0.01 from its own noisy start, so only ~1e-3 agreement is meaningful.

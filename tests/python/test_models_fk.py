@@ -11,9 +11,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import FK_TOL, PANDA_MODELS, assert_close, get_frame, load_model, parent_name
-
 import robotic_rs as ry
+from conftest import FK_TOL, PANDA_MODELS, assert_close, get_frame, load_model, parent_name
 
 
 @pytest.fixture(scope="module", params=PANDA_MODELS)

@@ -14,9 +14,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import assert_close, load_reference
-
 import robotic_rs as ry
+from conftest import assert_close, load_reference
 
 # README.md: textbook NLP x within 2e-3 of the recorded x; eq/ineq below 1e-2.
 X_TOL = 2e-3

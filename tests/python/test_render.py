@@ -13,7 +13,6 @@ import zlib
 
 import numpy as np
 import pytest
-
 import robotic_rs as ry
 
 CameraView = getattr(ry, "CameraView", ry._native.CameraView)

@@ -9,9 +9,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import FIXTURES_DIR, GFORMAT_EXAMPLE, PANDA_MODELS, TWO_LINK, assert_close, load_file, parent_name
-
 import robotic_rs as ry
+from conftest import (
+    FIXTURES_DIR,
+    GFORMAT_EXAMPLE,
+    PANDA_MODELS,
+    TWO_LINK,
+    assert_close,
+    load_file,
+    parent_name,
+)
 
 MODEL_FILES = [ry.raiPath(m) for m in (*PANDA_MODELS, TWO_LINK)] + [str(GFORMAT_EXAMPLE)]
 FIXTURES = sorted(str(p) for p in (FIXTURES_DIR / "valid").glob("*.g"))

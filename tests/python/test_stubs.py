@@ -12,7 +12,7 @@ import pytest
 def test_stubtest_finds_no_issues() -> None:
     pytest.importorskip("mypy.stubtest")
     r = subprocess.run(
-        [sys.executable, "-m", "mypy.stubtest", "robotic_rs", "--ignore-missing-stub"],
+        [sys.executable, "-m", "mypy.stubtest", "robotic_rs"],
         capture_output=True,
         text=True,
         timeout=600,

@@ -14,9 +14,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import FK_TOL, assert_close, load_reference
-
 import robotic_rs as ry
+from conftest import FK_TOL, assert_close, load_reference
 
 
 @pytest.fixture(scope="module")

@@ -20,9 +20,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import assert_close, load_reference
-
 import robotic_rs as ry
+from conftest import assert_close, load_reference
 
 Q_TOL = 5e-2
 # In the loop each IK is anchored (sos) on the previous solution, so the differences of

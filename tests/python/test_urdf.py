@@ -16,9 +16,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import FIXTURES_DIR, assert_close, get_frame
-
 import robotic_rs as ry
+from conftest import FIXTURES_DIR, assert_close, get_frame
 from robotic_rs import _cli
 
 ALL_JOINTS = FIXTURES_DIR / "urdf" / "all_joints.urdf"
@@ -53,7 +52,7 @@ def urdf_fk(path: Path, values: dict[str, float]) -> dict[str, np.ndarray]:
     root = ET.parse(path).getroot()
     joints = root.findall("joint")
     child_links = {j.find("child").get("link") for j in joints}
-    world = {l.get("name"): np.eye(4) for l in root.findall("link") if l.get("name") not in child_links}
+    world = {link.get("name"): np.eye(4) for link in root.findall("link") if link.get("name") not in child_links}
     while len(world) < len(root.findall("link")):
         for j in joints:
             parent, child = j.find("parent").get("link"), j.find("child").get("link")
