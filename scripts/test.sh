@@ -35,5 +35,19 @@ cargo test --workspace --exclude ry_python 2>&1 | tail -n +1
 echo "== build the extension into the venv (dev profile: shares the artifacts above)"
 maturin develop --quiet 2>&1 | grep -v '^\s*$' | tail -n 3
 
+echo "== the wheel: abi3, accepted by auditwheel as manylinux"
+# Same profile as the extension above, so only packaging happens here; the release wheel
+# (`maturin build --release`, or .github/workflows/release.yml) links the same libraries.
+rm -rf target/ci-wheel
+maturin build --profile dev --quiet --out target/ci-wheel 2>&1 | grep -v '^\s*$' | tail -n 1
+wheel=$(ls target/ci-wheel/*.whl)
+case "$wheel" in *-abi3-*) ;; *) echo "not an abi3 wheel: $wheel"; exit 1 ;; esac
+report=$(auditwheel show "$wheel")
+case "$(echo $report)" in
+  *'platform tag: "manylinux_'*) ;;
+  *) echo "$report"; echo "auditwheel does not accept $wheel as manylinux"; exit 1 ;;
+esac
+echo "$(basename "$wheel"): auditwheel accepts it as manylinux"
+
 echo "== pytest"
 python -m pytest -q tests/python

@@ -17,3 +17,5 @@ python -m pip install --quiet --disable-pip-version-check --no-deps "example-rob
 # mypy's stubtest checks the hand-written .pyi stubs against the built module; ruff lints
 # the Python sources (its rules are in pyproject.toml).
 python -m pip install --quiet --disable-pip-version-check "mypy>=1.10" "ruff>=0.6"
+# auditwheel checks that the wheel is manylinux (scripts/test.sh).
+python -m pip install --quiet --disable-pip-version-check "auditwheel>=6"
