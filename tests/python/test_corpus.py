@@ -13,9 +13,8 @@ sys.path.insert(0, os.path.join(ROOT, "benches"))
 
 import bench_corpus  # noqa: E402
 import corpus  # noqa: E402
-from corpus import common  # noqa: E402
-
 import robotic_rs as ry  # noqa: E402
+from corpus import common  # noqa: E402
 
 REFERENCE = os.path.join(ROOT, "benches", "corpus", "reference_robotic.json")
 

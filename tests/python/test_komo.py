@@ -412,7 +412,7 @@ def test_threaded_solves_do_not_depend_on_thread_timing() -> None:
     for _ in range(3):
         ry.rnd_seed(5)
         out: dict[int, np.ndarray] = {}
-        threads = [threading.Thread(target=lambda i=i: out.__setitem__(i, run(ys[i]))) for i in range(len(ys))]
+        threads = [threading.Thread(target=lambda i=i: out.__setitem__(i, run(ys[i]))) for i in range(len(ys))]  # noqa: B023 (joined in this iteration)
         for t in reversed(threads):
             t.start()
         for t in threads:
