@@ -81,7 +81,7 @@ def parent_name(f: ry.Frame) -> str | None:
 
 
 def rotation_from_quaternion(q: Any) -> np.ndarray:
-    """kinematics.md §2: the rotation matrix of a unit quaternion (w, x, y, z)."""
+    """behaviour.md §K2: the rotation matrix of a unit quaternion (w, x, y, z)."""
     w, x, y, z = np.asarray(q, dtype=float) / np.linalg.norm(q)
     return np.array(
         [

@@ -1,5 +1,5 @@
 """Collision queries against robotic 0.4.2: features.json (pandaSingle + box, with and without
-`box.setContact(1)`) and two_pandas.json (features.md §2.3's two-pandas example).
+`box.setContact(1)`) and two_pandas.json (behaviour.md §F2.3's two-pandas example).
 
 Compared: `getCollidablePairs()` as a set of unordered pairs; `getCollisions()` as a set with
 distances to 1e-6; `coll_totalViolation()` and `accumulatedCollisions` (value and J). The
@@ -9,7 +9,7 @@ documented divergences are decided by rule (see test_features.py):
   ours is deeper, and totals differ by exactly those differences (box–table: ours is the
   minimal translation, checked in closed form below);
 * `accumulatedCollisions` right after `setJointState`: RAI's proxy cache is cleared (0); ours
-  is recomputed from the current state (features.md §3: never stale);
+  is recomputed from the current state (behaviour.md §F3: never stale);
 * `getCollisions(belowMargin > 0)`: RAI's broadphase misses some pairs below the margin (e.g.
   the two fingers 8 cm apart at margin 0.1): RAI's list is a subset of ours, and every pair
   of ours really is below the margin.
@@ -175,7 +175,7 @@ def two_pandas_ref() -> dict[str, Any]:
 
 
 def two_pandas() -> ry.Config:
-    """two_pandas.json's protocol (features.md §2.3)."""
+    """two_pandas.json's protocol (behaviour.md §F2.3)."""
     C = ry.Config()
     C.addFile(ry.raiPath("panda/panda.g"))
     C.addFile(ry.raiPath("panda/panda.g"), "r_")
@@ -222,7 +222,7 @@ def test_two_pandas(two_pandas_ref: dict[str, Any]) -> None:
             assert_close(y, e["negDistance"]["y"], TOL, f"{label} {e['frames']}")
             assert_close(J, e["negDistance"]["J"], TOL, f"{label} {e['frames']}: J")
 
-    # features.md §2.3's rounded tutorial values.
+    # behaviour.md §F2.3's rounded tutorial values.
     nd = {tuple(e["frames"]): e["y"][0] for e in ref["state"]["negDistance"]}
     assert nd[("palm", "r_palm")] == pytest.approx(0.1399, abs=1e-4)
     assert nd[("panda_coll7", "r_panda_coll7")] == pytest.approx(0.0829, abs=1e-4)
@@ -252,7 +252,7 @@ def test_only_penetrations_at_margin_zero() -> None:
 
 
 def test_collisions_follow_pose_changes() -> None:
-    """RAI keeps stale proxies after setPosition even across computeCollisions (features.md
+    """RAI keeps stale proxies after setPosition even across computeCollisions (behaviour.md §F
     §3); ours always reflect the current geometry."""
     C = spheres(0.1)
     C.addFrame("rail")

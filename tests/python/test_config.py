@@ -1,6 +1,6 @@
 """`Config`: building, loading, lookup, the joint vector, frame state, editing, export.
 
-Expected values are the verified numbers of kinematics.md and api.md (recorded from
+Expected values are the verified numbers of behaviour.md §K and behaviour.md §A (recorded from
 robotic 0.4.2) or closed-form consequences of the conventions there.
 """
 
@@ -78,7 +78,7 @@ def test_add_file_returns_first_frame_and_keeps_file_order() -> None:
     C = ry.Config()
     first = C.addFile(ry.raiPath("panda/panda.g"))
     assert first is not None and first.name == "panda_base" and first.ID == 0
-    # kinematics.md §4: 37 frames, joint frames at IDs 3, 5, ..., 15.
+    # behaviour.md §K4: 37 frames, joint frames at IDs 3, 5, ..., 15.
     assert C.getFrameDimension() == 37
     assert C.getJointIDs() == [3, 5, 7, 9, 11, 13, 15]
     assert [f.name for f in C.getJoints()] == [f"panda_joint{i}" for i in range(1, 8)]
@@ -106,7 +106,7 @@ def test_add_file_accepts_pathlike_and_dotdot_paths() -> None:
 
 
 def test_add_file_name_prefix_is_consistent() -> None:
-    # g-format.md §3.2: the prefix applies to every node and to mimic references.
+    # behaviour.md §G3.2: the prefix applies to every node and to mimic references.
     C = load_model("panda/panda.g", "L_")
     assert all(n.startswith("L_") for n in C.getFrameNames())
     assert parent_name(get_frame(C, "L_panda_link0")) == "L_panda_base"
@@ -137,7 +137,7 @@ def test_set_rai_path(tmp_path: Path) -> None:
 
 
 def test_depth_image_to_point_cloud() -> None:
-    # api.md: fxycxy [2, 2, 2, 1.5], depth 1, pixel (0, 0) -> (-1, -0.75, 1)
+    # behaviour.md §A: fxycxy [2, 2, 2, 1.5], depth 1, pixel (0, 0) -> (-1, -0.75, 1)
     pts = ry.depthImage2PointCloud(np.ones((3, 4), dtype=np.float32), [2, 2, 2, 1.5])
     assert pts.shape == (3, 4, 3)
     assert_close(pts[0, 0], [-1, -0.75, 1], 0.0)
@@ -176,7 +176,7 @@ def test_get_frame_and_frame_by_id(panda: ry.Config, capfd: pytest.CaptureFixtur
 
 
 def test_duplicate_names_lookup_returns_first(tmp_path: Path) -> None:
-    # g-format.md §1.2: duplicate keys create two frames; getFrame returns the first.
+    # behaviour.md §G1.2: duplicate keys create two frames; getFrame returns the first.
     p = tmp_path / "dup.g"
     p.write_text('dup: { X: "t(1 0 0)" }\ndup: { X: "t(2 0 0)" }\n')
     C = load_file(p)
@@ -229,7 +229,7 @@ def test_set_joint_state_accepts_lists_tuples_int_arrays(panda: ry.Config) -> No
 
 
 def test_set_joint_state_of_inactive_joint_by_name(panda: ry.Config) -> None:
-    # kinematics.md §4: the inactive finger is set by name; q is unchanged; the mimic follows.
+    # behaviour.md §K4: the inactive finger is set by name; q is unchanged; the mimic follows.
     finger1 = panda.getFrame("panda_finger_joint1")
     finger2 = panda.getFrame("panda_finger_joint2")
     assert finger1 is not None and finger2 is not None
@@ -252,7 +252,7 @@ def test_set_joint_state_of_listed_joints_in_given_order(panda: ry.Config) -> No
 
 
 def test_joint_names_expand_multi_dof_and_include_mimics() -> None:
-    # kinematics.md §4: 'j:0', 'j:1' for a transXY; a mimic is named but adds no dof.
+    # behaviour.md §K4: 'j:0', 'j:1' for a transXY; a mimic is named but adds no dof.
     C = ry.Config()
     C.addFrame("w")
     C.addFrame("j", "w").setJoint(ry.JT.transXY)
@@ -287,7 +287,7 @@ def test_select_joints(panda: ry.Config) -> None:
     assert_close(panda.getJointState(), [0, 0], 0.0)
     panda.selectJoints(["panda_joint1"], notThose=True)
     assert panda.getJointNames()[0] == "panda_joint2"
-    # kinematics.md §4: selectJoints([], notThose=True) activates every joint, incl. the
+    # behaviour.md §K4: selectJoints([], notThose=True) activates every joint, incl. the
     # inactive finger and its mimic.
     panda.selectJoints([], notThose=True)
     assert panda.getJointDimension() == 8
@@ -308,7 +308,7 @@ def test_select_joints_two_pandas() -> None:
 
 
 def test_frame_state_sign_rule() -> None:
-    # kinematics.md §2: flip if w < 0; w == 0 and x < 0; w == x == 0 and y < 0; z alone no.
+    # behaviour.md §K2: flip if w < 0; w == 0 and x < 0; w == x == 0 and y < 0; z alone no.
     quats: list[list[float]] = [[-1, 0, 0, 0], [0, 0, 0, -1], [0, -1, 0, 0], [0, 0, -1, 0], [0, 0, -1, -1], [-0.5, 0.5, 0.5, 0.5]]
     C = ry.Config()
     for i, q in enumerate(quats):

@@ -1,4 +1,4 @@
-"""The enums (api.md "Enums"): member names and values, aliases, `__members__`,
+"""The enums (behaviour.md §A "Enums"): member names and values, aliases, `__members__`,
 str/repr/int, and that the native layer takes and returns them."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ import enum
 import pytest
 import robotic_rs as ry
 
-# api.md, in the order listed there (values as in robotic 0.4.2).
+# behaviour.md §A, in the order listed there (values as in robotic 0.4.2).
 EXPECTED: dict[str, dict[str, int]] = {
     "FS": {
         "position": 0, "positionDiff": 1, "positionRel": 2, "quaternion": 3, "quaternionDiff": 4,
@@ -93,7 +93,7 @@ def test_enums_are_int_enums() -> None:
     with pytest.raises(ValueError):
         ry.ST(99)
     with pytest.raises(AttributeError):
-        _ = ry.JT.circleZ  # type: ignore[attr-defined]  # C++ only (kinematics.md §3)
+        _ = ry.JT.circleZ  # type: ignore[attr-defined]  # C++ only (behaviour.md §K3)
 
 
 def test_module_level_gripper_selectors() -> None:

@@ -182,7 +182,7 @@ def test_non_finite_raises_value_error(call: Callable[[ry.Config, ry.Frame, floa
 
 
 def test_zero_quaternion_and_non_rotation_matrix() -> None:
-    # RAI silently stores NaN for [0,0,0,0] (kinematics.md §2); robotic_rs refuses it.
+    # RAI silently stores NaN for [0,0,0,0] (behaviour.md §K2); robotic_rs refuses it.
     f = ry.Config().addFrame("f")
     for call in (lambda: f.setQuaternion([0, 0, 0, 0]), lambda: f.setPose([1, 2, 3, 0, 0, 0, 0])):
         with pytest.raises(ValueError, match="zero quaternion"):

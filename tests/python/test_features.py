@@ -8,7 +8,7 @@ the documented ones, each decided by a rule below rather than by a list of cases
   only, its deep-penetration approximation), we report the true penetration, so ours is
   deeper (box–table: ours is the minimal translation, checked in closed form in
   test_collisions.py). Their Jacobians and vector/normal/witness points are not compared.
-* pairCollision_vector / normal / p1 / p2: values when separated (features.md §2.3 and
+* pairCollision_vector / normal / p1 / p2: values when separated (behaviour.md §F2.3 and
   tests/reference/README.md: in penetration compare only negDistance), never Jacobians
   (RAI's are approximations; ours hold the witness points fixed on their frames).
 * witness points of parallel shapes (face to face, parallel capsules) are not unique, and
@@ -18,7 +18,7 @@ the documented ones, each decided by a rule below rather than by a list of cases
   do not slide (see test_oppose_jacobian).
 * features robotic_rs does not provide (opposeCentral, contactConstraints, energy,
   EqCenterOfMass) must raise a clean RyError; qItself/jointState, which raise in RAI,
-  follow features.md §2.2's recommendation.
+  follow behaviour.md §F2.2's recommendation.
 """
 
 from __future__ import annotations
@@ -41,7 +41,7 @@ PAIR_FS = {
 }
 DISTANCE_FS = {"negDistance", "pairCollision_negScalar"}
 NOT_PROVIDED = {"opposeCentral", "contactConstraints", "energy", "EqCenterOfMass"}
-# RAI raises for these in C.eval; features.md §2.2 recommends values instead.
+# RAI raises for these in C.eval; behaviour.md §F2.2 recommends values instead.
 RECOMMENDED_INSTEAD_OF_ERROR = {"qItself", "jointState"}
 
 
@@ -76,7 +76,7 @@ def frame(C: ry.Config, name: str) -> ry.Frame:
 
 
 def radius(C: ry.Config, name: str) -> float:
-    """The swept-sphere radius of a frame's shape (kinematics.md §5); 0 for cores without one."""
+    """The swept-sphere radius of a frame's shape (behaviour.md §K5); 0 for cores without one."""
     f = frame(C, name)
     st, size = f.getShapeType(), np.asarray(f.getSize(), dtype=float)
     if st == ry.ST.sphere:
@@ -174,7 +174,7 @@ def test_not_provided_features_raise_cleanly(C: ry.Config) -> None:
 
 
 def test_standing_above_raises_a_clean_error(C: ry.Config) -> None:
-    """RAI 0.4.2 exits the process here (features.md §2.4); we raise."""
+    """RAI 0.4.2 exits the process here (behaviour.md §F2.4); we raise."""
     for frames in ([], ["l_gripper"], ["l_gripper", "box"]):
         with pytest.raises(ry.RyError, match="standingAbove") as e:
             C.eval(ry.FS.standingAbove, frames)
@@ -182,7 +182,7 @@ def test_standing_above_raises_a_clean_error(C: ry.Config) -> None:
 
 
 def test_q_itself_as_recommended(C: ry.Config, ref: dict[str, Any]) -> None:
-    """features.md §2.2 REC: qItself with [] is (q, I); with joint names the selected rows."""
+    """behaviour.md §F2.2 REC: qItself with [] is (q, I); with joint names the selected rows."""
     for state in ref["states"]:
         q = np.asarray(state["q"])
         C.setJointState(q)
@@ -243,7 +243,7 @@ def test_scale_and_target_cases(C: ry.Config, ref: dict[str, Any], si: int) -> N
                 call(C, case)
             continue
         if bare:
-            # A bare float is ignored as in RAI (features.md §1), with a warning.
+            # A bare float is ignored as in RAI (behaviour.md §F1), with a warning.
             with pytest.warns(UserWarning, match="ignored"):
                 compare_case(C, case, what)
         else:
@@ -291,7 +291,7 @@ def test_order_above_zero_raises(C: ry.Config) -> None:
 
 
 def test_degenerate_shapes() -> None:
-    """J has shape (0,) when d = 0 or n = 0 (features.md §1)."""
+    """J has shape (0,) when d = 0 or n = 0 (behaviour.md §F1)."""
     C = feature_config()
     y, J = C.eval(ry.FS.qQuaternionNorms, [])
     assert np.shape(y) == (0,) and np.shape(J) == (0,)

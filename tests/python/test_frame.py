@@ -1,7 +1,7 @@
 """`Frame`: poses, rotation conventions, joints (every type against its closed form),
 Jacobians (against finite differences), shapes, inertia, the tree, attributes.
 
-Expected numbers are kinematics.md's verified values (robotic 0.4.2) or closed-form math.
+Expected numbers are behaviour.md §K verified values (robotic 0.4.2) or closed-form math.
 """
 
 from __future__ import annotations
@@ -71,7 +71,7 @@ def test_handle_survives_deletion_of_other_frames() -> None:
 
 
 def test_set_quaternion_normalizes() -> None:
-    # kinematics.md §2 and §6.
+    # behaviour.md §K2 and §K6.
     C = ry.Config()
     f = C.addFrame("first").setPosition([0, 0, 0.5]).setQuaternion([1, 0.3, 0, 0])
     assert_close(f.getPosition(), [0, 0, 0.5], 0.0)
@@ -86,7 +86,7 @@ def test_set_quaternion_normalizes() -> None:
 
 
 def test_set_pose_normalizes_the_quaternion() -> None:
-    # kinematics.md §2 REC: robotic_rs normalizes in setPose/setRelativePose too.
+    # behaviour.md §K2 REC: robotic_rs normalizes in setPose/setRelativePose too.
     C = ry.Config()
     f = C.addFrame("f").setPose([1, 2, 3, 2, 0, 0, 2])
     assert_close(f.getPose(), [1, 2, 3, 0.5**0.5, 0, 0, 0.5**0.5], 1e-15)
@@ -129,7 +129,7 @@ def test_set_rotation_matrix_round_trip() -> None:
 
 
 def test_child_of_rotated_parent() -> None:
-    # kinematics.md §1: parent at (1,2,3) rotated 90° about z; child.setPosition(0) -> Q = (-2, 1, -3).
+    # behaviour.md §K1: parent at (1,2,3) rotated 90° about z; child.setPosition(0) -> Q = (-2, 1, -3).
     C = ry.Config()
     C.addFrame("p").setPosition([1, 2, 3]).setQuaternion(rz(np.pi / 2))
     c = C.addFrame("c", "p")
@@ -188,7 +188,7 @@ def test_relative_to_another_frame() -> None:
 
 
 def test_set_pose_by_text() -> None:
-    # kinematics.md §6: the second translation goes along the rotated z axis.
+    # behaviour.md §K6: the second translation goes along the rotated z axis.
     C = ry.Config()
     f = C.addFrame("f")
     f.setPoseByText("t(0 0 .5) d(30 1 0 0) t(0 0 .5) d(30 1 0 0)")
@@ -201,7 +201,7 @@ def test_set_pose_by_text() -> None:
 
 
 def _joint_cases() -> list[tuple[str, ry.JT, dict[str, object], list[float], np.ndarray]]:
-    """(id, type, setJoint kwargs, q, expected relative pose) from kinematics.md §3."""
+    """(id, type, setJoint kwargs, q, expected relative pose) from behaviour.md §K3."""
     a, b, c = 0.3, -0.7, 1.1
     qb = np.array([0.5, -0.2, 0.4, 0.9])
     qbn = qb / np.linalg.norm(qb)
@@ -257,7 +257,7 @@ def test_rigid_and_none_joints_have_no_dof() -> None:
 
 
 def test_setting_a_hinge_frame_pose_changes_its_coordinate() -> None:
-    # kinematics.md §1: hingeZ frame, setQuaternion([cos .25, 0, 0, sin .25]) -> q = 0.5.
+    # behaviour.md §K1: hingeZ frame, setQuaternion([cos .25, 0, 0, sin .25]) -> q = 0.5.
     C, j = world_child(ry.JT.hingeZ)
     j.setQuaternion([np.cos(0.25), 0, 0, np.sin(0.25)])
     assert_close(j.getJointState(), [0.5], 1e-15)
@@ -323,7 +323,7 @@ def _finite_difference(C: ry.Config, f: Callable[[], np.ndarray], h: float = 1e-
 
 @pytest.mark.parametrize("seed", range(3))
 def test_jacobians_match_finite_differences(seed: int) -> None:
-    # kinematics.md §3 REC: the exact derivative for every joint type.
+    # behaviour.md §K3 REC: the exact derivative for every joint type.
     C, tip = _chain(np.random.default_rng(seed))
     n = C.getJointDimension()
     assert n == 39
@@ -347,7 +347,7 @@ def test_jacobians_match_finite_differences(seed: int) -> None:
 
 
 def test_mimic_jacobian_adds_into_the_source_column() -> None:
-    # kinematics.md §3: two chained hingeZ, j2 mimicking j1; tip = R(q)e_x + R(2q)e_x.
+    # behaviour.md §K3: two chained hingeZ, j2 mimicking j1; tip = R(q)e_x + R(2q)e_x.
     C = ry.Config()
     C.addFrame("w")
     j1 = C.addFrame("j1", "w").setJoint(ry.JT.hingeZ)
@@ -363,7 +363,7 @@ def test_mimic_jacobian_adds_into_the_source_column() -> None:
 
 
 def test_two_link_jacobian_at_zero() -> None:
-    # kinematics.md §4: hingeX joints under a root turned 180° about z.
+    # behaviour.md §K4: hingeX joints under a root turned 180° about z.
     C = ry.Config()
     C.addFile(ry.raiPath("two_link_manipulator.g"))
     ee = C.getFrame("end-effector")
@@ -441,7 +441,7 @@ def test_mass_and_inertia() -> None:
     C = ry.Config()
     f = C.addFrame("f")
     assert f.getMass() == 0.0
-    # g-format.md §4.4: no shape -> 1e-4 · m · I
+    # behaviour.md §G4.4: no shape -> 1e-4 · m · I
     f.setMass(2.0)
     m, com, inertia = f.getInertia()
     assert m == 2.0 and f.getMass() == 2.0
@@ -472,7 +472,7 @@ def test_mesh_and_point_cloud() -> None:
 
 
 def test_set_parent_keeps_q_or_x() -> None:
-    # kinematics.md §1: a root at (5,5,5) re-parented: default -> at the parent (Q = identity);
+    # behaviour.md §K1: a root at (5,5,5) re-parented: default -> at the parent (Q = identity);
     # keepAbsolutePose_and_adaptRelativePose=True -> stays.
     C = ry.Config()
     p = C.addFrame("p").setPosition([1, 2, 3]).setQuaternion(rz(0.5))

@@ -1,6 +1,6 @@
-"""The `.g` format through `Config.addFile`: the worked example of g-format.md §7 against
+"""The `.g` format through `Config.addFile`: the worked example of behaviour.md §G7 against
 gformat.json (robotic 0.4.2), the transformation strings of §6 through `setPoseByText`,
-and the fixtures under tests/fixtures/valid (expected values: g-format.md's rules)."""
+and the fixtures under tests/fixtures/valid (expected values: behaviour.md §G rules)."""
 
 from __future__ import annotations
 
@@ -76,7 +76,7 @@ def test_worked_example_after_zero_joint_state(gref: dict[str, Any]) -> None:
         assert_close(f.getPose(), r["pose"], FK_TOL, f"{f.name}: pose")
         assert_close(f.getQuaternion(), r["quaternion_raw"], FK_TOL, f"{f.name}: raw quaternion")
     assert_close(C.getFrameState(), ref["frame_state"], FK_TOL, "frame state")
-    # g-format.md §7: ee = [0 .5 .75 0 0 0 1], g_finger = [0 .5 .8 0 0 0 1] (up to sign)
+    # behaviour.md §G7: ee = [0 .5 .75 0 0 0 1], g_finger = [0 .5 .8 0 0 0 1] (up to sign)
     assert_close(C.getFrameState()[C.getFrameNames().index("ee")], [0, 0.5, 0.75, 0, 0, 0, 1], 1e-7)
     assert_close(C.getFrameState()[C.getFrameNames().index("g_finger")], [0, 0.5, 0.8, 0, 0, 0, 1], 1e-7)
 
@@ -116,7 +116,7 @@ def test_set_pose_by_text(case: dict[str, Any]) -> None:
     f.setPoseByText(text)
     expected = np.array(case["pose"], dtype=float)
     if text == "q(1 0 0 1)":
-        # RAI stores the raw quaternion here; g-format.md §6 REC: always normalize.
+        # RAI stores the raw quaternion here; behaviour.md §G6 REC: always normalize.
         expected[3:] /= np.linalg.norm(expected[3:])
         assert_close(f.getRotationMatrix(), [[0, -1, 0], [1, 0, 0], [0, 0, 1]], 1e-15)
     else:
@@ -176,7 +176,7 @@ def test_fixture_poses() -> None:
 
 
 def test_fixture_joints() -> None:
-    # kinematics.md §3 "reading q back": hingeZ d(30) -> 0.5236; phiTransXY t(.1 .2 .3) d(30)
+    # behaviour.md §K3 "reading q back": hingeZ d(30) -> 0.5236; phiTransXY t(.1 .2 .3) d(30)
     # -> [0.5236, 0.1866, 0.1232]; universal with a pure z rotation -> [0, 0].
     C = load_file(VALID / "joints.g")
     a = np.pi / 6

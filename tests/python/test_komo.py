@@ -1,4 +1,4 @@
-"""KOMO and its NLP view against komo.md and the numbers recorded from robotic 0.4.2
+"""KOMO and its NLP view against behaviour.md §O and the numbers recorded from robotic 0.4.2
 (tests/reference/komo.json; README there for protocol and tolerances).
 
 Covered: the §5 phi layout through `komo.nlp()` (dimension, bounds, types, phi, the sparse
@@ -49,7 +49,7 @@ def transx(tmp_path: Path, ref: dict[str, Any], variant: str) -> ry.Config:
 
 
 def phi_layout_komo(C: ry.Config) -> ry.KOMO:
-    """komo.json protocol.phi_layout (komo.md §5)."""
+    """komo.json protocol.phi_layout (behaviour.md §O5)."""
     komo = ry.KOMO(C, 2, 2, 2, False)
     komo.addControlObjective([], 0, 1.0)
     komo.addControlObjective([], 2, 1.0)
@@ -84,7 +84,7 @@ def waypoint_komo() -> tuple[ry.Config, ry.KOMO]:
     return C, komo
 
 
-# --- komo.md §5 through komo.nlp() -------------------------------------------------------
+# --- behaviour.md §O5 through komo.nlp() -------------------------------------------------------
 
 
 @pytest.mark.parametrize("variant", ["setJointState", "q_in_file"])
@@ -131,7 +131,7 @@ def test_summarize_errors_of_phi_layout(tmp_path: Path, ref: dict[str, Any]) -> 
     komo = phi_layout_komo(transx(tmp_path, ref, "setJointState"))
     nlp = komo.nlp()
     phi, _ = nlp.evaluate([1, 2, 3, 4])
-    # komo.md §1.2: [f, sos, ineq, eq]; sos = 1+4+9+16 + 2·2 + 4, eq = |2−1|, ineq = 0.
+    # behaviour.md §O1.2: [f, sos, ineq, eq]; sos = 1+4+9+16 + 2·2 + 4, eq = |2−1|, ineq = 0.
     assert_close(nlp.summarizeErrors(phi), [0.0, 38.0, 0.0, 1.0], EVAL_TOL)
 
 
@@ -176,7 +176,7 @@ def test_path_accessors_shapes_and_consistency() -> None:
     n = C.getJointDimension()
     nf = len(C.getFrameNames())
     komo = ry.KOMO(C, 2.5, 3, 2, False)
-    assert komo.getT() == 8  # komo.md §1: ceil(2.5·3)
+    assert komo.getT() == 8  # behaviour.md §O1: ceil(2.5·3)
     assert_close(komo.getPathTau(), [1 / 3] * 8, EVAL_TOL)
     rng = np.random.default_rng(0)
     lo, hi = C.getJointLimits()
@@ -340,7 +340,7 @@ def test_unknown_frame_raises_naming_it(tmp_path: Path, ref: dict[str, Any]) -> 
 
 
 def test_time_indexing_through_the_api(tmp_path: Path, ref: dict[str, Any]) -> None:
-    """komo.md §1.1 (P = 2, S = 4): `[0]` and `[3]` ground no entries, `[0.5, 1.5]` five slices."""
+    """behaviour.md §O1.1 (P = 2, S = 4): `[0]` and `[3]` ground no entries, `[0.5, 1.5]` five slices."""
     C = transx(tmp_path, ref, "q_in_file")
     komo = ry.KOMO(C, 2, 4, 2, False)
     komo.addObjective([0.5, 1.5], ry.FS.position, ["e"], ry.OT.sos)

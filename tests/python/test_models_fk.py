@@ -2,7 +2,7 @@
 
 Every frame's world pose at the home q and at 100 random q inside the limits, recorded
 from the real robotic 0.4.2: `getFrameState()` (canonical quaternion sign) and each
-frame's `getQuaternion()` (the sign as composed along the chain, kinematics.md §1).
+frame's `getQuaternion()` (the sign as composed along the chain, behaviour.md §K1).
 """
 
 from __future__ import annotations
@@ -59,7 +59,7 @@ def test_frame_state_at_home_and_random_q(model: tuple[str, ry.Config, dict[str,
         assert_close(C.getJointState(), s["q"], 0.0, f"{rel} sample {k}: q read back")
         X = C.getFrameState()
         assert_close(X, s["frame_state"], FK_TOL, f"{rel} sample {k}: getFrameState")
-        # getFrameState's sign rule (kinematics.md §2): w >= 0 (w == 0: x >= 0 ...).
+        # getFrameState's sign rule (behaviour.md §K2): w >= 0 (w == 0: x >= 0 ...).
         w, x = X[:, 3], X[:, 4]
         assert np.all((w > 0) | ((w == 0) & (x >= 0))), f"{rel} sample {k}: sign not canonical"
         raw = np.array([f.getQuaternion() for f in frames])
@@ -81,7 +81,7 @@ def test_gripper_position_and_jacobian(model: tuple[str, ry.Config, dict[str, An
 
 
 def test_set_frame_state_recovers_joint_state(model: tuple[str, ry.Config, dict[str, Any]]) -> None:
-    # kinematics.md §2: setFrameState re-derives relative poses and joint coordinates.
+    # behaviour.md §K2: setFrameState re-derives relative poses and joint coordinates.
     rel, _, ref = model
     C = load_model(rel)
     for k in (1, 50, 100):

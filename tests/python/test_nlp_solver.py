@@ -1,7 +1,7 @@
-"""NLP_Factory, NLP_Solver and SolverReturn against komo.md §2–§4 and the numbers recorded
+"""NLP_Factory, NLP_Solver and SolverReturn against behaviour.md §O2–§O4 and the numbers recorded
 from robotic 0.4.2 (tests/reference/komo.json `textbook`, `ik_transX`).
 
-The textbook problem (komo.md §4): min (x−1)² + (y−1)² s.t. x + y − 1 ≤ 0, x − y − 0.2 = 0,
+The textbook problem (behaviour.md §O4): min (x−1)² + (y−1)² s.t. x + y − 1 ≤ 0, x − y − 0.2 = 0,
 bounds [−2, 2]², start (0, 0); exact optimum (0.6, 0.4) with multipliers (ineq 1, eq −0.2)
 (stationarity: 2(x−1) + μ + λ = 0, 2(y−1) + μ − λ = 0).
 """
@@ -47,7 +47,7 @@ def textbook_factory() -> ry.NLP_Factory:
 
 
 class Textbook:
-    """A plain Python problem for setPyProblem (komo.md §2)."""
+    """A plain Python problem for setPyProblem (behaviour.md §O2)."""
 
     dimension = 2
     types = TYPES

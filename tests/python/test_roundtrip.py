@@ -86,7 +86,7 @@ def randomize(C: ry.Config, rng: np.random.Generator) -> None:
 def test_model_round_trip(path: str, tmp_path: Path) -> None:
     C = load_file(path)
     if Path(path).name == "joints.g":
-        # A hinge given a translation in Q keeps it only until q is set (g-format.md §4.1);
+        # A hinge given a translation in Q keeps it only until q is set (behaviour.md §G4.1);
         # write() emits q for joint frames, as RAI does, so normalize the state first.
         C.setJointState(C.getJointState())
     assert_same_config(C, read_back(C, tmp_path), f"{Path(path).name} as loaded")

@@ -1,4 +1,4 @@
-"""The seed tutorial (/work/shared/seed/rai-tutorial-1.txt) run with robotic_rs and
+"""The seed tutorial (examples/tutorial1.py) run with robotic_rs and
 compared with what robotic 0.4.2 printed (tutorial.json; protocol there).
 
 Sections 2-5 run as written. Sections 6 and 8 call `C.eval(ry.FS.position, [f])`; here
@@ -149,5 +149,5 @@ def test_section8_pseudo_inverse_ik(tut: dict[str, Any], tmp_path: Path, monkeyp
         assert K.view() == 0
         assert_close(K.getJointState(), step["q"], FK_TOL, f"step {i}: q")
         assert_close(position_feature(K, "end-effector")[0], step["y_after"], FK_TOL, f"step {i}: y after")
-    # kinematics.md §4: the unreachable target ends at q = [0.78469, 0.00167, -0.00293]
+    # behaviour.md §K4: the unreachable target ends at q = [0.78469, 0.00167, -0.00293]
     assert_close(q, [0.78469, 0.00167, -0.00293], 1e-5)

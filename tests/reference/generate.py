@@ -495,7 +495,7 @@ def collision_summary(C, q):
 
 
 def spec_examples():
-    """The worked examples of features.md (panda.g + frame B; sphere vs ssBox/capsule/cylinder)."""
+    """The worked examples of behaviour.md §F (panda.g + frame B; sphere vs ssBox/capsule/cylinder)."""
     out = {}
     C = ry.Config()
     C.addFile(ry.raiPath("panda/panda.g"))
@@ -587,7 +587,7 @@ def gen_features():
             "coll_totalViolation(); coll_totalViolation(True); eval(accumulatedCollisions); "
             "negDistance/normal of pairs from getCollisions(0.05)",
             "box_contact_1": "same config but box.setContact(1): collision queries only",
-            "spec_examples": "features.md worked examples: panda.g + root frame B (pos [.4,.1,.5], quat "
+            "spec_examples": "behaviour.md §F worked examples: panda.g + root frame B (pos [.4,.1,.5], quat "
             "[1,.2,.3,.1], ssBox [.2,.3,.1,.02]) at home q with A = gripper; and a sphere on a trans3 joint "
             "vs ssBox / capsule / cylinder",
             "not_called": FS_HARD_EXIT,
@@ -883,7 +883,7 @@ def gen_gformat():
         texts.append(rec)
 
     data = header(
-        "The worked example of g-format.md section 7 and Frame.setPoseByText strings.",
+        "The worked example of behaviour.md §G7 and Frame.setPoseByText strings.",
         {
             "files": "tests/reference/fixtures/gformat_example/scene.g and parts/gripper.g (text of our spec)",
             "loaded": "C = ry.Config(); C.addFile(scene.g)",
@@ -1035,7 +1035,7 @@ def waypoint_komo(C):
 
 def gen_komo():
     data = header(
-        "KOMO / NLP reference values: the komo.md section 5 phi layout, the section 4 textbook NLP, "
+        "KOMO / NLP reference values: the behaviour.md §O5 phi layout, the section 4 textbook NLP, "
         "the komo_1_intro waypoint problem.",
         {
             "transX_scene": TRANSX_G,

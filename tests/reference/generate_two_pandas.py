@@ -1,10 +1,10 @@
-"""Record features.md §2.3's two-pandas collision example from the real `robotic` 0.4.2.
+"""Record behaviour.md §F2.3's two-pandas collision example from the real `robotic` 0.4.2.
 
 How to run (from the repository root, in the reference venv; see README.md):
 
     /opt/rai-venv/bin/python tests/reference/generate_two_pandas.py
 
-Writes `two_pandas.json` next to this script. The scene is built as features.md §2.3
+Writes `two_pandas.json` next to this script. The scene is built as behaviour.md §F2.3
 describes it: `panda/panda.g` twice, the second with `addFile(file, 'r_')`, the second
 base moved to y = 0.5 with `setPosition`, then `setJointState([1, -.8, -1, -.8],
 ['panda_joint1', 'panda_joint2', 'r_panda_joint1', 'r_panda_joint2'])` (all other joints at
@@ -80,7 +80,7 @@ def main():
     state["negDistance"] = [{"frames": p, **G.eval_case(C, ry.FS.negDistance, p)} for p in PAIRS]
     state.update(collision_calls(C))
     data = G.header(
-        "features.md §2.3: two pandas, negDistance of hand pairs and the collision queries.",
+        "behaviour.md §F2.3: two pandas, negDistance of hand pairs and the collision queries.",
         {
             "config": "C.addFile(raiPath('panda/panda.g')); C.addFile(raiPath('panda/panda.g'), 'r_'); "
             "C.getFrame('r_panda_base').setPosition([0, .5, 0])",

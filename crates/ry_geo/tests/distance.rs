@@ -257,7 +257,7 @@ fn sphere_capsule() {
     let s = shape(ShapeKind::Sphere, &[0.05]);
     let c = shape(ShapeKind::Capsule, &[0.4, 0.05]);
     let o = at(0.0, 0.0, 0.0);
-    // features.md: centre 0.5 m from the capsule axis -> 0.4.
+    // behaviour.md §F: centre 0.5 m from the capsule axis -> 0.4.
     let r = dist_unique(&s, &at(0.5, 0.0, 0.1), &c, &o);
     check(&r, 0.4, [0.45, 0.0, 0.1], [0.05, 0.0, 0.1], [1.0, 0.0, 0.0], TOL);
     // Beyond the cap: the segment ends at z = 0.2.
@@ -314,7 +314,7 @@ fn capsule_capsule_parallel_crossing_and_self() {
     assert_close(r.distance, -0.1, TOL, "crossing capsules");
     assert_close(r.normal.z, 0.0, TOL, "normal ⊥ A");
     assert_close(r.normal.x, 0.0, TOL, "normal ⊥ B");
-    // A capsule against itself: the full penetration 2r (features.md: coll7 with itself).
+    // A capsule against itself: the full penetration 2r (behaviour.md §F: coll7 with itself).
     let r = pair_distance(&c, &o, &c, &o);
     assert_close(r.distance, -0.1, TOL, "capsule with itself");
     assert_consistent(&r, TOL, "capsule with itself");
@@ -393,7 +393,7 @@ fn sphere_cylinder_side_cap_rim_inside() {
     let s = shape(ShapeKind::Sphere, &[0.05]);
     let c = shape(ShapeKind::Cylinder, &[0.4, 0.05]);
     let o = at(0.0, 0.0, 0.0);
-    // features.md: 0.5 m from the side (axis) of a cylinder [.4, .05] -> 0.4.
+    // behaviour.md §F: 0.5 m from the side (axis) of a cylinder [.4, .05] -> 0.4.
     let r = dist_unique(&s, &at(0.5, 0.0, 0.0), &c, &o);
     check(&r, 0.4, [0.45, 0.0, 0.0], [0.05, 0.0, 0.0], [1.0, 0.0, 0.0], TOL);
     // Cap.

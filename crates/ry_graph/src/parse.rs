@@ -1,4 +1,4 @@
-//! The raw `.g` grammar (g-format.md §1): text to a [`Graph`], without directives.
+//! The raw `.g` grammar (behaviour.md §G1): text to a [`Graph`], without directives.
 //!
 //! [`parse_str`] is a recursive-descent parser over the bytes of the text with one index;
 //! tokens are sliced out of the input, so the only allocations are the strings and vectors
@@ -17,8 +17,8 @@
 //! array   := '[' ( numbers | words | quoteds | '[' numbers ']' ... ) ']'
 //! ```
 //!
-//! Deviations from RAI, all in the direction of reporting instead of guessing (g-format.md
-//! §1.3, §5): a malformed number, a value starting with `+`, an unterminated quote, `<` or
+//! Deviations from RAI, all in the direction of reporting instead of guessing (behaviour.md
+//! §G1.3, §G5): a malformed number, a value starting with `+`, an unterminated quote, `<` or
 //! `[`, a comma inside a parent list and text glued to the end of a value are
 //! [`GraphError::Syntax`] errors. A sub-graph still open at the end of the file and a stray
 //! `}` (which ends reading) are accepted, as RAI does, with an entry in [`Graph::warnings`].
@@ -78,7 +78,7 @@ pub(crate) fn ends_word(b: u8) -> bool {
     matches!(b, b' ' | b'\t' | b'\r' | b'\n' | b',' | b';' | b'}' | b']')
 }
 
-/// Bytes that end an unquoted key (g-format.md §1.2, plus `(` for the parent list and `"`).
+/// Bytes that end an unquoted key (behaviour.md §G1.2, plus `(` for the parent list and `"`).
 pub(crate) fn ends_key(b: u8) -> bool {
     matches!(
         b,
@@ -433,7 +433,7 @@ impl<'a> Parser<'a> {
 
     // ----- values -----
 
-    /// The value after `:`; the first character selects the type (g-format.md §1.3).
+    /// The value after `:`; the first character selects the type (behaviour.md §G1.3).
     fn parse_value(&mut self) -> Result<Value, GraphError> {
         let Some(b) = self.peek() else {
             return Ok(Value::Bool(true));

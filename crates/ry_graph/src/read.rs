@@ -1,4 +1,4 @@
-//! The full reader: parse a file, then process its directives (g-format.md §2-§3).
+//! The full reader: parse a file, then process its directives (behaviour.md §G2-§G3).
 //!
 //! Directives are top-level nodes of a file, recognized by key:
 //!

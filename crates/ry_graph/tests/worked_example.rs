@@ -1,4 +1,4 @@
-//! The directive semantics checked against the statements of g-format.md: the §7 worked
+//! The directive semantics checked against the statements of behaviour.md §G: the §7 worked
 //! example (`scene.g` + `parts/gripper.g`), §3.2 prefixes, §3.3 deletes, §3.4 edits.
 
 mod common;
@@ -28,7 +28,7 @@ fn pairs(expected: &[(&str, &[&str])]) -> Vec<(String, Vec<String>)> {
 #[test]
 fn worked_example_frames_parents_and_order() {
     let graph = read_file(&valid("scene.g")).unwrap();
-    // g-format.md §7: getFrameNames() without the auto-created `arm1_origin`; the prefix
+    // behaviour.md §G7: getFrameNames() without the auto-created `arm1_origin`; the prefix
     // applied to the include and the later Edit re-parented `g_hand`.
     assert_eq!(
         keys_and_parents(&graph),

@@ -1,4 +1,4 @@
-//! Collision pairs and proxies (features.md §2.3, §3): the `contact` flag rules, proxies of
+//! Collision pairs and proxies (behaviour.md §F2.3, §F3): the `contact` flag rules, proxies of
 //! penetrating pairs only (margin 0), `total_violation`, freshness of proxies after state
 //! changes, the collidable-marker error, and the recorded pair values.
 
@@ -66,7 +66,7 @@ fn proxy_set(c: &Config) -> BTreeSet<(String, String)> {
     pair_names(c, &pairs)
 }
 
-/// The chain of features.md §3: base(shape) – j1 – s1 – j2 – s2 – j3 – s3, hinge joints,
+/// The chain of behaviour.md §F3: base(shape) – j1 – s1 – j2 – s2 – j3 – s3, hinge joints,
 /// spheres on base, s1, s2, s3 (1 m apart: the flags alone decide).
 fn chain(flags: [i32; 4]) -> Config {
     let [b, f1, f2, f3] = flags;
@@ -208,7 +208,7 @@ s1 (j1): { Q: "t(0 0 .05)", shape: sphere, size: [.1], contact: -1 }
 
 /// A sphere on a transX joint against a root sphere: proxies always describe the current
 /// geometry, after `set_joint_state` and after moving a frame with `set_world` (RAI keeps
-/// stale proxies after pose changes, features.md §3).
+/// stale proxies after pose changes, behaviour.md §F3).
 #[test]
 fn proxies_follow_state_changes() {
     let mut c = load(
@@ -279,7 +279,7 @@ fn collidable_marker_is_an_error() {
     assert!((d.y[0] + 0.2).abs() < 1e-12);
 }
 
-/// features.md §2.3 values: a sphere (r = 0.05) on a trans3 joint against an ssBox
+/// behaviour.md §F2.3 values: a sphere (r = 0.05) on a trans3 joint against an ssBox
 /// [.4, .2, .1, .02], a capsule [.4, .05] and a cylinder [.4, .05] at the origin.
 #[test]
 fn pair_values_sphere_against_box_capsule_cylinder() {
@@ -386,7 +386,7 @@ cyl: { shape: cylinder, size: [.4 .05] }
     ));
 }
 
-/// A capsule with itself: the full penetration through it, 2r (features.md §2.3: 0.14 for
+/// A capsule with itself: the full penetration through it, 2r (behaviour.md §F2.3: 0.14 for
 /// the Panda's panda_coll7, r = 0.07).
 #[test]
 fn capsule_with_itself() {
@@ -400,7 +400,7 @@ fn capsule_with_itself() {
     assert!((e.y[0] - 0.14).abs() < 1e-12, "{e:?}");
 }
 
-/// features.md §2.3's tutorial values on two Pandas (second base at y = 0.5); the full
+/// behaviour.md §F2.3's tutorial values on two Pandas (second base at y = 0.5); the full
 /// recorded lists are compared in tests/python/test_collisions.py (two_pandas.json).
 #[test]
 fn two_pandas_tutorial_values() {

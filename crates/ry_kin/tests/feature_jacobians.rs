@@ -1,6 +1,6 @@
 //! Every feature of the catalog: analytic Jacobians against central finite differences,
-//! on the Panda and on random trees holding every joint type of kinematics.md §3, plus the
-//! value identities and the target/scale examples of features.md §1–§2.1.
+//! on the Panda and on random trees holding every joint type of behaviour.md §K3, plus the
+//! value identities and the target/scale examples of behaviour.md §F1–§F2.1.
 //!
 //! The finite-difference check perturbs the raw joint vector with `set_joint_state` (for
 //! quaternion joints all four coordinates independently: the Jacobian is taken w.r.t. the
@@ -149,14 +149,14 @@ enum Check {
     Full(f64),
     /// A pair feature: full check while the pair is separated (tolerance given); skipped
     /// in penetration, where the signed distance of the cores is not differentiable in
-    /// general (features.md §2.3: RAI's and ours are approximations there).
+    /// general (behaviour.md §F2.3: RAI's and ours are approximations there).
     Separated(f64),
     /// `pairCollision_vector`: its J treats the witness points as fixed on their frames, which
-    /// is only the normal component of the true derivative (features.md §2.3: test values,
+    /// is only the normal component of the true derivative (behaviour.md §F2.3: test values,
     /// not Jacobians). Checked: nᵀJ equals nᵀJ_fd (since n·∂n = 0, that is ∂d/∂q).
     NormalComponent,
     /// normal / p1 / p2: the value is smooth but the J is approximate by design
-    /// (features.md §2.3); only evaluated.
+    /// (behaviour.md §F2.3); only evaluated.
     ValueOnly,
 }
 
@@ -176,7 +176,7 @@ struct Scene {
     joints: Vec<&'static str>,
 }
 
-/// The symbols `make_feature` refuses (not provided, as documented in features.md §2.4);
+/// The symbols `make_feature` refuses (not provided, as documented in behaviour.md §F2.4);
 /// 32 has no symbol.
 fn refused() -> BTreeSet<i32> {
     use FeatureSymbol as F;
@@ -482,7 +482,7 @@ struct JointSpec {
     extra: &'static str,
 }
 
-/// Every joint type of kinematics.md §3, generic codes, joint_scale ≠ 1 and limits.
+/// Every joint type of behaviour.md §K3, generic codes, joint_scale ≠ 1 and limits.
 const JOINTS: &[JointSpec] = &[
     JointSpec {
         kind: "hingeX",
@@ -795,7 +795,7 @@ fn assert_vec(actual: &[f64], expected: &[f64], tol: f64, what: &str) {
     }
 }
 
-/// features.md §2.1 worked values (recorded from RAI, 5 digits).
+/// behaviour.md §F2.1 worked values (recorded from RAI, 5 digits).
 #[test]
 fn worked_values_of_pose_features() {
     use FeatureSymbol as F;
@@ -970,7 +970,7 @@ fn quaternion_rel_with_unrotated_b() {
     );
 }
 
-/// features.md §1: target first, then scale (number / vector / matrix); wrong shapes fail.
+/// behaviour.md §F1: target first, then scale (number / vector / matrix); wrong shapes fail.
 #[test]
 fn scale_and_target_examples() {
     use FeatureSymbol as F;

@@ -21,7 +21,7 @@ fn panda_home_pose_matches_reference() {
     let x = c.world(g).unwrap();
     let p = x.translation.vector;
     let q = x.rotation.quaternion();
-    // kinematics.md §6: position [0.47625, 0, 0.61678], quaternion [−0.95906, −0.03518, 0.24489, 0.13779].
+    // behaviour.md §K6: position [0.47625, 0, 0.61678], quaternion [−0.95906, −0.03518, 0.24489, 0.13779].
     for (a, b) in [p.x, p.y, p.z].iter().zip([0.47625, 0.0, 0.61678]) {
         assert!((a - b).abs() < 1e-5, "{p:?}");
     }

@@ -2,7 +2,7 @@
 //! step 1e-6), for objectives of order 0, 1 and 2 on pose-type features and for `angularVel`
 //! (order 1), at random paths: on the Panda (`models/panda/panda.g`) and on a small chain
 //! with a hinge, a quatBall and a free joint. Plus the quaternion sign alignment before
-//! differencing (features.md §4) and the closed-form angular velocity of a hinge.
+//! differencing (behaviour.md §F4) and the closed-form angular velocity of a hinge.
 //!
 //! Quaternion joint coordinates are differentiated as raw (unnormalized) coordinates, as
 //! ry_kin's feature Jacobians are; the random paths put them on the unit sphere.

@@ -1,9 +1,9 @@
 //! Path initializations (`initWithConstant`, `initWithPath`, `initWithWaypoints` piecewise
 //! constant and interpolated), `updateRootObjects`, and small solves whose optimum is known
-//! in closed form (komo.md §4: the transX IK, x = 1; RAI's recorded x = 0.999167).
+//! in closed form (behaviour.md §O4: the transX IK, x = 1; RAI's recorded x = 0.999167).
 //!
 //! RAI 0.4.2's `initWithWaypoints` crashes the process (segmentation fault, also on
-//! pandaSingle with 7-dim waypoints), so its expected slices here follow komo.md §1.4 and
+//! pandaSingle with 7-dim waypoints), so its expected slices here follow behaviour.md §O1.4 and
 //! the rule documented on `Komo::init_with_waypoints`: waypoint i sits at phase time
 //! (i + 1)/waypointSlicesPerPhase; piecewise constant fills the slices since the previous
 //! waypoint with it, interpolation goes linearly from the previous waypoint (the first from
@@ -213,7 +213,7 @@ fn update_root_objects_moves_a_root_target_in_every_slice() {
     assert!(k.update_root_objects(&mut other).is_err());
 }
 
-/// komo.md §4: sos (x − 2)² + x² on the transX joint → x = 1 (RAI: 0.999167, 6 evals).
+/// behaviour.md §O4: sos (x − 2)² + x² on the transX joint → x = 1 (RAI: 0.999167, 6 evals).
 #[test]
 fn transx_ik_reaches_the_closed_form_optimum() {
     for method in [Method::AugmentedLag, Method::Sqp] {

@@ -1,4 +1,4 @@
-//! The φ layout of KOMO problems against komo.md and the numbers recorded from the real
+//! The φ layout of KOMO problems against behaviour.md §O and the numbers recorded from the real
 //! `robotic` 0.4.2 (tests/reference/komo.json, copied here because ry_komo has no JSON
 //! dev-dependency): the §5 worked example, the §1.1 time-indexing table, the §1.3 control
 //! objectives, bounds from joint limits, and the linear growth of φ with T.
@@ -68,7 +68,7 @@ fn assert_vec(got: &[f64], want: &[f64], what: &str) {
     }
 }
 
-/// komo.md §5: KOMO(C, 2, 2, 2) with the five objectives of the worked example.
+/// behaviour.md §O5: KOMO(C, 2, 2, 2) with the five objectives of the worked example.
 fn worked_example(c: &Config) -> Komo {
     let mut k = Komo::new(c, 2.0, 2, 2, false, 1.0).expect("komo");
     let e = names(&["e"]);
@@ -118,7 +118,7 @@ fn worked_example_jacobian() -> Vec<Vec<f64>> {
         vec![0.0, 0.0, 1.0, 0.0],
         vec![0.0, 0.0, 0.0, 1.0],
         // Order-2 control: (x_t − 2x_{t−1} + x_{t−2})/τ²·√τ; the reference has −2·R8 in the
-        // middle (komo.md §5 prints these rows wrongly).
+        // middle (the reference notes printed these rows wrongly).
         vec![R8, 0.0, 0.0, 0.0],
         vec![-2.0 * R8, R8, 0.0, 0.0],
         vec![R8, -2.0 * R8, R8, 0.0],
@@ -216,7 +216,7 @@ fn evaluation_leaves_prefix_untouched() {
     assert_vec(&k.x(), &[1.0, 2.0, 3.0, 4.0], "x");
 }
 
-/// komo.md §1.1, P = 2, S = 4 (T = 8): every row of the verified table.
+/// behaviour.md §O1.1, P = 2, S = 4 (T = 8): every row of the verified table.
 #[test]
 fn time_indexing_table() {
     let c = transx_set();
@@ -283,7 +283,7 @@ fn time_indexing_through_objectives() {
 #[test]
 fn slice_count_and_tau() {
     let c = transx_set();
-    // komo.md §1: P = 2.5, S = 3 → T = ceil(7.5) = 8, τ = 1/3.
+    // behaviour.md §O1: P = 2.5, S = 3 → T = ceil(7.5) = 8, τ = 1/3.
     let k = Komo::new(&c, 2.5, 3, 1, false, 1.0).expect("komo");
     assert_eq!(k.t(), 8);
     assert!((k.tau() - 1.0 / 3.0).abs() < TOL);
@@ -298,7 +298,7 @@ fn slice_count_and_tau() {
     assert!(Komo::new(&c, f64::NAN, 1, 1, false, 1.0).is_err(), "NaN phases");
 }
 
-/// komo.md §1.3 and komo.json `control`: KOMO(C, 1, 2, 1), τ = 0.5, x = [1, 2].
+/// behaviour.md §O1.3 and komo.json `control`: KOMO(C, 1, 2, 1), τ = 0.5, x = [1, 2].
 #[test]
 fn control_objectives_match_reference() {
     let s2 = std::f64::consts::SQRT_2;

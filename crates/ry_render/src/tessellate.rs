@@ -7,7 +7,7 @@
 //! - [`marker_axes`]: the three colored axes a `marker` is drawn as.
 //! - [`TriMesh`]: positions, normals, triangles and optional per-vertex colors, `f32`.
 //!
-//! Sizes follow RAI (`kinematics.md`): `box [sx sy sz]` full edges; `sphere [r]`;
+//! Sizes follow RAI (behaviour.md §K): `box [sx sy sz]` full edges; `sphere [r]`;
 //! `capsule [L r]` a segment of length L along z swept by a ball of radius r;
 //! `cylinder [h r]` along z; `ssBox [sx sy sz r]` outer extents with edges rounded by r;
 //! `ssCylinder [h R r]` outer height and radius, rounded by r; `quad [w h]` in the xy

@@ -1,4 +1,4 @@
-# Include, Prefix, Delete, DeleteBranch, Edit, ChDir and Quit (g-format.md section 3)
+# Include, Prefix, Delete, DeleteBranch, Edit, ChDir and Quit (behaviour.md §G3)
 world: {}
 Include: <lib/arm.g>                 # lib/arm.g includes deeper/hand.g; tokens resolve per file
 Prefix: "L_"

@@ -1,4 +1,4 @@
-# The .g format by example: one node per construct (g-format.md section 1).
+# The .g format by example: one node per construct (behaviour.md §G1).
 # A '#' starts a comment that runs to the end of the line.
 
 ## keys

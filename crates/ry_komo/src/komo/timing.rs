@@ -9,7 +9,7 @@ impl Komo {
         (time * self.slices_per_phase as f64 + 0.500_001).floor() as i64 - 1
     }
 
-    /// The active steps of a `times` list (RAI's conventions; see komo.md §1.1).
+    /// The active steps of a `times` list (RAI's conventions; see behaviour.md §O1.1).
     pub fn steps_of(&mut self, times: &[f64]) -> Vec<usize> {
         self.steps_shifted(times, 0, 0)
     }

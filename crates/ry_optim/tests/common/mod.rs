@@ -57,7 +57,7 @@ impl<E: Eval> Nlp for Closure<E> {
 
 pub(crate) type Boxed = Box<dyn Nlp>;
 
-/// komo.md §4: min (x−1)²+(y−1)² s.t. x+y−1 <= 0, x−y−0.2 = 0, bounds [−2,2]², start (0,0).
+/// behaviour.md §O4: min (x−1)²+(y−1)² s.t. x+y−1 <= 0, x−y−0.2 = 0, bounds [−2,2]², start (0,0).
 /// Optimum (0.6, 0.4), multipliers ineq 1.0, eq −0.2.
 pub(crate) fn textbook() -> Boxed {
     Box::new(Closure {

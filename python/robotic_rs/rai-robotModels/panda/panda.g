@@ -3,7 +3,7 @@
 # Kinematic offsets and joint limits: Franka's published Panda description
 # (link lengths 0.333, 0.316, 0.0825, 0.384, 0.088, 0.107; flange-to-hand 45 deg).
 # Frame names, collision capsules, gripper marker, palm and finger boxes: as
-# RAI's model loads them (recorded in /work/shared/spec/models.md).
+# RAI's model loads them (recorded in behaviour.md §M).
 # Written fresh for robotic-rs.
 #
 # Visual meshes (meshes/*.ply, contact 0: display only; collisions use the capsules)

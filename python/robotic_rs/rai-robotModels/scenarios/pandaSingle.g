@@ -1,5 +1,5 @@
 # One Panda standing on a table, with a top camera and a wrist camera.
-# Frame layout as RAI's scenarios/pandaSingle.g loads it (see /work/shared/spec/models.md);
+# Frame layout as RAI's scenarios/pandaSingle.g loads it (see behaviour.md §M);
 # written fresh for robotic-rs.
 
 world: {}

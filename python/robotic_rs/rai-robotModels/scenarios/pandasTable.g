@@ -1,5 +1,5 @@
 # Two Pandas side by side at a table, with a top camera (used by the RRT tutorial).
-# Frame layout as RAI's scenarios/pandasTable.g loads it (see /work/shared/spec/models.md);
+# Frame layout as RAI's scenarios/pandasTable.g loads it (see behaviour.md §M);
 # written fresh for robotic-rs.
 
 world: {}
