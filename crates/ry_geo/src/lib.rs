@@ -3,6 +3,12 @@
 //! only crate of the workspace that uses parry (`parry3d-f64` 0.25), and no parry type
 //! appears in its API.
 //!
+//! Example (`cargo run -p ry_geo --example pair_distance`):
+//!
+//! ```no_run
+#![doc = include_str!("../examples/pair_distance.rs")]
+//! ```
+//!
 //! Map of the crate:
 //! - [`ShapeKind`], [`check_size`]: RAI's shape types (`ry.ST`) and their `size` rules.
 //! - [`Mesh`], [`load_mesh`], [`parse_mesh`], [`MeshFormat`]: triangle meshes and the

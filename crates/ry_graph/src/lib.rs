@@ -1,5 +1,11 @@
 //! `ry_graph`: the `.g` scene-file format of RAI as a generic, ordered graph.
 //!
+//! Example (`cargo run -p ry_graph --example read_scene`):
+//!
+//! ```no_run
+#![doc = include_str!("../examples/read_scene.rs")]
+//! ```
+//!
 //! A `.g` file is an ordered list of [`Node`]s. Each node has a key, an optional list of
 //! parent names and a [`Value`]; a value may itself be a nested [`Graph`]. This crate knows
 //! nothing about frames or kinematics: `ry_kin` turns the top-level sub-graph nodes into

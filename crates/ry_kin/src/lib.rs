@@ -1,5 +1,11 @@
 //! `ry_kin`: kinematic configurations of robotic-rs.
 //!
+//! Example (`cargo run -p ry_kin --example fk_jacobian`):
+//!
+//! ```no_run
+#![doc = include_str!("../examples/fk_jacobian.rs")]
+//! ```
+//!
 //! Map of the crate:
 //! - [`Config`], [`Frame`], [`FrameId`], [`State`], [`Layout`] (`config`): the frame arena,
 //!   the joint-vector layout, forward kinematics, position/angular Jacobians.

@@ -1,5 +1,11 @@
 //! `ry_komo`: KOMO (k-order Markov optimization) path problems over a configuration.
 //!
+//! Example (`cargo run -p ry_komo --example komo_ik`):
+//!
+//! ```no_run
+#![doc = include_str!("../examples/komo_ik.rs")]
+//! ```
+//!
 //! A [`Komo`] holds k + T copies ("slices") of a configuration: the first k are the
 //! prefix (copies of the initial state, not optimized) and slice s holds time t = s − k.
 //! Objectives ([`Komo::add_objective`], [`Komo::add_control_objective`]) are features of

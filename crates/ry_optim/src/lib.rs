@@ -1,5 +1,11 @@
 //! `ry_optim`: nonlinear programs and their solvers. Knows no robotics.
 //!
+//! Example (`cargo run -p ry_optim --example solve_nlp`):
+//!
+//! ```no_run
+#![doc = include_str!("../examples/solve_nlp.rs")]
+//! ```
+//!
 //! A problem implements [`Nlp`]: a decision vector `x` (with box bounds) maps to a
 //! feature vector `phi(x)` whose entries are typed ([`ObjectiveType`]: `f` and `sos`
 //! costs, `eq` and `ineq` constraints), with a sparse Jacobian ([`SparseJacobian`],

@@ -1,6 +1,12 @@
 //! `ry_render`: a CPU renderer of robotic-rs configurations, and the tessellation of
 //! RAI's shapes that the web viewer shares with it.
 //!
+//! Example (`cargo run -p ry_render --example render`):
+//!
+//! ```no_run
+#![doc = include_str!("../examples/render.rs")]
+//! ```
+//!
 //! Map of the crate:
 //! - [`Camera`] (`camera`): pinhole cameras with RAI's conventions (looks along +z of its
 //!   frame, rows along +y, `focalLength` relative to the image height, `zRange`), read

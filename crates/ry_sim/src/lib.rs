@@ -1,6 +1,12 @@
 //! `ry_sim`: robot operation in simulation for robotic-rs (RAI's `BotOp` with
 //! `useRealRobot=False`, `Simulation` and `BSpline`).
 //!
+//! Example (`cargo run -p ry_sim --example simulate`):
+//!
+//! ```no_run
+#![doc = include_str!("../examples/simulate.rs")]
+//! ```
+//!
 //! Map of the crate:
 //! - [`BSpline`] (`bspline`): B-splines of vectors with RAI's construction rule, its
 //!   `append` and `overwriteSmooth`, evaluation and the B-matrix.
