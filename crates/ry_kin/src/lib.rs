@@ -11,7 +11,7 @@
 //!   the joint-vector layout, forward kinematics, position/angular Jacobians.
 //! - [`Joint`], [`JointType`] (`joint`): every RAI joint type with its transform, exact
 //!   local derivatives and the inverse map from a pose to coordinates.
-//! - [`Shape`], [`ShapeType`], [`Inertia`] (`shape`): shapes with RAI's size conventions.
+//! - [`Shape`], [`ShapeKind`], [`Inertia`] (`shape`): shapes with RAI's size conventions.
 //! - `transform`: poses, RAI's 7-vector layout and the transformation-string grammar.
 //! - `load` / `write`: `.g` graphs to frames and back ([`Config::add_file`],
 //!   [`Config::write`]).
@@ -45,5 +45,5 @@ pub use fast_map::{FastHasher, FastMap};
 pub use features::{Feature, FeatureSymbol, Scale};
 pub use joint::{Joint, JointType};
 pub use load::{add_graph, INTERPRETED_KEYS};
-pub use shape::{Inertia, MeshData, Shape, ShapeType};
+pub use shape::{Inertia, MeshData, Shape, ShapeKind};
 pub use transform::Pose;

@@ -9,7 +9,7 @@
 
 use crate::config::{Config, FrameId};
 use crate::joint::{Joint, JointType};
-use crate::shape::{Inertia, Shape, ShapeType};
+use crate::shape::{Inertia, Shape, ShapeKind};
 use crate::transform::{parse_transform, pose_from_numbers, Pose};
 use crate::urdf;
 use crate::{KinError, Result};
@@ -401,10 +401,10 @@ pub(crate) fn interpret_frame<'a>(
     let mesh_attr = attrs.get("mesh");
     if shape_attr.is_some() || mesh_attr.is_some() || attrs.get("core").is_some() {
         let kind = match shape_attr {
-            Some(Value::String(s)) => ShapeType::from_name(s).ok_or_else(|| {
+            Some(Value::String(s)) => ShapeKind::from_name(s).ok_or_else(|| {
                 err(format!(
                     "unknown shape type '{s}'; possible: {}",
-                    ShapeType::ALL
+                    ShapeKind::ALL
                         .iter()
                         .map(|t| t.name())
                         .collect::<Vec<_>>()
@@ -417,7 +417,7 @@ pub(crate) fn interpret_frame<'a>(
                     kind_name(other)
                 )))
             }
-            None => ShapeType::Mesh,
+            None => ShapeKind::Mesh,
         };
         let size = match attrs.get("size") {
             Some(v) => numbers(v).ok_or_else(|| err("attribute 'size' must be numbers".into()))?,

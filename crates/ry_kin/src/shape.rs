@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 /// RAI's shape types (`ry.ST`); defined in `ry_geo`, which owns the size conventions.
-pub use ry_geo::ShapeKind as ShapeType;
+pub use ry_geo::ShapeKind;
 
 /// A triangle mesh in frame coordinates (from `ry_geo`).
 pub use ry_geo::Mesh as MeshData;
@@ -12,8 +12,8 @@ pub use ry_geo::Mesh as MeshData;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Shape {
     /// The type.
-    pub kind: ShapeType,
-    /// Type-dependent sizes (see [`ShapeType`]).
+    pub kind: ShapeKind,
+    /// Type-dependent sizes (see [`ShapeKind`]).
     pub size: Vec<f64>,
     /// 1 to 4 color values as given (gray, gray+alpha, RGB, RGBA).
     pub color: Option<Vec<f64>>,
@@ -30,7 +30,7 @@ pub struct Shape {
 impl Shape {
     /// A shape of this type and size, no color, no contact.
     #[must_use]
-    pub fn new(kind: ShapeType, size: Vec<f64>) -> Shape {
+    pub fn new(kind: ShapeKind, size: Vec<f64>) -> Shape {
         Shape {
             kind,
             size,
@@ -73,11 +73,11 @@ impl Inertia {
     pub fn default_for(mass: f64, shape: Option<&Shape>) -> Inertia {
         let diag = |a: f64, b: f64, c: f64| [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]];
         let tensor = match shape {
-            Some(s) if s.kind == ShapeType::Sphere && !s.size.is_empty() => {
+            Some(s) if s.kind == ShapeKind::Sphere && !s.size.is_empty() => {
                 let i = 2.0 / 3.0 * mass * s.size[0] * s.size[0];
                 diag(i, i, i)
             }
-            Some(s) if matches!(s.kind, ShapeType::Box | ShapeType::SsBox) && s.size.len() >= 3 => {
+            Some(s) if matches!(s.kind, ShapeKind::Box | ShapeKind::SsBox) && s.size.len() >= 3 => {
                 // Thin shell of a box: each face's mass proportional to its area.
                 let (a, b, c) = (s.size[0], s.size[1], s.size[2]);
                 let area = 2.0 * (a * b + b * c + a * c);

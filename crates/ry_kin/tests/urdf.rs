@@ -10,7 +10,7 @@
 
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 use ry_kin::urdf::{read_urdf_str, resolve_uri, urdf_to_g, UrdfOptions};
-use ry_kin::{Config, FrameId, JointType, ShapeType};
+use ry_kin::{Config, FrameId, JointType, ShapeKind};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
@@ -285,7 +285,7 @@ fn geometry_materials_and_inertia() {
     assert_eq!(
         (base.kind, base.size.clone(), base.color.clone()),
         (
-            ShapeType::Box,
+            ShapeKind::Box,
             vec![0.3, 0.2, 0.1],
             Some(vec![0.0, 0.0, 1.0, 1.0])
         )
@@ -294,13 +294,13 @@ fn geometry_materials_and_inertia() {
     let coll = shape("base_link_coll0");
     assert_eq!(
         (coll.kind, coll.contact, coll.color.clone()),
-        (ShapeType::Box, -1, Some(vec![1.0, 1.0, 1.0, 0.1]))
+        (ShapeKind::Box, -1, Some(vec![1.0, 1.0, 1.0, 0.1]))
     );
     let cyl = shape("l_rev_vis0");
     assert_eq!(
         (cyl.kind, cyl.size.clone(), cyl.color.clone()),
         (
-            ShapeType::Cylinder,
+            ShapeKind::Cylinder,
             vec![0.4, 0.04],
             Some(vec![1.0, 0.5, 0.0, 0.8])
         )
@@ -309,9 +309,9 @@ fn geometry_materials_and_inertia() {
     assert!((q.translation.vector - Vector3::new(0.0, 0.0, 0.2)).norm() < 1e-15);
     assert!((q.rotation.angle() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
     assert_eq!(shape("l_rev_coll0").size, vec![0.3, 0.05]);
-    assert_eq!(shape("l_rev_coll0").kind, ShapeType::Capsule);
+    assert_eq!(shape("l_rev_coll0").kind, ShapeKind::Capsule);
     assert_eq!(shape("l_cont_vis0").size, vec![0.06]);
-    assert_eq!(shape("l_planar_coll0").kind, ShapeType::Sphere);
+    assert_eq!(shape("l_planar_coll0").kind, ShapeKind::Sphere);
 
     let inertia = c.frame(id(&c, "base_link")).unwrap().inertia.clone().unwrap();
     assert_eq!(inertia.mass, 2.5);
@@ -338,7 +338,7 @@ fn mesh_formats_scales_and_colors() {
     ];
     for (frame, s, color, center) in cases {
         let shape = c.frame(id(&c, frame)).unwrap().shape.clone().unwrap();
-        assert_eq!(shape.kind, ShapeType::Mesh, "{frame}");
+        assert_eq!(shape.kind, ShapeKind::Mesh, "{frame}");
         let mesh = shape.mesh.clone().unwrap();
         assert_eq!((mesh.vertices.len(), mesh.triangles.len()), (8, 12), "{frame}");
         let (lo, hi) = mesh.bounding_box().unwrap();

@@ -18,7 +18,8 @@
 //! decision vector once per mode.
 //!
 //! Map: `komo` (the problem, the decision-vector layout), `switch` (mode switches,
-//! [`SwitchMode`]), `nlp` (the `Nlp` view), `rng` (the seeded noise of initializations,
+//! [`SwitchMode`]), `nlp` (the `Nlp` view), `parallel` (batches on threads,
+//! [`solve_parallel`]), `rng` (the seeded noise of initializations,
 //! RAI's `rnd_seed`), [`KomoError`].
 
 #![warn(missing_docs)]
@@ -26,10 +27,12 @@
 mod error;
 mod komo;
 mod nlp;
+mod parallel;
 pub mod rng;
 mod switch;
 
 pub use error::KomoError;
 pub use komo::{Komo, Objective, ObjectiveKind, ObjectiveReport};
 pub use nlp::KomoNlp;
+pub use parallel::solve_parallel;
 pub use switch::SwitchMode;

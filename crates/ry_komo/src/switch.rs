@@ -41,7 +41,7 @@
 use crate::komo::{Komo, SwitchJoint};
 use crate::KomoError;
 use ry_kin::features::{FeatureSymbol as FS, Scale};
-use ry_kin::{Config, FrameId, Joint, JointType, Pose, ShapeType};
+use ry_kin::{Config, FrameId, Joint, JointType, Pose, ShapeKind};
 use ry_optim::ObjectiveType;
 use std::f64::consts::FRAC_PI_2;
 
@@ -185,9 +185,9 @@ fn shape_size(c: &Config, f: FrameId, i: usize) -> f64 {
     let Some(s) = shape else { return 0.0 };
     let at = |k: usize| s.size.get(k).copied().unwrap_or(0.0);
     match s.kind {
-        ShapeType::Marker => 0.0,
-        ShapeType::Sphere | ShapeType::Capsule => 2.0 * s.size.last().copied().unwrap_or(0.0),
-        ShapeType::Cylinder | ShapeType::SsCylinder => at(0),
+        ShapeKind::Marker => 0.0,
+        ShapeKind::Sphere | ShapeKind::Capsule => 2.0 * s.size.last().copied().unwrap_or(0.0),
+        ShapeKind::Cylinder | ShapeKind::SsCylinder => at(0),
         _ => at(i),
     }
 }
@@ -195,7 +195,7 @@ fn shape_size(c: &Config, f: FrameId, i: usize) -> f64 {
 /// The ssBox sizes of a frame, for the modes that place an object on a box face.
 fn box_size(c: &Config, f: FrameId, mode: &str) -> Result<[f64; 3]> {
     match c.frames().get(f.0).and_then(|fr| fr.shape.as_ref()) {
-        Some(s) if s.kind == ShapeType::SsBox && s.size.len() >= 3 => Ok([s.size[0], s.size[1], s.size[2]]),
+        Some(s) if s.kind == ShapeKind::SsBox && s.size.len() >= 3 => Ok([s.size[0], s.size[1], s.size[2]]),
         _ => Err(KomoError::Invalid(format!(
             "addModeSwitch {mode}: frame '{}' needs an ssBox shape",
             c.frames().get(f.0).map_or("?", |fr| fr.name.as_str())
@@ -209,8 +209,8 @@ fn stable_extent(c: &Config, f: FrameId) -> f64 {
     match c.frames().get(f.0).and_then(|fr| fr.shape.as_ref()) {
         None => 0.0,
         Some(s) => match s.kind {
-            ShapeType::Marker => 0.0,
-            ShapeType::Sphere | ShapeType::Cylinder | ShapeType::SsCylinder => {
+            ShapeKind::Marker => 0.0,
+            ShapeKind::Sphere | ShapeKind::Cylinder | ShapeKind::SsCylinder => {
                 2.0 * s.size.first().copied().unwrap_or(0.0)
             }
             _ => s.size.iter().fold(0.0_f64, |m, v| m.max(v.abs())),

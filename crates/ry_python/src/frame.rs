@@ -14,7 +14,7 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use ry_kin::transform::{parse_transform, pose_to_7, quat_to_4, Pose};
-use ry_kin::{FrameId, Joint, JointType, Shape, ShapeType};
+use ry_kin::{FrameId, Joint, JointType, Shape, ShapeKind};
 
 /// A frame of a configuration.
 #[pyclass(module = "robotic_rs._native", name = "Frame")]
@@ -352,7 +352,7 @@ impl PyFrame {
     fn setShape<'py>(slf: Slf<'py>, r#type: i32, size: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let size = vec_finite(size, "setShape: size")?;
         slf.with(slf.py(), |c, id| {
-            let kind = ShapeType::from_value(r#type)
+            let kind = ShapeKind::from_value(r#type)
                 .ok_or_else(|| CoreError::Value(format!("setShape: unknown shape type {}", r#type)))?;
             let name = c.frame(id)?.name.clone();
             ry_geo::check_size(kind, &size).map_err(|m| CoreError::Value(format!("frame '{name}': {m}")))?;
@@ -401,7 +401,7 @@ impl PyFrame {
         slf.with(slf.py(), |c, id| {
             let f = c.frame_mut(id)?;
             f.shape
-                .get_or_insert_with(|| Shape::new(ShapeType::Marker, Vec::new()))
+                .get_or_insert_with(|| Shape::new(ShapeKind::Marker, Vec::new()))
                 .color = Some(col);
             Ok(())
         })?;
@@ -426,7 +426,7 @@ impl PyFrame {
             let f = c.frame_mut(id)?;
             let name = f.name.clone();
             match &mut f.shape {
-                Some(s) if s.kind == ShapeType::Marker && cont != 0 => Err(CoreError::Runtime(format!(
+                Some(s) if s.kind == ShapeKind::Marker && cont != 0 => Err(CoreError::Runtime(format!(
                     "frame '{name}': a marker cannot be collidable (setContact({cont}))"
                 ))),
                 Some(s) => {
@@ -571,12 +571,12 @@ impl PyFrame {
             let f = c.frame_mut(id)?;
             let s = f
                 .shape
-                .get_or_insert_with(|| Shape::new(ShapeType::Mesh, Vec::new()));
-            if !matches!(s.kind, ShapeType::SsCvx) {
+                .get_or_insert_with(|| Shape::new(ShapeKind::Mesh, Vec::new()));
+            if !matches!(s.kind, ShapeKind::SsCvx) {
                 s.kind = if mesh.triangles.is_empty() {
-                    ShapeType::PointCloud
+                    ShapeKind::PointCloud
                 } else {
-                    ShapeType::Mesh
+                    ShapeKind::Mesh
                 };
             }
             s.mesh = Some(std::sync::Arc::new(mesh));
@@ -608,8 +608,8 @@ impl PyFrame {
             let f = c.frame_mut(id)?;
             let s = f
                 .shape
-                .get_or_insert_with(|| Shape::new(ShapeType::Mesh, Vec::new()));
-            s.kind = ShapeType::Mesh;
+                .get_or_insert_with(|| Shape::new(ShapeKind::Mesh, Vec::new()));
+            s.kind = ShapeKind::Mesh;
             s.mesh = Some(mesh);
             s.mesh_file = Some((filename, [scale; 3]));
             Ok(())

@@ -5,8 +5,6 @@ use crate::komo::PyKomo;
 use crate::nlp_solver::default_options;
 use crate::solver_return::PySolverReturn;
 use pyo3::prelude::*;
-use ry_komo::KomoNlp;
-use ry_optim::{Nlp, OptimError};
 
 /// Solves many KOMO problems at once on `threads` threads (0: one per core) with the GIL
 /// released, each from its initialization sample with the default solver; every problem
@@ -32,56 +30,11 @@ pub(crate) fn solveKOMOsParallel(
     for g in &mut guards {
         problems.push(g.get()?);
     }
-    // The initialization noise comes from the process-wide generator: draw it in input
-    // order before going parallel, so results do not depend on thread scheduling.
-    let starts: Vec<Vec<f64>> = problems
-        .iter_mut()
-        .map(|k| KomoNlp::new(k).initialization())
-        .collect();
-    let threads = if threads == 0 {
-        std::thread::available_parallelism().map_or(1, std::num::NonZero::get)
-    } else {
-        threads
-    };
     let mut options = default_options(0);
     if let Some(t) = stopTolerance {
         options.stop_tolerance = t;
     }
-    let results: Vec<Result<ry_optim::SolverReturn, OptimError>> = py.detach(|| {
-        let chunk = problems.len().div_ceil(threads.max(1)).max(1);
-        let mut out: Vec<Option<Result<ry_optim::SolverReturn, OptimError>>> =
-            (0..problems.len()).map(|_| None).collect();
-        std::thread::scope(|s| {
-            for ((ps, xs), os) in problems
-                .chunks_mut(chunk)
-                .zip(starts.chunks(chunk))
-                .zip(out.chunks_mut(chunk))
-            {
-                let options = options.clone();
-                s.spawn(move || {
-                    let mut solver = ry_optim::Solver::new(options);
-                    solver.set_tracing(false, false);
-                    for ((k, x0), o) in ps.iter_mut().zip(xs).zip(os.iter_mut()) {
-                        let mut nlp = KomoNlp::new(k);
-                        let r = solver.solve(&mut nlp, Some(x0));
-                        if let Ok(ret) = &r {
-                            let _ = nlp.komo.set_x(&ret.x);
-                        }
-                        *o = Some(r);
-                    }
-                });
-            }
-        });
-        out.into_iter()
-            .map(|o| {
-                o.unwrap_or_else(|| {
-                    Err(OptimError::Evaluation {
-                        message: "worker thread did not run".into(),
-                    })
-                })
-            })
-            .collect()
-    });
+    let results = py.detach(|| ry_komo::solve_parallel(&mut problems, threads, &options));
     results
         .into_iter()
         .map(|r| {

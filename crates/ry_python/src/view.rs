@@ -117,7 +117,7 @@ pub(crate) fn _view_mesh<'py>(
     let Some(shape) = &frame.shape else {
         return Ok(None);
     };
-    let mesh = if shape.kind == ry_kin::ShapeType::PointCloud {
+    let mesh = if shape.kind == ry_kin::ShapeKind::PointCloud {
         shape.mesh.as_deref().map(|m| ry_render::TriMesh {
             positions: m
                 .vertices

@@ -6,7 +6,7 @@ use crate::raster::{self, CamVertex, Lighting, Scene};
 use crate::tessellate::{self, TriMesh};
 use crate::{Camera, Images, SEG_BACKGROUND};
 use nalgebra::{Isometry3, Vector3};
-use ry_kin::{Config, Shape, ShapeType};
+use ry_kin::{Config, Shape, ShapeKind};
 use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
 use std::sync::Arc;
@@ -151,11 +151,11 @@ impl Renderer {
             let rgba = shape.rgba();
             let alpha = rgba[3] as f32;
             let (mesh, alpha) = match shape.kind {
-                ShapeType::Marker if options.markers => (
+                ShapeKind::Marker if options.markers => (
                     Some(self.marker_of(shape.size.first().copied().unwrap_or(0.1))),
                     1.0,
                 ),
-                ShapeType::Marker | ShapeType::Camera => continue,
+                ShapeKind::Marker | ShapeKind::Camera => continue,
                 _ if alpha < 1.0 => match options.transparent {
                     Transparent::Skip => continue,
                     Transparent::Opaque => (self.mesh_of(frame.uid, shape), 1.0),
@@ -169,7 +169,7 @@ impl Renderer {
                 camera_from_shape: camera_from_world * world,
                 base: [rgba[0] as f32, rgba[1] as f32, rgba[2] as f32],
                 // An explicit color wins over the mesh's own vertex colors.
-                own_colors: shape.kind == ShapeType::Marker || shape.color.is_none(),
+                own_colors: shape.kind == ShapeKind::Marker || shape.color.is_none(),
                 seg: i as u32,
                 alpha,
             });

@@ -20,7 +20,7 @@
 //! revolution of a profile.
 
 use nalgebra::{Point3, Vector3};
-use ry_kin::{Shape, ShapeType};
+use ry_kin::{Shape, ShapeKind};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// An indexed triangle mesh, counter-clockwise seen from outside.
@@ -333,23 +333,23 @@ fn length_radius(size: &[f64]) -> Option<(f64, f64)> {
 pub fn tessellate(shape: &Shape, segments: usize) -> Option<TriMesh> {
     let s = &shape.size;
     let mesh = match shape.kind {
-        ShapeType::Box => rounded_box(
+        ShapeKind::Box => rounded_box(
             [size_at(s, 0)? / 2.0, size_at(s, 1)? / 2.0, size_at(s, 2)? / 2.0],
             0.0,
             4,
         ),
         // RAI also accepts the long forms `[.. .. .. r]` and `[.. .. L r]`.
-        ShapeType::Sphere => rounded_box([0.0; 3], size_at(s, s.len().checked_sub(1)?)?, segments),
-        ShapeType::Capsule => {
+        ShapeKind::Sphere => rounded_box([0.0; 3], size_at(s, s.len().checked_sub(1)?)?, segments),
+        ShapeKind::Capsule => {
             let (l, r) = length_radius(s)?;
             rounded_box([0.0, 0.0, l / 2.0], r, segments)
         }
-        ShapeType::Cylinder => {
+        ShapeKind::Cylinder => {
             let (l, r) = length_radius(s)?;
             cylinder(l, r, segments)
         }
-        ShapeType::SsBox | ShapeType::SsBoxElip => {
-            let r = if shape.kind == ShapeType::SsBox {
+        ShapeKind::SsBox | ShapeKind::SsBoxElip => {
+            let r = if shape.kind == ShapeKind::SsBox {
                 size_at(s, 3)?
             } else {
                 size_at(s, 6).unwrap_or(0.0)
@@ -357,15 +357,15 @@ pub fn tessellate(shape: &Shape, segments: usize) -> Option<TriMesh> {
             let half = |i: usize| size_at(s, i).map(|x| (x / 2.0 - r).max(0.0));
             rounded_box([half(0)?, half(1)?, half(2)?], r, segments)
         }
-        ShapeType::SsCylinder => rounded_cylinder(
+        ShapeKind::SsCylinder => rounded_cylinder(
             size_at(s, 0)?,
             size_at(s, 1)?,
             size_at(s, 2).unwrap_or(0.0),
             segments,
         ),
-        ShapeType::Quad => quad(size_at(s, 0)?, size_at(s, 1)?),
-        ShapeType::Mesh => from_mesh(shape.mesh.as_deref()?),
-        ShapeType::SsCvx => match (&shape.mesh, &shape.core) {
+        ShapeKind::Quad => quad(size_at(s, 0)?, size_at(s, 1)?),
+        ShapeKind::Mesh => from_mesh(shape.mesh.as_deref()?),
+        ShapeKind::SsCvx => match (&shape.mesh, &shape.core) {
             (Some(m), _) => from_mesh(&m.convex_hull()),
             (None, Some(core)) => {
                 let pts = core.iter().map(|p| Point3::new(p[0], p[1], p[2])).collect();
@@ -380,7 +380,7 @@ pub fn tessellate(shape: &Shape, segments: usize) -> Option<TriMesh> {
             }
             (None, None) => return None,
         },
-        ShapeType::Marker | ShapeType::Camera | ShapeType::PointCloud | ShapeType::Sdf => return None,
+        ShapeKind::Marker | ShapeKind::Camera | ShapeKind::PointCloud | ShapeKind::Sdf => return None,
     };
     (!mesh.triangles.is_empty()).then_some(mesh)
 }
@@ -487,9 +487,9 @@ mod tests {
 
     #[test]
     fn shapes_without_surface_or_size() {
-        assert!(tessellate(&Shape::new(ShapeType::Marker, vec![0.1]), 16).is_none());
-        assert!(tessellate(&Shape::new(ShapeType::Box, vec![0.1]), 16).is_none());
-        assert!(tessellate(&Shape::new(ShapeType::Box, vec![0.1, f64::NAN, 0.1]), 16).is_none());
-        assert!(tessellate(&Shape::new(ShapeType::Capsule, vec![0.1, 0.05]), 16).is_some());
+        assert!(tessellate(&Shape::new(ShapeKind::Marker, vec![0.1]), 16).is_none());
+        assert!(tessellate(&Shape::new(ShapeKind::Box, vec![0.1]), 16).is_none());
+        assert!(tessellate(&Shape::new(ShapeKind::Box, vec![0.1, f64::NAN, 0.1]), 16).is_none());
+        assert!(tessellate(&Shape::new(ShapeKind::Capsule, vec![0.1, 0.05]), 16).is_some());
     }
 }

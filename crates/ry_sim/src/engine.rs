@@ -31,7 +31,7 @@ use crate::error::{Result, SimError};
 use crate::gripper::Gripper;
 use nalgebra::Point3;
 use ry_kin::transform::pose_to_7;
-use ry_kin::{Config, FrameId, Pose, ShapeType};
+use ry_kin::{Config, FrameId, Pose, ShapeKind};
 use std::collections::BTreeMap;
 
 /// How far (m) the surface of an object may be from a gripper's centre point for a
@@ -79,10 +79,10 @@ impl FrameRef {
     }
 }
 
-fn is_surface(kind: ShapeType) -> bool {
+fn is_surface(kind: ShapeKind) -> bool {
     !matches!(
         kind,
-        ShapeType::Marker | ShapeType::Camera | ShapeType::PointCloud
+        ShapeKind::Marker | ShapeKind::Camera | ShapeKind::PointCloud
     )
 }
 

@@ -33,7 +33,7 @@ impl Feature for BoxFeature {
         let shape = c.frames()[b.0]
             .shape
             .as_ref()
-            .filter(|s| s.kind == crate::ShapeType::SsBox && s.size.len() >= 4);
+            .filter(|s| s.kind == crate::ShapeKind::SsBox && s.size.len() >= 4);
         let Some(s) = shape else {
             return Err(KinError::Invalid {
                 frame: c.frames()[b.0].name.clone(),
