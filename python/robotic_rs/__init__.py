@@ -23,6 +23,7 @@ from ._native import FrameNotFoundError, ParseError, RyError, SolverError
 
 Frame = _native.Frame
 from ._komo import KOMO  # noqa: E402
+
 CameraView = _native.CameraView
 NLP = _native.NLP
 NLP_Factory = _native.NLP_Factory

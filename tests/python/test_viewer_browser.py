@@ -14,7 +14,6 @@ import time
 
 import numpy as np
 import pytest
-
 import robotic_rs as ry
 from robotic_rs import _viewer
 

@@ -11,7 +11,6 @@ import time
 
 import numpy as np
 import pytest
-
 import robotic_rs as ry
 from robotic_rs import _animate, _viewer
 
@@ -248,7 +247,7 @@ def test_simulation_shows_its_steps_when_verbose(server):
     before = _viewer._PUMP.shown
     q = C.getJointState()
     t0 = time.perf_counter()
-    for k in range(300):
+    for _ in range(300):
         q[0] += 0.002
         sim.step(q, 0.01, ry.ControlMode.position)
     dt = time.perf_counter() - t0
