@@ -8,8 +8,10 @@ use std::path::PathBuf;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum MeshLocation {
-    /// A 1-based line number (ASCII STL, OBJ, ASCII PLY and every PLY header).
+    /// A 1-based line number (ASCII STL, ASCII PLY and every PLY header).
     Line(usize),
+    /// A 1-based line and column (OBJ records, COLLADA elements).
+    LineColumn(usize, usize),
     /// A 0-based byte offset (binary STL and binary PLY bodies).
     Byte(u64),
 }
@@ -18,6 +20,7 @@ impl fmt::Display for MeshLocation {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Line(line) => write!(f, "line {line}"),
+            Self::LineColumn(line, column) => write!(f, "line {line}, column {column}"),
             Self::Byte(offset) => write!(f, "byte {offset}"),
         }
     }
@@ -34,6 +37,25 @@ pub enum GeoError {
         path: PathBuf,
         /// The OS error.
         source: std::io::Error,
+    },
+    /// A mesh file (or an OBJ's `.mtl`) is not a regular file: a directory, a named pipe,
+    /// a device such as `/dev/zero` (also behind a symbolic link), a socket.
+    #[error("cannot read mesh file '{}': it is a {kind}, not a regular file", path.display())]
+    NotARegularFile {
+        /// The path that was given.
+        path: PathBuf,
+        /// What it is instead.
+        kind: &'static str,
+    },
+    /// A mesh file is larger than [`crate::MAX_MESH_FILE_BYTES`].
+    #[error("mesh file '{}' has {size} bytes, more than the limit of {limit} bytes", path.display())]
+    FileTooLarge {
+        /// The file.
+        path: PathBuf,
+        /// Its size (at least this many bytes).
+        size: u64,
+        /// The limit.
+        limit: u64,
     },
     /// A mesh file was read but its content is malformed.
     #[error("cannot parse mesh file '{}' at {location}: {message}", path.display())]

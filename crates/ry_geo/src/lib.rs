@@ -11,11 +11,11 @@
 //!
 //! Map of the crate:
 //! - [`ShapeKind`], [`check_size`]: RAI's shape types (`ry.ST`) and their `size` rules.
-//! - [`Mesh`], [`load_mesh`], [`parse_mesh`], [`MeshFormat`]: triangle meshes and the
-//!   STL (binary, ASCII), OBJ, PLY (ASCII, binary LE/BE) and COLLADA (`.dae`) readers. They are written here
-//!   rather than taken from a crate (`mesh-loader` is lean but reads `f32` only and has no
-//!   PLY): a few hundred lines, `f64` text parsing, errors with line or byte offsets, and no
-//!   dependency beyond parry and nalgebra, so the Python wheel needs no system library.
+//! - [`Mesh`], [`load_mesh`], [`parse_mesh`], [`MeshFormat`], [`MAX_MESH_FILE_BYTES`]:
+//!   triangle meshes and the STL (binary, ASCII), OBJ (+ `.mtl`), PLY (ASCII, binary
+//!   LE/BE) and COLLADA (`.dae`) readers: STL through `mesh-loader`, OBJ through `tobj`,
+//!   COLLADA's XML through `roxmltree`, PLY our own; the module `io` says why each. All
+//!   pure Rust, so the Python wheel needs no system library.
 //! - [`Collider`]: a shape's convex core ⊕ radius, built once per shape.
 //! - [`pair_distance`] → [`PairDistance`]: signed distance, witness points and normal of
 //!   two colliders at given poses (RAI's `pairCollision` semantics).
@@ -40,6 +40,6 @@ pub use broadphase::Broadphase;
 pub use collider::Collider;
 pub use distance::{pair_distance, PairDistance};
 pub use error::{GeoError, MeshLocation};
-pub use io::{load_mesh, parse_mesh, MeshFormat};
+pub use io::{load_mesh, parse_mesh, MeshFormat, MAX_MESH_FILE_BYTES};
 pub use mesh::Mesh;
 pub use shape::{check_size, ShapeKind};

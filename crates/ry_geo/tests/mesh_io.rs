@@ -111,20 +111,19 @@ fn obj_errors_name_the_line() {
     let text = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n";
     match parse_mesh(text, MeshFormat::Obj) {
         Err(GeoError::MeshParse {
-            location: MeshLocation::Line(4),
+            location: MeshLocation::LineColumn(4, 7),
+            message,
             ..
-        }) => {}
-        other => panic!("expected an error at line 4, got {other:?}"),
+        }) => assert_eq!(message, "face index 4 but the file has 3 vertices"),
+        other => panic!("expected an error at line 4, column 7, got {other:?}"),
     }
     let text = b"v 0 0 0\nv 1 zero 0\n";
     match parse_mesh(text, MeshFormat::Obj) {
         Err(GeoError::MeshParse {
-            location: MeshLocation::Line(2),
+            location: MeshLocation::LineColumn(2, 5),
             message,
             ..
-        }) => {
-            assert!(message.contains("zero"), "{message}");
-        }
+        }) => assert_eq!(message, "vertex coordinate 'zero' is not a number"),
         other => panic!("expected an error at line 2, got {other:?}"),
     }
     assert!(parse_mesh(b"v 0 0 0\nf 1 -5 1\n", MeshFormat::Obj).is_err());

@@ -13,366 +13,167 @@
 //! texture coordinates, skinning and morphing controllers, and `<ph>` holes (their outer
 //! `<p>` is kept).
 //!
-//! The XML is read by a small scanner (elements, attributes, text, comments, CDATA,
-//! processing instructions), enough for the subset above; the bulk of a file is number
-//! lists, which are parsed straight from the text.
+//! The XML is parsed by `roxmltree` (DTDs refused). Instancing can multiply work
+//! exponentially (40 nodes, each instancing the next twice, make 2^40 copies), so the
+//! reader keeps a budget: at most [`MAX_NODE_VISITS`] node instances, [`MAX_VERTICES`]
+//! vertices and [`MAX_TRIANGLES`] triangles in the result, and nodes nested at most
+//! [`MAX_NODE_DEPTH`] deep. Each geometry's arrays are parsed once, however often it is
+//! instanced; index arithmetic from attributes (`offset`, `stride`) is checked.
 
-use super::{push_fan, ParseError};
+use super::{push_fan, ParseError, DEFAULT_GRAY};
 use crate::mesh::Mesh;
 use nalgebra::{Matrix4, Point3, Vector3, Vector4};
-use std::borrow::Cow;
+use roxmltree::{Document, Node, NodeId};
 use std::collections::HashMap;
+use std::rc::Rc;
 
-/// Default vertex color of primitives without a material color (RAI's default gray).
-const DEFAULT_GRAY: [f32; 3] = [0.8; 3];
-/// `<instance_node>` chains deeper than this are taken as cycles.
+/// Nodes nested deeper than this (through `<node>` or `<instance_node>`) are taken as a cycle.
 const MAX_NODE_DEPTH: usize = 64;
+/// The most node instances one file may expand to (scenes of robot parts have hundreds).
+const MAX_NODE_VISITS: usize = 1 << 16;
+/// The most vertices of the flattened mesh (2^24: 400 MB of vertices and colors).
+const MAX_VERTICES: usize = 1 << 24;
+/// The most triangles of the flattened mesh.
+const MAX_TRIANGLES: usize = 1 << 25;
 
 pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, ParseError> {
     let text = std::str::from_utf8(bytes)
         .map_err(|e| ParseError::byte(e.valid_up_to(), "a COLLADA file must be UTF-8 text"))?;
-    let doc = Document::parse(text)?;
+    let doc = Document::parse(text).map_err(|e| {
+        let pos = e.pos();
+        ParseError::at(pos.row as usize, pos.col as usize, format!("XML: {e}"))
+    })?;
     Reader::new(&doc)?.read()
 }
 
-// ---------------------------------------------------------------------------------------
-// XML scanning
-
-#[derive(Debug)]
-struct Element<'a> {
-    /// Local name (namespace prefix removed).
-    name: &'a str,
-    attributes: Vec<(&'a str, &'a str)>,
-    children: Vec<usize>,
-    /// Byte ranges of the text directly inside the element (several around comments).
-    text: Vec<(usize, usize)>,
-    /// Byte offset of the start tag, for error lines.
-    start: usize,
+/// An error at an element's start tag.
+fn error(node: Node<'_, '_>, message: impl Into<String>) -> ParseError {
+    let pos = node.document().text_pos_at(node.range().start);
+    ParseError::at(pos.row as usize, pos.col as usize, message)
 }
 
-#[derive(Debug)]
-struct Document<'a> {
-    source: &'a str,
-    elements: Vec<Element<'a>>,
-    root: usize,
+fn name<'a>(node: Node<'a, '_>) -> &'a str {
+    node.tag_name().name()
 }
 
-impl<'a> Document<'a> {
-    fn parse(source: &'a str) -> Result<Self, ParseError> {
-        let bytes = source.as_bytes();
-        let mut elements: Vec<Element<'a>> = Vec::new();
-        let mut stack: Vec<usize> = Vec::new();
-        let mut root = None;
-        let mut pos = 0;
-        let line_at = |offset: usize| line_of(source, offset);
-        while pos < bytes.len() {
-            let Some(rest) = source.get(pos..) else { break };
-            if !rest.starts_with('<') {
-                let end = rest.find('<').map_or(bytes.len(), |k| pos + k);
-                if let Some(&top) = stack.last() {
-                    if let Some(e) = elements.get_mut(top) {
-                        e.text.push((pos, end));
-                    }
-                }
-                pos = end;
-                continue;
-            }
-            let skip_to = |marker: &str, what: &str| -> Result<usize, ParseError> {
-                rest.find(marker)
-                    .map(|k| pos + k + marker.len())
-                    .ok_or_else(|| ParseError::line(line_at(pos), format!("unterminated {what}")))
-            };
-            if rest.starts_with("<!--") {
-                pos = skip_to("-->", "comment")?;
-            } else if rest.starts_with("<![CDATA[") {
-                let end = skip_to("]]>", "CDATA section")?;
-                if let Some(e) = stack.last().and_then(|&t| elements.get_mut(t)) {
-                    e.text.push((pos + 9, end - 3));
-                }
-                pos = end;
-            } else if rest.starts_with("<?") {
-                pos = skip_to("?>", "processing instruction")?;
-            } else if rest.starts_with("<!") {
-                pos = skip_to(">", "declaration")?;
-            } else if rest.starts_with("</") {
-                let end = skip_to(">", "end tag")?;
-                let name = local_name(source.get(pos + 2..end - 1).unwrap_or_default().trim());
-                let open = stack.pop().ok_or_else(|| {
-                    ParseError::line(line_at(pos), format!("end tag </{name}> without a start tag"))
-                })?;
-                let open_name = elements.get(open).map_or("", |e| e.name);
-                if open_name != name {
-                    return Err(ParseError::line(
-                        line_at(pos),
-                        format!("end tag </{name}> does not close <{open_name}>"),
-                    ));
-                }
-                pos = end;
-            } else {
-                let (element, end, self_closing) = scan_start_tag(source, pos)?;
-                let id = elements.len();
-                elements.push(element);
-                match stack.last() {
-                    Some(&parent) => {
-                        if let Some(p) = elements.get_mut(parent) {
-                            p.children.push(id);
-                        }
-                    }
-                    None if root.is_none() => root = Some(id),
-                    None => {
-                        return Err(ParseError::line(line_at(pos), "a second root element"));
-                    }
-                }
-                if !self_closing {
-                    stack.push(id);
-                }
-                pos = end;
-            }
-        }
-        if let Some(&open) = stack.last() {
-            let e = elements.get(open);
-            return Err(ParseError::line(
-                line_at(e.map_or(0, |e| e.start)),
-                format!("element <{}> is never closed", e.map_or("", |e| e.name)),
-            ));
-        }
-        let root = root.ok_or_else(|| ParseError::line(1, "no XML element in the file"))?;
-        Ok(Self {
-            source,
-            elements,
-            root,
+fn child<'a, 'i>(node: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
+    node.children().find(|c| c.is_element() && name(*c) == tag)
+}
+
+fn children_named<'a, 'i: 'a>(node: Node<'a, 'i>, tag: &'a str) -> impl Iterator<Item = Node<'a, 'i>> + 'a {
+    node.children().filter(move |c| c.is_element() && name(*c) == tag)
+}
+
+/// The whitespace-separated tokens of an element's text (all its text children:
+/// comments may split a number list).
+fn tokens<'a>(node: Node<'a, '_>) -> impl Iterator<Item = &'a str> {
+    node.children()
+        .filter(|c| c.is_text())
+        .filter_map(|c| c.text())
+        .flat_map(str::split_ascii_whitespace)
+}
+
+/// The numbers of an element's text, all finite.
+fn numbers(node: Node<'_, '_>) -> Result<Vec<f64>, ParseError> {
+    tokens(node)
+        .map(|token| match token.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            _ => Err(error(
+                node,
+                format!("<{}>: '{token}' is not a finite number", name(node)),
+            )),
         })
-    }
+        .collect()
+}
 
-    fn get(&self, id: usize) -> Option<&Element<'a>> {
-        self.elements.get(id)
-    }
+/// The vertex indices of an element's text.
+fn indices(node: Node<'_, '_>) -> Result<Vec<u32>, ParseError> {
+    tokens(node)
+        .map(|token| {
+            token
+                .parse::<u32>()
+                .map_err(|_| error(node, format!("<{}>: '{token}' is not a vertex index", name(node))))
+        })
+        .collect()
+}
 
-    fn name(&self, id: usize) -> &'a str {
-        self.get(id).map_or("", |e| e.name)
-    }
-
-    fn attr(&self, id: usize, key: &str) -> Option<&'a str> {
-        self.get(id)?
-            .attributes
-            .iter()
-            .find(|(k, _)| *k == key)
-            .map(|(_, v)| *v)
-    }
-
-    fn children<'s>(&'s self, id: usize) -> impl Iterator<Item = usize> + 's {
-        self.get(id)
-            .map(|e| e.children.as_slice())
-            .unwrap_or_default()
-            .iter()
-            .copied()
-    }
-
-    fn child(&self, id: usize, name: &str) -> Option<usize> {
-        self.children(id).find(|&c| self.name(c) == name)
-    }
-
-    fn children_named<'s>(&'s self, id: usize, name: &'s str) -> impl Iterator<Item = usize> + 's {
-        self.children(id).filter(move |&c| self.name(c) == name)
-    }
-
-    /// The element's direct text, joined when comments or CDATA split it.
-    fn text(&self, id: usize) -> Cow<'a, str> {
-        let ranges = self.get(id).map(|e| e.text.as_slice()).unwrap_or_default();
-        match ranges {
-            [] => Cow::Borrowed(""),
-            [(a, b)] => Cow::Borrowed(self.source.get(*a..*b).unwrap_or_default()),
-            many => {
-                let mut s = String::new();
-                for (a, b) in many {
-                    s.push_str(self.source.get(*a..*b).unwrap_or_default());
-                    s.push(' ');
-                }
-                Cow::Owned(s)
-            }
-        }
-    }
-
-    fn line(&self, id: usize) -> usize {
-        line_of(self.source, self.get(id).map_or(0, |e| e.start))
-    }
-
-    fn error(&self, id: usize, message: impl Into<String>) -> ParseError {
-        ParseError::line(self.line(id), message)
-    }
-
-    /// Numbers of an element's text.
-    fn numbers(&self, id: usize) -> Result<Vec<f64>, ParseError> {
-        let text = self.text(id);
-        let mut out = Vec::with_capacity(text.len() / 8);
-        for token in text.split_ascii_whitespace() {
-            match token.parse::<f64>() {
-                Ok(v) if v.is_finite() => out.push(v),
-                _ => {
-                    return Err(self.error(
-                        id,
-                        format!("<{}>: '{token}' is not a finite number", self.name(id)),
-                    ))
-                }
-            }
-        }
-        Ok(out)
-    }
-
-    /// Non-negative integers of an element's text.
-    fn indices(&self, id: usize) -> Result<Vec<u32>, ParseError> {
-        let text = self.text(id);
-        let mut out = Vec::with_capacity(text.len() / 3);
-        for token in text.split_ascii_whitespace() {
-            let v = token.parse::<u32>().map_err(|_| {
-                self.error(
-                    id,
-                    format!("<{}>: '{token}' is not a vertex index", self.name(id)),
+/// A non-negative integer attribute (`None` when absent).
+fn usize_attribute(node: Node<'_, '_>, key: &str) -> Result<Option<usize>, ParseError> {
+    node.attribute(key)
+        .map(|v| {
+            v.trim().parse::<usize>().map_err(|_| {
+                error(
+                    node,
+                    format!("<{} {key}=\"{v}\">: not a non-negative integer", name(node)),
                 )
-            })?;
-            out.push(v);
-        }
-        Ok(out)
-    }
+            })
+        })
+        .transpose()
 }
 
-fn local_name(name: &str) -> &str {
-    name.rsplit(':').next().unwrap_or(name)
+/// One primitive of a geometry, parsed once however often the geometry is instanced.
+#[derive(Debug)]
+struct Primitive<'a, 'i> {
+    node: Node<'a, 'i>,
+    /// The positions of its VERTEX source, in file units.
+    points: Rc<Vec<[f64; 3]>>,
+    /// Polygon corners as position indices (each checked against `points`), polygon by polygon.
+    corners: Vec<u32>,
+    /// The corner count of each polygon.
+    sizes: Vec<u32>,
+    /// How many distinct positions the corners use (the vertices one instance adds).
+    distinct: usize,
+    /// How many triangles one instance adds.
+    triangle_count: usize,
+    material: Option<&'a str>,
 }
 
-fn line_of(source: &str, offset: usize) -> usize {
-    let upto = source.as_bytes().get(..offset).unwrap_or(source.as_bytes());
-    1 + upto.iter().filter(|&&b| b == b'\n').count()
-}
-
-/// Scans `<name a="v" ...>` or `<name .../>` at `pos`; returns the element, the offset
-/// after the tag and whether it closes itself.
-fn scan_start_tag(source: &str, pos: usize) -> Result<(Element<'_>, usize, bool), ParseError> {
-    let bytes = source.as_bytes();
-    let err = |at: usize, m: &str| ParseError::line(line_of(source, at), m.to_string());
-    let mut i = pos + 1;
-    let name_start = i;
-    while i < bytes.len() && !bytes[i].is_ascii_whitespace() && bytes[i] != b'>' && bytes[i] != b'/' {
-        i += 1;
-    }
-    let name = local_name(source.get(name_start..i).unwrap_or_default());
-    if name.is_empty() {
-        return Err(err(pos, "a tag without a name"));
-    }
-    let mut attributes = Vec::new();
-    loop {
-        while i < bytes.len() && bytes[i].is_ascii_whitespace() {
-            i += 1;
-        }
-        match bytes.get(i) {
-            None => return Err(err(pos, "unterminated start tag")),
-            Some(b'>') => {
-                let element = Element {
-                    name,
-                    attributes,
-                    children: Vec::new(),
-                    text: Vec::new(),
-                    start: pos,
-                };
-                return Ok((element, i + 1, false));
-            }
-            Some(b'/') => {
-                if bytes.get(i + 1) != Some(&b'>') {
-                    return Err(err(i, "'/' inside a start tag"));
-                }
-                let element = Element {
-                    name,
-                    attributes,
-                    children: Vec::new(),
-                    text: Vec::new(),
-                    start: pos,
-                };
-                return Ok((element, i + 2, true));
-            }
-            Some(_) => {
-                let key_start = i;
-                while i < bytes.len()
-                    && bytes[i] != b'='
-                    && !bytes[i].is_ascii_whitespace()
-                    && bytes[i] != b'>'
-                {
-                    i += 1;
-                }
-                let key = local_name(source.get(key_start..i).unwrap_or_default());
-                while i < bytes.len() && bytes[i].is_ascii_whitespace() {
-                    i += 1;
-                }
-                if bytes.get(i) != Some(&b'=') {
-                    return Err(err(i, "an attribute without '=value'"));
-                }
-                i += 1;
-                while i < bytes.len() && bytes[i].is_ascii_whitespace() {
-                    i += 1;
-                }
-                let quote = match bytes.get(i) {
-                    Some(&q @ (b'"' | b'\'')) => q,
-                    _ => return Err(err(i, "an attribute value must be quoted")),
-                };
-                let value_start = i + 1;
-                let value_end = bytes
-                    .get(value_start..)
-                    .and_then(|r| r.iter().position(|&b| b == quote))
-                    .map(|k| value_start + k)
-                    .ok_or_else(|| err(i, "unterminated attribute value"))?;
-                attributes.push((key, source.get(value_start..value_end).unwrap_or_default()));
-                i = value_end + 1;
-            }
-        }
-    }
-}
-
-// ---------------------------------------------------------------------------------------
-// COLLADA interpretation
-
-struct Reader<'d, 'a> {
-    doc: &'d Document<'a>,
-    by_id: HashMap<&'a str, usize>,
+struct Reader<'a, 'i> {
+    by_id: HashMap<&'a str, Node<'a, 'i>>,
+    root: Node<'a, 'i>,
     /// Unit scale and up-axis rotation, applied to every instance.
     root_transform: Matrix4<f64>,
+    geometries: HashMap<NodeId, Rc<Vec<Primitive<'a, 'i>>>>,
+    sources: HashMap<NodeId, Rc<Vec<[f64; 3]>>>,
+    visits: usize,
     vertices: Vec<Point3<f64>>,
     colors: Vec<[f32; 3]>,
     any_color: bool,
     triangles: Vec<[u32; 3]>,
 }
 
-impl<'d, 'a> Reader<'d, 'a> {
-    fn new(doc: &'d Document<'a>) -> Result<Self, ParseError> {
-        let root = doc.root;
-        if doc.name(root) != "COLLADA" {
-            return Err(doc.error(
+impl<'a, 'i> Reader<'a, 'i> {
+    fn new(doc: &'a Document<'i>) -> Result<Self, ParseError> {
+        let root = doc.root_element();
+        if name(root) != "COLLADA" {
+            return Err(error(
                 root,
-                format!("the root element is <{}>, not <COLLADA>", doc.name(root)),
+                format!("the root element is <{}>, not <COLLADA>", name(root)),
             ));
         }
         let mut by_id = HashMap::new();
-        for (i, e) in doc.elements.iter().enumerate() {
-            if let Some((_, v)) = e.attributes.iter().find(|(k, _)| *k == "id") {
-                by_id.entry(*v).or_insert(i);
+        for node in doc.descendants().filter(Node::is_element) {
+            if let Some(id) = node.attribute("id") {
+                by_id.entry(id).or_insert(node);
             }
         }
         let mut meter = 1.0;
         let mut up = Matrix4::identity();
-        if let Some(asset) = doc.child(root, "asset") {
-            if let Some(unit) = doc.child(asset, "unit") {
-                if let Some(m) = doc.attr(unit, "meter") {
+        if let Some(asset) = child(root, "asset") {
+            if let Some(unit) = child(asset, "unit") {
+                if let Some(m) = unit.attribute("meter") {
                     meter = m
                         .trim()
                         .parse::<f64>()
                         .ok()
                         .filter(|m| m.is_finite() && *m > 0.0)
-                        .ok_or_else(|| {
-                            doc.error(unit, format!("<unit meter=\"{m}\">: not a positive number"))
-                        })?;
+                        .ok_or_else(|| error(unit, format!("<unit meter=\"{m}\">: not a positive number")))?;
                 }
             }
-            if let Some(axis) = doc.child(asset, "up_axis") {
+            if let Some(axis) = child(asset, "up_axis") {
+                let text: String = tokens(axis).collect();
                 // Maps the file's (right, up, in) axes onto Z_UP's (+x, +z, -y).
-                up = match doc.text(axis).trim() {
+                up = match text.as_str() {
                     "Z_UP" | "" => Matrix4::identity(),
                     "Y_UP" => Matrix4::new(
                         1.0, 0.0, 0.0, 0.0, //
@@ -386,14 +187,17 @@ impl<'d, 'a> Reader<'d, 'a> {
                         1.0, 0.0, 0.0, 0.0, //
                         0.0, 0.0, 0.0, 1.0,
                     ),
-                    other => return Err(doc.error(axis, format!("unknown <up_axis> '{other}'"))),
+                    other => return Err(error(axis, format!("unknown <up_axis> '{other}'"))),
                 };
             }
         }
         Ok(Self {
-            doc,
             by_id,
+            root,
             root_transform: up * Matrix4::new_scaling(meter),
+            geometries: HashMap::new(),
+            sources: HashMap::new(),
+            visits: 0,
             vertices: Vec::new(),
             colors: Vec::new(),
             any_color: false,
@@ -401,36 +205,29 @@ impl<'d, 'a> Reader<'d, 'a> {
         })
     }
 
-    fn lookup(&self, url: &str) -> Option<usize> {
+    fn lookup(&self, url: &str) -> Option<Node<'a, 'i>> {
         self.by_id.get(url.strip_prefix('#').unwrap_or(url)).copied()
     }
 
     fn read(mut self) -> Result<Mesh, ParseError> {
-        let doc = self.doc;
-        let root = doc.root;
-        let scene = doc
-            .child(root, "scene")
-            .and_then(|s| doc.child(s, "instance_visual_scene"))
-            .and_then(|i| doc.attr(i, "url"))
+        let root = self.root;
+        let scene = child(root, "scene")
+            .and_then(|s| child(s, "instance_visual_scene"))
+            .and_then(|i| i.attribute("url"))
             .and_then(|url| self.lookup(url))
-            .or_else(|| {
-                doc.child(root, "library_visual_scenes")
-                    .and_then(|l| doc.child(l, "visual_scene"))
-            });
+            .or_else(|| child(root, "library_visual_scenes").and_then(|l| child(l, "visual_scene")));
+        let t = self.root_transform;
         match scene {
             Some(scene) => {
-                for node in doc.children_named(scene, "node").collect::<Vec<_>>() {
-                    self.node(node, &self.root_transform.clone(), 0)?;
+                for node in children_named(scene, "node") {
+                    self.node(node, &t, 0)?;
                 }
             }
             None => {
-                let geometries: Vec<usize> = doc
-                    .children_named(root, "library_geometries")
-                    .flat_map(|l| doc.children_named(l, "geometry").collect::<Vec<_>>())
-                    .collect();
-                let t = self.root_transform;
-                for g in geometries {
-                    self.geometry(g, &t, &HashMap::new())?;
+                for library in children_named(root, "library_geometries") {
+                    for g in children_named(library, "geometry") {
+                        self.instance(g, &t, &HashMap::new())?;
+                    }
                 }
             }
         }
@@ -442,72 +239,45 @@ impl<'d, 'a> Reader<'d, 'a> {
         })
     }
 
-    fn node(&mut self, node: usize, parent: &Matrix4<f64>, depth: usize) -> Result<(), ParseError> {
-        let doc = self.doc;
+    fn node(&mut self, node: Node<'a, 'i>, parent: &Matrix4<f64>, depth: usize) -> Result<(), ParseError> {
         if depth > MAX_NODE_DEPTH {
-            return Err(doc.error(
+            return Err(error(
                 node,
-                "nodes nested deeper than 64 levels (an <instance_node> cycle?)",
+                format!("nodes nested deeper than {MAX_NODE_DEPTH} levels (an <instance_node> cycle?)"),
+            ));
+        }
+        self.visits += 1;
+        if self.visits > MAX_NODE_VISITS {
+            return Err(error(
+                node,
+                format!("the scene expands to more than {MAX_NODE_VISITS} node instances (nodes instancing nodes many times over)"),
             ));
         }
         let mut t = *parent;
-        for c in doc.children(node) {
-            let local = match doc.name(c) {
-                "matrix" => {
-                    let m = doc.numbers(c)?;
-                    let m: [f64; 16] = m.try_into().map_err(|m: Vec<f64>| {
-                        doc.error(c, format!("<matrix> needs 16 numbers, found {}", m.len()))
-                    })?;
-                    Some(Matrix4::from_row_slice(&m))
-                }
-                "translate" => match doc.numbers(c)?.as_slice() {
-                    [x, y, z] => Some(Matrix4::new_translation(&Vector3::new(*x, *y, *z))),
-                    other => {
-                        return Err(
-                            doc.error(c, format!("<translate> needs 3 numbers, found {}", other.len()))
-                        )
-                    }
-                },
-                "scale" => match doc.numbers(c)?.as_slice() {
-                    [x, y, z] => Some(Matrix4::new_nonuniform_scaling(&Vector3::new(*x, *y, *z))),
-                    other => {
-                        return Err(doc.error(c, format!("<scale> needs 3 numbers, found {}", other.len())))
-                    }
-                },
-                "rotate" => match doc.numbers(c)?.as_slice() {
-                    [x, y, z, degrees] => {
-                        nalgebra::Unit::try_new(Vector3::new(*x, *y, *z), 1e-12).map(|axis| {
-                            nalgebra::Rotation3::from_axis_angle(&axis, degrees.to_radians()).to_homogeneous()
-                        })
-                    }
-                    other => {
-                        return Err(doc.error(c, format!("<rotate> needs 4 numbers, found {}", other.len())))
-                    }
-                },
-                _ => None,
-            };
-            if let Some(local) = local {
+        for c in node.children().filter(Node::is_element) {
+            if let Some(local) = local_transform(c)? {
                 t *= local;
             }
         }
-        for c in doc.children(node).collect::<Vec<_>>() {
-            match doc.name(c) {
+        for c in node.children().filter(Node::is_element) {
+            match name(c) {
                 "instance_geometry" => {
-                    let url = doc.attr(c, "url").unwrap_or_default();
+                    let url = c.attribute("url").unwrap_or_default();
                     let geometry = self.lookup(url).ok_or_else(|| {
-                        doc.error(
+                        error(
                             c,
                             format!("<instance_geometry url=\"{url}\">: no element with that id"),
                         )
                     })?;
                     let bindings = self.material_bindings(c);
-                    self.geometry(geometry, &t, &bindings)?;
+                    self.instance(geometry, &t, &bindings)
+                        .map_err(|e| annotate(e, c))?;
                 }
                 "node" => self.node(c, &t, depth + 1)?,
                 "instance_node" => {
-                    let url = doc.attr(c, "url").unwrap_or_default();
+                    let url = c.attribute("url").unwrap_or_default();
                     let target = self.lookup(url).ok_or_else(|| {
-                        doc.error(
+                        error(
                             c,
                             format!("<instance_node url=\"{url}\">: no element with that id"),
                         )
@@ -520,16 +290,15 @@ impl<'d, 'a> Reader<'d, 'a> {
         Ok(())
     }
 
-    /// `symbol → material id` of an instance's `<bind_material>`.
-    fn material_bindings(&self, instance: usize) -> HashMap<&'a str, usize> {
-        let doc = self.doc;
+    /// `symbol → material` of an instance's `<bind_material>`.
+    fn material_bindings(&self, instance: Node<'a, 'i>) -> HashMap<&'a str, Node<'a, 'i>> {
         let mut out = HashMap::new();
-        let Some(bind) = doc.child(instance, "bind_material") else {
+        let Some(bind) = child(instance, "bind_material") else {
             return out;
         };
-        for tc in doc.children_named(bind, "technique_common") {
-            for im in doc.children_named(tc, "instance_material") {
-                if let (Some(symbol), Some(target)) = (doc.attr(im, "symbol"), doc.attr(im, "target")) {
+        for tc in children_named(bind, "technique_common") {
+            for im in children_named(tc, "instance_material") {
+                if let (Some(symbol), Some(target)) = (im.attribute("symbol"), im.attribute("target")) {
                     if let Some(m) = self.lookup(target) {
                         out.insert(symbol, m);
                     }
@@ -540,142 +309,77 @@ impl<'d, 'a> Reader<'d, 'a> {
     }
 
     /// The diffuse color of a material (through its effect), if it has a plain color.
-    fn material_color(&self, material: usize) -> Option<[f32; 3]> {
-        let doc = self.doc;
-        let effect = doc
-            .child(material, "instance_effect")
-            .and_then(|ie| doc.attr(ie, "url"))
+    fn material_color(&self, material: Node<'a, 'i>) -> Option<[f32; 3]> {
+        let effect = child(material, "instance_effect")
+            .and_then(|ie| ie.attribute("url"))
             .and_then(|url| self.lookup(url))?;
-        let profile = doc.child(effect, "profile_COMMON")?;
-        let technique = doc.child(profile, "technique")?;
-        let shading = doc
-            .children(technique)
-            .find(|&c| matches!(doc.name(c), "phong" | "lambert" | "blinn" | "constant"))?;
-        let slot = doc
-            .child(shading, "diffuse")
-            .or_else(|| doc.child(shading, "emission"))?;
-        let color = doc.child(slot, "color")?;
-        match doc.numbers(color).ok()?.as_slice() {
+        let technique = child(child(effect, "profile_COMMON")?, "technique")?;
+        let shading = technique
+            .children()
+            .find(|c| c.is_element() && matches!(name(*c), "phong" | "lambert" | "blinn" | "constant"))?;
+        let slot = child(shading, "diffuse").or_else(|| child(shading, "emission"))?;
+        match numbers(child(slot, "color")?).ok()?.as_slice() {
             [r, g, b, ..] => Some([*r as f32, *g as f32, *b as f32]),
             _ => None,
         }
     }
 
-    fn geometry(
+    /// Adds one instance of a geometry under transform `t`.
+    fn instance(
         &mut self,
-        geometry: usize,
+        geometry: Node<'a, 'i>,
         t: &Matrix4<f64>,
-        bindings: &HashMap<&'a str, usize>,
+        bindings: &HashMap<&'a str, Node<'a, 'i>>,
     ) -> Result<(), ParseError> {
-        let doc = self.doc;
-        let Some(mesh) = doc.child(geometry, "mesh") else {
-            // convex_mesh, spline, brep: no triangles to take.
-            return Ok(());
+        let primitives = match self.geometries.get(&geometry.id()) {
+            Some(p) => Rc::clone(p),
+            None => {
+                let parsed = Rc::new(self.primitives(geometry)?);
+                self.geometries.insert(geometry.id(), Rc::clone(&parsed));
+                parsed
+            }
         };
         let flip = t.fixed_view::<3, 3>(0, 0).determinant() < 0.0;
-        for prim in doc.children(mesh).collect::<Vec<_>>() {
-            let kind = doc.name(prim);
-            if !matches!(kind, "triangles" | "polylist" | "polygons") {
-                continue;
+        for prim in primitives.iter() {
+            let vertices_after = self.vertices.len().saturating_add(prim.distinct);
+            let triangles_after = self.triangles.len().saturating_add(prim.triangle_count);
+            if vertices_after > MAX_VERTICES || triangles_after > MAX_TRIANGLES {
+                return Err(error(
+                    prim.node,
+                    format!(
+                        "the scene instances more than {MAX_VERTICES} vertices or {MAX_TRIANGLES} triangles (this instance would make {vertices_after} and {triangles_after})"
+                    ),
+                ));
             }
-            let inputs: Vec<usize> = doc.children_named(prim, "input").collect();
-            let stride = inputs
-                .iter()
-                .filter_map(|&i| doc.attr(i, "offset").and_then(|o| o.trim().parse::<usize>().ok()))
-                .max()
-                .map_or(1, |m| m + 1);
-            let vertex_input = inputs
-                .iter()
-                .copied()
-                .find(|&i| doc.attr(i, "semantic") == Some("VERTEX"))
-                .ok_or_else(|| doc.error(prim, format!("<{kind}> without a VERTEX input")))?;
-            let offset = doc
-                .attr(vertex_input, "offset")
-                .and_then(|o| o.trim().parse::<usize>().ok())
-                .unwrap_or(0);
-            let url = doc.attr(vertex_input, "source").unwrap_or_default();
-            let vertices = self
-                .lookup(url)
-                .ok_or_else(|| doc.error(vertex_input, format!("VERTEX source '{url}' not found")))?;
-            let (coords, point_stride) = self.positions_of(vertices)?;
-            let point_count = coords.len() / point_stride.max(1);
-            let color = doc
-                .attr(prim, "material")
+            let color = prim
+                .material
                 .and_then(|symbol| bindings.get(symbol).copied().or_else(|| self.lookup(symbol)))
                 .and_then(|m| self.material_color(m));
-            // Polygons as lists of position indices.
-            let mut polygons: Vec<Vec<u32>> = Vec::new();
-            let corner = |p: &[u32], k: usize| p.get(k * stride + offset).copied();
-            match kind {
-                "triangles" => {
-                    if let Some(p) = doc.child(prim, "p") {
-                        let idx = doc.indices(p)?;
-                        let corners = idx.len() / stride;
-                        for tri in 0..corners / 3 {
-                            polygons.push((0..3).filter_map(|k| corner(&idx, 3 * tri + k)).collect());
-                        }
-                    }
-                }
-                "polylist" => {
-                    let counts = match doc.child(prim, "vcount") {
-                        Some(v) => doc.indices(v)?,
-                        None => Vec::new(),
-                    };
-                    let idx = match doc.child(prim, "p") {
-                        Some(p) => doc.indices(p)?,
-                        None => Vec::new(),
-                    };
-                    let mut next = 0usize;
-                    for &n in &counts {
-                        let n = n as usize;
-                        if (next + n) * stride > idx.len() {
-                            return Err(
-                                doc.error(prim, "<polylist>: <vcount> asks for more corners than <p> holds")
-                            );
-                        }
-                        polygons.push((next..next + n).filter_map(|k| corner(&idx, k)).collect());
-                        next += n;
-                    }
-                }
-                _ => {
-                    for c in doc.children(prim).collect::<Vec<_>>() {
-                        let p = match doc.name(c) {
-                            "p" => Some(c),
-                            "ph" => doc.child(c, "p"),
-                            _ => None,
-                        };
-                        if let Some(p) = p {
-                            let idx = doc.indices(p)?;
-                            polygons.push((0..idx.len() / stride).filter_map(|k| corner(&idx, k)).collect());
-                        }
-                    }
-                }
-            }
-            // Vertices are shared within a primitive: position index → output index.
-            let mut remap: HashMap<u32, u32> = HashMap::new();
+            // Vertices are shared within a primitive instance: position index → output index.
+            let mut remap: HashMap<u32, u32> = HashMap::with_capacity(prim.distinct);
             let mut local: Vec<u32> = Vec::new();
-            for poly in polygons {
+            let mut corners = prim.corners.as_slice();
+            for &size in &prim.sizes {
+                let (polygon, rest) = corners.split_at(corners.len().min(size as usize));
+                corners = rest;
                 local.clear();
-                for &pi in &poly {
-                    if pi as usize >= point_count {
-                        return Err(doc.error(
-                            prim,
-                            format!("<{kind}>: vertex index {pi} but the source has {point_count} points"),
-                        ));
-                    }
+                for &pi in polygon {
                     let out = match remap.get(&pi) {
                         Some(&o) => o,
                         None => {
-                            let base = pi as usize * point_stride;
-                            let p = Vector4::new(
-                                coords.get(base).copied().unwrap_or_default(),
-                                coords.get(base + 1).copied().unwrap_or_default(),
-                                coords.get(base + 2).copied().unwrap_or_default(),
-                                1.0,
-                            );
-                            let w = t * p;
-                            let o = u32::try_from(self.vertices.len())
-                                .map_err(|_| doc.error(prim, "more than 2^32 vertices"))?;
+                            let [x, y, z] = prim.points.get(pi as usize).copied().unwrap_or_default();
+                            let w = t * Vector4::new(x, y, z, 1.0);
+                            if !(w.x.is_finite() && w.y.is_finite() && w.z.is_finite()) {
+                                return Err(error(
+                                    prim.node,
+                                    format!(
+                                        "<{}>: point {pi} is not finite after the node transforms",
+                                        name(prim.node)
+                                    ),
+                                ));
+                            }
+                            // In range: the budget above keeps the count below 2^32.
+                            let o = self.vertices.len() as u32;
                             self.vertices.push(Point3::new(w.x, w.y, w.z));
                             self.colors.push(color.unwrap_or(DEFAULT_GRAY));
                             remap.insert(pi, o);
@@ -699,47 +403,203 @@ impl<'d, 'a> Reader<'d, 'a> {
         Ok(())
     }
 
-    /// The coordinates and point stride of the POSITION source of a `<vertices>` element.
-    fn positions_of(&self, vertices: usize) -> Result<(Vec<f64>, usize), ParseError> {
-        let doc = self.doc;
-        let input = doc
-            .children_named(vertices, "input")
-            .find(|&i| doc.attr(i, "semantic") == Some("POSITION"))
-            .ok_or_else(|| doc.error(vertices, "<vertices> without a POSITION input"))?;
-        let url = doc.attr(input, "source").unwrap_or_default();
-        let source = self
-            .lookup(url)
-            .ok_or_else(|| doc.error(input, format!("POSITION source '{url}' not found")))?;
-        self.source_points(source)
+    /// The polygon primitives of a `<geometry>` (none for `convex_mesh`, `spline`, `brep`).
+    fn primitives(&mut self, geometry: Node<'a, 'i>) -> Result<Vec<Primitive<'a, 'i>>, ParseError> {
+        let Some(mesh) = child(geometry, "mesh") else {
+            return Ok(Vec::new());
+        };
+        let mut out = Vec::new();
+        for prim in mesh.children().filter(Node::is_element) {
+            let kind = name(prim);
+            if !matches!(kind, "triangles" | "polylist" | "polygons") {
+                continue;
+            }
+            let inputs: Vec<Node<'a, 'i>> = children_named(prim, "input").collect();
+            let mut max_offset = 0usize;
+            for &input in &inputs {
+                max_offset = max_offset.max(usize_attribute(input, "offset")?.unwrap_or(0));
+            }
+            let stride = max_offset
+                .checked_add(1)
+                .ok_or_else(|| error(prim, format!("<{kind}>: input offset {max_offset} is too large")))?;
+            let vertex_input = inputs
+                .iter()
+                .copied()
+                .find(|i| i.attribute("semantic") == Some("VERTEX"))
+                .ok_or_else(|| error(prim, format!("<{kind}> without a VERTEX input")))?;
+            let offset = usize_attribute(vertex_input, "offset")?.unwrap_or(0);
+            let url = vertex_input.attribute("source").unwrap_or_default();
+            let vertices = self
+                .lookup(url)
+                .ok_or_else(|| error(vertex_input, format!("VERTEX source '{url}' not found")))?;
+            let points = self.positions_of(vertices)?;
+            // Polygons as lists of index-tuple positions (corner k is at k·stride + offset).
+            let corner = |p: &[u32], k: usize| {
+                k.checked_mul(stride)
+                    .and_then(|i| i.checked_add(offset))
+                    .and_then(|i| p.get(i))
+                    .copied()
+            };
+            let mut corners: Vec<u32> = Vec::new();
+            let mut sizes: Vec<u32> = Vec::new();
+            let mut push = |corners_of: &mut dyn Iterator<Item = u32>| {
+                let before = corners.len();
+                corners.extend(corners_of);
+                sizes.push((corners.len() - before) as u32);
+            };
+            match kind {
+                "triangles" => {
+                    if let Some(p) = child(prim, "p") {
+                        let idx = indices(p)?;
+                        for tri in 0..idx.len() / stride / 3 {
+                            push(&mut (0..3).filter_map(|k| corner(&idx, 3 * tri + k)));
+                        }
+                    }
+                }
+                "polylist" => {
+                    let counts = match child(prim, "vcount") {
+                        Some(v) => indices(v)?,
+                        None => Vec::new(),
+                    };
+                    let idx = match child(prim, "p") {
+                        Some(p) => indices(p)?,
+                        None => Vec::new(),
+                    };
+                    let tuples = idx.len() / stride;
+                    let mut next = 0usize;
+                    for &n in &counts {
+                        let end = next.saturating_add(n as usize);
+                        if end > tuples {
+                            return Err(error(
+                                prim,
+                                format!("<polylist>: <vcount> asks for {end} corners but <p> holds {tuples}"),
+                            ));
+                        }
+                        push(&mut (next..end).filter_map(|k| corner(&idx, k)));
+                        next = end;
+                    }
+                }
+                _ => {
+                    for c in prim.children().filter(Node::is_element) {
+                        let p = match name(c) {
+                            "p" => Some(c),
+                            "ph" => child(c, "p"),
+                            _ => None,
+                        };
+                        if let Some(p) = p {
+                            let idx = indices(p)?;
+                            push(&mut (0..idx.len() / stride).filter_map(|k| corner(&idx, k)));
+                        }
+                    }
+                }
+            }
+            if let Some(&bad) = corners.iter().find(|&&pi| pi as usize >= points.len()) {
+                return Err(error(
+                    prim,
+                    format!(
+                        "<{kind}>: vertex index {bad} but the source has {} points",
+                        points.len()
+                    ),
+                ));
+            }
+            let mut used = corners.clone();
+            used.sort_unstable();
+            used.dedup();
+            let triangle_count = sizes.iter().map(|&n| (n as usize).saturating_sub(2)).sum();
+            out.push(Primitive {
+                node: prim,
+                points,
+                corners,
+                sizes,
+                distinct: used.len(),
+                triangle_count,
+                material: prim.attribute("material"),
+            });
+        }
+        Ok(out)
     }
 
-    /// The coordinates of a `<source>` and its point stride (from its accessor).
-    fn source_points(&self, source: usize) -> Result<(Vec<f64>, usize), ParseError> {
-        let doc = self.doc;
-        let array = doc
-            .child(source, "float_array")
-            .ok_or_else(|| doc.error(source, "a POSITION <source> without <float_array>"))?;
-        let values = doc.numbers(array)?;
-        let accessor = doc
-            .child(source, "technique_common")
-            .and_then(|tc| doc.child(tc, "accessor"));
-        let stride = accessor
-            .and_then(|a| doc.attr(a, "stride"))
-            .and_then(|s| s.trim().parse::<usize>().ok())
-            .unwrap_or(3);
-        if stride < 3 {
-            return Err(doc.error(
-                source,
-                format!("POSITION accessor stride {stride}: needs at least 3 (x y z)"),
-            ));
+    /// The points of the POSITION source of a `<vertices>` element.
+    fn positions_of(&mut self, vertices: Node<'a, 'i>) -> Result<Rc<Vec<[f64; 3]>>, ParseError> {
+        let input = children_named(vertices, "input")
+            .find(|i| i.attribute("semantic") == Some("POSITION"))
+            .ok_or_else(|| error(vertices, "<vertices> without a POSITION input"))?;
+        let url = input.attribute("source").unwrap_or_default();
+        let source = self
+            .lookup(url)
+            .ok_or_else(|| error(input, format!("POSITION source '{url}' not found")))?;
+        if let Some(points) = self.sources.get(&source.id()) {
+            return Ok(Rc::clone(points));
         }
-        let offset = accessor
-            .and_then(|a| doc.attr(a, "offset"))
-            .and_then(|s| s.trim().parse::<usize>().ok())
-            .unwrap_or(0);
-        let values = values.get(offset..).map(<[f64]>::to_vec).unwrap_or_default();
-        Ok((values, stride))
+        let points = Rc::new(source_points(source)?);
+        self.sources.insert(source.id(), Rc::clone(&points));
+        Ok(points)
     }
+}
+
+/// The points of a `<source>`: its `<float_array>` read through its accessor's offset and stride.
+fn source_points(source: Node<'_, '_>) -> Result<Vec<[f64; 3]>, ParseError> {
+    let array = child(source, "float_array")
+        .ok_or_else(|| error(source, "a POSITION <source> without <float_array>"))?;
+    let values = numbers(array)?;
+    let accessor = child(source, "technique_common").and_then(|tc| child(tc, "accessor"));
+    let (stride, offset) = match accessor {
+        Some(a) => (
+            usize_attribute(a, "stride")?.unwrap_or(3),
+            usize_attribute(a, "offset")?.unwrap_or(0),
+        ),
+        None => (3, 0),
+    };
+    if stride < 3 {
+        return Err(error(
+            source,
+            format!("POSITION accessor stride {stride}: needs at least 3 (x y z)"),
+        ));
+    }
+    let values = values.get(offset..).unwrap_or_default();
+    Ok(values
+        .chunks(stride)
+        .filter_map(|c| match c {
+            [x, y, z, ..] => Some([*x, *y, *z]),
+            _ => None,
+        })
+        .collect())
+}
+
+/// The transform of a `<matrix>`, `<translate>`, `<scale>` or `<rotate>` child of a node.
+fn local_transform(c: Node<'_, '_>) -> Result<Option<Matrix4<f64>>, ParseError> {
+    let count_error = |needed: usize, found: usize| {
+        error(c, format!("<{}> needs {needed} numbers, found {found}", name(c)))
+    };
+    Ok(match name(c) {
+        "matrix" => {
+            let m = numbers(c)?;
+            let m: [f64; 16] = m.try_into().map_err(|m: Vec<f64>| count_error(16, m.len()))?;
+            Some(Matrix4::from_row_slice(&m))
+        }
+        "translate" => match numbers(c)?.as_slice() {
+            [x, y, z] => Some(Matrix4::new_translation(&Vector3::new(*x, *y, *z))),
+            other => return Err(count_error(3, other.len())),
+        },
+        "scale" => match numbers(c)?.as_slice() {
+            [x, y, z] => Some(Matrix4::new_nonuniform_scaling(&Vector3::new(*x, *y, *z))),
+            other => return Err(count_error(3, other.len())),
+        },
+        "rotate" => match numbers(c)?.as_slice() {
+            [x, y, z, degrees] => nalgebra::Unit::try_new(Vector3::new(*x, *y, *z), 1e-12).map(|axis| {
+                nalgebra::Rotation3::from_axis_angle(&axis, degrees.to_radians()).to_homogeneous()
+            }),
+            other => return Err(count_error(4, other.len())),
+        },
+        _ => None,
+    })
+}
+
+/// Names the instance that led to an error inside a shared geometry.
+fn annotate(mut e: ParseError, instance: Node<'_, '_>) -> ParseError {
+    let pos = instance.document().text_pos_at(instance.range().start);
+    e.message = format!("{} (instanced at line {})", e.message, pos.row);
+    e
 }
 
 #[cfg(test)]
@@ -802,12 +662,19 @@ mod tests {
         let bad = TWO_NODES.replace("0 9 1 9 2 9", "0 9 1 9 7 9");
         let e = parse(bad.as_bytes()).err().map(|e| (e.location, e.message));
         let (location, message) = e.unwrap_or((crate::MeshLocation::Byte(0), String::new()));
-        assert_eq!(location, crate::MeshLocation::Line(15), "the <triangles> line");
+        assert_eq!(
+            location,
+            crate::MeshLocation::LineColumn(15, 7),
+            "the <triangles> tag"
+        );
         assert!(message.contains("vertex index 7"), "{message}");
         let unclosed = parse(b"<COLLADA><asset></COLLADA>")
             .err()
             .map(|e| e.message)
             .unwrap_or_default();
-        assert!(unclosed.contains("does not close <asset>"), "{unclosed}");
+        assert!(
+            unclosed.contains("expected 'asset' tag, not 'COLLADA'"),
+            "{unclosed}"
+        );
     }
 }

@@ -1,28 +1,45 @@
-//! Mesh file readers: STL (binary and ASCII), Wavefront OBJ, PLY (ASCII and binary) and
-//! COLLADA (`.dae`).
-//!
-//! The readers are written here rather than taken from a crate: each format needs only
-//! vertices, faces and (PLY, OBJ, DAE) vertex colors, the readers are small, keep `f64`
-//! precision for text formats, report errors with a line or byte offset, and add no
-//! dependency (nothing that needs a system library in the Python wheel). COLLADA is
-//! XML; `dae` scans the small subset it needs itself rather than pulling an XML crate
-//! into `ry_geo`.
+//! Mesh file readers: STL (binary and ASCII), Wavefront OBJ (with `.mtl` colors), PLY
+//! (ASCII and binary) and COLLADA (`.dae`).
 //!
 //! - [`load_mesh`]: a file, format chosen by its extension (case-insensitive).
 //! - [`parse_mesh`]: bytes already in memory, format given explicitly.
 //!
-//! Polygons are fan-triangulated. STL stores each triangle's corners separately; the
-//! reader merges bit-identical corners into shared vertices.
+//! Who reads what, and why:
+//!
+//! | format | reader | why |
+//! |---|---|---|
+//! | STL | `mesh-loader` (`stl` feature only) | tells binary from ASCII by content, also for binary files whose 80-byte header starts with `solid` (many CAD exporters write that), takes the triangle count from the file size; binary STL stores `f32`, so its `f32` loses nothing |
+//! | OBJ | `tobj` (`use_f64`) | objects, groups, `usemtl` and `.mtl` diffuse colors (`Kd`), polygons triangulated; `f64` coordinates |
+//! | PLY | ours (`ply`) | the maintained crates reserve memory for the element counts of the header; ours checks each count against the bytes that remain before allocating |
+//! | DAE | `roxmltree` for the XML, ours (`dae`) for COLLADA | a read-only DOM with source positions for error lines, DTDs (and so entity expansion) refused; one small crate. The interpretation (scene graph, units, up axis, materials) is ours, with a budget on instanced work |
+//!
+//! Text handed to a library is first checked and reduced by us to what we use (OBJ:
+//! `v`, `f`, `o`, `g`, `usemtl`, `mtllib`, face corners as plain vertex indices; MTL:
+//! `newmtl`, `Kd`), so every error carries a line and column, every number is finite and
+//! every index in range before the library sees it, and the library's texture and normal
+//! index arithmetic is never reached.
+//!
+//! Limits: a file must be a regular file (no pipe, device or directory, also behind a
+//! symbolic link) of at most [`MAX_MESH_FILE_BYTES`]; a mesh must have vertices (an STL
+//! triangles). Polygons are fan-triangulated. STL stores each triangle's corners
+//! separately; the reader merges bit-identical corners into shared vertices.
 
 mod dae;
+mod file;
 mod obj;
 mod ply;
 mod stl;
 
+pub use file::MAX_MESH_FILE_BYTES;
+
 use crate::error::{GeoError, MeshLocation};
 use crate::mesh::Mesh;
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
+
+/// Vertex color of faces without a material color in a file where other faces have one
+/// (RAI's default gray).
+const DEFAULT_GRAY: [f32; 3] = [0.8; 3];
 
 /// A mesh file format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -30,7 +47,8 @@ use std::path::{Path, PathBuf};
 pub enum MeshFormat {
     /// STL, binary or ASCII (detected from the content).
     Stl,
-    /// Wavefront OBJ (`v` and `f` records; materials and texture coordinates ignored).
+    /// Wavefront OBJ (`v` and `f` records, objects and groups, `usemtl` diffuse colors
+    /// from the `.mtl` files named by `mtllib`; texture coordinates and normals ignored).
     Obj,
     /// Stanford PLY, ASCII or binary little/big endian.
     Ply,
@@ -59,11 +77,15 @@ impl MeshFormat {
     }
 }
 
-/// Reads a mesh file; the format is chosen by the extension.
+/// Reads a mesh file; the format is chosen by the extension. An OBJ's `mtllib` files are
+/// looked up beside it.
 ///
 /// # Errors
-/// [`GeoError::UnsupportedExtension`], [`GeoError::MeshUnreadable`] (with the OS error) or
-/// [`GeoError::MeshParse`] (with the line or byte offset of the problem).
+/// [`GeoError::UnsupportedExtension`]; [`GeoError::MeshUnreadable`] (with the OS error),
+/// [`GeoError::NotARegularFile`] or [`GeoError::FileTooLarge`] for a file that cannot be
+/// read; [`GeoError::MeshParse`] (with the line and column or byte offset of the problem)
+/// for malformed content, non-finite numbers, indices out of range and meshes without
+/// vertices.
 ///
 /// # Example
 /// ```no_run
@@ -73,25 +95,23 @@ impl MeshFormat {
 /// ```
 pub fn load_mesh(path: &Path) -> Result<Mesh, GeoError> {
     let format = MeshFormat::from_path(path)?;
-    let bytes = std::fs::read(path).map_err(|source| GeoError::MeshUnreadable {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    parse_at(&bytes, format, path)
+    let bytes = file::read_regular_file(path, MAX_MESH_FILE_BYTES)?;
+    parse_at(&bytes, format, path, path.parent())
 }
 
-/// Parses mesh bytes of a known format (errors name the path `<memory>`).
+/// Parses mesh bytes of a known format (errors name the path `<memory>`; an OBJ's
+/// `mtllib` is not followed).
 ///
 /// # Errors
-/// [`GeoError::MeshParse`] with the line or byte offset of the problem.
+/// [`GeoError::MeshParse`] with the line and column or byte offset of the problem.
 pub fn parse_mesh(bytes: &[u8], format: MeshFormat) -> Result<Mesh, GeoError> {
-    parse_at(bytes, format, Path::new("<memory>"))
+    parse_at(bytes, format, Path::new("<memory>"), None)
 }
 
-fn parse_at(bytes: &[u8], format: MeshFormat, path: &Path) -> Result<Mesh, GeoError> {
+fn parse_at(bytes: &[u8], format: MeshFormat, path: &Path, dir: Option<&Path>) -> Result<Mesh, GeoError> {
     let parsed = match format {
         MeshFormat::Stl => stl::parse(bytes),
-        MeshFormat::Obj => obj::parse(bytes),
+        MeshFormat::Obj => obj::parse(bytes, dir),
         MeshFormat::Ply => ply::parse(bytes),
         MeshFormat::Dae => dae::parse(bytes),
     };
@@ -100,11 +120,16 @@ fn parse_at(bytes: &[u8], format: MeshFormat, path: &Path) -> Result<Mesh, GeoEr
         location: e.location,
         message: e.message,
     })?;
-    mesh.validate().map_err(|e| GeoError::MeshParse {
-        path: PathBuf::from(path),
+    let invalid = |message: String| GeoError::MeshParse {
+        path: path.to_path_buf(),
         location: MeshLocation::Byte(0),
-        message: e.to_string(),
-    })?;
+        message,
+    };
+    if mesh.vertices.is_empty() {
+        return Err(invalid("the file holds no vertices".to_owned()));
+    }
+    // The readers check as they go; this catches what a library might let through.
+    mesh.validate().map_err(|e| invalid(e.to_string()))?;
     Ok(mesh)
 }
 
@@ -119,6 +144,13 @@ impl ParseError {
     fn line(line: usize, message: impl Into<String>) -> Self {
         Self {
             location: MeshLocation::Line(line),
+            message: message.into(),
+        }
+    }
+
+    fn at(line: usize, column: usize, message: impl Into<String>) -> Self {
+        Self {
+            location: MeshLocation::LineColumn(line, column),
             message: message.into(),
         }
     }
@@ -162,21 +194,51 @@ impl VertexWelder {
     }
 }
 
-/// Splits text into lines with 1-based numbers, accepting `\n`, `\r\n` and non-UTF-8 bytes.
+/// Splits text into lines with 1-based numbers, accepting `\n`, `\r\n`, a lone `\r`
+/// (old Mac line ends) and non-UTF-8 bytes.
 fn numbered_lines(bytes: &[u8]) -> impl Iterator<Item = (usize, std::borrow::Cow<'_, str>)> {
-    bytes.split(|&b| b == b'\n').enumerate().map(|(i, line)| {
-        let line = line.strip_suffix(b"\r").unwrap_or(line);
-        (i + 1, String::from_utf8_lossy(line))
+    line_spans(bytes)
+        .enumerate()
+        .map(|(i, (line, _))| (i + 1, String::from_utf8_lossy(line)))
+}
+
+/// The lines of `bytes` without their terminators (`\n`, `\r\n` or `\r`), each with the
+/// offset where the next line starts.
+fn line_spans(bytes: &[u8]) -> impl Iterator<Item = (&[u8], usize)> {
+    let mut start = Some(0usize);
+    std::iter::from_fn(move || {
+        let at = start?;
+        let text = bytes.get(at..)?;
+        match text.iter().position(|&b| b == b'\n' || b == b'\r') {
+            Some(end) => {
+                let skip = if text.get(end..end + 2) == Some(b"\r\n") {
+                    2
+                } else {
+                    1
+                };
+                start = Some(at + end + skip);
+                Some((text.get(..end)?, at + end + skip))
+            }
+            None => {
+                start = None;
+                Some((text, bytes.len()))
+            }
+        }
     })
 }
 
-fn parse_f64(token: &str, line: usize, what: &str) -> Result<f64, ParseError> {
-    match token.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(ParseError::line(line, format!("{what} '{token}' is not finite"))),
-        Err(_) => Err(ParseError::line(
-            line,
-            format!("{what} '{token}' is not a number"),
-        )),
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn line_spans_accept_every_line_end() {
+        let lines: Vec<(&[u8], usize)> = line_spans(b"a\nb\r\nc\rd\r\r\ne").collect();
+        let expected: [(&[u8], usize); 6] =
+            [(b"a", 2), (b"b", 5), (b"c", 7), (b"d", 9), (b"", 11), (b"e", 12)];
+        assert_eq!(lines, expected);
+        assert_eq!(line_spans(b"").count(), 1);
+        let expected: [(&[u8], usize); 2] = [(b"x", 2), (b"", 2)];
+        assert_eq!(line_spans(b"x\n").collect::<Vec<_>>(), expected);
     }
 }

@@ -2,8 +2,13 @@
 //! ASCII or binary (little or big endian) body. Reads `vertex` (`x y z`, optional
 //! `red green blue`) and `face` (a list property `vertex_indices` or `vertex_index`);
 //! other elements and properties are skipped.
+//!
+//! Untrusted counts: before anything is allocated, every element count of the header is
+//! checked against the bytes that follow it (a binary record takes at least the sizes of
+//! its scalars and list counts, an ASCII one at least a character and a separator per
+//! property), so a small file that claims 10^12 vertices is an error, not an allocation.
 
-use super::{numbered_lines, push_fan, ParseError};
+use super::{line_spans, numbered_lines, push_fan, ParseError};
 use crate::mesh::Mesh;
 use nalgebra::Point3;
 
@@ -27,6 +32,15 @@ enum Scalar {
 }
 
 impl Scalar {
+    fn size(self) -> usize {
+        match self {
+            Self::I8 | Self::U8 => 1,
+            Self::I16 | Self::U16 => 2,
+            Self::I32 | Self::U32 | Self::F32 => 4,
+            Self::F64 => 8,
+        }
+    }
+
     fn from_name(name: &str) -> Option<Self> {
         Some(match name {
             "char" | "int8" => Self::I8,
@@ -68,6 +82,25 @@ struct Element {
     name: String,
     count: usize,
     properties: Vec<Property>,
+    /// The header line that declared it.
+    line: usize,
+}
+
+impl Element {
+    /// The fewest bytes one record can take.
+    fn min_record_bytes(&self, encoding: Encoding) -> usize {
+        match encoding {
+            Encoding::Ascii => 2 * self.properties.len(),
+            Encoding::LittleEndian | Encoding::BigEndian => self
+                .properties
+                .iter()
+                .map(|p| match p.kind {
+                    PropertyKind::Scalar(ty) => ty.size(),
+                    PropertyKind::List { count, .. } => count.size(),
+                })
+                .sum(),
+        }
+    }
 }
 
 /// What a vertex property is used for.
@@ -90,14 +123,9 @@ struct Header {
 fn parse_header(bytes: &[u8]) -> Result<Header, ParseError> {
     let mut encoding = None;
     let mut elements: Vec<Element> = Vec::new();
-    let mut offset = 0;
-    for (line_no, line) in numbered_lines(bytes) {
-        // Keep `offset` at the start of the next line: the body begins right after `end_header`.
-        let rest = bytes.get(offset..).unwrap_or_default();
-        offset += rest
-            .iter()
-            .position(|&b| b == b'\n')
-            .map_or(rest.len(), |p| p + 1);
+    for (index, (raw, next_line)) in line_spans(bytes).enumerate() {
+        let line_no = index + 1;
+        let line = String::from_utf8_lossy(raw);
         let mut tokens = line.split_whitespace();
         let keyword = tokens.next();
         if line_no == 1 {
@@ -132,6 +160,7 @@ fn parse_header(bytes: &[u8]) -> Result<Header, ParseError> {
                     name: name.to_owned(),
                     count,
                     properties: Vec::new(),
+                    line: line_no,
                 });
             }
             Some("property") => {
@@ -162,12 +191,14 @@ fn parse_header(bytes: &[u8]) -> Result<Header, ParseError> {
             Some("end_header") => {
                 let encoding = encoding
                     .ok_or_else(|| ParseError::line(line_no, "no 'format' line before 'end_header'"))?;
-                return Ok(Header {
+                let header = Header {
                     encoding,
                     elements,
-                    body_start: offset.min(bytes.len()),
+                    body_start: next_line.min(bytes.len()),
                     body_line: line_no + 1,
-                });
+                };
+                check_counts(&header, bytes.len())?;
+                return Ok(header);
             }
             Some("comment" | "obj_info") | None => {}
             Some(other) => {
@@ -179,6 +210,36 @@ fn parse_header(bytes: &[u8]) -> Result<Header, ParseError> {
         }
     }
     Err(ParseError::line(1, "the header has no 'end_header' line"))
+}
+
+/// Rejects element counts that the bytes after the header cannot hold.
+fn check_counts(header: &Header, file_len: usize) -> Result<(), ParseError> {
+    let available = file_len.saturating_sub(header.body_start);
+    // ASCII: the last token of the file needs no separator.
+    let slack = usize::from(header.encoding == Encoding::Ascii);
+    let mut needed = 0usize;
+    for element in &header.elements {
+        let record = element.min_record_bytes(header.encoding);
+        let total = element
+            .count
+            .checked_mul(record)
+            .and_then(|t| t.checked_add(needed));
+        match total {
+            Some(t) if t <= available + slack => needed = t,
+            _ => {
+                return Err(ParseError::line(
+                    element.line,
+                    format!(
+                        "element '{}' announces {} records of at least {record} bytes each, but only {available} bytes follow the header{}",
+                        element.name,
+                        element.count,
+                        if needed > 0 { format!(" ({needed} of them taken by the elements before)") } else { String::new() }
+                    ),
+                ))
+            }
+        }
+    }
+    Ok(())
 }
 
 /// A source of property values: ASCII tokens or binary scalars.
@@ -373,7 +434,8 @@ fn read_fast(header: &Header, bytes: &[u8]) -> Result<Mesh, ParseError> {
         }
     }
     let n = vertices.len();
-    let mut triangles = Vec::with_capacity(f.count);
+    // A face that yields a triangle takes at least 13 bytes (a count and 3 indices).
+    let mut triangles = Vec::with_capacity(f.count.min(bytes.len().saturating_sub(end) / 13));
     let mut polygon: Vec<u32> = Vec::new();
     let mut at = end;
     for _ in 0..f.count {
@@ -416,6 +478,11 @@ fn read_body(elements: &[Element], reader: &mut dyn ValueReader) -> Result<Mesh,
     let mut triangles = Vec::new();
     let mut polygon: Vec<u32> = Vec::new();
     for element in elements {
+        if element.properties.is_empty() {
+            // Records without properties occupy no bytes and carry nothing; their count
+            // (unbounded by the file size) is not looped over.
+            continue;
+        }
         match element.name.as_str() {
             "vertex" => {
                 let slots = vertex_slots(element);
@@ -445,7 +512,9 @@ fn read_body(elements: &[Element], reader: &mut dyn ValueReader) -> Result<Mesh,
                         }
                     }
                     vertices.push(Point3::new(p[0], p[1], p[2]));
-                    colors.push(rgb);
+                    if has_colors {
+                        colors.push(rgb);
+                    }
                 }
             }
             "face" => {
@@ -488,7 +557,7 @@ fn read_body(elements: &[Element], reader: &mut dyn ValueReader) -> Result<Mesh,
             }
         }
     }
-    let colors = (has_colors && !vertices.is_empty()).then_some(colors);
+    let colors = (has_colors && !vertices.is_empty() && colors.len() == vertices.len()).then_some(colors);
     Ok(Mesh {
         vertices,
         triangles,

@@ -1,126 +1,143 @@
-//! STL: binary (80-byte header, u32 count, 50 bytes per triangle) and ASCII
-//! (`facet … outer loop / vertex x y z … endloop endfacet`).
+//! STL through `mesh-loader`: binary (80-byte header, u32 count, 50 bytes per triangle)
+//! and ASCII (`solid … facet … outer loop / vertex x y z … endloop endfacet … endsolid`,
+//! several solids merged). Here: welding the corners into shared vertices, finiteness, and
+//! error locations.
 
-use super::{numbered_lines, parse_f64, push_fan, ParseError, VertexWelder};
+use super::{line_spans, ParseError, VertexWelder};
+use crate::error::MeshLocation;
 use crate::mesh::Mesh;
 
 const HEADER: usize = 80;
 const RECORD: usize = 50;
 
 pub(super) fn parse(bytes: &[u8]) -> Result<Mesh, ParseError> {
-    // A binary file's size is fixed by its triangle count; that test comes first because
-    // many exporters also start binary headers with "solid".
-    let binary_count = bytes
-        .get(HEADER..HEADER + 4)
-        .and_then(|b| <[u8; 4]>::try_from(b).ok())
-        .map(|b| u32::from_le_bytes(b) as usize);
-    if let Some(n) = binary_count {
-        if n.checked_mul(RECORD).and_then(|s| s.checked_add(HEADER + 4)) == Some(bytes.len()) {
-            return parse_binary(bytes, n);
+    let scene = match mesh_loader::stl::from_slice(bytes) {
+        Ok(scene) => scene,
+        // A binary header may be a whole `solid name` line followed by bytes that are not
+        // `facet`; mesh-loader then reports the ASCII error. If the size is that of a
+        // binary file, read it as one (the header carries no geometry).
+        Err(e) if starts_with_solid(bytes) && binary_size_matches(bytes) => {
+            let mut copy = bytes.to_vec();
+            if let Some(header) = copy.get_mut(..HEADER) {
+                header.fill(b' ');
+            }
+            mesh_loader::stl::from_slice(&copy).map_err(|_| library_error(bytes, &e))?
+        }
+        Err(e) => return Err(library_error(bytes, &e)),
+    };
+    let mut welder = VertexWelder::default();
+    let mut triangles = Vec::new();
+    let mut corner_index = 0usize;
+    for mesh in &scene.meshes {
+        triangles.reserve(mesh.faces.len());
+        for face in &mesh.faces {
+            let mut tri = [0u32; 3];
+            for (id, &v) in tri.iter_mut().zip(face) {
+                let p = mesh
+                    .vertices
+                    .get(v as usize)
+                    .ok_or_else(|| ParseError::byte(0, format!("corner {corner_index} has no vertex")))?;
+                if let Some(bad) = p.iter().find(|c| !c.is_finite()) {
+                    return Err(non_finite(bytes, corner_index, *bad));
+                }
+                *id = welder
+                    .id(p.map(f64::from))
+                    .ok_or_else(|| ParseError::byte(0, "more than 2^32 vertices"))?;
+                corner_index += 1;
+            }
+            triangles.push(tri);
         }
     }
-    let text_start = bytes
+    if triangles.is_empty() {
+        return Err(ParseError::byte(0, "the STL file holds no triangles"));
+    }
+    Ok(Mesh {
+        vertices: welder.vertices,
+        triangles,
+        colors: None,
+    })
+}
+
+/// Whether the size is 84 + 50·n bytes, allowing a trailing line end as mesh-loader does.
+fn binary_size_matches(bytes: &[u8]) -> bool {
+    let Some(body) = bytes.len().checked_sub(HEADER + 4) else {
+        return false;
+    };
+    match body % RECORD {
+        0 => true,
+        1 => bytes.ends_with(b"\n"),
+        2 => bytes.ends_with(b"\r\n"),
+        _ => false,
+    }
+}
+
+fn starts_with_solid(bytes: &[u8]) -> bool {
+    let start = bytes
         .iter()
         .position(|b| !b.is_ascii_whitespace())
         .unwrap_or(bytes.len());
-    if bytes
-        .get(text_start..)
-        .is_some_and(|rest| rest.starts_with(b"solid"))
-    {
-        return parse_ascii(bytes);
+    bytes.get(start..).is_some_and(|rest| rest.starts_with(b"solid"))
+}
+
+/// The error for a non-finite coordinate of the `corner`-th triangle corner: at its
+/// `vertex` line when the file was read as ASCII, else at its bytes.
+fn non_finite(bytes: &[u8], corner: usize, value: f32) -> ParseError {
+    let (triangle, k) = (corner / 3, corner % 3);
+    let message = format!("triangle {triangle}, corner {k}: coordinate {value} is not finite");
+    let vertex_line = starts_with_solid(bytes)
+        .then(|| {
+            line_spans(bytes)
+                .enumerate()
+                .filter(|(_, (line, _))| line.trim_ascii_start().starts_with(b"vertex"))
+                .nth(corner)
+        })
+        .flatten();
+    match vertex_line {
+        Some((i, _)) => ParseError::line(i + 1, message),
+        None => ParseError::byte(HEADER + 4 + triangle * RECORD + 12 + 12 * k, message),
     }
-    match binary_count {
-        Some(n) => Err(ParseError::byte(
-            HEADER,
-            format!(
-                "binary STL announces {n} triangles ({} bytes) but the file has {} bytes",
-                n.saturating_mul(RECORD).saturating_add(HEADER + 4),
+}
+
+/// mesh-loader's error as ours: its message ends in ` (line:column)`; the line is kept as
+/// the location (its column counts from the start of the file, so it is dropped).
+fn library_error(bytes: &[u8], error: &std::io::Error) -> ParseError {
+    let text = error.to_string();
+    let (message, line) = match text.rsplit_once(" (") {
+        Some((message, position)) => {
+            let line = position
+                .trim_end_matches(')')
+                .split(':')
+                .next()
+                .and_then(|l| l.parse::<usize>().ok());
+            (message.to_owned(), line)
+        }
+        None => (text.clone(), None),
+    };
+    if message.contains("binary STL") {
+        // Neither ASCII (no `solid`, or an ASCII error the reader then took for binary data)
+        // nor binary (the size is not 84 + 50·n bytes).
+        let announced = bytes
+            .get(HEADER..HEADER + 4)
+            .and_then(|b| <[u8; 4]>::try_from(b).ok())
+            .map(u32::from_le_bytes);
+        let detail = match announced {
+            Some(n) => format!(
+                "as binary STL the header announces {n} triangles ({} bytes) but the file has {} bytes",
+                (n as u64) * RECORD as u64 + (HEADER as u64 + 4),
                 bytes.len()
             ),
-        )),
-        None => Err(ParseError::byte(
-            0,
-            "neither a binary STL (too short) nor an ASCII one (no 'solid')",
-        )),
+            None => format!(
+                "as binary STL the file is too short ({} bytes, the header alone takes 84)",
+                bytes.len()
+            ),
+        };
+        return ParseError {
+            location: MeshLocation::Byte(HEADER as u64),
+            message: format!("neither ASCII STL nor binary STL: {detail}"),
+        };
     }
-}
-
-fn parse_binary(bytes: &[u8], count: usize) -> Result<Mesh, ParseError> {
-    let mut welder = VertexWelder::default();
-    let mut triangles = Vec::with_capacity(count);
-    for t in 0..count {
-        let start = HEADER + 4 + t * RECORD;
-        let mut tri = [0u32; 3];
-        for (corner, id) in tri.iter_mut().enumerate() {
-            // Skip the 12-byte facet normal: RAI recomputes normals from the corners.
-            let at = start + 12 + corner * 12;
-            let mut p = [0.0f64; 3];
-            for (k, c) in p.iter_mut().enumerate() {
-                let off = at + 4 * k;
-                let raw = bytes
-                    .get(off..off + 4)
-                    .and_then(|b| <[u8; 4]>::try_from(b).ok())
-                    .ok_or_else(|| ParseError::byte(off, "unexpected end of file"))?;
-                let v = f32::from_le_bytes(raw);
-                if !v.is_finite() {
-                    return Err(ParseError::byte(off, format!("coordinate {v} is not finite")));
-                }
-                *c = f64::from(v);
-            }
-            *id = welder
-                .id(p)
-                .ok_or_else(|| ParseError::byte(at, "more than 2^32 vertices"))?;
-        }
-        triangles.push(tri);
+    ParseError {
+        location: line.map_or(MeshLocation::Byte(0), MeshLocation::Line),
+        message: format!("ASCII STL: {message}"),
     }
-    Ok(Mesh {
-        vertices: welder.vertices,
-        triangles,
-        colors: None,
-    })
-}
-
-fn parse_ascii(bytes: &[u8]) -> Result<Mesh, ParseError> {
-    let mut welder = VertexWelder::default();
-    let mut triangles = Vec::new();
-    let mut polygon: Vec<u32> = Vec::with_capacity(3);
-    let mut facet_line = 0;
-    for (line_no, line) in numbered_lines(bytes) {
-        let mut tokens = line.split_whitespace();
-        match tokens.next() {
-            Some("facet") => {
-                polygon.clear();
-                facet_line = line_no;
-            }
-            Some("vertex") => {
-                let mut p = [0.0; 3];
-                for c in &mut p {
-                    let token = tokens
-                        .next()
-                        .ok_or_else(|| ParseError::line(line_no, "'vertex' needs 3 coordinates"))?;
-                    *c = parse_f64(token, line_no, "coordinate")?;
-                }
-                let id = welder
-                    .id(p)
-                    .ok_or_else(|| ParseError::line(line_no, "more than 2^32 vertices"))?;
-                polygon.push(id);
-            }
-            Some("endfacet") => {
-                if polygon.len() < 3 {
-                    return Err(ParseError::line(
-                        facet_line,
-                        format!("facet has {} vertices, needs at least 3", polygon.len()),
-                    ));
-                }
-                push_fan(&mut triangles, &polygon);
-                polygon.clear();
-            }
-            _ => {}
-        }
-    }
-    Ok(Mesh {
-        vertices: welder.vertices,
-        triangles,
-        colors: None,
-    })
 }
