@@ -15,8 +15,13 @@
 //! - [`Graph`], [`Node`], [`Value`], [`FileToken`], [`Location`]: the data model.
 //! - [`parse_str`]: text to a raw graph (no directive processing).
 //! - [`read_file`] / [`read_str`]: the full reader: `Include`, `Prefix`, `Delete`,
-//!   `DeleteBranch` at read time, `Edit` (both spellings) after the file is read.
-//! - [`write_graph`]: a graph back to `.g` text that re-parses to an equal graph.
+//!   `DeleteBranch` at read time, `Edit` (both spellings) after the file is read; its
+//!   budgets [`MAX_INCLUDE_DEPTH`], [`MAX_FILE_READS`], [`MAX_TOTAL_BYTES`].
+//! - [`read_scene_text`], [`MAX_SCENE_FILE_BYTES`]: a scene file's text (regular files of
+//!   bounded size only; also used for URDF).
+//! - [`write_graph`]: a graph back to `.g` text that re-parses to an equal graph;
+//!   [`check_name`], [`check_frame_name`], [`check_value`]: whether a name or value is
+//!   within what round-trips (callers that accept names and values check with these).
 //! - [`GraphError`]: every failure, with file, line and column where it has one.
 //! - `yaml` (private): the flow-style YAML subset of RAI's `*_conv.yml` files, read by `Include`.
 //!
@@ -26,6 +31,7 @@
 #![warn(missing_docs)]
 
 mod error;
+mod file;
 mod model;
 mod parse;
 mod read;
@@ -33,7 +39,8 @@ mod write;
 mod yaml;
 
 pub use error::GraphError;
+pub use file::{read_scene_text, MAX_SCENE_FILE_BYTES};
 pub use model::{FileToken, Graph, Location, Node, Value};
 pub use parse::parse_str;
-pub use read::{read_file, read_str};
-pub use write::write_graph;
+pub use read::{read_file, read_str, MAX_FILE_READS, MAX_INCLUDE_DEPTH, MAX_TOTAL_BYTES};
+pub use write::{check_frame_name, check_name, check_value, write_graph};

@@ -12,10 +12,16 @@
 //! nodes   := { filler | node }             filler = whitespace, ',', ';', '#' comment
 //! node    := key [ '(' names ')' ] ( (':' | '=') value | '{' nodes '}' | array | '!' | ε )
 //! key     := quoted | raw-key              raw-key stops at  : = , ; [ { } ( ) < ! ~ ' " # TAB CR LF
+//!                                          (leading words of a raw sub-graph key are tags)
+//! names   := { name | quoted }             name stops at space and where raw-key stops
 //! value   := '{' nodes '}' | array | quoted | '<' path '>' | number | word | '!' | '~'
 //!          | '(' names ')' | ε             ε: line break, ',', ';', '}', '#' or end of file
 //! array   := '[' ( numbers | words | quoteds | '[' numbers ']' ... ) ']'
 //! ```
+//!
+//! A quoted key is one name, also for a sub-graph (`"a b": {}` is the frame `a b`; RAI
+//! splits off `"a` as a tag and names the frame `b"`), and a name in a parent or reference
+//! list may be quoted (`c ("a b")`): so that every frame name can be written and read back.
 //!
 //! Deviations from RAI, all in the direction of reporting instead of guessing (behaviour.md
 //! §G1.3, §G5): a malformed number, a value starting with `+`, an unterminated quote, `<` or
@@ -128,6 +134,7 @@ fn ends_number(b: Option<u8>) -> bool {
 }
 
 /// Byte offsets of the first character of every line: locations computed on demand.
+/// Lines end at `\n`, `\r\n` or a lone `\r` (old Mac files).
 #[derive(Debug)]
 pub(crate) struct LineIndex {
     starts: Vec<usize>,
@@ -138,11 +145,14 @@ pub(crate) struct LineIndex {
 
 impl LineIndex {
     pub(crate) fn new(text: &str) -> Self {
+        let bytes = text.as_bytes();
+        let ends_line = |i: usize, b: u8| b == b'\n' || (b == b'\r' && bytes.get(i + 1) != Some(&b'\n'));
         let starts = std::iter::once(0)
             .chain(
-                text.bytes()
+                bytes
+                    .iter()
                     .enumerate()
-                    .filter(|&(_, b)| b == b'\n')
+                    .filter(|&(i, &b)| ends_line(i, b))
                     .map(|(i, _)| i + 1),
             )
             .collect();
@@ -256,7 +266,10 @@ impl<'a> Parser<'a> {
 
     fn skip_comment(&mut self) {
         let rest = self.bytes.get(self.pos..).unwrap_or_default();
-        self.pos += rest.iter().position(|&b| b == b'\n').unwrap_or(rest.len());
+        self.pos += rest
+            .iter()
+            .position(|&b| matches!(b, b'\n' | b'\r'))
+            .unwrap_or(rest.len());
     }
 
     /// Whitespace, comments and the optional separators `,` and `;`.
@@ -351,6 +364,7 @@ impl<'a> Parser<'a> {
 
     fn parse_node(&mut self) -> Result<Node, GraphError> {
         let start = self.pos;
+        let quoted_key = matches!(self.peek(), Some(b'"' | b'\''));
         let raw_key = if let Some(quote @ (b'"' | b'\'')) = self.peek() {
             self.quoted(quote, "key")?
         } else {
@@ -399,8 +413,9 @@ impl<'a> Parser<'a> {
                 ),
             ));
         }
-        // Leading words of a sub-graph key are tags (`Edit name: {...}`).
-        let (key, tags) = if matches!(value, Value::Graph(_)) {
+        // Leading words of an unquoted sub-graph key are tags (`Edit name: {...}`); a quoted
+        // key is one name, whatever it holds.
+        let (key, tags) = if matches!(value, Value::Graph(_)) && !quoted_key {
             let mut words: Vec<String> = raw_key.split_whitespace().map(str::to_owned).collect();
             let key = words.pop().unwrap_or_default();
             (key, words)
@@ -580,7 +595,7 @@ impl<'a> Parser<'a> {
         }
     }
 
-    /// `( name name ... )` at the current position.
+    /// `( name name ... )` at the current position; a name may be quoted (`("a b" c)`).
     fn names(&mut self, what: &str) -> Result<Vec<String>, GraphError> {
         let open = self.pos;
         self.pos += 1;
@@ -591,6 +606,19 @@ impl<'a> Parser<'a> {
                 Some(b')') => {
                     self.pos += 1;
                     return Ok(names);
+                }
+                Some(quote @ (b'"' | b'\'')) => {
+                    names.push(self.quoted(quote, "name")?.to_owned());
+                    if !matches!(self.peek(), Some(b')') | None) && !self.peek().is_some_and(is_space) {
+                        return Err(self.error(
+                            self.pos,
+                            format!(
+                                "expected a space or ')' after the quoted name in the {what} opened at {}, found {}",
+                                self.position(open),
+                                self.found(self.pos)
+                            ),
+                        ));
+                    }
                 }
                 Some(b) if is_name_byte(b) => {
                     let start = self.pos;
@@ -844,7 +872,7 @@ mod tests {
     #[test]
     fn keys_parents_and_tags() {
         let graph = parse_str(
-            "Edit panda_link0(panda_base): {}\n\"my name\": {}\nb1 b2, k.dot/x-y: 1\n(p q): {}",
+            "Edit panda_link0(panda_base): {}\n\"my name\": {}\nb1 b2, k.dot/x-y: 1\n(p \"q r\"): {}",
             None,
         )
         .unwrap();
@@ -861,10 +889,10 @@ mod tests {
                     vec!["Edit".to_owned()],
                     vec!["panda_base".to_owned()]
                 ),
-                ("name", vec!["my".to_owned()], vec![]),
+                ("my name", vec![], vec![]),
                 ("b1 b2", vec![], vec![]),
                 ("k.dot/x-y", vec![], vec![]),
-                ("", vec![], vec!["p".to_owned(), "q".to_owned()]),
+                ("", vec![], vec!["p".to_owned(), "q r".to_owned()]),
             ]
         );
     }

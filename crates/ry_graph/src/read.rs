@@ -22,14 +22,27 @@
 //! final), the parent names among them that name nodes of the included set, and the string
 //! value of their `mimic` attributes; the prefix is cleared right after that `Include`.
 //! `Delete` names are matched as written (a prefix is not added to them).
+//!
+//! Work is bounded by the input: includes nest at most [`MAX_INCLUDE_DEPTH`] deep, and one
+//! read opens at most [`MAX_FILE_READS`] files and parses at most [`MAX_TOTAL_BYTES`] of
+//! text in all (a file may be included many times without any cycle: 30 files each
+//! including the next twice would read 2^30 files). Nodes are indexed by key and by parent
+//! name, so `Delete`, `DeleteBranch` and `Edit` cost what they touch, not the size of the
+//! graph.
 
+use crate::file::read_scene_text;
 use crate::parse::{is_name_byte, parse_str, resolve_token};
 use crate::{Graph, GraphError, Location, Node, Value};
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
 
 /// Includes may nest this deep; deeper means a file (indirectly) includes itself.
-const MAX_INCLUDE_DEPTH: usize = 64;
+pub const MAX_INCLUDE_DEPTH: usize = 64;
+/// The most files one read opens: the top-level file and every `Include`, counted each
+/// time it is read (the Panda scenes open a dozen).
+pub const MAX_FILE_READS: usize = 4096;
+/// The most bytes of text one read parses, all files and repeated includes together.
+pub const MAX_TOTAL_BYTES: u64 = 256 << 20;
 
 /// Reads a `.g` file (or a flow-style `.yml` file, by extension) and processes its
 /// directives: the graph that `Config.addFile` turns into frames.
@@ -46,8 +59,8 @@ const MAX_INCLUDE_DEPTH: usize = 64;
 /// - [`GraphError::Directive`] for a malformed directive (`Include: "x.g"`, `Prefix: 3`, ...);
 /// - [`GraphError::IncludeDepth`] if includes nest deeper than 64 levels.
 pub fn read_file(path: &Path) -> Result<Graph, GraphError> {
-    let text = read_text(path, None)?;
     let mut reader = Reader::default();
+    let text = reader.read_file_text(path, None)?;
     reader.read_text(&text, Some(path), 0)?;
     Ok(reader.finish())
 }
@@ -74,23 +87,6 @@ pub fn read_str(text: &str, file: Option<&Path>) -> Result<Graph, GraphError> {
     let mut reader = Reader::default();
     reader.read_text(text, file, 0)?;
     Ok(reader.finish())
-}
-
-fn read_text(path: &Path, included_from: Option<&Location>) -> Result<String, GraphError> {
-    let io_error = |source| GraphError::Io {
-        path: path.to_path_buf(),
-        included_from: included_from.cloned(),
-        source,
-    };
-    // Devices and pipes could block forever or never end; only regular files are read.
-    let metadata = std::fs::metadata(path).map_err(io_error)?;
-    if !metadata.is_file() {
-        return Err(io_error(std::io::Error::new(
-            std::io::ErrorKind::InvalidInput,
-            "not a regular file",
-        )));
-    }
-    std::fs::read_to_string(path).map_err(io_error)
 }
 
 fn is_yaml(file: Option<&Path>) -> bool {
@@ -178,11 +174,17 @@ struct Edit {
     location: Location,
 }
 
+/// The nodes read so far, indexed. Deleted nodes leave a `None`; the indexes may hold
+/// stale entries (a node renamed by a prefix, reparented by an edit, deleted), which every
+/// lookup filters by checking the node itself.
 #[derive(Default)]
 struct Reader {
-    /// Every node read so far, by all files of the read.
-    nodes: Vec<Node>,
+    nodes: Vec<Option<Node>>,
+    by_key: HashMap<String, Vec<usize>>,
+    by_parent: HashMap<String, Vec<usize>>,
     warnings: Vec<String>,
+    files_read: usize,
+    bytes_read: u64,
 }
 
 impl Reader {
@@ -190,8 +192,120 @@ impl Reader {
         self.warnings.push(format!("{location}: {message}"));
     }
 
+    /// Reads a file within the budget of the whole read.
+    fn read_file_text(
+        &mut self,
+        path: &Path,
+        included_from: Option<&Location>,
+    ) -> Result<String, GraphError> {
+        let budget_error = |message: String| match included_from {
+            Some(location) => GraphError::Directive {
+                location: location.clone(),
+                message,
+            },
+            None => GraphError::Io {
+                path: path.to_path_buf(),
+                included_from: None,
+                source: std::io::Error::new(std::io::ErrorKind::InvalidData, message),
+            },
+        };
+        if self.files_read >= MAX_FILE_READS {
+            return Err(budget_error(format!(
+                "Include of '{}': this read already opened {MAX_FILE_READS} files, the limit (files including each other many times over?)",
+                path.display()
+            )));
+        }
+        let text = read_scene_text(path).map_err(|source| GraphError::Io {
+            path: path.to_path_buf(),
+            included_from: included_from.cloned(),
+            source,
+        })?;
+        self.files_read += 1;
+        self.bytes_read += text.len() as u64;
+        if self.bytes_read > MAX_TOTAL_BYTES {
+            return Err(budget_error(format!(
+                "Include of '{}': this read parsed {} bytes in {} files, more than the limit of {MAX_TOTAL_BYTES} bytes",
+                path.display(),
+                self.bytes_read,
+                self.files_read
+            )));
+        }
+        Ok(text)
+    }
+
+    fn push(&mut self, node: Node) {
+        let index = self.nodes.len();
+        self.by_key.entry(node.key.clone()).or_default().push(index);
+        for parent in &node.parents {
+            self.by_parent.entry(parent.clone()).or_default().push(index);
+        }
+        self.nodes.push(Some(node));
+    }
+
+    /// Indices of the live nodes with this key.
+    fn with_key(&self, key: &str) -> Vec<usize> {
+        let mut found: Vec<usize> = self
+            .by_key
+            .get(key)
+            .map(|list| {
+                list.iter()
+                    .copied()
+                    .filter(|&i| {
+                        self.nodes
+                            .get(i)
+                            .is_some_and(|n| n.as_ref().is_some_and(|n| n.key == key))
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        found.sort_unstable();
+        found.dedup();
+        found
+    }
+
+    /// Removes every node with this key; returns how many.
+    fn delete(&mut self, key: &str) -> usize {
+        let doomed = self.with_key(key);
+        for &i in &doomed {
+            if let Some(slot) = self.nodes.get_mut(i) {
+                *slot = None;
+            }
+        }
+        self.by_key.remove(key);
+        doomed.len()
+    }
+
+    /// Removes `name` and every node whose parent chain reaches it; returns how many.
+    fn delete_branch(&mut self, name: &str) -> usize {
+        let mut removed = 0;
+        let mut queue: Vec<String> = vec![name.to_owned()];
+        let mut seen: HashSet<String> = HashSet::new();
+        let mut first = true;
+        while let Some(key) = queue.pop() {
+            if !seen.insert(key.clone()) {
+                continue;
+            }
+            let mut doomed = if first { self.with_key(&key) } else { Vec::new() };
+            first = false;
+            if let Some(children) = self.by_parent.get(&key) {
+                doomed.extend(children.iter().copied().filter(|&i| {
+                    self.nodes
+                        .get(i)
+                        .is_some_and(|n| n.as_ref().is_some_and(|n| n.parents.contains(&key)))
+                }));
+            }
+            for i in doomed {
+                if let Some(node) = self.nodes.get_mut(i).and_then(Option::take) {
+                    removed += 1;
+                    queue.push(node.key);
+                }
+            }
+        }
+        removed
+    }
+
     /// Parses one file's text (at include depth `depth`), processes its directives and
-    /// appends its nodes to `self.nodes`.
+    /// appends its nodes.
     fn read_text(&mut self, text: &str, file: Option<&Path>, depth: usize) -> Result<(), GraphError> {
         let raw = if is_yaml(file) {
             crate::yaml::parse_yaml(text, file)?
@@ -217,14 +331,12 @@ impl Reader {
                     let first = self.nodes.len();
                     self.include(&node, depth)?;
                     if let Some(prefix) = prefix.take() {
-                        prefix_included(self.nodes.get_mut(first..).unwrap_or_default(), &prefix);
+                        self.prefix_included(first, &prefix);
                     }
                 }
                 Directive::Prefix => prefix = prefix_value(&node)?,
                 Directive::Delete(name) => {
-                    let before = self.nodes.len();
-                    self.nodes.retain(|n| n.key != name);
-                    if self.nodes.len() == before {
+                    if self.delete(&name) == 0 {
                         self.warn(
                             &node.location,
                             &format!("Delete '{name}' matched no node read so far"),
@@ -232,7 +344,7 @@ impl Reader {
                     }
                 }
                 Directive::DeleteBranch(name) => {
-                    if delete_branch(&mut self.nodes, &name) == 0 {
+                    if self.delete_branch(&name) == 0 {
                         self.warn(
                             &node.location,
                             &format!("DeleteBranch '{name}' matched no node read so far"),
@@ -273,7 +385,7 @@ impl Reader {
                     if let Some(p) = &prefix {
                         node.key.insert_str(0, p);
                     }
-                    self.nodes.push(node);
+                    self.push(node);
                 }
             }
         }
@@ -305,17 +417,22 @@ impl Reader {
                 max: MAX_INCLUDE_DEPTH,
             });
         }
-        let text = read_text(path, Some(&node.location))?;
+        let text = self.read_file_text(path, Some(&node.location))?;
         self.read_text(&text, Some(path), depth + 1)
     }
 
     fn apply_edit(&mut self, edit: &Edit) {
-        let mut matched = false;
+        let targets = self.with_key(&edit.target);
         let mut warnings = Vec::new();
-        for node in self.nodes.iter_mut().filter(|n| n.key == edit.target) {
-            matched = true;
+        for &i in &targets {
+            let Some(node) = self.nodes.get_mut(i).and_then(Option::as_mut) else {
+                continue;
+            };
             if !edit.parents.is_empty() {
                 node.parents.clone_from(&edit.parents);
+                for parent in &edit.parents {
+                    self.by_parent.entry(parent.clone()).or_default().push(i);
+                }
             }
             if let Value::Graph(graph) = &mut node.value {
                 merge(graph, &edit.attributes);
@@ -332,16 +449,47 @@ impl Reader {
         for message in warnings {
             self.warn(&edit.location, &message);
         }
-        if !matched {
+        if targets.is_empty() {
             self.warn(&edit.location, &format!("Edit '{}' matched no node", edit.target));
+        }
+    }
+
+    /// Prefixes the nodes an `Include` produced (see the module documentation).
+    fn prefix_included(&mut self, first: usize, prefix: &str) {
+        let included: Vec<usize> = (first..self.nodes.len()).collect();
+        let keys: HashSet<String> = included
+            .iter()
+            .filter_map(|&i| self.nodes.get(i).and_then(Option::as_ref))
+            .map(|n| n.key.clone())
+            .collect();
+        for i in included {
+            let Some(node) = self.nodes.get_mut(i).and_then(Option::as_mut) else {
+                continue;
+            };
+            node.key.insert_str(0, prefix);
+            self.by_key.entry(node.key.clone()).or_default().push(i);
+            for parent in &mut node.parents {
+                if keys.contains(parent.as_str()) {
+                    parent.insert_str(0, prefix);
+                    self.by_parent.entry(parent.clone()).or_default().push(i);
+                }
+            }
+            if let Value::Graph(attributes) = &mut node.value {
+                for attribute in &mut attributes.nodes {
+                    if let ("mimic", Value::String(target)) = (attribute.key.as_str(), &mut attribute.value) {
+                        target.insert_str(0, prefix);
+                    }
+                }
+            }
         }
     }
 
     /// The top-level graph of a read: reports parents that name no node.
     fn finish(mut self) -> Graph {
-        let keys: HashSet<&str> = self.nodes.iter().map(|n| n.key.as_str()).collect();
+        let nodes: Vec<Node> = self.nodes.into_iter().flatten().collect();
+        let keys: HashSet<&str> = nodes.iter().map(|n| n.key.as_str()).collect();
         let mut unknown = Vec::new();
-        for node in &self.nodes {
+        for node in &nodes {
             for parent in node.parents.iter().filter(|p| !keys.contains(p.as_str())) {
                 unknown.push(format!(
                     "{}: parent '{parent}' of '{}' is not a node of the file",
@@ -351,7 +499,7 @@ impl Reader {
         }
         self.warnings.extend(unknown);
         Graph {
-            nodes: self.nodes,
+            nodes,
             warnings: self.warnings,
         }
     }
@@ -419,50 +567,6 @@ fn merge(target: &mut Graph, attributes: &Graph) {
         match target.nodes.iter_mut().find(|n| n.key == attribute.key) {
             Some(existing) => existing.clone_from(attribute),
             None => target.nodes.push(attribute.clone()),
-        }
-    }
-}
-
-/// Removes `name` and every node whose parent chain reaches it; returns how many.
-fn delete_branch(nodes: &mut Vec<Node>, name: &str) -> usize {
-    let mut doomed = vec![false; nodes.len()];
-    let mut branch: HashSet<String> = HashSet::new();
-    // Parents may be forward references, so repeat until no node joins the branch.
-    loop {
-        let mut grew = false;
-        for (node, doomed) in nodes.iter().zip(doomed.iter_mut()) {
-            if !*doomed && (node.key == name || node.parents.iter().any(|p| branch.contains(p))) {
-                *doomed = true;
-                branch.insert(node.key.clone());
-                grew = true;
-            }
-        }
-        if !grew {
-            break;
-        }
-    }
-    let before = nodes.len();
-    let mut flags = doomed.into_iter();
-    nodes.retain(|_| !flags.next().unwrap_or(false));
-    before - nodes.len()
-}
-
-/// Prefixes the nodes an `Include` produced (see the module documentation).
-fn prefix_included(nodes: &mut [Node], prefix: &str) {
-    let keys: HashSet<String> = nodes.iter().map(|n| n.key.clone()).collect();
-    for node in nodes {
-        node.key.insert_str(0, prefix);
-        for parent in &mut node.parents {
-            if keys.contains(parent.as_str()) {
-                parent.insert_str(0, prefix);
-            }
-        }
-        if let Value::Graph(attributes) = &mut node.value {
-            for attribute in &mut attributes.nodes {
-                if let ("mimic", Value::String(target)) = (attribute.key.as_str(), &mut attribute.value) {
-                    target.insert_str(0, prefix);
-                }
-            }
         }
     }
 }

@@ -13,10 +13,13 @@
 //! - a string holding both `"` and `'` that is not a plain word;
 //! - NaN and infinite numbers (written `NaN`, `inf`, read back as strings);
 //! - empty string arrays and empty nested arrays (read back as empty numeric arrays);
-//! - keys or tags of sub-graph nodes containing whitespace, tags on non-graph nodes;
-//! - parent or reference names that are not single words, file tokens containing `>`.
+//! - tags that are not single words, tags on non-graph nodes, tags together with a key
+//!   that needs quotes;
+//! - file tokens containing `>` or a line break.
+//!
+//! [`check_writable`] tells whether a key, name or value is within what round-trips.
 
-use crate::parse::{ends_key, ends_word, starts_word};
+use crate::parse::{ends_key, ends_word, is_name_byte, starts_word};
 use crate::{Graph, Node, Value};
 
 /// Writes a graph as `.g` text: one top-level node per line, sub-graphs on one line.
@@ -41,29 +44,41 @@ pub fn write_graph(graph: &Graph) -> String {
         write_node(&mut out, node);
         out.push('\n');
     }
+    // A byte-order mark opening a file is skipped by the parser; one that belongs to the
+    // first key must not open the file.
+    if out.starts_with('\u{feff}') {
+        out.insert(0, '\n');
+    }
     out
 }
 
 fn write_node(out: &mut String, node: &Node) {
     let is_graph = matches!(node.value, Value::Graph(_));
-    let key_text = if is_graph && !node.tags.is_empty() {
-        let mut text = node.tags.join(" ");
-        text.push(' ');
-        text.push_str(&node.key);
-        text
+    let tags = if is_graph { node.tags.as_slice() } else { &[] };
+    for tag in tags {
+        out.push_str(tag);
+        out.push(' ');
+    }
+    // A sub-graph key with whitespace (any Unicode space) would split into tags unless
+    // quoted; other keys may hold inner spaces unquoted.
+    // After tags the key is a word of a raw key (that is how tags arise), so it stays raw.
+    let raw = if !tags.is_empty() {
+        true
+    } else if is_graph {
+        is_raw_key(&node.key) && !node.key.chars().any(char::is_whitespace)
     } else {
-        node.key.clone()
+        is_raw_key(&node.key)
     };
     // An empty key directly before the parent list is how the grammar spells an unnamed node.
-    if !key_text.is_empty() || node.parents.is_empty() {
-        if is_raw_key(&key_text) {
-            out.push_str(&key_text);
+    if !node.key.is_empty() || node.parents.is_empty() || !tags.is_empty() {
+        if raw {
+            out.push_str(&node.key);
         } else {
-            push_quoted(out, &key_text);
+            push_quoted(out, &node.key);
         }
     }
     if !node.parents.is_empty() {
-        if !key_text.is_empty() {
+        if !node.key.is_empty() || !tags.is_empty() {
             out.push(' ');
         }
         push_names(out, &node.parents);
@@ -130,14 +145,106 @@ fn write_value(out: &mut String, value: &Value) {
     }
 }
 
+/// The top-level keys that [`read_str`](crate::read_str) takes as directives.
+const DIRECTIVE_KEYS: &[&str] = &[
+    "Include",
+    "Prefix",
+    "ChDir",
+    "Quit",
+    "Edit",
+    "Delete",
+    "DeleteBranch",
+];
+
+/// Checks that a node key or a name in a parent or reference list can be written and read
+/// back unchanged: anything but text holding both `"` and `'` (quoted text has no escapes).
+///
+/// # Errors
+/// What is wrong, for a message.
+pub fn check_name(name: &str) -> Result<(), String> {
+    if name.contains('"') && name.contains('\'') {
+        return Err(format!(
+            "the name {name:?} holds both ' and \" (a .g file can quote one kind, not both)"
+        ));
+    }
+    Ok(())
+}
+
+/// Like [`check_name`] for the name of a top-level node that a reader turns into a frame:
+/// also not a directive of the format (`Include`, `Prefix`, `ChDir`, `Quit`, `Edit`,
+/// `Delete`, `DeleteBranch`, nor one of the last three followed by a space), which the
+/// reader would execute instead of reading a node.
+///
+/// # Errors
+/// What is wrong, for a message.
+pub fn check_frame_name(name: &str) -> Result<(), String> {
+    check_name(name)?;
+    let first_word = name.split(' ').next().unwrap_or_default();
+    let directive = DIRECTIVE_KEYS.contains(&name)
+        || (name.contains(' ') && ["Edit", "Delete", "DeleteBranch"].contains(&first_word));
+    if directive {
+        return Err(format!(
+            "the name {name:?} is a directive of the .g format ({first_word}); a file could not hold a frame of that name"
+        ));
+    }
+    Ok(())
+}
+
+/// Checks that a value can be written and read back unchanged: finite numbers, strings
+/// and names that [`check_name`] accepts, file tokens without `>` or line breaks, and
+/// sub-graphs whose keys and values pass these checks.
+///
+/// # Errors
+/// What is wrong, for a message (naming the key inside a sub-graph).
+///
+/// # Example
+/// ```
+/// use ry_graph::{check_value, Value};
+/// assert!(check_value(&Value::Numbers(vec![1.0, 2.5])).is_ok());
+/// assert_eq!(
+///     check_value(&Value::Numbers(vec![1.0, f64::NAN])),
+///     Err("the number NaN is not finite".to_owned())
+/// );
+/// ```
+pub fn check_value(value: &Value) -> Result<(), String> {
+    let finite = |x: &f64| {
+        if x.is_finite() {
+            Ok(())
+        } else {
+            Err(format!("the number {x} is not finite"))
+        }
+    };
+    match value {
+        Value::Bool(_) => Ok(()),
+        Value::Number(x) => finite(x),
+        Value::Numbers(xs) => xs.iter().try_for_each(finite),
+        Value::Arrays(rows) => rows.iter().flatten().try_for_each(finite),
+        Value::String(s) => check_name(s).map_err(|_| format!("the string {s:?} holds both ' and \"")),
+        Value::Strings(strings) => strings
+            .iter()
+            .try_for_each(|s| check_name(s).map_err(|_| format!("the string {s:?} holds both ' and \""))),
+        Value::Refs(names) => names.iter().try_for_each(|n| check_name(n)),
+        Value::File(token) => {
+            if token.written.contains(['>', '\n', '\r']) {
+                Err(format!(
+                    "the file name {:?} holds '>' or a line break",
+                    token.written
+                ))
+            } else {
+                Ok(())
+            }
+        }
+        Value::Graph(graph) => graph.nodes.iter().try_for_each(|node| {
+            check_name(&node.key)?;
+            node.parents.iter().try_for_each(|p| check_name(p))?;
+            check_value(&node.value).map_err(|e| format!("'{}': {e}", node.key))
+        }),
+    }
+}
+
 /// Whether the parser reads `text` back unchanged as an unquoted key.
 fn is_raw_key(text: &str) -> bool {
-    !text.is_empty()
-        && !text.bytes().any(ends_key)
-        && !text.starts_with(' ')
-        && !text.ends_with(' ')
-        // A byte-order mark at the start of a file is skipped.
-        && !text.starts_with('\u{feff}')
+    !text.is_empty() && !text.bytes().any(ends_key) && !text.starts_with(' ') && !text.ends_with(' ')
 }
 
 /// Whether the parser reads `text` back unchanged as an unquoted word.
@@ -162,7 +269,11 @@ fn push_names(out: &mut String, names: &[String]) {
         if i > 0 {
             out.push(' ');
         }
-        out.push_str(name);
+        if !name.is_empty() && name.bytes().all(is_name_byte) {
+            out.push_str(name);
+        } else {
+            push_quoted(out, name);
+        }
     }
     out.push(')');
 }
@@ -244,7 +355,11 @@ mod tests {
         );
         assert_eq!(
             round_trip("\"Edit x\" (p): { a: [a, b], b: [\"1\", \"c\"] }\n(q): {}"),
-            "Edit x (p): { a: [a, b], b: [\"1\", \"c\"] }\n(q): {}\n"
+            "\"Edit x\" (p): { a: [a, b], b: [\"1\", \"c\"] }\n(q): {}\n"
+        );
+        assert_eq!(
+            round_trip("Edit x (p): {}\n\"a b\" (\"c d\" 'e\"f' g): { \"h i\": {} }, r: (\"s t\" u)"),
+            "Edit x (p): {}\n\"a b\" (\"c d\" 'e\"f' g): { \"h i\": {} }\nr: (\"s t\" u)\n"
         );
         round_trip("\"my:tag name\": { r: (a b), f: <x/y.g>, n: [[1, 2], []] }");
     }

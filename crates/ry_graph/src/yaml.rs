@@ -95,7 +95,7 @@ impl<'a> Yaml<'a> {
     }
 
     fn skip_to_line_end(&mut self) {
-        while self.peek().is_some_and(|b| b != b'\n') {
+        while self.peek().is_some_and(|b| !matches!(b, b'\n' | b'\r')) {
             self.pos += 1;
         }
     }

@@ -7,13 +7,42 @@
 mod common;
 
 use proptest::prelude::*;
-use ry_graph::{parse_str, read_str, write_graph, FileToken, Graph, Location, Node, Value};
+use proptest::test_runner::RngSeed;
+use ry_graph::{
+    check_frame_name, check_value, parse_str, read_str, write_graph, FileToken, Graph, Location, Node, Value,
+};
+
+/// The graph with every file token resolved as written: a token is re-resolved against
+/// the file that is parsed (after a `ChDir` it differs), which the round trip leaves aside.
+fn unresolved(graph: &Graph) -> Graph {
+    fn value(v: &Value) -> Value {
+        match v {
+            Value::File(token) => Value::File(FileToken {
+                written: token.written.clone(),
+                resolved: token.written.clone().into(),
+            }),
+            Value::Graph(g) => Value::Graph(unresolved(g)),
+            other => other.clone(),
+        }
+    }
+    Graph {
+        nodes: graph
+            .nodes
+            .iter()
+            .map(|n| Node {
+                value: value(&n.value),
+                ..n.clone()
+            })
+            .collect(),
+        warnings: Vec::new(),
+    }
+}
 
 fn assert_round_trip(graph: &Graph, input: &str) {
     let written = write_graph(graph);
     match parse_str(&written, None) {
         Ok(again) => assert!(
-            again.eq_ignoring_locations(graph),
+            unresolved(&again).eq_ignoring_locations(&unresolved(graph)),
             "input {input:?}\nwritten {written:?}\n{graph:?}\n{again:?}"
         ),
         Err(e) => panic!("input {input:?}\nwritten {written:?} does not parse: {e}"),
@@ -161,13 +190,80 @@ fn graph() -> impl Strategy<Value = Graph> {
     })
 }
 
-proptest! {
-    // 2000 cases each run in about a second; `PROPTEST_CASES=200000` for a longer hunt.
-    #![proptest_config(ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(2000),
+/// Any text a caller might pick as a frame name, attribute key or string value, biased
+/// towards the characters of the grammar; only what [`check_frame_name`] accepts.
+fn any_name() -> impl Strategy<Value = String> {
+    prop_oneof![
+        any::<String>(),
+        "[ a-z\t\n\r{}()\"':=,;#<>!~\\[\\]\u{feff}]{0,8}",
+        prop::sample::select(&["Include", "Edit x", "Delete", "Quit", "true", "1.5", "", " "][..])
+            .prop_map(String::from),
+    ]
+    .prop_filter("writable frame name", |n| check_frame_name(n).is_ok())
+}
+
+fn any_writable_value() -> impl Strategy<Value = Value> {
+    prop_oneof![
+        any_name().prop_map(Value::String),
+        "[^>\r\n]{0,10}".prop_map(|w| Value::File(FileToken {
+            resolved: w.clone().into(),
+            written: w
+        })),
+        prop::collection::vec(any_name(), 1..3).prop_map(Value::Strings),
+        prop::collection::vec(any_name(), 0..3).prop_map(Value::Refs),
+        finite().prop_map(Value::Number),
+        any::<bool>().prop_map(Value::Bool),
+    ]
+    .prop_filter("writable value", |v| check_value(v).is_ok())
+}
+
+fn attribute(key: String, value: Value) -> Node {
+    Node {
+        key,
+        tags: Vec::new(),
+        parents: Vec::new(),
+        value,
+        location: Location::default(),
+    }
+}
+
+/// 2000 cases each run in about a second; `PROPTEST_CASES=200000` for a longer hunt, a
+/// different `PROPTEST_RNG_SEED` for other cases.
+fn config() -> ProptestConfig {
+    let env = |key: &str| std::env::var(key).ok().and_then(|v| v.parse::<u64>().ok());
+    ProptestConfig {
+        cases: env("PROPTEST_CASES").map_or(2000, |c| c as u32),
+        rng_seed: RngSeed::Fixed(env("PROPTEST_RNG_SEED").unwrap_or(0x2e67)),
         failure_persistence: None,
         ..ProptestConfig::default()
-    })]
+    }
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// Every frame name, attribute key and value that the checks accept comes back from
+    /// `write_graph` and the full reader (directives included) unchanged.
+    #[test]
+    fn checked_names_and_attributes_round_trip(
+        frames in prop::collection::vec((any_name(), any_name(), any_writable_value()), 1..5)
+    ) {
+        let mut graph = Graph::default();
+        let mut parent: Option<String> = None;
+        for (name, key, value) in frames {
+            graph.nodes.push(Node {
+                key: name.clone(),
+                tags: Vec::new(),
+                parents: parent.iter().cloned().collect(),
+                value: Value::Graph(Graph { nodes: vec![attribute(key, value)], warnings: Vec::new() }),
+                location: Location::default(),
+            });
+            parent = Some(name);
+        }
+        let text = write_graph(&graph);
+        let again = read_str(&text, None).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+        prop_assert!(again.eq_ignoring_locations(&graph), "{:?}\n{:?}\n{:?}", text, graph, again);
+    }
 
     #[test]
     fn arbitrary_text_never_panics(text in any::<String>()) {

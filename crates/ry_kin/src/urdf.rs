@@ -124,7 +124,7 @@ pub fn read_urdf_file(path: &Path, options: &UrdfOptions) -> Result<Graph> {
             "xacro files must be expanded to URDF first (xacro robot.urdf.xacro > robot.urdf)",
         ));
     }
-    let text = std::fs::read_to_string(path).map_err(|source| {
+    let text = ry_graph::read_scene_text(path).map_err(|source| {
         KinError::Graph(GraphError::Io {
             path: path.to_path_buf(),
             included_from: None,

@@ -56,7 +56,7 @@ link1 (base): { Q: "t(0 0 .1)" }
 joint1(link1): { joint: hingeZ }   # no space needed before '('
 multi (base link1): {}             # several parents are space separated
 frame tagged: { x: 1 }             # leading words of a sub-graph key become tags
-"quoted tag name": {}              # also inside quotes
+"quoted name": {}                  # a quoted key is one name (RAI would split off tags)
 old_style {                        # the ':' before '{' may be left out
   a: 1
   b
