@@ -82,6 +82,12 @@ pub enum OptimError {
         /// The implementor's error message.
         message: String,
     },
+    /// The caller's [`Interrupt`](crate::Interrupt) asked the solve to stop.
+    #[error("the solve was interrupted after {evals} evaluations")]
+    Interrupted {
+        /// Evaluations done before the stop.
+        evals: usize,
+    },
     /// Clarabel rejected the QP data (never expected for the QPs this crate builds).
     #[error(transparent)]
     Clarabel(#[from] clarabel::solver::SolverError),

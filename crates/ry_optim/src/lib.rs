@@ -54,5 +54,5 @@ pub use fmt::{format_g, format_g_precision};
 pub use nlp::{
     check_jacobian, summarize_errors, JacobianCheck, Nlp, ObjectiveType, SparseJacobian, SparseMatrix,
 };
-pub use options::{Method, QpBackend, SolverOptions, DENSE_QP_MAX_ROWS, DENSE_QP_MAX_VARS};
+pub use options::{Interrupt, Method, QpBackend, SolverOptions, DENSE_QP_MAX_ROWS, DENSE_QP_MAX_VARS};
 pub use solver::{Solver, SolverReturn, StopReason};

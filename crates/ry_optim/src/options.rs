@@ -1,5 +1,45 @@
 //! Solver options ([`SolverOptions`], RAI's `NLP_SolverOptions` plus a few of ours),
-//! the method choice ([`Method`], RAI's `OptMethod`) and the QP engine ([`QpBackend`]).
+//! the method choice ([`Method`], RAI's `OptMethod`), the QP engine ([`QpBackend`]) and
+//! the stop request a caller can give a running solve ([`Interrupt`]).
+
+use std::sync::Arc;
+
+/// A question the solver asks before every evaluation of the problem (so at least once
+/// per iteration): `true` stops the solve with [`OptimError::Interrupted`](crate::OptimError::Interrupted).
+/// The Python binding answers it from Ctrl-C; it must be cheap (it is asked often) and
+/// may be asked from the thread that runs the solve.
+///
+/// ```
+/// use std::sync::atomic::{AtomicBool, Ordering};
+/// use std::sync::Arc;
+/// let stop = Arc::new(AtomicBool::new(false));
+/// let flag = Arc::clone(&stop);
+/// let interrupt = ry_optim::Interrupt::new(move || flag.load(Ordering::Relaxed));
+/// assert!(!interrupt.requested());
+/// stop.store(true, Ordering::Relaxed);
+/// assert!(interrupt.requested());
+/// ```
+#[derive(Clone)]
+pub struct Interrupt(Arc<dyn Fn() -> bool + Send + Sync>);
+
+impl Interrupt {
+    /// Wraps the question.
+    pub fn new(requested: impl Fn() -> bool + Send + Sync + 'static) -> Self {
+        Self(Arc::new(requested))
+    }
+
+    /// Whether a stop is requested now.
+    #[must_use]
+    pub fn requested(&self) -> bool {
+        (self.0)()
+    }
+}
+
+impl std::fmt::Debug for Interrupt {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Interrupt")
+    }
+}
 
 /// The optimization method (RAI's `OptMethod`; discriminants are RAI's values, except
 /// [`Method::Sqp`], which RAI does not have).

@@ -6,7 +6,10 @@ use std::time::Instant;
 
 use crate::eval::{Point, Problem};
 use crate::fmt::format_g;
-use crate::{penalty, sqp, Method, Nlp, OptimError, SolverOptions};
+use crate::{
+    penalty, sqp, Interrupt, Method, Nlp, ObjectiveType, OptimError, SolverOptions, SparseJacobian,
+    SparseMatrix,
+};
 
 /// Why a solve stopped.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -141,6 +144,7 @@ pub struct Solver {
     trace_errs: Vec<[f64; 4]>,
     tracing_x: bool,
     tracing_errs: bool,
+    interrupt: Option<Interrupt>,
 }
 
 impl Solver {
@@ -153,7 +157,14 @@ impl Solver {
             trace_errs: Vec::new(),
             tracing_x: true,
             tracing_errs: true,
+            interrupt: None,
         }
+    }
+
+    /// Asks `interrupt` before every evaluation of the problem; a `true` answer ends the
+    /// solve with [`OptimError::Interrupted`]. `None` removes it.
+    pub fn set_interrupt(&mut self, interrupt: Option<Interrupt>) {
+        self.interrupt = interrupt;
     }
 
     /// The options.
@@ -227,6 +238,18 @@ impl Solver {
         check_options(&opts)?;
         let trace_x = self.tracing_x.then_some(&mut self.trace_x);
         let trace_errs = self.tracing_errs.then_some(&mut self.trace_errs);
+        let mut interruptible;
+        let nlp: &mut dyn Nlp = match &self.interrupt {
+            Some(interrupt) => {
+                interruptible = Interruptible {
+                    inner: nlp,
+                    interrupt,
+                    evals: 0,
+                };
+                &mut interruptible
+            }
+            None => nlp,
+        };
         let mut prob = Problem::new(nlp, opts.finite_difference, trace_x, trace_errs)?;
         let x0 = match x0 {
             Some(x) => x.to_vec(),
@@ -362,6 +385,48 @@ impl SplitMix {
         let u1 = self.next().max(1e-300);
         let u2 = self.next();
         (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+}
+
+/// The problem with the caller's [`Interrupt`] asked before each evaluation.
+struct Interruptible<'a> {
+    inner: &'a mut dyn Nlp,
+    interrupt: &'a Interrupt,
+    evals: usize,
+}
+
+impl Nlp for Interruptible<'_> {
+    fn dimension(&self) -> usize {
+        self.inner.dimension()
+    }
+
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        self.inner.bounds()
+    }
+
+    fn feature_types(&self) -> Vec<ObjectiveType> {
+        self.inner.feature_types()
+    }
+
+    fn evaluate(
+        &mut self,
+        x: &[f64],
+        phi: &mut Vec<f64>,
+        jac: &mut SparseJacobian,
+    ) -> Result<(), OptimError> {
+        if self.interrupt.requested() {
+            return Err(OptimError::Interrupted { evals: self.evals });
+        }
+        self.evals += 1;
+        self.inner.evaluate(x, phi, jac)
+    }
+
+    fn initialization(&mut self) -> Vec<f64> {
+        self.inner.initialization()
+    }
+
+    fn f_hessian(&mut self, x: &[f64]) -> Option<SparseMatrix> {
+        self.inner.f_hessian(x)
     }
 }
 
