@@ -57,6 +57,15 @@ pub enum KinError {
         /// What is wrong, with the character position.
         message: String,
     },
+    /// A value given for a frame that it cannot take: NaN, a zero joint scale, a name or
+    /// attribute the `.g` format cannot write back.
+    #[error("frame '{frame}': {message}")]
+    InvalidArgument {
+        /// The frame.
+        frame: String,
+        /// What is wrong.
+        message: String,
+    },
     /// An operation that is not allowed on this frame.
     #[error("frame '{frame}': {message}")]
     Invalid {

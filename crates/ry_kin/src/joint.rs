@@ -244,6 +244,37 @@ pub struct Joint {
 }
 
 impl Joint {
+    /// Checks the numbers a joint is given: a finite, non-zero scale, a finite axis of
+    /// non-zero length, finite limits and coordinates (NaN would propagate into every pose
+    /// below the joint, which collision checks then silently ignore).
+    ///
+    /// # Errors
+    /// What is wrong, for a message.
+    pub fn check(&self) -> std::result::Result<(), String> {
+        if !self.scale.is_finite() || self.scale == 0.0 {
+            return Err(format!(
+                "the joint scale must be finite and non-zero, given {}",
+                self.scale
+            ));
+        }
+        if !self.axis.iter().all(|v| v.is_finite()) || self.axis.norm() == 0.0 {
+            return Err(format!(
+                "the joint axis must be a finite non-zero vector, given {:?}",
+                self.axis.as_slice()
+            ));
+        }
+        if let Some(v) = self.limits.iter().find(|v| v.is_nan()) {
+            return Err(format!("the joint limits must be numbers, given {v}"));
+        }
+        if let Some(v) = self.q0.iter().find(|v| !v.is_finite()) {
+            return Err(format!("the joint coordinates must be finite, given {v}"));
+        }
+        if !self.ctrl_h.is_finite() {
+            return Err(format!("ctrl_H must be finite, given {}", self.ctrl_h));
+        }
+        Ok(())
+    }
+
     /// A joint of this type with scale 1, no limits, zero default.
     #[must_use]
     pub fn new(kind: JointType) -> Joint {

@@ -39,7 +39,7 @@ pub mod urdf;
 mod write;
 
 pub use collision::Proxy;
-pub use config::{check_vector, Config, Frame, FrameId, Layout, State};
+pub use config::{check_frame_name, check_vector, Config, Frame, FrameId, Layout, State};
 pub use error::{KinError, Result};
 pub use fast_map::{FastHasher, FastMap};
 pub use features::{Feature, FeatureSymbol, Scale};

@@ -150,14 +150,22 @@ pub fn add_graph(config: &mut Config, graph: &Graph, prefix: &str) -> Result<Opt
         match node.parents.as_slice() {
             [] => {}
             [p] => {
+                // Among this file's frames, then among the frames already there (the
+                // name map does not know the new frames yet).
                 let parent = local.get(p.as_str()).copied().or_else(|| {
-                    config.frames[..first_new]
-                        .iter()
-                        .position(|f| f.name == *p || f.name == format!("{prefix}{p}"))
+                    let earlier = |name: &str| config.find(name).map(|f| f.0).filter(|&f| f < first_new);
+                    earlier(p).or_else(|| earlier(&format!("{prefix}{p}")))
                 });
                 match parent {
-                    Some(pid) if pid != id.0 => config.frames[id.0].parent = Some(FrameId(pid)),
-                    _ => config.warnings.push(format!(
+                    Some(pid) if pid == id.0 => {
+                        return Err(attr_err(
+                            node,
+                            &config.frames[id.0].name,
+                            format!("the parents form a cycle (each frame → its parent): {p} → {p}"),
+                        ))
+                    }
+                    Some(pid) => config.frames[id.0].parent = Some(FrameId(pid)),
+                    None => config.warnings.push(format!(
                         "{}: parent '{p}' of frame '{}' is unknown; the frame becomes a root",
                         node.location, config.frames[id.0].name
                     )),
@@ -172,15 +180,34 @@ pub fn add_graph(config: &mut Config, graph: &Graph, prefix: &str) -> Result<Opt
             }
         }
     }
+    check_parent_cycles(config, &nodes, &ids)?;
     config.structure_changed();
-    // 3. Attributes, frame by frame.
+    // 3. Attributes, frame by frame. Frames inserted for `pre`/`origin` mark the layout
+    // stale instead of rebuilding it each time (once per frame was quadratic in a chain);
+    // it is rebuilt when a world pose is needed and at the end.
     let mut mimics: Vec<(usize, String, &Node)> = Vec::new();
     let mut posts: Vec<(usize, Pose, &Node)> = Vec::new();
+    let mut state = LoadState {
+        first_new,
+        ..LoadState::default()
+    };
     for (node, &id) in nodes.iter().zip(&ids) {
         let Value::Graph(attrs) = &node.value else {
             continue;
         };
-        interpret_frame(config, id.0, attrs, node, prefix, &mut mimics, &mut posts)?;
+        interpret_frame(
+            config,
+            id.0,
+            attrs,
+            node,
+            prefix,
+            &mut mimics,
+            &mut posts,
+            &mut state,
+        )?;
+    }
+    if state.layout_stale {
+        config.structure_changed();
     }
     // 4. Mimics.
     for (i, target, node) in mimics {
@@ -224,7 +251,102 @@ pub fn add_graph(config: &mut Config, graph: &Graph, prefix: &str) -> Result<Opt
     Ok((first_new < config.frame_count()).then_some(FrameId(first_new)))
 }
 
+/// Parents that form a cycle (`a (b)`, `b (a)`) are an error naming the cycle: such frames
+/// have no root, and taking them as roots silently moved them.
+fn check_parent_cycles(config: &Config, nodes: &[&Node], ids: &[FrameId]) -> Result<()> {
+    #[derive(Clone, Copy, PartialEq)]
+    enum Mark {
+        New,
+        OnPath,
+        Done,
+    }
+    let first = ids.first().map_or(0, |f| f.0);
+    let mut mark = vec![Mark::New; ids.len()];
+    let local = |f: usize| f.checked_sub(first).filter(|&k| k < ids.len());
+    for start in 0..ids.len() {
+        let mut path = Vec::new();
+        let mut cur = Some(start);
+        while let Some(k) = cur {
+            match mark[k] {
+                Mark::Done => break,
+                Mark::OnPath => {
+                    let from = path.iter().position(|&p| p == k).unwrap_or(0);
+                    let mut names: Vec<&str> = path[from..]
+                        .iter()
+                        .map(|&p: &usize| config.frames[first + p].name.as_str())
+                        .collect();
+                    names.push(config.frames[first + k].name.as_str());
+                    let node = nodes.get(k).copied().unwrap_or(nodes[start]);
+                    return Err(attr_err(
+                        node,
+                        &config.frames[first + k].name,
+                        format!(
+                            "the parents form a cycle (each frame → its parent): {}",
+                            names.join(" → ")
+                        ),
+                    ));
+                }
+                Mark::New => {
+                    mark[k] = Mark::OnPath;
+                    path.push(k);
+                    cur = config.frames[first + k].parent.and_then(|p| local(p.0));
+                }
+            }
+        }
+        for k in path {
+            mark[k] = Mark::Done;
+        }
+    }
+    Ok(())
+}
+
+/// What the loader keeps between frames so that loading stays linear in the file size.
+#[derive(Debug, Default)]
+pub(crate) struct LoadState {
+    /// Frames were inserted for `pre`/`origin` without rebuilding the layout (rebuilding
+    /// once per frame was quadratic in a chain); it is rebuilt before a world pose is
+    /// computed from it, and at the end.
+    layout_stale: bool,
+    /// World poses of frames whose relative pose and ancestors are final for this load
+    /// (interpreted frames below interpreted frames, and frames that were there before),
+    /// so that an `X:` pose needs its parent's pose without a forward kinematics of the
+    /// whole chain (quadratic in a chain of `X:` frames).
+    settled: HashMap<usize, Pose>,
+    /// Frames below this index were there before the load: settled once computed.
+    first_new: usize,
+}
+
+impl LoadState {
+    /// The world pose of frame `p`: settled, else computed (and the layout made current).
+    fn world_of(&mut self, config: &mut Config, p: usize) -> Result<Pose> {
+        if let Some(w) = self.settled.get(&p) {
+            return Ok(*w);
+        }
+        if std::mem::take(&mut self.layout_stale) {
+            config.structure_changed();
+        }
+        let w = config.world(FrameId(p))?;
+        if p < self.first_new {
+            self.settled.insert(p, w);
+        }
+        Ok(w)
+    }
+
+    /// Records frame `i` as settled when its parent is (it has just been interpreted).
+    fn settle(&mut self, config: &Config, i: usize) {
+        let rel = config.state.rel[i];
+        let world = match config.frames[i].parent {
+            None => Some(rel),
+            Some(p) => self.settled.get(&p.0).map(|w| w * rel),
+        };
+        if let Some(w) = world {
+            self.settled.insert(i, w);
+        }
+    }
+}
+
 /// Interprets the attributes of one frame (`addFrame(name, parent, args)` uses this too).
+#[allow(clippy::too_many_arguments, reason = "the loader's state, passed down")]
 pub(crate) fn interpret_frame<'a>(
     config: &mut Config,
     i: usize,
@@ -233,6 +355,7 @@ pub(crate) fn interpret_frame<'a>(
     prefix: &str,
     mimics: &mut Vec<(usize, String, &'a Node)>,
     posts: &mut Vec<(usize, Pose, &'a Node)>,
+    state: &mut LoadState,
 ) -> Result<()> {
     let name = config.frames[i].name.clone();
     let err = |m: String| attr_err(node, &name, m);
@@ -241,7 +364,11 @@ pub(crate) fn interpret_frame<'a>(
     // Pose: X, then Q, then pose (each later one wins).
     if let Some(v) = attrs.get("X") {
         let x = pose_value(v, node, &name, "X")?;
-        config.set_world(FrameId(i), x)?;
+        let parent_world = match config.frames[i].parent {
+            Some(p) => Some(state.world_of(config, p.0)?),
+            None => None,
+        };
+        config.set_world_given_parent(FrameId(i), x, parent_world)?;
     }
     if let Some(v) = attrs.get("Q") {
         let q = pose_value(v, node, &name, "Q")?;
@@ -252,7 +379,7 @@ pub(crate) fn interpret_frame<'a>(
         if config.frames[i].parent.is_some() {
             config.state.rel[i] = p;
         } else {
-            config.set_world(FrameId(i), p)?;
+            config.set_world_given_parent(FrameId(i), p, None)?;
         }
     }
     // Joint.
@@ -287,7 +414,8 @@ pub(crate) fn interpret_frame<'a>(
             None => t,
         };
         config.frames[i].parent = Some(o);
-        config.structure_changed();
+        state.layout_stale = true;
+        state.settle(config, o.0);
     }
     if let Some(kind) = joint_kind.clone().filter(|k| *k != JointType::None) {
         if config.frames[i].parent.is_none() {
@@ -375,6 +503,7 @@ pub(crate) fn interpret_frame<'a>(
         j.q0.clone_from(&q);
         let keep_rel = attrs.get("q").is_none() && ["Q", "X", "pose"].iter().any(|k| attrs.get(k).is_some());
         config.state.q[i] = q;
+        j.check().map_err(&err)?;
         config.frames[i].joint = Some(j);
         if !keep_rel {
             config.update_joint_rel(i);
@@ -495,6 +624,7 @@ pub(crate) fn interpret_frame<'a>(
     }
     config.frames[i].attributes = kept;
     config.state_changed();
+    state.settle(config, i);
     Ok(())
 }
 
@@ -557,6 +687,16 @@ impl Config {
     /// Invalid attributes.
     pub fn set_frame_attributes(&mut self, id: FrameId, attrs: &ry_graph::Graph) -> Result<()> {
         self.frame(id)?;
+        // What a frame keeps must survive write() and addFile() unchanged (no NaN, no
+        // text the file format cannot quote).
+        for n in &attrs.nodes {
+            let invalid = |message: String| KinError::InvalidArgument {
+                frame: self.frames[id.0].name.clone(),
+                message: format!("attribute '{}': {message}", n.key),
+            };
+            ry_graph::check_name(&n.key).map_err(invalid)?;
+            ry_graph::check_value(&n.value).map_err(invalid)?;
+        }
         let mut merged = self.frames[id.0].attributes.clone();
         for n in &attrs.nodes {
             merged.set(&n.key, n.value.clone());
@@ -571,7 +711,8 @@ impl Config {
         // Only the new keys are re-interpreted; the merged dict is what the frame keeps.
         let mut mimics = Vec::new();
         let mut posts = Vec::new();
-        interpret_frame(self, id.0, attrs, &node, "", &mut mimics, &mut posts)?;
+        let mut state = LoadState::default();
+        interpret_frame(self, id.0, attrs, &node, "", &mut mimics, &mut posts, &mut state)?;
         self.frames[id.0].attributes = merged;
         for (i, target, _) in mimics {
             let src = self.get(&target)?;

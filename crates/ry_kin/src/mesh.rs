@@ -17,8 +17,16 @@ static CACHE: Mutex<Option<HashMap<Key, Arc<MeshData>>>> = Mutex::new(None);
 /// Loads a mesh file (through the cache) and scales its vertices.
 ///
 /// # Errors
-/// The file cannot be read or parsed (the message names the path).
+/// A non-finite or zero scale; the file cannot be read or parsed (the message names the
+/// path and where in the file).
 pub fn load_mesh(path: &Path, scale: [f64; 3]) -> Result<Arc<MeshData>, String> {
+    // A NaN or zero scale would give a mesh that every collision query then rejects.
+    if scale.iter().any(|s| !s.is_finite() || *s == 0.0) {
+        return Err(format!(
+            "mesh file '{}': the mesh scale {scale:?} must be finite and non-zero",
+            path.display()
+        ));
+    }
     let meta =
         std::fs::metadata(path).map_err(|e| format!("could not open mesh file '{}': {e}", path.display()))?;
     let key: Key = (

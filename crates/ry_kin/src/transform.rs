@@ -359,6 +359,7 @@ pub fn parse_transform(text: &str) -> Result<Pose> {
                         format!("a bracketed pose needs 7 numbers, given {}", nums.len()),
                     ));
                 }
+                check_quaternion(&nums[3..]).map_err(|m| err(i, m))?;
                 apply_p(&mut pose, &nums);
                 i = end + 1;
             }
@@ -370,6 +371,7 @@ pub fn parse_transform(text: &str) -> Result<Pose> {
                         format!("a bare pose needs 7 numbers, given {}", nums.len()),
                     ));
                 }
+                check_quaternion(&nums[3..]).map_err(|m| err(i, m))?;
                 apply_p(&mut pose, &nums);
                 break;
             }
@@ -403,6 +405,14 @@ pub fn parse_transform(text: &str) -> Result<Pose> {
                             nums.len()
                         ),
                     ));
+                }
+                match c {
+                    b'q' => check_quaternion(&nums).map_err(|m| err(i, m))?,
+                    b'p' => check_quaternion(&nums[3..]).map_err(|m| err(i, m))?,
+                    b'd' | b'r' if nums[0] != 0.0 && nums[1..].iter().all(|v| *v == 0.0) => {
+                        return Err(err(i, format!("the rotation axis of '{}' is zero", c as char)))
+                    }
+                    _ => {}
                 }
                 match c {
                     b't' => {
@@ -439,6 +449,18 @@ pub fn parse_transform(text: &str) -> Result<Pose> {
     }
     let q = pose.rotation.into_inner();
     pose.rotation = quat_normalized(q.w, q.i, q.j, q.k);
+    let finite = pose
+        .translation
+        .vector
+        .iter()
+        .chain(q.coords.iter())
+        .all(|v| v.is_finite());
+    if !finite {
+        return Err(err(
+            text.len(),
+            "the pose is not finite (its numbers overflow when combined)".to_owned(),
+        ));
+    }
     Ok(pose)
 }
 
@@ -451,8 +473,22 @@ fn apply_p(pose: &mut Pose, n: &[f64]) {
 fn parse_numbers(s: &str) -> std::result::Result<Vec<f64>, String> {
     s.split(|c: char| c.is_whitespace() || c == ',')
         .filter(|t| !t.is_empty())
-        .map(|t| t.parse::<f64>().map_err(|_| format!("'{t}' is not a number")))
+        .map(|t| match t.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            // `nan` would become the identity rotation, `1e999` an infinite pose.
+            Ok(_) => Err(format!("'{t}' is not a finite number")),
+            Err(_) => Err(format!("'{t}' is not a number")),
+        })
         .collect()
+}
+
+/// Rejects the quaternion part of a `q(...)`, `p(...)` or 7-number pose when it is zero
+/// (it has no rotation to normalize to).
+fn check_quaternion(q: &[f64]) -> std::result::Result<(), String> {
+    if q.iter().all(|v| *v == 0.0) {
+        return Err("the quaternion (0 0 0 0) has no rotation (zero norm)".to_owned());
+    }
+    Ok(())
 }
 
 /// Writes a pose as the 7-vector text `[x, y, z, qw, qx, qy, qz]` with round-trip precision.

@@ -21,6 +21,12 @@ impl Config {
                     message: "a joint needs a parent frame".into(),
                 });
             }
+            if let Err(message) = j.check() {
+                return Err(KinError::InvalidArgument {
+                    frame: self.frames[id.0].name.clone(),
+                    message,
+                });
+            }
         }
         let rel = self.state.rel[id.0];
         self.state.q[id.0] = match &joint {

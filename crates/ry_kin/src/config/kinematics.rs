@@ -153,13 +153,30 @@ impl Config {
     pub fn set_world(&mut self, id: FrameId, pose: Pose) -> Result<()> {
         self.frame(id)?;
         let rel = match self.frames[id.0].parent {
-            Some(p) => {
-                self.ensure_kinematics();
-                self.state.world[p.0].inv_mul(&pose)
-            }
+            // Only the parent's chain: a full forward kinematics per call made loading a
+            // file with many `X:` poses quadratic.
+            Some(p) => self.world(p)?.inv_mul(&pose),
             None => pose,
         };
         self.state.rel[id.0] = rel;
+        self.sync_joint_from_rel(id.0);
+        self.state.invalidate();
+        Ok(())
+    }
+
+    /// [`Config::set_world`] with the parent's world pose given by a caller that knows it
+    /// (the loader); `None` for a root.
+    pub(crate) fn set_world_given_parent(
+        &mut self,
+        id: FrameId,
+        pose: Pose,
+        parent_world: Option<Pose>,
+    ) -> Result<()> {
+        self.frame(id)?;
+        self.state.rel[id.0] = match parent_world {
+            Some(w) => w.inv_mul(&pose),
+            None => pose,
+        };
         self.sync_joint_from_rel(id.0);
         self.state.invalidate();
         Ok(())

@@ -239,6 +239,37 @@ impl Config {
             .ok_or(KinError::FrameDeleted { id: uid })
     }
 
+    /// An estimate of the memory one clone of this configuration takes (its own data;
+    /// meshes are shared between clones), for checks before many copies are made (KOMO
+    /// holds one per time slice). It counts frames, attributes, the state and the layout;
+    /// caches (collision proxies) are not counted, so a clone takes at least this much.
+    #[must_use]
+    pub fn approx_clone_bytes(&self) -> usize {
+        use std::mem::size_of;
+        let frames: usize = self
+            .frames
+            .iter()
+            .map(|f| {
+                size_of::<Frame>()
+                    + f.name.len()
+                    + graph_bytes(&f.attributes)
+                    + f.joint.as_ref().map_or(0, |j| 8 * (j.limits.len() + j.q0.len()))
+                    + f.shape.as_ref().map_or(0, |s| {
+                        8 * (s.size.len() + s.color.as_ref().map_or(0, Vec::len))
+                            + 24 * s.core.as_ref().map_or(0, Vec::len)
+                    })
+            })
+            .sum();
+        let n = self.frames.len();
+        let q: usize = self.state.q.iter().map(Vec::len).sum();
+        let state = n * (2 * size_of::<Pose>() + size_of::<Vec<f64>>() + 8) + 8 * q;
+        // Per frame: the index vectors, the children lists and both hash maps.
+        let layout = n * (12 * size_of::<u32>() + 6 * size_of::<usize>() + size_of::<Vec<usize>>() + 64)
+            + self.frames.iter().map(|f| f.name.len()).sum::<usize>()
+            + self.layout.paths.len() * size_of::<u32>();
+        size_of::<Config>() + frames + state + layout
+    }
+
     /// Frame names in ID order.
     #[must_use]
     pub fn frame_names(&self) -> Vec<String> {
@@ -299,4 +330,33 @@ pub fn check_vector(what: &str, v: &[f64], expected: usize) -> Result<()> {
         });
     }
     Ok(())
+}
+
+/// Checks the name of a new frame: `write()` must be able to write it and `addFile` to
+/// read it back (see [`ry_graph::check_frame_name`]).
+///
+/// # Errors
+/// [`KinError::InvalidArgument`] saying why.
+pub fn check_frame_name(name: &str) -> Result<()> {
+    ry_graph::check_frame_name(name).map_err(|message| KinError::InvalidArgument {
+        frame: name.to_owned(),
+        message,
+    })
+}
+
+/// The approximate memory of an attribute graph (for [`Config::approx_clone_bytes`]).
+fn graph_bytes(g: &Graph) -> usize {
+    g.nodes
+        .iter()
+        .map(|n| {
+            std::mem::size_of::<ry_graph::Node>()
+                + n.key.len()
+                + match &n.value {
+                    ry_graph::Value::String(s) => s.len(),
+                    ry_graph::Value::Numbers(x) => 8 * x.len(),
+                    ry_graph::Value::Graph(inner) => graph_bytes(inner),
+                    _ => 0,
+                }
+        })
+        .sum()
 }
