@@ -326,6 +326,7 @@ impl Komo {
         frames: &[String],
         first_switch: bool,
     ) -> Result<()> {
+        crate::komo::check_times(times, "addModeSwitch")?;
         let (&[t0, t1, ..], [from, to, ..]) = (times, frames) else {
             return Err(KomoError::Invalid(format!("addModeSwitch needs times [start, end] and frames [parent, object], given {times:?} and {frames:?}")));
         };
@@ -371,6 +372,7 @@ impl Komo {
     /// # Errors
     /// As [`Komo::add_mode_switch`].
     pub fn add_rigid_switch(&mut self, time: f64, frames: &[String], no_jump_start: bool) -> Result<()> {
+        crate::komo::check_times(&[time], "addRigidSwitch")?;
         let [from, to, ..] = frames else {
             return Err(KomoError::Invalid(format!(
                 "addRigidSwitch needs frames [parent, object], given {frames:?}"

@@ -24,11 +24,18 @@ mod timing;
 
 pub(crate) use dofs::{DofMap, SwitchJoint};
 pub use objective::{Objective, ObjectiveKind, ObjectiveReport};
+pub(crate) use timing::check_times;
 
 use crate::KomoError;
 use ry_kin::Config;
 
 type Result<T> = std::result::Result<T, KomoError>;
+
+/// The most memory the time slices of one KOMO problem may take (2 GiB): each of the
+/// `kOrder + T` slices is a copy of the configuration, so `KOMO(C, 1e9, 1, 2, False)`
+/// would ask for terabytes. [`Komo::new`] checks the estimate
+/// ([`Config::approx_clone_bytes`] per slice) before copying anything.
+pub const MAX_SLICE_BYTES: usize = 2 << 30;
 
 /// A KOMO path problem (see the crate doc).
 #[derive(Debug)]
@@ -59,7 +66,8 @@ impl Komo {
     /// the time step is `duration_per_phase / slices_per_phase`.
     ///
     /// # Errors
-    /// `slices_per_phase == 0` or non-positive phases.
+    /// `slices_per_phase == 0` or non-positive phases; [`KomoError::TooLarge`] when the
+    /// slices would take more than [`MAX_SLICE_BYTES`].
     pub fn new(
         config: &Config,
         phases: f64,
@@ -73,7 +81,23 @@ impl Komo {
                 "KOMO needs phases > 0 and slicesPerPhase ≥ 1 (given {phases}, {slices_per_phase})"
             )));
         }
-        let steps = (phases * slices_per_phase as f64 - 1e-9).ceil().max(1.0) as usize;
+        let steps = (phases * slices_per_phase as f64 - 1e-9).ceil().max(1.0);
+        let slices = steps + k_order as f64;
+        let bytes_per_slice = config.approx_clone_bytes();
+        let bytes = slices * bytes_per_slice as f64;
+        if bytes > MAX_SLICE_BYTES as f64 {
+            return Err(KomoError::TooLarge {
+                phases,
+                slices_per_phase,
+                k_order,
+                slices,
+                bytes,
+                bytes_per_slice,
+                limit: MAX_SLICE_BYTES,
+            });
+        }
+        // In range: bytes ≤ 2 GiB and every slice takes at least one byte.
+        let steps = steps as usize;
         let mut base = config.clone();
         base.ensure_kinematics();
         let slices = vec![base.clone(); k_order + steps];

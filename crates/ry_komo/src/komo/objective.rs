@@ -170,6 +170,7 @@ impl Komo {
         order: i32,
         deltas: (i64, i64),
     ) -> Result<usize> {
+        super::timing::check_times(times, "addObjective")?;
         let mut frame_tag_of = None;
         let mut joint_list = None;
         let feature: Box<dyn Feature> = if symbol == FeatureSymbol::QItself as i32 && ids.is_empty() {
@@ -326,6 +327,7 @@ impl Komo {
         delta_from: i64,
         delta_to: i64,
     ) -> Result<usize> {
+        super::timing::check_times(times, "addControlObjective")?;
         let base = &self.original;
         let mut dofs = Vec::new();
         let mut frame_names = Vec::new();

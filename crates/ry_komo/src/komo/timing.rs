@@ -1,6 +1,26 @@
 //! Times to steps: RAI's indexing of phase times onto slices.
 
-use super::Komo;
+use super::{Komo, Result};
+use crate::KomoError;
+
+/// Checks the `times` argument of an objective or switch: finite numbers (a NaN time
+/// would silently become step 0, an infinite one a wrapped step), at most two of them.
+pub(crate) fn check_times(times: &[f64], what: &str) -> Result<()> {
+    if times.len() > 2 {
+        return Err(KomoError::Shape {
+            what: format!("{what}: times"),
+            expected: "[], [time] or [start, end]".to_owned(),
+            given: format!("{} values {times:?}", times.len()),
+        });
+    }
+    if times.iter().any(|t| !t.is_finite()) {
+        return Err(KomoError::NotFinite {
+            what: format!("{what}: times (a negative time means the end)"),
+            given: format!("{times:?}"),
+        });
+    }
+    Ok(())
+}
 
 impl Komo {
     /// RAI's map from a phase time to a step: `floor(t·S + 0.500001) − 1`.
