@@ -1,8 +1,9 @@
 """`C.eval` against the numbers recorded from the real robotic 0.4.2 (features.json).
 
-Every recorded case is compared: values to 1e-6, Jacobians to 1e-6, shapes equal (RAI
-returns J of shape (0,) when the feature or the joint vector is empty). The exceptions are
-the documented ones, each decided by a rule below rather than by a list of cases:
+Every recorded case is compared: values to 1e-6, Jacobians to 1e-6, shapes equal, except
+that J is always d × n here (RAI returns J of shape (0,) when the feature or the joint
+vector is empty, which breaks code that stacks Jacobians). The exceptions are the
+documented ones, each decided by a rule below rather than by a list of cases:
 
 * pairs whose convex cores intersect: RAI then reports the distance −(r_A + r_B) (the radii
   only, its deep-penetration approximation), we report the true penetration, so ours is
@@ -105,12 +106,21 @@ def call(C: ry.Config, case: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
     return C.eval(getattr(ry.FS, case["fs"]), case["frames"], **kw)
 
 
+def expected_J_shape(C: ry.Config, case: dict[str, Any]) -> tuple[int, ...]:
+    """The recorded shape, with RAI's (0,) for an empty J read as d × n."""
+    shape = tuple(case["J_shape"])
+    if shape == (0,):
+        return (len(case["y"]), C.getJointDimension())
+    return shape
+
+
 def compare_case(C: ry.Config, case: dict[str, Any], what: str, compare_J: bool = True) -> None:
     y, J = call(C, case)
     assert_close(y, case["y"], TOL, f"{what}: y")
-    assert np.shape(J) == tuple(case["J_shape"]), f"{what}: J shape {np.shape(J)} vs {case['J_shape']}"
+    shape = expected_J_shape(C, case)
+    assert np.shape(J) == shape, f"{what}: J shape {np.shape(J)} vs {shape}"
     if compare_J:
-        assert_close(J, np.reshape(case["J"], case["J_shape"]), TOL, f"{what}: J")
+        assert_close(J, np.reshape(case["J"], shape), TOL, f"{what}: J")
 
 
 def rai_distances(state: dict[str, Any]) -> dict[tuple[str, ...], float]:
@@ -134,7 +144,7 @@ def test_recorded_features(C: ry.Config, ref: dict[str, Any], si: int) -> None:
             continue
         rai_nd = nd[tuple(frames)]
         y, J = call(C, case)
-        assert np.shape(J) == tuple(case["J_shape"]), what
+        assert np.shape(J) == expected_J_shape(C, case), what
         if cores_intersect_in_rai(C, frames, rai_nd):
             if fs in DISTANCE_FS:
                 assert y[0] >= case["y"][0] - 1e-9, f"{what}: ours {y[0]} is not deeper than RAI's {case['y'][0]}"
@@ -291,15 +301,17 @@ def test_order_above_zero_raises(C: ry.Config) -> None:
 
 
 def test_degenerate_shapes() -> None:
-    """J has shape (0,) when d = 0 or n = 0 (behaviour.md §F1)."""
+    """J is d × n also when d = 0 or n = 0 (RAI returns shape (0,) there; behaviour.md §F1)."""
     C = feature_config()
     y, J = C.eval(ry.FS.qQuaternionNorms, [])
-    assert np.shape(y) == (0,) and np.shape(J) == (0,)
+    assert np.shape(y) == (0,) and np.shape(J) == (0, C.getJointDimension())
+    y, J = C.eval(ry.FS.qItself, ["world"])
+    assert np.shape(y) == (0,) and np.shape(J) == (0, C.getJointDimension())
     D = ry.Config()
     D.addFrame("a").setPosition([1.0, 2.0, 3.0])
     y, J = D.eval(ry.FS.position, ["a"])
     assert_close(y, [1.0, 2.0, 3.0], 0.0)
-    assert np.shape(J) == (0,)
+    assert np.shape(J) == (3, 0)
 
 
 # ------------------------------------------------------------------------ spec examples
@@ -354,7 +366,7 @@ def test_spec_example_sphere_on_trans3(ref: dict[str, Any]) -> None:
             compare_case(D, rec, f"{what}: {fs}")
         for fs in ("pairCollision_vector", "pairCollision_normal", "pairCollision_p1", "pairCollision_p2"):
             y, J = D.eval(getattr(ry.FS, fs), frames)
-            assert np.shape(J) == tuple(case[fs]["J_shape"])
+            assert np.shape(J) == expected_J_shape(D, case[fs])
             if separated:
                 # RAI's witness points carry ~1e-7 noise here (README: 1e-4 when separated).
                 assert_close(y, case[fs]["y"], 1e-4, f"{what}: {fs}")

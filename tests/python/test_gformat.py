@@ -113,6 +113,12 @@ def test_set_pose_by_text(case: dict[str, Any]) -> None:
         with pytest.raises(ry.RyError, match="unknown transformation tag 'f'"):
             f.setPoseByText(text)
         return
+    if text == "d(45 0 0 0)":
+        # RAI turns 45° about no axis into the identity; robotic_rs refuses the string
+        # (a rotation without an axis is a mistake, as NaN is).
+        with pytest.raises(ry.RyError, match="the rotation axis of 'd' is zero"):
+            f.setPoseByText(text)
+        return
     f.setPoseByText(text)
     expected = np.array(case["pose"], dtype=float)
     if text == "q(1 0 0 1)":

@@ -4,7 +4,7 @@
 
 use crate::config::PyConfig;
 use crate::conv::{arr1, path_arg, vec_f64};
-use crate::errors::{borrow_err, guard_sim};
+use crate::errors::{guard_sim, write};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use ry_sim::{ClockMode, Command, ControlLoop};
@@ -36,7 +36,7 @@ impl PyBotSim {
     #[new]
     fn new(config: &Bound<'_, PyConfig>, timeScale: f64) -> PyResult<PyBotSim> {
         let inner = {
-            let mut c = config.try_borrow_mut().map_err(borrow_err)?;
+            let mut c = write(config, "the Config")?;
             c.inner.ensure_kinematics();
             c.inner.clone()
         };
@@ -171,7 +171,7 @@ impl PyBotSim {
     /// Copies the robot state (joints, fingers, moved objects) into `config`, by name;
     /// returns `(t, timeToEnd, grippersDone)` of the state copied.
     fn syncInto(&self, config: &Bound<'_, PyConfig>) -> PyResult<(f64, f64, bool)> {
-        let mut c = config.try_borrow_mut().map_err(borrow_err)?;
+        let mut c = write(config, "the Config")?;
         self.robot(|r| {
             r.sync_into(&mut c.inner)?;
             Ok((r.time(), r.time_to_end(), r.grippers_done()))

@@ -43,11 +43,9 @@ impl PyCameraView {
     /// Uses this frame (a `Frame` or its name) as the camera.
     fn setCamera(&mut self, py: Python<'_>, cameraFrameName: &Bound<'_, PyAny>) -> PyResult<()> {
         let (name, camera) = if let Ok(f) = cameraFrameName.cast::<PyFrame>() {
-            let f = f.borrow();
+            let f = f.get();
             let cfg = f.config.bind(py);
-            let mut c = cfg
-                .try_borrow_mut()
-                .map_err(|e| crate::errors::RyError::new_err(e.to_string()))?;
+            let mut c = crate::errors::write(cfg, "the Config of the camera frame")?;
             c.inner.ensure_kinematics();
             let id = frame_id(&c.inner, cameraFrameName)?;
             let name = c
@@ -86,9 +84,7 @@ impl PyCameraView {
     ) -> PyResult<Bound<'py, PyTuple>> {
         let _ = simulateDepthNoise;
         let camera = {
-            let mut c = config
-                .try_borrow_mut()
-                .map_err(|e| crate::errors::RyError::new_err(e.to_string()))?;
+            let mut c = crate::errors::write(config, "the Config to render")?;
             c.inner.ensure_kinematics();
             match &self.camera_name {
                 Some(name) => {

@@ -2,7 +2,7 @@
 //! its arguments, calls the core and converts the result.
 
 use crate::conv::{arr1, arr2, arr2_with, graph_to_dict, scale_arg, target_arg, vec_f64, vec_n};
-use crate::errors::{guard, CoreError};
+use crate::errors::{guard, read, write, CoreError};
 use crate::frame::PyFrame;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
@@ -22,7 +22,7 @@ pub struct PyConfig {
 /// A frame given by name or as a `Frame` object.
 pub(crate) fn frame_id(c: &ry_kin::Config, obj: &Bound<'_, PyAny>) -> PyResult<FrameId> {
     if let Ok(f) = obj.cast::<PyFrame>() {
-        let uid = f.borrow().uid;
+        let uid = f.get().uid;
         return c.by_uid(uid).map_err(|_| {
             crate::errors::RyError::new_err(format!(
                 "the Frame (uid {uid}) is not in this configuration: it was deleted or belongs to another Config"
@@ -55,7 +55,10 @@ pub(crate) fn frame_ids(c: &ry_kin::Config, obj: &Bound<'_, PyAny>) -> PyResult<
 
 impl PyConfig {
     pub(crate) fn frame_obj(slf: &Bound<'_, PyConfig>, id: FrameId) -> PyResult<Py<PyFrame>> {
-        let uid = guard(|| Ok(slf.borrow().inner.frame(id)?.uid))?;
+        let uid = {
+            let c = read(slf, "the Config")?;
+            guard(|| Ok(c.inner.frame(id)?.uid))?
+        };
         Py::new(
             slf.py(),
             PyFrame {
@@ -85,7 +88,7 @@ impl PyConfig {
     #[pyo3(signature = (name, parent = "", args = ""))]
     fn addFrame(slf: &Bound<'_, PyConfig>, name: &str, parent: &str, args: &str) -> PyResult<Py<PyFrame>> {
         let id = {
-            let mut c = slf.borrow_mut();
+            let mut c = write(slf, "the Config")?;
             if let Some(id) = c.inner.find(name) {
                 eprintln!("-- robotic_rs warning: frame '{name}' already exists; returning it");
                 id
@@ -102,6 +105,7 @@ impl PyConfig {
                         }
                     }
                 };
+                guard(|| Ok(ry_kin::check_frame_name(name)?))?;
                 let id = c.inner.add_frame(name, parent_id);
                 if !args.is_empty() {
                     let r = guard(|| Ok(c.inner.set_frame_attributes_text(id, args)?));
@@ -125,7 +129,7 @@ impl PyConfig {
         namePrefix: Option<&str>,
     ) -> PyResult<Option<Py<PyFrame>>> {
         let first = {
-            let mut c = slf.borrow_mut();
+            let mut c = write(slf, "the Config")?;
             let r = guard(|| Ok(c.inner.add_file(&filename, namePrefix.unwrap_or(""))?));
             c.print_warnings();
             r?
@@ -142,10 +146,12 @@ impl PyConfig {
         tau: f64,
     ) -> PyResult<Option<Py<PyFrame>>> {
         let _ = tau;
-        let graph = config.borrow().inner.to_graph();
-        let q_other = config.borrow().inner.clone();
+        let (graph, q_other) = {
+            let other = read(config, "the Config to copy")?;
+            (other.inner.to_graph(), other.inner.clone())
+        };
         let first = {
-            let mut c = slf.borrow_mut();
+            let mut c = write(slf, "the Config")?;
             let before = c.inner.frame_count();
             let r = guard(|| Ok(ry_kin::add_graph(&mut c.inner, &graph, prefix)?));
             c.print_warnings();
@@ -192,11 +198,9 @@ impl PyConfig {
             }
             Ok(features::eval(&mut self.inner, f.as_ref(), &target, &scale)?)
         })?;
+        // J is d × n also when d or n is 0 (robotic returns shape (0,) then, which breaks
+        // code that stacks Jacobians).
         let (d, n) = (ev.y.len(), ev.j.ncols());
-        if d == 0 || n == 0 {
-            // The reference returns an empty array for degenerate Jacobians.
-            return Ok((arr1(py, &ev.y).into_any(), arr1(py, &[]).into_any()));
-        }
         // nalgebra is column-major; numpy wants rows.
         let j = arr2_with(py, d, n, |out| {
             for (k, col) in ev.j.column_iter().enumerate() {
@@ -272,7 +276,7 @@ impl PyConfig {
         frameName: &str,
         warnIfNotExist: bool,
     ) -> PyResult<Option<Py<PyFrame>>> {
-        let id = slf.borrow().inner.find(frameName);
+        let id = read(slf, "the Config")?.inner.find(frameName);
         match id {
             Some(id) => Ok(Some(PyConfig::frame_obj(slf, id)?)),
             None => {
@@ -286,7 +290,7 @@ impl PyConfig {
 
     /// The frame with this ID.
     fn frame(slf: &Bound<'_, PyConfig>, frameID: usize) -> PyResult<Py<PyFrame>> {
-        let n = slf.borrow().inner.frame_count();
+        let n = read(slf, "the Config")?.inner.frame_count();
         if frameID >= n {
             return Err(pyo3::exceptions::PyIndexError::new_err(format!(
                 "frame ID {frameID} out of range: the configuration has {n} frames"
@@ -297,7 +301,7 @@ impl PyConfig {
 
     /// All frames in ID order.
     fn getFrames(slf: &Bound<'_, PyConfig>) -> PyResult<Vec<Py<PyFrame>>> {
-        let n = slf.borrow().inner.frame_count();
+        let n = read(slf, "the Config")?.inner.frame_count();
         (0..n).map(|i| PyConfig::frame_obj(slf, FrameId(i))).collect()
     }
 
@@ -349,7 +353,7 @@ impl PyConfig {
 
     /// Active joint frames (incl. mimics).
     fn getJoints(slf: &Bound<'_, PyConfig>) -> PyResult<Vec<Py<PyFrame>>> {
-        let ids = slf.borrow().inner.layout().active_with_mimics.clone();
+        let ids = read(slf, "the Config")?.inner.layout().active_with_mimics.clone();
         ids.into_iter()
             .map(|i| PyConfig::frame_obj(slf, FrameId(i)))
             .collect()
@@ -439,8 +443,7 @@ impl PyConfig {
 
     /// Frames without a parent.
     fn getRoots(slf: &Bound<'_, PyConfig>) -> PyResult<Vec<Py<PyFrame>>> {
-        let ids: Vec<usize> = slf
-            .borrow()
+        let ids: Vec<usize> = read(slf, "the Config")?
             .inner
             .frames()
             .iter()
@@ -457,8 +460,7 @@ impl PyConfig {
     #[pyo3(signature = (shared_only_once = true))]
     fn getShapes(slf: &Bound<'_, PyConfig>, shared_only_once: bool) -> PyResult<Vec<Py<PyFrame>>> {
         let _ = shared_only_once;
-        let ids: Vec<usize> = slf
-            .borrow()
+        let ids: Vec<usize> = read(slf, "the Config")?
             .inner
             .frames()
             .iter()

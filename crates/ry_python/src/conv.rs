@@ -349,12 +349,22 @@ pub(crate) fn rot3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<UnitQuaternio
             "{what}: not a rotation matrix (determinant {det})"
         )));
     }
+    // Rounding (float32 input) is projected away below; a scaled or sheared matrix (2·I)
+    // is an error, not a quaternion of norm 1.25.
+    let deviation = (m.transpose() * m - Matrix3::identity()).amax();
+    if deviation.is_nan() || deviation > 1e-4 {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: not a rotation matrix (RᵀR differs from the identity by {deviation:.3})"
+        )));
+    }
     // The direct conversion is exact for a rotation matrix; the iteration only projects a
     // slightly non-orthonormal input onto the nearest rotation.
     let guess =
         UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m)).to_rotation_matrix();
     let r = Rotation3::from_matrix_eps(&m, f64::EPSILON, 100, guess);
-    Ok(UnitQuaternion::from_rotation_matrix(&r))
+    Ok(UnitQuaternion::new_normalize(
+        UnitQuaternion::from_rotation_matrix(&r).into_inner(),
+    ))
 }
 
 pub(crate) fn rot_rows(q: &UnitQuaternion<f64>) -> Vec<f64> {

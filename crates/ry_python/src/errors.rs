@@ -93,13 +93,18 @@ impl From<CoreError> for PyErr {
                 FrameNotFoundError::new_err(format!("frame name '{name}' doesn't exist"))
             }
             CoreError::Kin(K::Graph(g)) | CoreError::Graph(g) => graph_err(&g),
-            CoreError::Kin(e @ (K::Shape { .. } | K::NotFinite { .. })) => {
+            CoreError::Kin(e @ (K::Shape { .. } | K::NotFinite { .. } | K::InvalidArgument { .. })) => {
                 PyValueError::new_err(e.to_string())
             }
             CoreError::Kin(e) => RyError::new_err(e.to_string()),
             CoreError::Komo(ry_komo::KomoError::Kin(k))
             | CoreError::Render(ry_render::RenderError::Kin(k))
             | CoreError::Sim(ry_sim::SimError::Kin(k)) => PyErr::from(CoreError::Kin(k)),
+            CoreError::Komo(
+                e @ (ry_komo::KomoError::TooLarge { .. }
+                | ry_komo::KomoError::NotFinite { .. }
+                | ry_komo::KomoError::Shape { .. }),
+            ) => PyValueError::new_err(e.to_string()),
             CoreError::Komo(e) => RyError::new_err(e.to_string()),
             CoreError::Optim(e) => SolverError::new_err(e.to_string()),
             CoreError::Render(e) => PyValueError::new_err(e.to_string()),
@@ -136,9 +141,25 @@ pub(crate) fn guard<T>(f: impl FnOnce() -> Result<T, CoreError>) -> PyResult<T> 
     }
 }
 
-/// A `Config` (or other object) borrowed elsewhere at the moment, e.g. by another thread.
-pub(crate) fn borrow_err(e: impl std::fmt::Display) -> PyErr {
-    RyError::new_err(e.to_string())
+/// The error for one of our objects that another thread is using right now.
+pub(crate) fn busy(what: &str) -> PyErr {
+    RyError::new_err(format!(
+        "{what} is in use by another thread (a call on it, such as a render or a solve, is still running); call again when that call has returned"
+    ))
+}
+
+/// Borrows one of our Python objects for reading. If another thread holds it for writing,
+/// this raises a `RyError` naming `what` (PyO3's `borrow` would panic).
+pub(crate) fn read<'py, T: pyo3::PyClass>(obj: &Bound<'py, T>, what: &str) -> PyResult<PyRef<'py, T>> {
+    obj.try_borrow().map_err(|_| busy(what))
+}
+
+/// Borrows one of our Python objects for writing; like [`read`].
+pub(crate) fn write<'py, T>(obj: &Bound<'py, T>, what: &str) -> PyResult<PyRefMut<'py, T>>
+where
+    T: pyo3::PyClass<Frozen = pyo3::pyclass::boolean_struct::False>,
+{
+    obj.try_borrow_mut().map_err(|_| busy(what))
 }
 
 /// Runs core simulation code under the panic guard, mapping its errors.

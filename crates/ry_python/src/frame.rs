@@ -17,7 +17,7 @@ use ry_kin::transform::{parse_transform, pose_to_7, quat_to_4, Pose};
 use ry_kin::{FrameId, Joint, JointType, Shape, ShapeKind};
 
 /// A frame of a configuration.
-#[pyclass(module = "robotic_rs._native", name = "Frame")]
+#[pyclass(module = "robotic_rs._native", name = "Frame", frozen)]
 #[derive(Debug)]
 pub struct PyFrame {
     pub(crate) config: Py<PyConfig>,
@@ -41,9 +41,7 @@ impl PyFrame {
         f: impl FnOnce(&mut ry_kin::Config, FrameId) -> Result<T, CoreError>,
     ) -> PyResult<T> {
         let cfg = self.config.bind(py);
-        let mut c = cfg
-            .try_borrow_mut()
-            .map_err(|e| crate::errors::RyError::new_err(e.to_string()))?;
+        let mut c = crate::errors::write(cfg, "the Config of this Frame")?;
         let c = &mut c.inner;
         guard(|| {
             let id = c.by_uid(self.uid)?;
@@ -83,7 +81,7 @@ impl PyFrame {
 
     fn other(&self, py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<FrameId> {
         let cfg = self.config.bind(py);
-        let c = cfg.borrow();
+        let c = crate::errors::read(cfg, "the Config of this Frame")?;
         frame_id(&c.inner, obj)
     }
 
@@ -127,7 +125,7 @@ impl PyFrame {
 
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         other.cast::<PyFrame>().is_ok_and(|o| {
-            let o = o.borrow();
+            let o = o.get();
             o.uid == self.uid && o.config.is(&self.config)
         })
     }

@@ -6,7 +6,7 @@ use crate::config::PyConfig;
 use crate::conv::{
     arr1, arr2, array_floats, flat_floats, floats, ot_name, rows_2d, scale_arg, target_arg, vec_f64,
 };
-use crate::errors::{guard, CoreError};
+use crate::errors::{guard, read, write, CoreError};
 use crate::nlp::{NlpSource, PyNlp};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
@@ -19,16 +19,51 @@ use ry_optim::ObjectiveType;
 pub struct PyKomo {
     pub(crate) inner: Option<ry_komo::Komo>,
     timing: Option<(f64, usize, f64, usize)>,
+    /// While a solve runs with the GIL released, the problem is taken out (see
+    /// [`PyKomo::take_for`]) and this names the solve, for the error other calls get.
+    busy: Option<&'static str>,
 }
 
 impl PyKomo {
     pub(crate) fn get(&mut self) -> PyResult<&mut ry_komo::Komo> {
+        if let Some(activity) = self.busy {
+            return Err(crate::errors::RyError::new_err(format!(
+                "this KOMO is being solved by another thread ({activity}); its methods work again when that solve has returned"
+            )));
+        }
         self.inner.as_mut().ok_or_else(|| {
             crate::errors::RyError::new_err(
                 "KOMO has no configuration yet: call setTiming(...) and then setConfig(C, enableCollisions)",
             )
         })
     }
+
+    /// Takes the problem out for a long solve named `activity`, so that the Python object
+    /// is not borrowed meanwhile: every other call then raises a `RyError` naming the
+    /// solve instead of waiting or failing to borrow. [`PyKomo::restore`] puts it back.
+    pub(crate) fn take_for(&mut self, activity: &'static str) -> PyResult<ry_komo::Komo> {
+        self.get()?;
+        let komo = self
+            .inner
+            .take()
+            .ok_or_else(|| crate::errors::RyError::new_err("KOMO has no configuration yet"))?;
+        self.busy = Some(activity);
+        Ok(komo)
+    }
+
+    /// Puts back what [`PyKomo::take_for`] took.
+    pub(crate) fn restore(&mut self, komo: ry_komo::Komo) {
+        self.inner = Some(komo);
+        self.busy = None;
+    }
+}
+
+/// Puts a taken KOMO back into its Python object once the GIL is held again. At that
+/// point no other call holds the object (calls borrow it only while they run with the
+/// GIL, and a solve takes the problem out instead of borrowing), so the borrow succeeds.
+pub(crate) fn restore_komo(komo: &Bound<'_, PyKomo>, inner: ry_komo::Komo) -> PyResult<()> {
+    crate::errors::write(komo, "the KOMO")?.restore(inner);
+    Ok(())
 }
 
 #[pymethods]
@@ -47,9 +82,9 @@ impl PyKomo {
         match (config, phases, slicesPerPhase, kOrder, enableCollisions) {
             (None, None, None, None, None) => Ok(PyKomo::default()),
             (Some(c), Some(p), Some(s), Some(k), Some(e)) => {
-                let c = c.borrow();
+                let c = read(c, "the Config")?;
                 let inner = guard(|| ry_komo::Komo::new(&c.inner, p, s, k, e, 1.0).map_err(CoreError::from))?;
-                Ok(PyKomo { inner: Some(inner), timing: None })
+                Ok(PyKomo { inner: Some(inner), timing: None, busy: None })
             }
             _ => Err(pyo3::exceptions::PyTypeError::new_err("KOMO(config, phases, slicesPerPhase, kOrder, enableCollisions): give all five arguments (or none, then setTiming and setConfig)")),
         }
@@ -69,7 +104,12 @@ impl PyKomo {
                 "you need to call setTiming before setConfig",
             ));
         };
-        let c = config.borrow();
+        if let Some(activity) = self.busy {
+            return Err(crate::errors::RyError::new_err(format!(
+                "this KOMO is being solved by another thread ({activity})"
+            )));
+        }
+        let c = read(config, "the Config")?;
         self.inner = Some(guard(|| {
             ry_komo::Komo::new(&c.inner, p, s, k, enableCollisions, d).map_err(CoreError::from)
         })?);
@@ -227,7 +267,7 @@ impl PyKomo {
 
     /// The NLP view of this problem.
     fn nlp(slf: &Bound<'_, PyKomo>) -> PyResult<PyNlp> {
-        slf.borrow_mut().get()?;
+        write(slf, "the KOMO")?.get()?;
         Ok(PyNlp {
             source: NlpSource::Komo(slf.clone().unbind()),
         })
@@ -385,7 +425,7 @@ impl PyKomo {
 
     /// Copies the poses of C's root objects (and what hangs rigidly on them) into every slice.
     fn updateRootObjects(&mut self, config: &Bound<'_, PyConfig>) -> PyResult<()> {
-        let mut c = config.borrow_mut();
+        let mut c = write(config, "the Config")?;
         let k = self.get()?;
         guard(|| k.update_root_objects(&mut c.inner).map_err(CoreError::from))
     }
@@ -472,7 +512,7 @@ impl PyKomo {
         let c = guard(|| k.slice(t).map_err(CoreError::from))?.clone();
         // An instance of the Python subclass, so that view() & co. are there.
         let obj = py.import("robotic_rs")?.getattr("Config")?.call0()?;
-        obj.cast::<PyConfig>()?.borrow_mut().inner = c;
+        write(obj.cast::<PyConfig>()?, "the new Config")?.inner = c;
         Ok(obj.unbind())
     }
 }

@@ -39,6 +39,7 @@ mod nlp_factory;
 mod nlp_solver;
 mod renderer;
 mod rnd_seed;
+mod signals;
 mod simulation;
 mod simulation_state;
 mod solve_komos_parallel;

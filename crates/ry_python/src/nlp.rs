@@ -40,6 +40,9 @@ pub(crate) struct PyProblem {
     dim: usize,
     bounds: (Vec<f64>, Vec<f64>),
     types: Vec<ObjectiveType>,
+    /// The exception of the last failed call into the Python object, to be raised as it
+    /// is once the solver has returned (the solver only sees an evaluation error).
+    error: Option<PyErr>,
 }
 
 impl PyProblem {
@@ -64,12 +67,7 @@ impl PyProblem {
         } else {
             "bounds"
         })?;
-        let bv = vec_f64(&b, "bounds")?;
-        let bounds = if bv.len() == 2 * dim {
-            (bv[..dim].to_vec(), bv[dim..].to_vec())
-        } else {
-            (vec![0.0; dim], vec![-1.0; dim])
-        };
+        let bounds = problem_bounds(&b, dim)?;
         let types_obj = get(if o.hasattr("getTypes")? {
             "getTypes"
         } else {
@@ -89,7 +87,54 @@ impl PyProblem {
             dim,
             bounds,
             types,
+            error: None,
         })
+    }
+
+    /// The exception a call into the Python object raised, if any (see `error`).
+    pub(crate) fn take_error(&mut self) -> Option<PyErr> {
+        self.error.take()
+    }
+}
+
+/// A Python problem's bounds: `[lower, upper]` as a 2 × n array (or 2n numbers, lower
+/// first), or empty for none (RAI's convention lower > upper). Anything else is an error,
+/// not silently no bounds.
+fn problem_bounds(b: &Bound<'_, PyAny>, dim: usize) -> PyResult<(Vec<f64>, Vec<f64>)> {
+    let values = vec_f64(b, "bounds")?;
+    if values.is_empty() {
+        return Ok((vec![0.0; dim], vec![-1.0; dim]));
+    }
+    if values.len() != 2 * dim {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "bounds must be 2 × {dim} (a lower row and an upper row for the {dim} variables) or empty, given {} values",
+            values.len()
+        )));
+    }
+    if let Some(i) = values.iter().position(|v| v.is_nan()) {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "bounds: entry {i} is NaN (use ±inf for an open side)"
+        )));
+    }
+    let (lo, hi) = values.split_at(dim);
+    Ok((lo.to_vec(), hi.to_vec()))
+}
+
+/// One `(row, col, value)` Jacobian triplet of a Python problem, checked: the indices
+/// are integers inside the `m × n` matrix (a row of -1 or NaN used to become row 0).
+fn jacobian_triplet(t: &[f64], index: usize, m: usize, n: usize) -> PyResult<(usize, usize, f64)> {
+    let [r, c, v] = *t else {
+        return Err(pyo3::exceptions::PyValueError::new_err(
+            "evaluate: J triplets have 3 entries",
+        ));
+    };
+    let as_index =
+        |x: f64, len: usize| (x >= 0.0 && x.fract() == 0.0 && x < len as f64).then_some(x as usize);
+    match (as_index(r, m), as_index(c, n)) {
+        (Some(row), Some(col)) => Ok((row, col, v)),
+        _ => Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "evaluate: J triplet {index} is ({r}, {c}, {v}): the row must be an integer in 0..{m} and the column one in 0..{n}"
+        ))),
     }
 }
 
@@ -118,8 +163,9 @@ impl Nlp for PyProblem {
                 let (rows, cols, data) = crate::conv::mat_f64(&j, "evaluate: J")?;
                 jac.reset(m, self.dim);
                 if cols == 3 && rows != m {
-                    for t in data.chunks_exact(3) {
-                        jac.push(t[0] as usize, t[1] as usize, t[2]);
+                    for (i, t) in data.chunks_exact(3).enumerate() {
+                        let (r, c, v) = jacobian_triplet(t, i, m, self.dim)?;
+                        jac.push(r, c, v);
                     }
                 } else if rows == m && cols == self.dim {
                     jac.push_dense_block(0, 0, cols, &data);
@@ -131,8 +177,10 @@ impl Nlp for PyProblem {
                 }
                 Ok(())
             })();
-            r.map_err(|e| OptimError::Evaluation {
-                message: e.to_string(),
+            r.map_err(|e| {
+                let message = e.to_string();
+                self.error = Some(e);
+                OptimError::Evaluation { message }
             })
         })
     }
@@ -165,14 +213,19 @@ impl Nlp for PyProblem {
 fn with_nlp<T>(py: Python<'_>, src: &NlpSource, f: impl FnOnce(&mut dyn Nlp) -> PyResult<T>) -> PyResult<T> {
     match src {
         NlpSource::Komo(k) => {
-            let mut k = k.bind(py).borrow_mut();
+            let mut k = crate::errors::write(k.bind(py), "the KOMO of this NLP")?;
             let komo = k.get()?;
             let mut nlp = KomoNlp::new(komo);
             f(&mut nlp)
         }
         NlpSource::Python(obj) => {
             let mut p = PyProblem::from_obj(py, obj)?;
-            f(&mut p)
+            let r = f(&mut p);
+            // The Python code's own exception wins over the evaluation error about it.
+            match p.take_error() {
+                Some(e) => Err(e),
+                None => r,
+            }
         }
     }
 }
@@ -286,7 +339,7 @@ impl PyNlp {
 /// `NLP`: its `dimension`, `bounds`, `types` and `evaluate` make it a Python problem).
 pub(crate) fn nlp_source(problem: &Bound<'_, PyAny>) -> PyResult<NlpSource> {
     if let Ok(n) = problem.cast::<PyNlp>() {
-        return Ok(n.borrow().source.clone());
+        return Ok(crate::errors::read(n, "the NLP")?.source.clone());
     }
     if problem.cast::<PyNlpFactory>().is_ok() {
         return Ok(NlpSource::Python(problem.clone().unbind()));

@@ -1,9 +1,11 @@
 //! `NLP_Solver`: solves an `NLP`, with RAI's option names.
 
 use crate::conv::{arr1, rows_2d, vec_f64};
-use crate::errors::CoreError;
+use crate::errors::{guard, read, write, CoreError};
+use crate::komo::restore_komo;
 use crate::nlp::NlpSource;
 use crate::nlp::{nlp_source, PyProblem};
+use crate::signals::SignalWatch;
 use crate::solver_return::PySolverReturn;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
@@ -147,57 +149,83 @@ impl PyNlpSolver {
 
     /// Runs the solver. The start point is the initialization sample (with noise) when
     /// `resampleInitialization == 1` or no x is set yet, else the last solution.
+    ///
+    /// A KOMO problem is solved with the GIL released; meanwhile the KOMO raises a
+    /// `RyError` naming this solve on every call. Ctrl-C stops the solve within about
+    /// 50 ms and raises `KeyboardInterrupt`; an exception raised by a Python problem's
+    /// `evaluate` comes out unchanged.
     #[pyo3(signature = (resampleInitialization = -1, verbose = -100))]
-    fn solve(
-        &mut self,
-        py: Python<'_>,
-        resampleInitialization: i32,
-        verbose: i32,
-    ) -> PyResult<PySolverReturn> {
-        let src = self.problem.clone().ok_or_else(|| {
-            crate::errors::RyError::new_err("NLP_Solver has no problem: call setProblem(komo.nlp())")
-        })?;
-        let saved = self.solver.options().verbose;
+    fn solve(slf: &Bound<'_, Self>, resampleInitialization: i32, verbose: i32) -> PyResult<PySolverReturn> {
+        let py = slf.py();
+        // The solve works on a copy of the solver, so this object is not borrowed while
+        // it runs (its getters keep working; a second solve runs on its own copy).
+        let (src, mut solver, x0) = {
+            let me = read(slf, "the NLP_Solver")?;
+            let src = me.problem.clone().ok_or_else(|| {
+                crate::errors::RyError::new_err("NLP_Solver has no problem: call setProblem(komo.nlp())")
+            })?;
+            let resample = resampleInitialization == 1 || me.x.is_none();
+            (
+                src,
+                me.solver.clone(),
+                (!resample).then(|| me.x.clone()).flatten(),
+            )
+        };
+        let saved_verbose = solver.options().verbose;
         if verbose > -100 {
-            self.solver.options_mut().verbose = verbose;
+            solver.options_mut().verbose = verbose;
         }
-        let resample = resampleInitialization == 1 || self.x.is_none();
-        let x0 = self.x.clone();
-        let solver = &mut self.solver;
+        let signals = SignalWatch::new();
+        solver.set_interrupt(Some(signals.interrupt()));
         let result = match &src {
             NlpSource::Komo(k) => {
-                let mut kb = k.bind(py).borrow_mut();
-                let komo = kb.get()?;
+                let mut komo = write(k.bind(py), "the KOMO of this problem")?.take_for("NLP_Solver.solve")?;
                 // Pure Rust from here on: release the GIL.
-                py.detach(|| {
-                    let mut nlp = KomoNlp::new(komo);
-                    let start = if resample {
-                        nlp.initialization()
-                    } else {
-                        x0.unwrap_or_default()
-                    };
-                    let r = solver.solve(&mut nlp, Some(&start));
-                    if let Ok(ret) = &r {
-                        // Leave the path at the solution (getPath reads it).
-                        let _ = nlp.komo.set_x(&ret.x);
-                    }
-                    r
-                })
+                let result = py.detach(|| {
+                    guard(|| {
+                        let mut nlp = KomoNlp::new(&mut komo);
+                        let start = match x0 {
+                            Some(x) => x,
+                            None => nlp.initialization(),
+                        };
+                        let r = solver.solve(&mut nlp, Some(&start));
+                        if let Ok(ret) = &r {
+                            // Leave the path at the solution (getPath reads it).
+                            let _ = nlp.komo.set_x(&ret.x);
+                        }
+                        Ok(r)
+                    })
+                });
+                restore_komo(k.bind(py), komo)?;
+                result?
             }
             NlpSource::Python(obj) => {
                 let mut p = PyProblem::from_obj(py, obj)?;
-                let start = if resample {
-                    p.initialization()
-                } else {
-                    x0.unwrap_or_default()
-                };
-                solver.solve(&mut p, Some(&start))
+                let result = guard(|| {
+                    let start = match x0 {
+                        Some(x) => x,
+                        None => p.initialization(),
+                    };
+                    Ok(solver.solve(&mut p, Some(&start)))
+                })?;
+                // The exception of the Python code itself (a KeyboardInterrupt in
+                // `evaluate`, an error of the user's), rather than a SolverError about it.
+                if let Some(e) = p.take_error() {
+                    return Err(e);
+                }
+                result
             }
         };
-        self.solver.options_mut().verbose = saved;
+        if let Some(e) = signals.take() {
+            return Err(e);
+        }
         let ret = result.map_err(CoreError::from)?;
-        self.x = Some(ret.x.clone());
-        self.dual.clone_from(&ret.dual);
+        solver.options_mut().verbose = saved_verbose;
+        solver.set_interrupt(None);
+        let mut me = write(slf, "the NLP_Solver")?;
+        me.solver = solver;
+        me.x = Some(ret.x.clone());
+        me.dual.clone_from(&ret.dual);
         Ok(PySolverReturn { inner: ret })
     }
 

@@ -2,13 +2,15 @@
 
 use crate::config::PyConfig;
 use crate::conv::{depth_array, rgb_array, seg_array, vec_n};
-use crate::errors::CoreError;
+use crate::errors::{guard, CoreError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use ry_kin::transform::pose_from_7;
 use ry_render::{Camera, Images, RenderOptions, Renderer};
 
-/// Renders with the GIL released; world poses are brought up to date first.
+/// Renders with the GIL released; world poses are brought up to date first. The Config is
+/// borrowed only while the render takes what it needs (poses, shared meshes), not while
+/// it rasterizes, so other threads may use it meanwhile.
 pub(crate) fn render_config(
     py: Python<'_>,
     config: &Bound<'_, PyConfig>,
@@ -16,12 +18,14 @@ pub(crate) fn render_config(
     camera: &Camera,
     options: &RenderOptions,
 ) -> PyResult<Images> {
-    let mut c = config
-        .try_borrow_mut()
-        .map_err(|e| crate::errors::RyError::new_err(e.to_string()))?;
-    c.inner.ensure_kinematics();
-    let inner: &ry_kin::Config = &c.inner;
-    Ok(py.detach(|| renderer.render(inner, camera, options)))
+    let prepared = {
+        let mut c = crate::errors::write(config, "the Config to render")?;
+        guard(|| {
+            c.inner.ensure_kinematics();
+            Ok(renderer.prepare(&c.inner, camera, options))
+        })?
+    };
+    py.detach(|| guard(|| Ok(prepared.rasterize())))
 }
 
 /// The offscreen viewer's renderer (internal: `robotic_rs._viewer` drives it).

@@ -3,7 +3,7 @@
 
 use crate::config::{frame_id, PyConfig};
 use crate::conv::{arr1, path_arg, rows, vec_f64, vec_finite, vel_array};
-use crate::errors::{borrow_err, guard_sim};
+use crate::errors::{guard_sim, read, write};
 use crate::simulation_state::PySimulationState;
 use numpy::{PyArray1, PyArray3};
 use pyo3::prelude::*;
@@ -25,13 +25,16 @@ impl PySimulation {
         f: impl FnOnce(&mut ry_sim::Simulation, &mut ry_kin::Config) -> ry_sim::Result<T>,
     ) -> PyResult<T> {
         let cfg = self.config.bind(py);
-        let mut c = cfg.try_borrow_mut().map_err(borrow_err)?;
+        let mut c = write(cfg, "the Config of this simulation")?;
         let sim = &mut self.sim;
         guard_sim(|| f(sim, &mut c.inner))
     }
 
     fn frame(&self, py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<ry_kin::FrameId> {
-        frame_id(&self.config.bind(py).borrow().inner, obj)
+        frame_id(
+            &read(self.config.bind(py), "the Config of this simulation")?.inner,
+            obj,
+        )
     }
 }
 
@@ -41,7 +44,7 @@ impl PySimulation {
     #[new]
     fn new(config: &Bound<'_, PyConfig>) -> PyResult<PySimulation> {
         let sim = {
-            let mut c = config.try_borrow_mut().map_err(borrow_err)?;
+            let mut c = write(config, "the Config")?;
             guard_sim(|| ry_sim::Simulation::new(&mut c.inner))?
         };
         Ok(PySimulation {
@@ -156,7 +159,8 @@ impl PySimulation {
     /// The frames whose poses the state holds besides the joints.
     fn getFreeFrames(&self, py: Python<'_>) -> PyResult<Vec<Py<crate::frame::PyFrame>>> {
         let cfg = self.config.bind(py);
-        let ids = guard_sim(|| self.sim.free_frames(&cfg.borrow().inner))?;
+        let c = read(cfg, "the Config of this simulation")?;
+        let ids = guard_sim(|| self.sim.free_frames(&c.inner))?;
         ids.into_iter().map(|id| PyConfig::frame_obj(cfg, id)).collect()
     }
 

@@ -36,8 +36,10 @@ fn frames_signature(c: &ry_kin::Config) -> u64 {
 /// A hash of the frame tree and every shape (not the poses): equal hashes mean the
 /// viewer's scene only needs new poses.
 #[pyfunction]
-pub(crate) fn _view_signature(config: &Bound<'_, PyConfig>) -> u64 {
-    frames_signature(&config.borrow().inner)
+pub(crate) fn _view_signature(config: &Bound<'_, PyConfig>) -> PyResult<u64> {
+    Ok(frames_signature(
+        &crate::errors::read(config, "the Config")?.inner,
+    ))
 }
 
 /// One tuple per frame: `(uid, name, parent uid or -1, shape)` with shape `None` or
@@ -48,7 +50,7 @@ pub(crate) fn _view_frames<'py>(
     py: Python<'py>,
     config: &Bound<'py, PyConfig>,
 ) -> PyResult<(u64, Vec<Bound<'py, PyTuple>>)> {
-    let cfg = config.borrow();
+    let cfg = crate::errors::read(config, "the Config")?;
     let c = &cfg.inner;
     let mut out = Vec::with_capacity(c.frame_count());
     for f in c.frames() {
@@ -94,7 +96,7 @@ pub(crate) fn _view_rel_poses<'py>(
     py: Python<'py>,
     config: &Bound<'py, PyConfig>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let cfg = config.borrow();
+    let cfg = crate::errors::read(config, "the Config")?;
     let rel = &cfg.inner.state().rel;
     let flat: Vec<f64> = rel.iter().flat_map(pose_to_7).collect();
     PyArray1::from_vec(py, flat).reshape([rel.len(), 7])
@@ -109,7 +111,7 @@ pub(crate) fn _view_mesh<'py>(
     config: &Bound<'py, PyConfig>,
     index: usize,
 ) -> PyResult<Option<Bound<'py, PyTuple>>> {
-    let cfg = config.borrow();
+    let cfg = crate::errors::read(config, "the Config")?;
     let frame = cfg
         .inner
         .frame(FrameId(index))

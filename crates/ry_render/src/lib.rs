@@ -13,7 +13,8 @@
 //!   from a camera frame's attributes or RAI's default viewer camera.
 //! - [`Renderer`], [`RenderOptions`], [`Transparent`] (`renderer`), [`Images`] (`raster`): RGB, depth and
 //!   segmentation images of a [`ry_kin::Config`]; the renderer keeps tessellated shapes
-//!   between calls.
+//!   between calls. [`Renderer::prepare`] → [`PreparedRender`] splits a render into the
+//!   part that reads the configuration and the rasterization, which needs it no more.
 //! - [`tessellate`] (module): [`TriMesh`]es of shapes and marker axes; [`geometry_key`]
 //!   tells when a shape's mesh must be rebuilt.
 //! - [`segmentation_color`], [`SEG_BACKGROUND`]: the segmentation palette.
@@ -35,5 +36,5 @@ pub mod tessellate;
 pub use camera::Camera;
 pub use error::{RenderError, Result};
 pub use raster::{segmentation_color, Images, SEG_BACKGROUND};
-pub use renderer::{geometry_key, RenderOptions, Renderer, Transparent};
+pub use renderer::{geometry_key, PreparedRender, RenderOptions, Renderer, Transparent};
 pub use tessellate::TriMesh;

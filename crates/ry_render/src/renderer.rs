@@ -135,9 +135,16 @@ impl Renderer {
     /// Renders `config` as seen by `camera`. Requires [`Config::ensure_kinematics`] after
     /// the last change of the configuration (world poses are read from its cache).
     pub fn render(&mut self, config: &Config, camera: &Camera, options: &RenderOptions) -> Images {
+        self.prepare(config, camera, options).rasterize()
+    }
+
+    /// The first, cheap half of [`render`](Self::render): takes from `config` what the
+    /// image needs (each shape's tessellation, shared, and its pose). The returned
+    /// [`PreparedRender`] owns all of it, so the configuration may change (or be used by
+    /// another thread) while [`PreparedRender::rasterize`] does the expensive half.
+    /// Requires [`Config::ensure_kinematics`] as `render` does.
+    pub fn prepare(&mut self, config: &Config, camera: &Camera, options: &RenderOptions) -> PreparedRender {
         let camera_from_world = camera.world_from_camera.inverse();
-        let rot = camera_from_world.rotation.to_rotation_matrix().into_inner();
-        let mut scene = Scene::new(camera, Lighting::standard(&rot), options.background);
         let poses = config.world_poses_cached();
         let mut live = Vec::with_capacity(config.frame_count());
         let mut jobs = Vec::new();
@@ -174,7 +181,37 @@ impl Renderer {
                 alpha,
             });
         }
-        build_scene(&mut scene, camera, &jobs, options.threads);
+        // Forget shapes of frames that are gone.
+        if self.cache.len() > live.len() {
+            let live: std::collections::HashSet<u64> = live.into_iter().collect();
+            self.cache.retain(|uid, _| live.contains(uid));
+        }
+        PreparedRender {
+            camera: camera.clone(),
+            options: options.clone(),
+            jobs,
+        }
+    }
+}
+
+/// A render with everything taken from the configuration ([`Renderer::prepare`]).
+#[derive(Debug)]
+pub struct PreparedRender {
+    camera: Camera,
+    options: RenderOptions,
+    jobs: Vec<Job>,
+}
+
+impl PreparedRender {
+    /// Draws the image: the expensive half of [`Renderer::render`].
+    #[must_use]
+    pub fn rasterize(self) -> Images {
+        let camera = &self.camera;
+        let options = &self.options;
+        let camera_from_world = camera.world_from_camera.inverse();
+        let rot = camera_from_world.rotation.to_rotation_matrix().into_inner();
+        let mut scene = Scene::new(camera, Lighting::standard(&rot), options.background);
+        build_scene(&mut scene, camera, &self.jobs, options.threads);
         if options.floor && camera.world_from_camera.translation.vector.z > 0.0 {
             push_floor(&mut scene, &camera_from_world);
         }
@@ -186,11 +223,6 @@ impl Renderer {
                 zb.total_cmp(&za)
             });
         }
-        // Forget shapes of frames that are gone.
-        if self.cache.len() > live.len() {
-            let live: std::collections::HashSet<u64> = live.into_iter().collect();
-            self.cache.retain(|uid, _| live.contains(uid));
-        }
         raster::rasterize(&scene, options.threads)
     }
 }
@@ -200,6 +232,7 @@ fn to_f32(m: &nalgebra::Matrix3<f64>) -> nalgebra::Matrix3<f32> {
 }
 
 /// One shape to draw: its mesh, pose and colors.
+#[derive(Debug)]
 struct Job {
     mesh: Arc<TriMesh>,
     camera_from_shape: Isometry3<f64>,
