@@ -265,7 +265,7 @@ proptest! {
         prop_assert!(again.eq_ignoring_locations(&graph), "{:?}\n{:?}\n{:?}", text, graph, again);
     }
 
-    #[test]
+        #[test]
     fn arbitrary_text_never_panics(text in any::<String>()) {
         check(&text);
     }
@@ -285,5 +285,41 @@ proptest! {
     #[test]
     fn generated_graphs_round_trip(graph in graph()) {
         assert_round_trip(&graph, "<generated>");
+    }
+}
+
+proptest! {
+    // Each case may read up to MAX_FILE_READS files: fewer cases.
+    #![proptest_config(ProptestConfig { cases: config().cases / 40 + 1, ..config() })]
+
+    /// Files that include each other in any pattern (self-includes, cycles, fan-out) and
+    /// hold nodes, deletes and edits of each other's nodes: the read ends, quickly, with a
+    /// graph or an error, never a hang.
+    #[test]
+    fn generated_include_graphs_terminate(
+        files in prop::collection::vec(
+            (prop::collection::vec(0..5usize, 0..4), prop::collection::vec(0..3usize, 0..4)),
+            1..5,
+        )
+    ) {
+        let dir = std::env::temp_dir().join(format!("ry_graph_include_fuzz_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for (i, (includes, directives)) in files.iter().enumerate() {
+            let mut text = format!("n{i}: {{ x: {i} }}\n");
+            for &d in directives {
+                text.push_str(match d {
+                    0 => "Delete n0\n",
+                    1 => "Edit n1: { y: 1 }\n",
+                    _ => "DeleteBranch n2\n",
+                });
+            }
+            for &j in includes {
+                text.push_str(&format!("Include: <f{}.g>\n", j % files.len()));
+            }
+            std::fs::write(dir.join(format!("f{i}.g")), text).unwrap();
+        }
+        let started = std::time::Instant::now();
+        let _ = ry_graph::read_file(&dir.join("f0.g"));
+        prop_assert!(started.elapsed() < std::time::Duration::from_secs(30));
     }
 }

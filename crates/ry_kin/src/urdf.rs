@@ -148,7 +148,7 @@ pub fn read_urdf_str(text: &str, file: Option<&Path>, options: &UrdfOptions) -> 
         .and_then(Path::parent)
         .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
     let base_dir = std::path::absolute(&base_dir).unwrap_or(base_dir);
-    Builder {
+    let graph = Builder {
         robot: &robot,
         file: &label,
         base_dir: &base_dir,
@@ -156,7 +156,16 @@ pub fn read_urdf_str(text: &str, file: Option<&Path>, options: &UrdfOptions) -> 
         lines: LineIndex::new(text),
         graph: Graph::default(),
     }
-    .build()
+    .build()?;
+    // The URDF parser reads `nan` and `inf` as numbers; a frame must not carry them (its
+    // poses and inertias would be NaN, and its `.g` text would not read back).
+    for node in &graph.nodes {
+        if let Err(why) = ry_graph::check_value(&node.value) {
+            let line = node.location.line as usize;
+            return Err(syntax(&label, line, &format!("frame '{}': {why}", node.key)));
+        }
+    }
+    Ok(graph)
 }
 
 /// The `.g` text of a URDF file (what the console script `ry-urdf2g` writes). Mesh paths
@@ -403,6 +412,11 @@ impl Builder<'_> {
                     "a second link of this name",
                 ));
             }
+            // Link names become frame names, which write() must be able to write back.
+            if let Err(why) = ry_graph::check_frame_name(&l.name) {
+                let line = self.lines.element("link", &l.name);
+                return Err(self.err(line, &format!("<link name=\"{}\">", l.name), why));
+            }
         }
         let mut parent_joint: HashMap<&str, usize> = HashMap::new();
         let mut children: HashMap<&str, Vec<usize>> = HashMap::new();
@@ -412,6 +426,9 @@ impl Builder<'_> {
             let element = format!("<joint name=\"{}\">", joint.name);
             if joint_names.insert(joint.name.as_str(), j).is_some() {
                 return Err(self.err(line, &element, "a second joint of this name"));
+            }
+            if let Err(why) = ry_graph::check_frame_name(&joint.name) {
+                return Err(self.err(line, &element, why));
             }
             for (role, link) in [("parent", &joint.parent.link), ("child", &joint.child.link)] {
                 if !link_index.contains_key(link.as_str()) {
