@@ -11,11 +11,11 @@ change its object), a few seconds in all.
 from __future__ import annotations
 
 import time
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import pytest
-
 import robotic_rs as ry
 
 NAN = float("nan")

@@ -11,15 +11,14 @@ solve within about 40 ms plus one solver iteration.
 from __future__ import annotations
 
 import os
-import re
 import signal
 import threading
 import time
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import pytest
-
 import robotic_rs as ry
 
 
