@@ -142,7 +142,7 @@ fn pose_is_finite(pose: &Isometry3<f64>) -> bool {
         .all(|c| c.is_finite())
 }
 
-fn core_distance(a: &Core, pa: &Isometry3<f64>, b: &Core, pb: &Isometry3<f64>) -> PairDistance {
+pub(crate) fn core_distance(a: &Core, pa: &Isometry3<f64>, b: &Core, pb: &Isometry3<f64>) -> PairDistance {
     let center = |pose: &Isometry3<f64>| Point3::from(pose.translation.vector);
     match (a, b) {
         (Core::Point, Core::Point) => point_point(center(pa), center(pb)),
@@ -341,7 +341,7 @@ thread_local! {
 }
 
 /// Signed core distance in A's frame (`pos12` = pose of B in A's frame) by GJK / EPA.
-fn support_map_distance(a: &Core, b: &Core, pos12: &Isometry3<f64>) -> PairDistance {
+pub(crate) fn support_map_distance(a: &Core, b: &Core, pos12: &Isometry3<f64>) -> PairDistance {
     let mut simplex = VoronoiSimplex::new();
     let init = Unit::try_new(pos12.translation.vector, f64::EPSILON).unwrap_or_else(Vector3::x_axis);
     simplex.reset(CSOPoint::from_shapes(pos12, a, b, &init));

@@ -19,6 +19,8 @@
 //! - [`Collider`]: a shape's convex core ⊕ radius, built once per shape.
 //! - [`pair_distance`] → [`PairDistance`]: signed distance, witness points and normal of
 //!   two colliders at given poses (RAI's `pairCollision` semantics).
+//! - [`penetration_depth`]: the overlap depth only as far as a feasibility test against a
+//!   cap needs it (planners' hot loop: early-exit GJK, EPA only for shallow overlaps).
 //! - [`Broadphase`]: candidate pairs from bounding boxes, refitted as poses change.
 //! - [`GeoError`], [`MeshLocation`]: every failure.
 //!
@@ -34,6 +36,7 @@ mod distance;
 mod error;
 mod io;
 mod mesh;
+mod penetration;
 mod shape;
 
 pub use broadphase::Broadphase;
@@ -42,4 +45,5 @@ pub use distance::{pair_distance, PairDistance};
 pub use error::{GeoError, MeshLocation};
 pub use io::{load_mesh, parse_mesh, MeshFormat, MAX_MESH_FILE_BYTES};
 pub use mesh::Mesh;
+pub use penetration::penetration_depth;
 pub use shape::{check_size, ShapeKind};
