@@ -190,8 +190,6 @@ fn refused() -> BTreeSet<i32> {
         F::TransAccelerations,
         F::TransVelocities,
         F::OpposeCentral,
-        F::AlignXWithDiff,
-        F::AlignYWithDiff,
     ]
     .into_iter()
     .map(|f| f as i32)

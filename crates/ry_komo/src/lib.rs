@@ -18,13 +18,16 @@
 //! decision vector once per mode.
 //!
 //! Map: `komo` (the problem, the decision-vector layout), `switch` (mode switches,
-//! [`SwitchMode`]), `nlp` (the `Nlp` view), `parallel` (batches on threads,
-//! [`solve_parallel`]), `rng` (the seeded noise of initializations,
+//! [`SwitchMode`]), `frame_dof` (frames with their own joint in every slice,
+//! [`Komo::add_frame_dof`]; sub-problems of one phase, [`Komo::sub_problem`]), `nlp` (the
+//! `Nlp` view), `parallel` (batches on threads, [`solve_parallel`]), `rng` (the seeded
+//! noise of initializations,
 //! RAI's `rnd_seed`), [`KomoError`].
 
 #![warn(missing_docs)]
 
 mod error;
+mod frame_dof;
 mod komo;
 mod nlp;
 mod parallel;

@@ -4,6 +4,7 @@ use super::{
     AccumulatedCollisionsFeature, BoxFeature, JointLimitsFeature, JointStateFeature, OpposeFeature,
     PairFeature, PoseFeature, QuaternionNormsFeature, VelocityFeature,
 };
+use super::align::AlignWithDiff;
 use super::{Feature, FeatureSymbol};
 use crate::config::FrameId;
 use crate::{KinError, Result};
@@ -96,9 +97,11 @@ pub fn make_feature(symbol: i32, frames: Vec<FrameId>) -> Result<Box<dyn Feature
             return Err(KinError::Unsupported(format!("{fs:?} is obsolete (as in RAI)")))
         }
         F::AlignXWithDiff | F::AlignYWithDiff => {
-            return Err(KinError::Unsupported(format!(
-                "{fs:?} is not provided by robotic_rs (a rarely used velocity-alignment feature)"
-            )))
+            need(2)?;
+            Box::new(AlignWithDiff {
+                axis: usize::from(fs == F::AlignYWithDiff),
+                frames,
+            })
         }
         other => {
             return Err(KinError::Unsupported(format!(

@@ -14,10 +14,11 @@
 //! Files, one per family: `pose` (position, quaternion, vectors, scalar products, gaze),
 //! `joints` (joint state, limits, quaternion norms), `boxes` (insideBox, aboveBox),
 //! `collisions` (pair distance and witness points, oppose, accumulated collisions),
-//! `velocity` (angularVel, linangVel); `symbol` holds [`FeatureSymbol`], `catalog` the
+//! `velocity` (angularVel, linangVel), `align` (alignX/YWithDiff, two slices); `symbol` holds [`FeatureSymbol`], `catalog` the
 //! symbol-to-feature map [`make_feature`], `evaluate` target and scale ([`eval`]),
 //! `common` the Jacobian helpers the families share.
 
+mod align;
 mod boxes;
 mod catalog;
 mod collisions;
