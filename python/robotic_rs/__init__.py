@@ -31,6 +31,9 @@ NLP_Solver = _native.NLP_Solver
 SolverReturn = _native.SolverReturn
 from ._options import NLP_SolverOptions  # noqa: E402
 
+from .manipulation import KOMO_ManipulationHelper  # noqa: E402
+
+RRT_PathFinder = _native.RRT_PathFinder
 rnd_seed = _native.rnd_seed
 solveKOMOsParallel = _native.solveKOMOsParallel
 rnd_seed_random = _native.rnd_seed_random

@@ -28,6 +28,7 @@ __all__ = [
     "NLP_Factory",
     "NLP_Solver",
     "SolverReturn",
+    "RRT_PathFinder",
     "rnd_seed",
     "solveKOMOsParallel",
     "rnd_seed_random",
@@ -265,6 +266,20 @@ class KOMO:
     def updateRootObjects(self, config: Config) -> None: ...
     def report(self, specs: bool = False, listObjectives: bool = True, plotOverTime: bool = False, sortByError: bool = True) -> dict[str, Any]: ...
     def getConfig(self, t: int = 0) -> Config: ...
+    def addFrameDof(
+        self,
+        name: str,
+        parent: str | None,
+        jointType: JT | int,
+        stable: bool,
+        originFrameName: str | None = None,
+        originFrame: Frame | None = None,
+    ) -> Frame:
+        """A frame with its own joint in every slice (one coordinate set if `stable`)."""
+    def getSubProblem(self, phase: int) -> tuple[Config, _Array, _Array]:
+        """`(C, q0, q1)` between waypoints `phase − 1` and `phase`."""
+    def getFrame(self, frameName: str, phaseTime: float) -> Frame:
+        """The frame in the slice of `phaseTime` (a copy)."""
 
 @final
 class NLP:
@@ -329,6 +344,29 @@ class SolverReturn:
     @property
     def time(self) -> float: ...
     def dict(self) -> dict[str, Any]: ...
+
+@final
+class RRT_PathFinder:
+    """Bidirectional RRT-connect between two joint vectors of a configuration."""
+
+    def __new__(cls) -> Self: ...
+    def setProblem(self, Configuration: Config) -> None: ...
+    def setStartGoal(self, starts: ArrayLike, goals: ArrayLike) -> None: ...
+    def setExplicitCollisionPairs(self, collisionPairs: Sequence[str]) -> None: ...
+    def setOptions(
+        self,
+        verbose: int = 0,
+        stepsize: float = 0.1,
+        subsamples: int = 4,
+        maxIters: int = 5000,
+        p_connect: float = 0.5,
+        collisionTolerance: float = 0.0001,
+        useBroadCollisions: bool = True,
+    ) -> Self: ...
+    def solve(self, verbose: int = 1) -> SolverReturn:
+        """The path is `ret.x` (K × n); `ret.feasible` is False when none was found."""
+    def get_resampledPath(self, T: int) -> _Array: ...
+    def view(self, pause: bool, message: str | None = None, play: bool = False) -> None: ...
 
 @final
 class NLP_Solver:

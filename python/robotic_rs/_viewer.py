@@ -606,3 +606,26 @@ def view_close(C: Any) -> None:
                 _SERVER.set_message(None)
         except Exception:
             pass
+
+
+def path_view(C: Any, path: np.ndarray, pause: bool = False, message: str | None = None, play: bool = False) -> int:
+    """`RRT_PathFinder.view`: the path's last row on a copy of `C` (with `play`, every row
+    in turn, 20 per second while someone watches). `C` itself is not changed."""
+    try:
+        if len(path) == 0:
+            return 0
+        D = type(C)()
+        D.addConfigurationCopy(C)
+        server = get_server()
+        watched = server is not None and server.clients() > 0
+        rows = path if play else path[-1:]
+        for t, q in enumerate(rows):
+            D.setJointState(q)
+            view(D, False, message if message is not None else f"path row {t} of {len(path)}")
+            if watched and play:
+                time.sleep(0.05)
+        if pause:
+            view(D, True, message)
+    except Exception as e:
+        _warn_once("path-view", f"RRT_PathFinder.view() failed and shows nothing: {e}")
+    return 0

@@ -299,12 +299,17 @@ def test_deprecated_construction() -> None:
     assert komo.nlp().getDimension() == 6 * 7
 
 
-def test_set_config_before_set_timing_raises() -> None:
+def test_set_config_before_set_timing_builds_on_timing() -> None:
+    # robotic 0.4.2 raises here, though its ext_rrt tutorial calls them in this order.
     C = ry.Config()
     C.addFile(ry.raiPath("panda/panda.g"))
     komo = ry.KOMO()
+    komo.setConfig(C, False)
     with pytest.raises(RuntimeError, match="setTiming"):
-        komo.setConfig(C, False)
+        komo.getT()
+    komo.setTiming(2, 3, 4.0, 2)
+    assert komo.getT() == 6
+    assert_close(komo.getPathTau(), [4 / 3] * 6, EVAL_TOL)
 
 
 def test_komo_needs_all_five_arguments() -> None:

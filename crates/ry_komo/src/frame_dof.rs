@@ -23,7 +23,7 @@
 
 use crate::komo::{Komo, SwitchJoint};
 use crate::KomoError;
-use ry_kin::{Config, FrameId, Joint, JointType, Pose, Shape, ShapeType};
+use ry_kin::{Config, FrameId, Joint, JointType, Pose, Shape, ShapeKind};
 
 type Result<T> = std::result::Result<T, KomoError>;
 
@@ -42,14 +42,14 @@ fn sizing_shape(c: &Config, parent: Option<FrameId>) -> Option<&Shape> {
 
 /// RAI's `setAutoLimits` for a new frame dof below `parent`.
 fn auto_limits(c: &Config, parent: Option<FrameId>, kind: &JointType) -> Vec<f64> {
-    let shape = sizing_shape(c, parent).filter(|s| s.kind != ShapeType::Marker);
+    let shape = sizing_shape(c, parent).filter(|s| s.kind != ShapeKind::Marker);
     match kind {
         JointType::Free => {
             let size = shape.map_or(0.0, |s| {
                 let at = |i: usize| s.size.get(i).copied().unwrap_or(0.0);
                 match s.kind {
-                    ShapeType::Sphere => 2.0 * s.size.last().copied().unwrap_or(0.0),
-                    ShapeType::Cylinder | ShapeType::SsCylinder => at(0) + 2.0 * at(1),
+                    ShapeKind::Sphere => 2.0 * s.size.last().copied().unwrap_or(0.0),
+                    ShapeKind::Cylinder | ShapeKind::SsCylinder => at(0) + 2.0 * at(1),
                     _ => s.size.iter().fold(0.0_f64, |m, v| m.max(v.abs())),
                 }
             });
@@ -112,7 +112,7 @@ fn add_frames(
         }
         None => c.add_frame(name, parent),
     };
-    c.frame_mut(f)?.shape = Some(Shape::new(ShapeType::Marker, vec![0.05]));
+    c.frame_mut(f)?.shape = Some(Shape::new(ShapeKind::Marker, vec![0.05]));
     if let Some(j) = joint {
         c.set_joint(f, Some(j.clone()), false)?;
     }

@@ -457,11 +457,14 @@ impl Komo {
             .unwrap_or(0)
             .min(last);
         // The link that moves with the object: up from it to the first frame with a joint.
+        // A parent that nothing moves (a table the object was attached to) stays behind
+        // when the switch detaches the object, so the walk ends below it.
         let c = &self.slices[s];
+        let moves = |f: FrameId| c.layout().joint_above.get(f.0).is_some_and(|&j| j != u32::MAX);
         let mut root = to;
         while let Some(fr) = c.frames().get(root.0) {
             match fr.parent {
-                Some(p) if fr.joint.is_none() => root = p,
+                Some(p) if fr.joint.is_none() && moves(p) => root = p,
                 _ => break,
             }
         }

@@ -401,3 +401,58 @@ fn straight_push_alignment_jacobian_matches_finite_differences() {
         k.feature_names()
     );
 }
+
+/// A box that sits on the table as its child without a joint (what `C.attach(table,
+/// box)` leaves): the snap must not let it jump, so the grasp happens where it stands.
+#[test]
+fn a_box_attached_to_the_table_is_grasped_where_it_stands() {
+    let mut c = scene();
+    let (b, t) = (c.get("box").expect("box"), c.get("table").expect("table"));
+    c.set_parent(b, Some(t), true).expect("attach");
+    let box0 = c.world(b).expect("pose");
+    let mut k = Komo::new(&c, 2.0, 1, 1, true, 1.0).expect("komo");
+    k.add_control_objective(&[], 0, 1e-2, vec![], 0, 0)
+        .expect("homing");
+    k.add_control_objective(&[], 1, 1e-1, vec![], 0, 0)
+        .expect("velocity");
+    k.add_frame_dof(
+        "obj_grasp",
+        Some("l_gripper"),
+        Some(JointType::Free),
+        true,
+        Some(box0),
+    )
+    .expect("frame dof");
+    k.add_rigid_switch(1.0, &names(&["obj_grasp", "box"]), true)
+        .expect("snap");
+    k.add_objective(
+        &[1.0],
+        FS::PositionDiff as i32,
+        &names(&["l_gripper", "box"]),
+        OT::Eq,
+        Scale::Vector(vec![1e1]),
+        vec![],
+        -1,
+    )
+    .expect("grasp");
+    k.add_objective(
+        &[2.0],
+        FS::Position as i32,
+        &names(&["box"]),
+        OT::Eq,
+        Scale::Vector(vec![1e1]),
+        vec![0.1, 0.25, 0.68],
+        -1,
+    )
+    .expect("place");
+    let mut solver = Solver::new(SolverOptions::quiet());
+    let ret = {
+        let x0 = k.x();
+        let mut nlp = KomoNlp::new(&mut k);
+        solver.solve(&mut nlp, Some(&x0)).expect("solves")
+    };
+    assert!(ret.feasible, "{ret}");
+    k.set_x(&ret.x).expect("x");
+    assert!((world(&k, 0, "box").translation.vector - box0.translation.vector).norm() < 1e-3);
+    assert!((world(&k, 0, "l_gripper").translation.vector - box0.translation.vector).norm() < 1e-3);
+}

@@ -130,7 +130,7 @@ impl CollisionChecker {
             if shape.contact == 0 {
                 continue;
             }
-            if shape.kind == ry_kin::ShapeType::Marker {
+            if shape.kind == ry_kin::ShapeKind::Marker {
                 return Err(PlanError::invalid(
                     "collision check",
                     format!(

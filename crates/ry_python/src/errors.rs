@@ -5,7 +5,7 @@
 //! expected versus given); a deleted frame handle is a `RyError`. Core errors pass through
 //! the local wrapper [`CoreError`] because the orphan rule forbids `From<KinError> for
 //! PyErr` here; its one `From<CoreError> for PyErr` is the map of every core error type
-//! (`GraphError`, `KinError`, `KomoError`, `OptimError`, `RenderError`, `SimError`) onto
+//! (`GraphError`, `KinError`, `KomoError`, `OptimError`, `PlanError`, `RenderError`, `SimError`) onto
 //! the exceptions.
 
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -45,6 +45,7 @@ pub(crate) enum CoreError {
     Optim(ry_optim::OptimError),
     Render(ry_render::RenderError),
     Sim(ry_sim::SimError),
+    Plan(ry_plan::PlanError),
     Value(String),
     Runtime(String),
 }
@@ -85,6 +86,12 @@ impl From<ry_sim::SimError> for CoreError {
     }
 }
 
+impl From<ry_plan::PlanError> for CoreError {
+    fn from(e: ry_plan::PlanError) -> Self {
+        CoreError::Plan(e)
+    }
+}
+
 impl From<CoreError> for PyErr {
     fn from(e: CoreError) -> PyErr {
         use ry_kin::KinError as K;
@@ -99,12 +106,14 @@ impl From<CoreError> for PyErr {
             CoreError::Kin(e) => RyError::new_err(e.to_string()),
             CoreError::Komo(ry_komo::KomoError::Kin(k))
             | CoreError::Render(ry_render::RenderError::Kin(k))
-            | CoreError::Sim(ry_sim::SimError::Kin(k)) => PyErr::from(CoreError::Kin(k)),
+            | CoreError::Sim(ry_sim::SimError::Kin(k))
+            | CoreError::Plan(ry_plan::PlanError::Kin(k)) => PyErr::from(CoreError::Kin(k)),
             CoreError::Komo(
                 e @ (ry_komo::KomoError::TooLarge { .. }
                 | ry_komo::KomoError::NotFinite { .. }
                 | ry_komo::KomoError::Shape { .. }),
             ) => PyValueError::new_err(e.to_string()),
+            CoreError::Plan(e) => PyValueError::new_err(e.to_string()),
             CoreError::Komo(e) => RyError::new_err(e.to_string()),
             CoreError::Optim(e) => SolverError::new_err(e.to_string()),
             CoreError::Render(e) => PyValueError::new_err(e.to_string()),

@@ -49,6 +49,11 @@ impl PyFrame {
         })
     }
 
+    /// The world pose (for other bindings).
+    pub(crate) fn world_pose(&self, py: Python<'_>) -> PyResult<Pose> {
+        self.with(py, |c, id| Ok(c.world(id)?))
+    }
+
     /// The world pose, or the pose relative to another frame when one is given.
     fn pose_in(&self, py: Python<'_>, relative_to: Option<&Bound<'_, PyAny>>) -> PyResult<Pose> {
         let rel = relative_to

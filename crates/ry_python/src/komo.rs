@@ -7,6 +7,7 @@ use crate::conv::{
     arr1, arr2, array_floats, flat_floats, floats, ot_name, rows_2d, scale_arg, target_arg, vec_f64,
 };
 use crate::errors::{guard, read, write, CoreError};
+use crate::frame::PyFrame;
 use crate::nlp::{NlpSource, PyNlp};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
@@ -22,18 +23,27 @@ pub struct PyKomo {
     /// While a solve runs with the GIL released, the problem is taken out (see
     /// [`PyKomo::take_for`]) and this names the solve, for the error other calls get.
     busy: Option<&'static str>,
+    /// A configuration given before the timing (`setConfig` then `setTiming`, the order
+    /// of the ext_rrt tutorial): the problem is built when the timing arrives.
+    pending: Option<(ry_kin::Config, bool)>,
 }
 
 impl PyKomo {
-    pub(crate) fn get(&mut self) -> PyResult<&mut ry_komo::Komo> {
-        if let Some(activity) = self.busy {
-            return Err(crate::errors::RyError::new_err(format!(
+    /// Fails while a solve has the problem taken out (see [`PyKomo::take_for`]).
+    fn check_idle(&self) -> PyResult<()> {
+        match self.busy {
+            Some(activity) => Err(crate::errors::RyError::new_err(format!(
                 "this KOMO is being solved by another thread ({activity}); its methods work again when that solve has returned"
-            )));
+            ))),
+            None => Ok(()),
         }
+    }
+
+    pub(crate) fn get(&mut self) -> PyResult<&mut ry_komo::Komo> {
+        self.check_idle()?;
         self.inner.as_mut().ok_or_else(|| {
             crate::errors::RyError::new_err(
-                "KOMO has no configuration yet: call setTiming(...) and then setConfig(C, enableCollisions)",
+                "KOMO has no configuration yet: call setTiming(...) and setConfig(C, enableCollisions)",
             )
         })
     }
@@ -84,7 +94,7 @@ impl PyKomo {
             (Some(c), Some(p), Some(s), Some(k), Some(e)) => {
                 let c = read(c, "the Config")?;
                 let inner = guard(|| ry_komo::Komo::new(&c.inner, p, s, k, e, 1.0).map_err(CoreError::from))?;
-                Ok(PyKomo { inner: Some(inner), timing: None, busy: None })
+                Ok(PyKomo { inner: Some(inner), timing: None, busy: None, pending: None })
             }
             _ => Err(pyo3::exceptions::PyTypeError::new_err("KOMO(config, phases, slicesPerPhase, kOrder, enableCollisions): give all five arguments (or none, then setTiming and setConfig)")),
         }
@@ -92,24 +102,35 @@ impl PyKomo {
 
     /// Sets the timing (deprecated construction; call before `setConfig`).
     #[pyo3(signature = (phases = 1.0, slicesPerPhase = 30, durationPerPhase = 5.0, kOrder = 2))]
-    fn setTiming(&mut self, phases: f64, slicesPerPhase: usize, durationPerPhase: f64, kOrder: usize) {
+    fn setTiming(
+        &mut self,
+        phases: f64,
+        slicesPerPhase: usize,
+        durationPerPhase: f64,
+        kOrder: usize,
+    ) -> PyResult<()> {
+        self.check_idle()?;
         self.timing = Some((phases, slicesPerPhase, durationPerPhase, kOrder));
+        if let Some((c, e)) = self.pending.take() {
+            self.inner = Some(guard(|| {
+                ry_komo::Komo::new(&c, phases, slicesPerPhase, kOrder, e, durationPerPhase)
+                    .map_err(CoreError::from)
+            })?);
+        }
+        Ok(())
     }
 
-    /// Sets the configuration (deprecated construction; after `setTiming`).
+    /// Sets the configuration (deprecated construction; before or after `setTiming`:
+    /// robotic 0.4.2 needs the timing first, its tutorial calls them the other way round).
     #[pyo3(signature = (config, enableCollisions = true))]
     fn setConfig(&mut self, config: &Bound<'_, PyConfig>, enableCollisions: bool) -> PyResult<()> {
-        let Some((p, s, d, k)) = self.timing else {
-            return Err(crate::errors::RyError::new_err(
-                "you need to call setTiming before setConfig",
-            ));
-        };
-        if let Some(activity) = self.busy {
-            return Err(crate::errors::RyError::new_err(format!(
-                "this KOMO is being solved by another thread ({activity})"
-            )));
-        }
+        self.check_idle()?;
         let c = read(config, "the Config")?;
+        let Some((p, s, d, k)) = self.timing else {
+            self.pending = Some((c.inner.clone(), enableCollisions));
+            self.inner = None;
+            return Ok(());
+        };
         self.inner = Some(guard(|| {
             ry_komo::Komo::new(&c.inner, p, s, k, enableCollisions, d).map_err(CoreError::from)
         })?);
@@ -514,5 +535,88 @@ impl PyKomo {
         let obj = py.import("robotic_rs")?.getattr("Config")?.call0()?;
         write(obj.cast::<PyConfig>()?, "the new Config")?.inner = c;
         Ok(obj.unbind())
+    }
+
+    // ---- manipulation extensions: frames with their own dofs, sub-problems, slice frames
+
+    /// A frame in every slice below `parent` ('' or None: a root) with a joint of
+    /// `jointType` (`JT.none`: none); `stable`: one coordinate set for the whole path,
+    /// else one per slice. It starts at the pose of `originFrameName` (in the initial
+    /// state) or of the Frame `originFrame` (any configuration's, e.g. `getFrame(name,
+    /// t)`); without either at its parent. Returns the frame of a copy of slice 0.
+    #[pyo3(signature = (name, parent, jointType, stable, originFrameName = None, originFrame = None))]
+    #[allow(clippy::too_many_arguments, reason = "RAI's signature")]
+    fn addFrameDof(
+        &mut self,
+        py: Python<'_>,
+        name: &str,
+        parent: Option<&str>,
+        jointType: i32,
+        stable: bool,
+        originFrameName: Option<&str>,
+        originFrame: Option<&Bound<'_, PyFrame>>,
+    ) -> PyResult<Py<PyFrame>> {
+        let kind = ry_kin::JointType::from_rai_value(jointType).ok_or_else(|| {
+            pyo3::exceptions::PyValueError::new_err(format!("addFrameDof: unknown joint type {jointType}"))
+        })?;
+        let origin = match (originFrameName.filter(|n| !n.is_empty()), originFrame) {
+            (Some(_), Some(_)) => {
+                return Err(pyo3::exceptions::PyValueError::new_err(
+                    "addFrameDof: give originFrameName or originFrame, not both",
+                ))
+            }
+            (None, Some(f)) => Some(f.borrow().world_pose(py)?),
+            (Some(n), None) => {
+                let k = self.get()?;
+                Some(guard(|| {
+                    // RAI reads it in the first slice (the prefix's when kOrder > 0).
+                    let mut c = k.slice(-(k.k_order() as i64))?.clone();
+                    let id = c.get(n)?;
+                    Ok(c.world(id)?)
+                })?)
+            }
+            (None, None) => None,
+        };
+        let k = self.get()?;
+        let id = guard(|| {
+            k.add_frame_dof(name, parent, Some(kind), stable, origin)
+                .map_err(CoreError::from)
+        })?;
+        let c = guard(|| k.slice(0).map_err(CoreError::from))?.clone();
+        let obj = py.import("robotic_rs")?.getattr("Config")?.call0()?;
+        let cfg = obj.cast::<PyConfig>()?;
+        cfg.borrow_mut().inner = c;
+        PyConfig::frame_obj(cfg, id)
+    }
+
+    /// `(C, q0, q1)` of one phase of a waypoint problem (one slice per phase): the
+    /// configuration before the phase with the joints that move between the waypoints
+    /// active, and their values at the two waypoints.
+    fn getSubProblem(&mut self, py: Python<'_>, phase: usize) -> PyResult<(Py<PyAny>, Py<PyAny>, Py<PyAny>)> {
+        let k = self.get()?;
+        let (c, q0, q1) = guard(|| k.sub_problem(phase).map_err(CoreError::from))?;
+        let obj = py.import("robotic_rs")?.getattr("Config")?.call0()?;
+        obj.cast::<PyConfig>()?.borrow_mut().inner = c;
+        Ok((
+            obj.unbind(),
+            arr1(py, &q0).into_any().unbind(),
+            arr1(py, &q1).into_any().unbind(),
+        ))
+    }
+
+    /// The frame `frameName` in the slice of phase time `phaseTime` (0: the slice before
+    /// the first, the initial state), as a frame of a copy of that slice.
+    fn getFrame(&mut self, py: Python<'_>, frameName: &str, phaseTime: f64) -> PyResult<Py<PyFrame>> {
+        let k = self.get()?;
+        let (c, id) = guard(|| {
+            let t = k.slice_at_time(phaseTime)?;
+            let c = k.slice(t)?.clone();
+            let id = c.get(frameName)?;
+            Ok((c, id))
+        })?;
+        let obj = py.import("robotic_rs")?.getattr("Config")?.call0()?;
+        let cfg = obj.cast::<PyConfig>()?;
+        cfg.borrow_mut().inner = c;
+        PyConfig::frame_obj(cfg, id)
     }
 }

@@ -14,6 +14,7 @@
 //! | `NLP_Solver` | `nlp_solver.rs` |
 //! | `SolverReturn` | `solver_return.rs` |
 //! | `rnd_seed`, `rnd_seed_random` | `rnd_seed.rs` |
+//! | `RRT_PathFinder` | `rrt_path_finder.rs` |
 //! | `solveKOMOsParallel` | `solve_komos_parallel.rs` |
 //! | `CameraView` | `camera_view.rs` |
 //! | `_Renderer` | `renderer.rs` |
@@ -39,6 +40,7 @@ mod nlp_factory;
 mod nlp_solver;
 mod renderer;
 mod rnd_seed;
+mod rrt_path_finder;
 mod signals;
 mod simulation;
 mod simulation_state;
@@ -72,6 +74,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<simulation_state::PySimulationState>()?;
     m.add_class::<simulation::PySimulation>()?;
     m.add_class::<bot_sim::PyBotSim>()?;
+    m.add_class::<rrt_path_finder::PyRrtPathFinder>()?;
     errors::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

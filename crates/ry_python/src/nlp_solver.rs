@@ -226,7 +226,7 @@ impl PyNlpSolver {
         me.solver = solver;
         me.x = Some(ret.x.clone());
         me.dual.clone_from(&ret.dual);
-        Ok(PySolverReturn { inner: ret })
+        Ok(PySolverReturn::new(ret))
     }
 
     /// The current primal point.

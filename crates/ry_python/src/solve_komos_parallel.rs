@@ -69,7 +69,7 @@ pub(crate) fn solveKOMOsParallel(
     results?
         .into_iter()
         .map(|r| {
-            r.map(|inner| PySolverReturn { inner })
+            r.map(PySolverReturn::new)
                 .map_err(|e| PyErr::from(CoreError::from(e)))
         })
         .collect()

@@ -1,6 +1,6 @@
 //! `SolverReturn`: the results of a solve.
 
-use crate::conv::arr1;
+use crate::conv::{arr1, arr2};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -10,13 +10,34 @@ use pyo3::types::PyDict;
 #[derive(Debug, Clone)]
 pub struct PySolverReturn {
     pub(crate) inner: ry_optim::SolverReturn,
+    /// `x` as a matrix (a path finder's path, rows × cols), else a vector.
+    pub(crate) shape: Option<(usize, usize)>,
+}
+
+impl PySolverReturn {
+    /// A result whose `x` is a vector.
+    pub(crate) fn new(inner: ry_optim::SolverReturn) -> Self {
+        PySolverReturn { inner, shape: None }
+    }
+
+    /// A result whose `x` is a `rows × cols` matrix (row-major in `inner.x`).
+    pub(crate) fn with_rows(inner: ry_optim::SolverReturn, rows: usize, cols: usize) -> Self {
+        PySolverReturn {
+            inner,
+            shape: Some((rows, cols)),
+        }
+    }
 }
 
 #[pymethods]
 impl PySolverReturn {
+    /// The solution: a vector, or for a path finder the path (rows × n).
     #[getter]
-    fn x<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        arr1(py, &self.inner.x)
+    fn x<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        match self.shape {
+            Some((r, c)) => Ok(arr2(py, r, c, &self.inner.x)?.into_any()),
+            None => Ok(arr1(py, &self.inner.x).into_any()),
+        }
     }
     #[getter]
     fn dual<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
@@ -68,6 +89,13 @@ impl PySolverReturn {
         Ok(d)
     }
     fn __str__(&self) -> String {
-        self.inner.to_string()
+        let s = self.inner.to_string();
+        match self.shape {
+            Some((r, c)) => s.replace(
+                &format!("x-dim: [{}]", self.inner.x.len()),
+                &format!("x-dim: [{r}, {c}]"),
+            ),
+            None => s,
+        }
     }
 }
