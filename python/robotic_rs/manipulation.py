@@ -20,10 +20,8 @@ problems. Where the reference misbehaves the helper does the evident thing inste
 `fixEnd`, `sub_rrt` builds a working path finder (robotic calls `setProblem` with three
 arguments), `bias` applies its scale (robotic's bare float is ignored), `place_box` sizes
 cylinders by their diameter, `target_relative_xy_position` does not append to the
-caller's list, `play` raises a clear error when there is no path and only waits between
-steps when a viewer is watching, and the approach/retract motions of pushes constrain
-the offset along the gripper's x axis with one row (robotic's unpacking gives a 3-row
-scale with two zero rows: the same constraint).
+caller's list, and `play` raises a clear error when there is no path and only waits
+between steps when a viewer is watching.
 """
 
 from __future__ import annotations
@@ -340,39 +338,40 @@ class KOMO_ManipulationHelper:
         self.add_stable_frame(JT.none, "", name, self.komo.getFrame(gripper, float(time)))
         return name
 
-    def _along_gripper(self, time_interval: Sequence[float], gripper: str, helper: str, scale: float, orientation: bool) -> None:
-        self._eq(time_interval, FS.positionRel, [gripper, helper], _rows("x", scale))
-        if orientation:
-            self._eq(time_interval, FS.quaternionDiff, [gripper, helper], [scale])
+    def _along_gripper(self, time_interval: Sequence[float], gripper: str, helper: str) -> None:
+        """No offset along the helper's x axis and its orientation over the interval."""
+        self._eq(time_interval, FS.positionRel, [gripper, helper], _rows("x", 1e2))
+        self._eq(time_interval, FS.quaternionDiff, [gripper, helper], [1e2])
 
     def retract(self, time_interval: Sequence[float], gripper: str, dist: float = 0.03) -> None:
         """Leave the pose at time_interval[0] straight back along the gripper's z axis,
         keeping its orientation, at least `dist` by time_interval[1]."""
         helper = self._line_helper(time_interval[0], gripper, "retract")
-        self._along_gripper(time_interval, gripper, helper, 1e2, True)
+        self._along_gripper(time_interval, gripper, helper)
         self._ineq([time_interval[1]], FS.positionRel, [gripper, helper], _rows("z", -1e2), [0.0, 0.0, dist])
 
     def approach(self, time_interval: Sequence[float], gripper: str, dist: float = 0.03) -> None:
         """Arrive at the pose of time_interval[1] straight along the gripper's z axis,
         keeping its orientation, from at least `dist` away at time_interval[0]."""
         helper = self._line_helper(time_interval[1], gripper, "approach")
-        self._along_gripper(time_interval, gripper, helper, 1e2, True)
+        self._along_gripper(time_interval, gripper, helper)
         self._ineq([time_interval[0]], FS.positionRel, [gripper, helper], _rows("z", -1e2), [0.0, 0.0, dist])
 
     def retractPush(self, time_interval: Sequence[float], gripper: str, dist: float) -> None:
         """After a push: back off by `dist` against the push (−y) and up (z) by
         time_interval[1], without sideways (x) offset."""
         helper = self._line_helper(time_interval[0], gripper, "retractPush")
-        self._along_gripper(time_interval, gripper, helper, 1e0, False)
-        self._ineq([time_interval[1]], FS.positionRel, [gripper, helper], _rows("y"), [0.0, -dist, 0.0])
+        # Entry-wise scales (three rows, two of them zero), as robotic poses these.
+        self._eq(time_interval, FS.positionRel, [gripper, helper], [1.0, 0.0, 0.0])
+        self._ineq([time_interval[1]], FS.positionRel, [gripper, helper], [0.0, 1.0, 0.0], [0.0, -dist, 0.0])
         self._ineq([time_interval[1]], FS.positionRel, [gripper, helper], _rows("z", -1e2), [0.0, 0.0, dist])
 
     def approachPush(self, time_interval: Sequence[float], gripper: str, dist: float) -> None:
         """Before a push: come from `dist` behind (−y) and above (z) the pose of
         time_interval[1], without sideways (x) offset."""
         helper = self._line_helper(time_interval[1], gripper, "approachPush")
-        self._along_gripper(time_interval, gripper, helper, 1e0, False)
-        self._ineq([time_interval[0]], FS.positionRel, [gripper, helper], _rows("y"), [0.0, -dist, 0.0])
+        self._eq(time_interval, FS.positionRel, [gripper, helper], [1.0, 0.0, 0.0])
+        self._ineq([time_interval[0]], FS.positionRel, [gripper, helper], [0.0, 1.0, 0.0], [0.0, -dist, 0.0])
         self._ineq([time_interval[0]], FS.positionRel, [gripper, helper], _rows("z", -1e2), [0.0, 0.0, dist])
 
     # ------------------------------------------------------------------ solving and using
@@ -382,21 +381,22 @@ class KOMO_ManipulationHelper:
 
         As robotic's helper: RAI's augmented Lagrangian with its options (damping 0.1,
         stopTolerance 1e-3, lambdaMax 100, 20 inner and 200 evaluations). When that ends
-        infeasible, the SQP continues from where it stopped and its result is kept if it
-        is better."""
+        infeasible, the SQP solves from the same start; when it ends feasible with errors
+        above 1e-3, a few SQP steps polish its solution; the better result is kept."""
         nlp = self.komo.nlp()
+        x0 = nlp.getInitializationSample()
         solver = _native.NLP_Solver(nlp, verbose=verbose - 1)
         solver.setOptions(method=OptMethod.AugmentedLag, damping=1e-1, stopTolerance=1e-3, lambdaMax=100.0, stopInners=20, stopEvals=200)
-        ret = solver.solve()
+        solver.setInitialization(x0)
+        ret = solver.solve(0)
         if not ret.feasible:
-            polish = _native.NLP_Solver(nlp, verbose=verbose - 1)
-            polish.setInitialization(ret.x)
-            polish.setOptions(stopEvals=200)
-            second = polish.solve(0)
-            if second.feasible or second.eq + second.ineq < ret.eq + ret.ineq:
-                ret = second
-            else:
-                nlp.evaluate(ret.x)
+            # The augmented Lagrangian can settle in a basin (a self-collision, a wrong
+            # side of an object) that the SQP, from the same start, avoids.
+            ret = self._better(nlp, ret, x0, verbose, 200)
+        elif ret.eq > 1e-3 or ret.ineq > 1e-3:
+            # It stops with errors up to 1e-2 (millimetres of penetration in a grasp): a
+            # few SQP steps from there polish them to the SQP's precision.
+            ret = self._better(nlp, ret, ret.x, verbose, 50)
         self.ret = ret
         self.path = self.komo.getPath() if ret.feasible else None
         if verbose > 0:
@@ -408,6 +408,18 @@ class KOMO_ManipulationHelper:
                 self.komo.view(True, f"failed: {self.info}\n{ret}")
             elif verbose > 2:
                 self.komo.view(True, f"success: {self.info}\n{ret}")
+        return ret
+
+    def _better(self, nlp: Any, ret: Any, x: Any, verbose: int, evals: int) -> Any:
+        """An SQP solve from x; the better of it and `ret` (the path left at that one)."""
+        sqp = _native.NLP_Solver(nlp, verbose=verbose - 1)
+        sqp.setInitialization(x)
+        sqp.setOptions(stopEvals=evals)
+        other = sqp.solve(0)
+        better = (other.feasible and not ret.feasible) or (other.feasible == ret.feasible and other.eq + other.ineq < ret.eq + ret.ineq)
+        if better:
+            return other
+        nlp.evaluate(ret.x)
         return ret
 
     @property
@@ -448,7 +460,7 @@ class KOMO_ManipulationHelper:
         sub._point_to_point(C, q1, homing_scale, acceleration_scale, accumulated_collisions, True, quaternion_norms, fixEnd)
         return sub
 
-    def sub_rrt(self, phase: int, explicitCollisionPairs: Sequence[str] = ()) -> Any:
+    def sub_rrt(self, phase: int, explicitCollisionPairs: Sequence[str] = []) -> Any:  # noqa: B006 (robotic's signature; never mutated)
         """A path finder between waypoints `phase − 1` and `phase` (see `sub_motion`)."""
         C, q0, q1 = self.komo.getSubProblem(phase)
         rrt = _native.RRT_PathFinder()
