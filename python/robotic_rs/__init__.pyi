@@ -38,6 +38,7 @@ from ._native import SolverError as SolverError
 from ._native import SolverReturn as SolverReturn
 from ._native import RRT_PathFinder as RRT_PathFinder
 from .manipulation import KOMO_ManipulationHelper as KOMO_ManipulationHelper
+from ._skeleton import Skeleton as Skeleton
 from ._native import rnd_seed as rnd_seed
 from ._native import rnd_seed_random as rnd_seed_random
 from ._native import solveKOMOsParallel as solveKOMOsParallel

@@ -120,6 +120,52 @@ def _push_motion(ry, C):
     return M
 
 
+def table_box(ry):
+    """pandaSingle with a box on the table top and a marker target (the switches scene)."""
+    C = ry.Config()
+    C.addFile(ry.raiPath("scenarios/pandaSingle.g"))
+    C.addFrame("box").setPosition([-0.25, 0.1, 0.68]).setShape(ry.ST.ssBox, size=[0.06, 0.06, 0.06, 0.005]).setContact(1)
+    C.addFrame("target").setPosition([0.25, 0.2, 0.68]).setShape(ry.ST.marker, size=[0.1])
+    return C
+
+
+class _Posed:
+    """A KOMO posed by a skeleton, shaped like a helper (`.komo`)."""
+
+    def __init__(self, komo):
+        self.komo = komo
+
+
+def _plan_touch(ry):
+    S = ry.Skeleton()
+    S.add([[1.0], ry.SY.touch, [GRIPPER, "box"], [1.0, 2.0], ry.SY.stable, [GRIPPER, "box"],
+           [2.0], ry.SY.poseEq, ["box", "target"], [2.0, -1.0], ry.SY.stableOn, [TABLE, "box"]])
+    return S
+
+
+def _plan_top(ry):
+    S = ry.Skeleton()
+    S.add([[1.0], ry.SY.topBoxGrasp, [GRIPPER, "box"], [1.0, 2.0], ry.SY.stable, [GRIPPER, "box"],
+           [1.9, 2.1], ry.SY.downUp, [GRIPPER], [1.0], ry.SY.lift, ["box"],
+           [2.0], ry.SY.topBoxPlace, [GRIPPER, "box", "target"], [2.0, -1.0], ry.SY.stable, [TABLE, "box"],
+           [0.0, 2.0], ry.SY.dampMotion, [GRIPPER]])
+    S.addExplicitCollisions(["l_palm", TABLE])
+    S.addLiftPriors(["box"])
+    return S
+
+
+def _skeleton(plan, kind):
+    def build(ry, C):
+        S = plan(ry)
+        if kind == "waypoints":
+            return _Posed(S.getKomo_waypoints(C, 1e-1, 1e-2, 1e1))
+        if kind == "path":
+            return _Posed(S.getKomo_path(C, 10, 1e-1, 1e-1, 1e-2, 1e1))
+        return _Posed(S.getKomo_finalSlice(C, 1e-1, 1e-2, 1e1))
+
+    return build
+
+
 def problems():
     """`(name, scene, layout, build)` per problem, and the `unused` x entries per name."""
     out = []
@@ -141,6 +187,9 @@ def problems():
     out.append(("push_waypoints", endless, [[0.0, 0.0], [0.0], "q", [0.0, 0.0], "q", [0.0, 0.0]], _push))
     out.append(("point_to_point_motion", komo3, ["path"], _motion))
     out.append(("push_motion_constraints", endless, ["path"], _push_motion))
+    for kind in ("waypoints", "path", "finalSlice"):
+        out.append((f"skeleton_touch_{kind}", table_box, ["qAll"], _skeleton(_plan_touch, kind)))
+    out.append(("skeleton_top_path", table_box, ["qAll"], _skeleton(_plan_top, "path")))
     return out, {"push_waypoints": [0, 1]}
 
 
@@ -148,5 +197,7 @@ def x_start(C, M, layout):
     """The start decision vector of a problem (robotic's layout)."""
     if layout == ["path"]:
         return np.concatenate(list(M.komo.getPath()))
+    if layout == ["qAll"]:
+        return np.concatenate([np.asarray(r, dtype=float) for r in M.komo.getPath_qAll()])
     q = C.getJointState()
     return np.concatenate([q if p == "q" else np.asarray(p, dtype=float) for p in layout])

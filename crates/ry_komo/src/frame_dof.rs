@@ -18,6 +18,10 @@
 //! parent's shape) in translation and ±1.1 on the quaternion, `transXY(Phi)` half the
 //! parent box's extent (and ±2π), hinges ±2π; other types have none.
 //!
+//! A non-stable frame dof is marked in the configuration as given by the attribute
+//! `komo_dof: per_slice` on its frame: sub-problems keep exactly those joints active
+//! besides the original ones.
+//!
 //! Frames must be added before any `stableOn`-type switch: those append `_origin` frames
 //! to some slices only, after which frame indices would differ between slices.
 
@@ -26,6 +30,9 @@ use crate::KomoError;
 use ry_kin::{Config, FrameId, Joint, JointType, Pose, Shape, ShapeKind};
 
 type Result<T> = std::result::Result<T, KomoError>;
+
+/// The attribute that marks a non-stable frame dof in the configuration as given.
+const PER_SLICE_KEY: &str = "komo_dof";
 
 /// RAI's `RAI_2PI` as it is defined there (6.283195…, 1e-5 above 2π): hinge and yaw limits.
 const RAI_2PI: f64 = 6.283_195_307_179_587;
@@ -177,6 +184,12 @@ impl Komo {
         let jointed = joint.as_ref().is_some_and(|j| j.dim() > 0);
         // The configuration as given only names the frames: its joint vector is unchanged.
         let id = add_frames(&mut self.original, name, parent_id, origin_rel, jointed, None)?;
+        if jointed && !stable {
+            self.original
+                .frame_mut(id)?
+                .attributes
+                .set(PER_SLICE_KEY, ry_graph::Value::String("per_slice".into()));
+        }
         let dim = joint.as_ref().map_or(0, Joint::dim);
         for s in 0..self.slices.len() {
             let f = add_frames(
@@ -248,19 +261,13 @@ impl Komo {
         Ok((c, q0, q1))
     }
 
-    /// Whether frame `f` carries a non-stable frame dof: its own coordinates in every
-    /// slice (a switch joint's slices all share their mode's first slice's).
+    /// Whether frame `f` carries a non-stable frame dof (its own coordinates in every
+    /// slice), by the mark `add_frame_dof` leaves on the configuration as given.
     fn per_slice_dof(&self, f: usize) -> bool {
-        let mut count = 0;
-        for (s, list) in self.switch_joints.iter().enumerate() {
-            for sj in list.iter().filter(|sj| sj.frame == f) {
-                if sj.owner != s {
-                    return false;
-                }
-                count += 1;
-            }
-        }
-        count >= 2
+        self.original
+            .frames()
+            .get(f)
+            .is_some_and(|fr| fr.attributes.get(PER_SLICE_KEY).is_some())
     }
 
     /// The slice index (into all k + T slices) that RAI's `getFrame(name, phaseTime)`

@@ -456,3 +456,30 @@ fn a_box_attached_to_the_table_is_grasped_where_it_stands() {
     assert!((world(&k, 0, "box").translation.vector - box0.translation.vector).norm() < 1e-3);
     assert!((world(&k, 0, "l_gripper").translation.vector - box0.translation.vector).norm() < 1e-3);
 }
+
+/// Mode-switch joints are stable (one set per mode): a sub-problem never makes them joints,
+/// also when the object changes mode in the next phase.
+#[test]
+fn mode_switch_joints_are_not_joints_of_sub_problems() {
+    let c = scene();
+    let n = c.joint_dim();
+    let mut k = Komo::new(&c, 2.0, 1, 1, false, 1.0).expect("komo");
+    k.add_mode_switch(
+        &[1.0, 2.0],
+        SwitchMode::Stable,
+        &names(&["l_gripper", "box"]),
+        true,
+    )
+    .expect("stable");
+    k.add_mode_switch(
+        &[2.0, -1.0],
+        SwitchMode::StableOn,
+        &names(&["table", "box"]),
+        false,
+    )
+    .expect("stableOn");
+    for phase in 0..2 {
+        let (c, q0, q1) = k.sub_problem(phase).expect("sub-problem");
+        assert_eq!((c.joint_dim(), q0.len(), q1.len()), (n, n, n), "phase {phase}");
+    }
+}
