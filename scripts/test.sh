@@ -34,12 +34,12 @@ cargo test --workspace --exclude ry_python 2>&1 | tail -n +1
 
 echo "== every crate's example runs (cargo test built them)"
 for example in ry_graph:read_scene ry_geo:pair_distance ry_kin:fk_jacobian ry_optim:solve_nlp \
-  ry_komo:komo_ik ry_render:render ry_sim:simulate; do
+  ry_komo:komo_ik ry_render:render ry_sim:simulate ry_plan:find_path; do
   crate=${example%%:*} name=${example#*:}
   (cd target && cargo run --quiet -p "$crate" --example "$name" >/dev/null) \
     || { echo "example $name of $crate failed"; exit 1; }
 done
-echo "7 examples ran"
+echo "8 examples ran"
 
 echo "== build the extension into the venv (dev profile: shares the artifacts above)"
 maturin develop --quiet 2>&1 | grep -v '^\s*$' | tail -n 3

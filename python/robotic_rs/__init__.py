@@ -30,9 +30,8 @@ NLP_Factory = _native.NLP_Factory
 NLP_Solver = _native.NLP_Solver
 SolverReturn = _native.SolverReturn
 from ._options import NLP_SolverOptions  # noqa: E402
-
-from .manipulation import KOMO_ManipulationHelper  # noqa: E402
 from ._skeleton import Skeleton  # noqa: E402
+from .manipulation import KOMO_ManipulationHelper  # noqa: E402
 
 RRT_PathFinder = _native.RRT_PathFinder
 rnd_seed = _native.rnd_seed

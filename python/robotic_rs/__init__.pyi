@@ -33,15 +33,15 @@ from ._native import FrameNotFoundError as FrameNotFoundError
 from ._native import NLP_Factory as NLP_Factory
 from ._native import NLP_Solver as NLP_Solver
 from ._native import ParseError as ParseError
+from ._native import RRT_PathFinder as RRT_PathFinder
 from ._native import RyError as RyError
 from ._native import SolverError as SolverError
 from ._native import SolverReturn as SolverReturn
-from ._native import RRT_PathFinder as RRT_PathFinder
-from .manipulation import KOMO_ManipulationHelper as KOMO_ManipulationHelper
-from ._skeleton import Skeleton as Skeleton
 from ._native import rnd_seed as rnd_seed
 from ._native import rnd_seed_random as rnd_seed_random
 from ._native import solveKOMOsParallel as solveKOMOsParallel
+from ._skeleton import Skeleton as Skeleton
+from .manipulation import KOMO_ManipulationHelper as KOMO_ManipulationHelper
 
 __version__: str
 __all__ = [

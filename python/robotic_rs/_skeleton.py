@@ -33,12 +33,13 @@ the symbol.
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
-from . import _native
 from ._enums import FS, OT, ST, SY
+from ._komo import KOMO
 
 # RAI's F_LinAngVel: a symbol of the catalog that ry.FS does not list.
 _LIN_ANG_VEL = 50
@@ -257,7 +258,7 @@ class Skeleton:
             komo.addObjective([e.t0], FS.qItself, [], OT.eq, None, None, 1)
 
     def _komo(self, C: Any, phases: float, slices: int, duration: float, k: int) -> Any:
-        komo = _native.KOMO()
+        komo = KOMO()
         komo.setTiming(phases, slices, duration, k)
         komo.setConfig(C, self._broad)
         return komo

@@ -27,12 +27,14 @@ between steps when a viewer is watching.
 from __future__ import annotations
 
 import time as _time
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
 from . import _native, _viewer
 from ._enums import FS, JT, OT, ST, OptMethod
+from ._komo import KOMO
 
 _AXIS = {"x": 0, "y": 1, "z": 2}
 
@@ -98,7 +100,7 @@ class KOMO_ManipulationHelper:
 
     def __init__(self, info: str = "") -> None:
         self.info = info
-        self.komo = _native.KOMO()
+        self.komo = KOMO()
         self.ret: Any = None
         self.path: np.ndarray | None = None
 

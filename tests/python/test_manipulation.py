@@ -20,9 +20,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import load_reference
-
 import robotic_rs as ry
+from conftest import load_reference
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "reference"))
 import manipulation_problems as P  # noqa: E402

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 import robotic_rs as ry
 
 TOL = 1e-4  # RAI's collisionTolerance

@@ -1,5 +1,11 @@
 //! `ry_plan`: sample-based path finding for robotic-rs (RAI's `RRT_PathFinder`).
 //!
+//! Example (`cargo run -p ry_plan --example find_path`):
+//!
+//! ```no_run
+#![doc = include_str!("../examples/find_path.rs")]
+//! ```
+//!
 //! Map of the crate:
 //! - [`CollisionChecker`] (`checker`): feasibility of joint vectors (summed penetration
 //!   below a tolerance) and of straight edges between them, over the contact flags'

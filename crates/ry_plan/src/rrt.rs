@@ -136,7 +136,7 @@ impl PathProblem {
     /// # Errors
     /// An odd number of names or an unknown frame.
     pub fn set_explicit_pairs(&mut self, names: &[String]) -> Result<()> {
-        if names.len() % 2 != 0 {
+        if !names.len().is_multiple_of(2) {
             return Err(PlanError::invalid(
                 "setExplicitCollisionPairs",
                 format!("needs frame names in pairs, given {} names", names.len()),

@@ -1,10 +1,10 @@
 //! [`make_feature`]: the catalog mapping an `FS` symbol and a frame list onto a feature.
 
+use super::align::AlignWithDiff;
 use super::{
     AccumulatedCollisionsFeature, BoxFeature, JointLimitsFeature, JointStateFeature, OpposeFeature,
     PairFeature, PoseFeature, QuaternionNormsFeature, VelocityFeature,
 };
-use super::align::AlignWithDiff;
 use super::{Feature, FeatureSymbol};
 use crate::config::FrameId;
 use crate::{KinError, Result};
