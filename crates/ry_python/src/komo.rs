@@ -565,7 +565,7 @@ impl PyKomo {
                     "addFrameDof: give originFrameName or originFrame, not both",
                 ))
             }
-            (None, Some(f)) => Some(f.borrow().world_pose(py)?),
+            (None, Some(f)) => Some(read(f, "the Frame")?.world_pose(py)?),
             (Some(n), None) => {
                 let k = self.get()?;
                 Some(guard(|| {
@@ -585,7 +585,7 @@ impl PyKomo {
         let c = guard(|| k.slice(0).map_err(CoreError::from))?.clone();
         let obj = py.import("robotic_rs")?.getattr("Config")?.call0()?;
         let cfg = obj.cast::<PyConfig>()?;
-        cfg.borrow_mut().inner = c;
+        write(cfg, "the Config")?.inner = c;
         PyConfig::frame_obj(cfg, id)
     }
 
@@ -596,7 +596,7 @@ impl PyKomo {
         let k = self.get()?;
         let (c, q0, q1) = guard(|| k.sub_problem(phase).map_err(CoreError::from))?;
         let obj = py.import("robotic_rs")?.getattr("Config")?.call0()?;
-        obj.cast::<PyConfig>()?.borrow_mut().inner = c;
+        write(obj.cast::<PyConfig>()?, "the Config")?.inner = c;
         Ok((
             obj.unbind(),
             arr1(py, &q0).into_any().unbind(),
@@ -616,7 +616,7 @@ impl PyKomo {
         })?;
         let obj = py.import("robotic_rs")?.getattr("Config")?.call0()?;
         let cfg = obj.cast::<PyConfig>()?;
-        cfg.borrow_mut().inner = c;
+        write(cfg, "the Config")?.inner = c;
         PyConfig::frame_obj(cfg, id)
     }
 }

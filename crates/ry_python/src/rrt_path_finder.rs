@@ -3,7 +3,7 @@
 
 use crate::config::PyConfig;
 use crate::conv::{arr2, mat_f64};
-use crate::errors::{guard, CoreError, RyError};
+use crate::errors::{guard, read, CoreError, RyError};
 use crate::solver_return::PySolverReturn;
 use numpy::PyArray2;
 use pyo3::prelude::*;
@@ -112,7 +112,7 @@ impl PyRrtPathFinder {
     /// The problem: a copy of the configuration (its active joints are the path's
     /// coordinates; later changes to `Configuration` are not seen).
     fn setProblem(&mut self, Configuration: &Bound<'_, PyConfig>) -> PyResult<()> {
-        let c = Configuration.borrow();
+        let c = read(Configuration, "the Config")?;
         let tol = self.opt.collision_tolerance;
         self.problem = Some(guard(|| {
             PathProblem::new(&c.inner, tol).map_err(CoreError::from)
