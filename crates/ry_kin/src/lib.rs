@@ -45,5 +45,5 @@ pub use fast_map::{FastHasher, FastMap};
 pub use features::{Feature, FeatureSymbol, Scale};
 pub use joint::{Joint, JointType};
 pub use load::{add_graph, INTERPRETED_KEYS};
-pub use shape::{Inertia, MeshData, Shape, ShapeKind};
+pub use shape::{shell_inertia, Inertia, MeshData, Shape, ShapeKind, Shell};
 pub use transform::Pose;

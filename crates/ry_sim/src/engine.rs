@@ -71,6 +71,10 @@ impl FrameRef {
         })
     }
 
+    pub(crate) fn uid(&self) -> u64 {
+        self.uid
+    }
+
     pub(crate) fn resolve(&self, config: &Config) -> Result<FrameId> {
         match config.frames().get(self.id.0) {
             Some(f) if f.uid == self.uid => Ok(self.id),

@@ -36,6 +36,7 @@ pub mod control;
 pub mod engine;
 mod error;
 pub mod gripper;
+pub mod physics;
 pub mod reference;
 pub mod simulation;
 

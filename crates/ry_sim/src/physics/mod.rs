@@ -1,0 +1,30 @@
+//! Rigid-body physics on rapier (`rapier3d-f64`): what robotic's physx engine does behind
+//! `Simulation(C, ry.SimulationEngine.physx)` and the simulated `BotOp`.
+//!
+//! Map of the module:
+//! - [`Scene`], [`Link`], [`LinkKind`] (`scene`): which frames become static bodies, free
+//!   bodies or articulated robot links, with which shapes and masses.
+//! - `shapes`: RAI shapes as rapier colliders, materials from `friction`/`restitution`.
+//! - [`PhysicsParams`] (`params`): gravity, default materials, drive gains (robotic's
+//!   `physx/*` parameters and defaults).
+//! - [`PhysicsWorld`] (`world`): the rapier world of a configuration: drive targets from the
+//!   configuration's joint coordinates, stepping, and writing the simulated state back.
+//! - [`FingerDrive`] (`finger`): a gripper's finger joint driven to a width and squeezing
+//!   what it closes on (robotic's position reference with a capped step).
+//!
+//! Why rapier 0.31: it is the last release built on `parry3d-f64` 0.25 and `nalgebra`
+//! 0.34, the versions `ry_geo` uses, so the workspace has one geometry stack; rapier
+//! 0.32 and later moved to parry 0.26 and glam types (see `docs/physics.md`).
+
+mod finger;
+mod params;
+mod scene;
+mod shapes;
+mod world;
+
+pub use finger::FingerDrive;
+pub use params::PhysicsParams;
+pub use scene::{
+    simulated_shape, JointDofs, Link, LinkKind, LinkMass, LinkShape, Scene, MIN_MASS, SURFACE_DENSITY,
+};
+pub use world::PhysicsWorld;

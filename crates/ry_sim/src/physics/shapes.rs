@@ -1,0 +1,99 @@
+//! RAI shapes as rapier colliders.
+//!
+//! | shape | collider |
+//! |---|---|
+//! | box `[sx sy sz]` | cuboid |
+//! | ssBox `[sx sy sz r]` | cuboid of the core, rounded by r (its exact surface) |
+//! | sphere `[r]` | ball |
+//! | capsule `[L r]` | capsule along z |
+//! | cylinder `[h r]`, ssCylinder `[h R r]` | cylinder (rounded) turned from rapier's y axis to z |
+//! | mesh | convex hull of the vertices (as robotic's physx engine does) |
+//! | ssCvx `[r]` | convex hull of the core, rounded by r |
+//! | ssBoxElip | its box, rounded by r (the ellipsoid part is ignored) |
+//!
+//! Materials: a shape frame's `friction` and `restitution` attributes, else the
+//! parameters' defaults; both combine by averaging (PhysX's default rule).
+
+use super::params::PhysicsParams;
+use super::scene::attr_f64;
+use nalgebra::{Point3, UnitQuaternion, Vector3};
+use rapier3d_f64::prelude::{CoefficientCombineRule, ColliderBuilder};
+use ry_kin::{Config, FrameId, Pose, ShapeType};
+
+/// The contact skin (m) every collider keeps: contacts act at this distance. With the
+/// solver's allowed penetration ([`ALLOWED_PENETRATION`]) as small, a resting box sits
+/// within 0.05 mm of the surface below it (robotic's physx engine: exactly on it).
+pub(crate) const CONTACT_SKIN: f64 = 1e-4;
+/// Penetration (m) the solver leaves uncorrected (rapier's default is 1 mm, which lets
+/// resting objects sink by that much).
+pub(crate) const ALLOWED_PENETRATION: f64 = 1e-4;
+
+fn hull_points(points: impl Iterator<Item = Point3<f64>>) -> Vec<Point3<f64>> {
+    points
+        .filter(|p| p.coords.iter().all(|v| v.is_finite()))
+        .collect()
+}
+
+/// The collider of frame `frame`'s shape at `rel` in its body, or `None` for a shape
+/// rapier cannot represent (empty meshes, degenerate sizes).
+pub(crate) fn collider(
+    config: &Config,
+    frame: FrameId,
+    rel: &Pose,
+    params: &PhysicsParams,
+) -> Option<ColliderBuilder> {
+    let shape = config.frames().get(frame.0)?.shape.as_ref()?;
+    let s = &shape.size;
+    let at = |i: usize| s.get(i).copied().unwrap_or(0.0);
+    let tiny = 1e-6;
+    let mut pose = *rel;
+    let builder = match shape.kind {
+        ShapeType::Box => ColliderBuilder::cuboid(at(0) / 2.0, at(1) / 2.0, at(2) / 2.0),
+        ShapeType::SsBox | ShapeType::SsBoxElip => {
+            let r = if shape.kind == ShapeType::SsBox {
+                at(3)
+            } else {
+                at(6)
+            };
+            let h = |v: f64| (v / 2.0 - r).max(tiny);
+            ColliderBuilder::round_cuboid(h(at(0)), h(at(1)), h(at(2)), r)
+        }
+        ShapeType::Sphere => ColliderBuilder::ball(at(0)),
+        ShapeType::Capsule => ColliderBuilder::capsule_z((at(0) / 2.0).max(0.0), at(1)),
+        ShapeType::Cylinder | ShapeType::SsCylinder => {
+            // rapier's cylinders stand along y; RAI's along z
+            pose *= UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
+            if shape.kind == ShapeType::Cylinder {
+                ColliderBuilder::cylinder(at(0) / 2.0, at(1))
+            } else {
+                let r = at(2);
+                ColliderBuilder::round_cylinder((at(0) / 2.0 - r).max(tiny), (at(1) - r).max(tiny), r)
+            }
+        }
+        ShapeType::Mesh => {
+            let mesh = shape.mesh.as_ref()?;
+            ColliderBuilder::convex_hull(&hull_points(mesh.vertices.iter().copied()))?
+        }
+        ShapeType::SsCvx => {
+            let points: Vec<Point3<f64>> = match (&shape.core, &shape.mesh) {
+                (Some(core), _) => hull_points(core.iter().map(|p| Point3::from(*p))),
+                (None, Some(mesh)) => hull_points(mesh.vertices.iter().copied()),
+                (None, None) => return None,
+            };
+            ColliderBuilder::round_convex_hull(&points, at(0))?
+        }
+        _ => return None,
+    };
+    let friction = attr_f64(config, frame, "friction").unwrap_or(params.default_friction);
+    let restitution = attr_f64(config, frame, "restitution").unwrap_or(params.default_restitution);
+    Some(
+        builder
+            .position(pose)
+            .friction(friction.max(0.0))
+            .restitution(restitution.clamp(0.0, 1.0))
+            .friction_combine_rule(CoefficientCombineRule::Average)
+            .restitution_combine_rule(CoefficientCombineRule::Average)
+            .contact_skin(CONTACT_SKIN)
+            .density(0.0),
+    )
+}
