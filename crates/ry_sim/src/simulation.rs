@@ -1,8 +1,19 @@
-//! RAI's stepped `Simulation` with the kinematic engine.
+//! RAI's stepped `Simulation`, on the kinematic engine or on physics.
 //!
 //! The simulation does not own a configuration: every call that changes the simulated
 //! state takes the configuration it acts on (robotic's `Simulation(C, …)` works on `C` in
 //! place). Time advances only by [`Simulation::step`], so runs are deterministic.
+//!
+//! Engines ([`Engine`]): the kinematic engine ([`KinematicEngine`]: the joints are set to
+//! the references exactly, grasped objects are attached) or physics ([`PhysicsBackend`]:
+//! the references become drive targets of a rapier world, objects fall, tip, slide and
+//! are pushed, a closing gripper squeezes what it closes on). A physics step follows
+//! robotic's physx engine: the control mode turns `u` into joint references in the
+//! configuration (`position`: u; `velocity`: q + τ·u; `acceleration`: q + τ/2·(q̇ + q̇⁺)
+//! with q̇⁺ = q̇ + τ·u; `spline`: the reference at the new time; `none`: the joints as the
+//! configuration has them), the grippers add their finger references, the drives pull the
+//! joints there (target velocity 0), the world advances by τ and the simulated joints and
+//! free bodies are written back into the configuration.
 //!
 //! State ([`SimulationState`], robotic 0.4.2's `getState`/`setState`): the time, the joint
 //! vector q and its velocity, and the world poses (`[x y z qw qx qy qz]`) and velocities
@@ -14,6 +25,7 @@
 
 use crate::engine::{KinematicEngine, Release};
 use crate::error::{Result, SimError};
+use crate::physics::{PhysicsBackend, PhysicsParams};
 use crate::reference::{waypoint_times, Reference};
 use ry_kin::transform::pose_from_7;
 use ry_kin::{Config, FrameId, Pose};
@@ -76,10 +88,29 @@ pub struct SimulationState {
     pub free_vel: Vec<[f64; 6]>,
 }
 
-/// The stepped kinematic simulation (see the module doc).
-#[derive(Debug, Clone)]
+/// Which engine a [`Simulation`] runs.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Engine {
+    /// The kinematic engine, releasing objects as given.
+    Kinematic(Release),
+    /// Rigid-body physics with these parameters.
+    Physics(PhysicsParams),
+}
+
+#[derive(Debug)]
+enum Backend {
+    Kinematic(KinematicEngine),
+    Physics(Box<PhysicsBackend>),
+}
+
+/// How far (m) robotic's `Simulation.moveGripper` lets the finger reference lead the
+/// finger, per m/s of speed: its reference moves at most `0.01·speed` per step.
+const MOVE_GRIPPER_LEAD_PER_SPEED: f64 = 0.01;
+
+/// The stepped simulation (see the module doc).
+#[derive(Debug)]
 pub struct Simulation {
-    engine: KinematicEngine,
+    backend: Backend,
     t: f64,
     q: Vec<f64>,
     q_dot: Vec<f64>,
@@ -110,6 +141,37 @@ fn velocity(from: &Pose, to: &Pose, tau: f64) -> [f64; 6] {
     [v.x, v.y, v.z, w.x, w.y, w.z]
 }
 
+/// The joint references of one physics step (see the module doc); `None` leaves the
+/// configuration's joints as they are.
+fn physics_reference(
+    reference: &mut Reference,
+    t: f64,
+    q: &[f64],
+    q_dot: &[f64],
+    u: &[f64],
+    tau: f64,
+    mode: ControlMode,
+) -> Result<Option<Vec<f64>>> {
+    let n = q.len();
+    Ok(match mode {
+        ControlMode::Position if !u.is_empty() => Some(u.to_vec()),
+        ControlMode::Velocity if !u.is_empty() => Some(q.iter().zip(u).map(|(q, v)| q + tau * v).collect()),
+        ControlMode::Acceleration if !u.is_empty() => Some(
+            q.iter()
+                .zip(q_dot)
+                .zip(u)
+                .map(|((q, v), a)| q + 0.5 * tau * v + 0.5 * tau * (v + tau * a))
+                .collect(),
+        ),
+        ControlMode::Spline if n > 0 => {
+            let (mut qr, mut vr) = (vec![0.0; n], vec![0.0; n]);
+            reference.eval_into(t, &mut qr, &mut vr)?;
+            Some(qr)
+        }
+        _ => None,
+    })
+}
+
 impl Simulation {
     /// A simulation of `config` at time 0, at rest at its joint state; released objects
     /// stay where they are (robotic's kinematic engine has no gravity).
@@ -125,7 +187,23 @@ impl Simulation {
     /// # Errors
     /// As [`KinematicEngine::new`].
     pub fn with_release(config: &mut Config, release: Release) -> Result<Simulation> {
-        let engine = KinematicEngine::new(config, &SIMULATION_GRIPPER_PREFIXES, release)?;
+        Simulation::with_engine(config, Engine::Kinematic(release))
+    }
+
+    /// A simulation of `config` on this engine, at time 0, at rest at its joint state.
+    ///
+    /// # Errors
+    /// As [`KinematicEngine::new`] and [`PhysicsBackend::new`] (joints physics cannot
+    /// carry).
+    pub fn with_engine(config: &mut Config, engine: Engine) -> Result<Simulation> {
+        let backend = match engine {
+            Engine::Kinematic(release) => Backend::Kinematic(KinematicEngine::new(
+                config,
+                &SIMULATION_GRIPPER_PREFIXES,
+                release,
+            )?),
+            Engine::Physics(params) => Backend::Physics(Box::new(PhysicsBackend::new(config, &params)?)),
+        };
         let q = config.joint_state();
         let n = q.len();
         let reference = if n > 0 {
@@ -133,21 +211,40 @@ impl Simulation {
         } else {
             Reference::new(&[0.0], 0.0)?
         };
-        let free = engine.free_frames(config)?.len();
-        Ok(Simulation {
-            engine,
+        let mut sim = Simulation {
+            backend,
             t: 0.0,
             q,
             q_dot: vec![0.0; n],
             reference,
-            free_vel: vec![[0.0; 6]; free],
-        })
+            free_vel: Vec::new(),
+        };
+        sim.free_vel = vec![[0.0; 6]; sim.free_frames(config)?.len()];
+        Ok(sim)
     }
 
-    /// The engine (grippers, free frames).
+    /// The kinematic engine (grippers, free frames), if this simulation runs it.
     #[must_use]
-    pub fn engine(&self) -> &KinematicEngine {
-        &self.engine
+    pub fn engine(&self) -> Option<&KinematicEngine> {
+        match &self.backend {
+            Backend::Kinematic(e) => Some(e),
+            Backend::Physics(_) => None,
+        }
+    }
+
+    /// The physics, if this simulation runs on it.
+    #[must_use]
+    pub fn physics(&self) -> Option<&PhysicsBackend> {
+        match &self.backend {
+            Backend::Physics(p) => Some(p),
+            Backend::Kinematic(_) => None,
+        }
+    }
+
+    /// Whether this simulation runs on physics.
+    #[must_use]
+    pub fn is_physics(&self) -> bool {
+        matches!(self.backend, Backend::Physics(_))
     }
 
     /// The simulation time.
@@ -194,7 +291,18 @@ impl Simulation {
                 format!("tau must be ≥ 0, given {tau}"),
             ));
         }
-        let free = self.engine.free_frames(config)?;
+        if let Backend::Physics(p) = &mut self.backend {
+            self.t += tau;
+            let q_ref = physics_reference(&mut self.reference, self.t, &self.q, &self.q_dot, u, tau, mode)?;
+            if let Some(q_ref) = q_ref {
+                config.set_joint_state(&q_ref)?;
+            }
+            self.q_dot = p.step(config, tau, None)?;
+            self.q = config.joint_state();
+            self.free_vel = p.world.free_state().1;
+            return Ok(());
+        }
+        let free = self.free_frames(config)?;
         config.ensure_kinematics();
         let before: Vec<Pose> = free.iter().map(|&i| config.world_cached(i)).collect();
         self.t += tau;
@@ -221,7 +329,9 @@ impl Simulation {
             _ => self.q_dot.iter_mut().for_each(|v| *v = 0.0),
         }
         config.set_joint_state(&self.q)?;
-        self.engine.update_grippers(config, self.t)?;
+        if let Backend::Kinematic(e) = &mut self.backend {
+            e.update_grippers(config, self.t)?;
+        }
         config.ensure_kinematics();
         self.free_vel = free
             .iter()
@@ -299,26 +409,53 @@ impl Simulation {
     /// # Errors
     /// An unknown gripper, a speed that is not positive.
     pub fn move_gripper(&mut self, config: &mut Config, gripper: &str, width: f64, speed: f64) -> Result<()> {
-        let gi = self.engine.gripper_index(gripper)?;
-        self.engine.move_gripper(config, gi, width, speed, self.t)
+        match &mut self.backend {
+            Backend::Kinematic(e) => {
+                let gi = e.gripper_index(gripper)?;
+                e.move_gripper(config, gi, width, speed, self.t)
+            }
+            Backend::Physics(p) => {
+                if !(speed > 0.0 && speed.is_finite() && width.is_finite()) {
+                    return Err(SimError::invalid(
+                        "Simulation.moveGripper",
+                        format!("width must be finite and speed positive, given {width}, {speed}"),
+                    ));
+                }
+                // robotic: the reference leads the finger by 0.01·speed, pulled by kp
+                let frame = p.finger_frame(config, gripper)?;
+                let (kp, _) = p.world.gains(config, frame).unwrap_or((1.0, 1.0));
+                let force = kp * MOVE_GRIPPER_LEAD_PER_SPEED * speed;
+                p.command_finger(config, gripper, width / 2.0, force, None)
+            }
+        }
     }
 
     /// Whether the gripper reached its commanded width.
     ///
     /// # Errors
     /// An unknown gripper.
-    pub fn gripper_is_done(&self, gripper: &str) -> Result<bool> {
-        let gi = self.engine.gripper_index(gripper)?;
-        Ok(self.engine.grippers()[gi].is_done(self.t))
+    pub fn gripper_is_done(&mut self, config: &Config, gripper: &str) -> Result<bool> {
+        match &mut self.backend {
+            Backend::Kinematic(e) => {
+                let gi = e.gripper_index(gripper)?;
+                Ok(e.grippers()[gi].is_done(self.t))
+            }
+            Backend::Physics(p) => p.finger_done(config, gripper),
+        }
     }
 
     /// The finger joint position: half the opening width (as robotic 0.4.2 reports it).
     ///
     /// # Errors
     /// An unknown gripper.
-    pub fn gripper_width(&self, gripper: &str) -> Result<f64> {
-        let gi = self.engine.gripper_index(gripper)?;
-        Ok(self.engine.grippers()[gi].width(self.t) / 2.0)
+    pub fn gripper_width(&mut self, config: &Config, gripper: &str) -> Result<f64> {
+        match &mut self.backend {
+            Backend::Kinematic(e) => {
+                let gi = e.gripper_index(gripper)?;
+                Ok(e.grippers()[gi].width(self.t) / 2.0)
+            }
+            Backend::Physics(p) => p.finger_position(config, gripper),
+        }
     }
 
     /// Attaches `obj` to `parent` where it is.
@@ -326,15 +463,28 @@ impl Simulation {
     /// # Errors
     /// Unknown frames, a loop.
     pub fn attach(&mut self, config: &mut Config, parent: FrameId, obj: FrameId) -> Result<()> {
-        self.engine.attach(config, parent, obj)
+        match &mut self.backend {
+            Backend::Kinematic(e) => e.attach(config, parent, obj),
+            Backend::Physics(p) => p.world.attach(config, parent, obj),
+        }
     }
 
-    /// Releases `obj` to the world where it is.
+    /// Releases `obj` where it is: from `parent` (physics: the attachment between their
+    /// bodies), or from everything it is attached to (`None`).
     ///
     /// # Errors
     /// An unknown frame.
-    pub fn detach(&mut self, config: &mut Config, obj: FrameId) -> Result<()> {
-        self.engine.detach(config, obj)
+    pub fn detach(&mut self, config: &mut Config, parent: Option<FrameId>, obj: FrameId) -> Result<()> {
+        match &mut self.backend {
+            Backend::Kinematic(e) => e.detach(config, obj),
+            Backend::Physics(p) => {
+                match parent {
+                    Some(from) => p.world.detach(config, from, obj)?,
+                    None => p.world.detach_all(config, obj)?,
+                };
+                Ok(())
+            }
+        }
     }
 
     /// The free frames.
@@ -342,7 +492,10 @@ impl Simulation {
     /// # Errors
     /// A free frame that was deleted.
     pub fn free_frames(&self, config: &Config) -> Result<Vec<FrameId>> {
-        self.engine.free_frames(config)
+        match &self.backend {
+            Backend::Kinematic(e) => e.free_frames(config),
+            Backend::Physics(p) => p.world.free_frames(config),
+        }
     }
 
     /// The free frames' velocities over the last step.
@@ -360,7 +513,10 @@ impl Simulation {
             time: self.t,
             q: self.q.clone(),
             q_dot: self.q_dot.clone(),
-            free_pos: self.engine.free_poses(config)?,
+            free_pos: match &self.backend {
+                Backend::Kinematic(e) => e.free_poses(config)?,
+                Backend::Physics(p) => p.world.free_state().0,
+            },
             free_vel: self.free_vel.clone(),
         })
     }
@@ -383,7 +539,7 @@ impl Simulation {
         if !state.time.is_finite() {
             return Err(SimError::invalid("setState", "time must be finite"));
         }
-        let free = self.engine.free_frames(config)?.len();
+        let free = self.free_frames(config)?.len();
         for (what, rows, k) in [
             ("freePos", state.free_pos.len(), 7),
             ("freeVel", state.free_vel.len(), 6),
@@ -406,7 +562,17 @@ impl Simulation {
         config.set_joint_state(&state.q)?;
         if !state.free_pos.is_empty() {
             let poses: Vec<Pose> = state.free_pos.iter().map(pose_from_7).collect();
-            self.engine.set_free_poses(config, &poses)?;
+            match &mut self.backend {
+                Backend::Kinematic(e) => e.set_free_poses(config, &poses)?,
+                Backend::Physics(p) => {
+                    let ids = p.world.free_frames(config)?;
+                    config.set_frame_state(&poses, &ids)?;
+                }
+            }
+        }
+        if let Backend::Physics(p) = &mut self.backend {
+            p.world.push_free(config, &state.free_vel)?;
+            p.world.set_joints(config, Some(&q_dot))?;
         }
         self.t = state.time;
         self.q.clone_from(&state.q);
@@ -419,7 +585,10 @@ impl Simulation {
         if n > 0 {
             self.reference.hold(&self.q, self.t)?;
         }
-        self.engine.update_grippers(config, self.t)
+        match &mut self.backend {
+            Backend::Kinematic(e) => e.update_grippers(config, self.t),
+            Backend::Physics(_) => Ok(()),
+        }
     }
 
     /// Takes the joint state of `config` as the simulated one (robotic's
@@ -450,12 +619,16 @@ impl Simulation {
             joint_velocities.to_vec()
         };
         ry_kin::check_vector("pushConfigToSim: jointVelocities", &q_dot, n)?;
-        let free = self.engine.free_frames(config)?.len();
+        let free = self.free_frames(config)?.len();
         if !frame_velocities.is_empty() && frame_velocities.len() != free {
             return Err(SimError::invalid(
                 "pushConfigToSim",
                 format!("frameVelocities must be {free} × 2 × 3"),
             ));
+        }
+        if let Backend::Physics(p) = &mut self.backend {
+            p.world.push_free(config, frame_velocities)?;
+            p.world.set_joints(config, Some(&q_dot))?;
         }
         self.q = q;
         self.q_dot = q_dot;
@@ -557,13 +730,13 @@ box (world): { Q: \"t(.3 0 1.15)\", shape: ssBox, size: [.04 .04 .04 .005] }
     fn grasp_in_simulation_moves_the_object_and_release_leaves_it() {
         let mut c = scene();
         let mut s = Simulation::new(&mut c).unwrap();
-        assert!((s.gripper_width("l_gripper").unwrap() - 0.04).abs() < 1e-15);
+        assert!((s.gripper_width(&c, "l_gripper").unwrap() - 0.04).abs() < 1e-15);
         s.move_gripper(&mut c, "l_gripper", 0.0, 0.2).unwrap();
         for _ in 0..30 {
             s.step(&mut c, &[], 0.01, ControlMode::None).unwrap();
         }
-        assert!(s.gripper_is_done("l_gripper").unwrap());
-        assert!((s.gripper_width("l_gripper").unwrap() - 0.02).abs() < 1e-12);
+        assert!(s.gripper_is_done(&c, "l_gripper").unwrap());
+        assert!((s.gripper_width(&c, "l_gripper").unwrap() - 0.02).abs() < 1e-12);
         s.set_spline_ref(&[1.0], &[1.0], true).unwrap();
         for _ in 0..110 {
             s.step(&mut c, &[], 0.01, ControlMode::Spline).unwrap();

@@ -9,6 +9,8 @@
 //!   `physx/*` parameters and defaults).
 //! - [`PhysicsWorld`] (`world`): the rapier world of a configuration: drive targets from the
 //!   configuration's joint coordinates, stepping, and writing the simulated state back.
+//! - [`PhysicsBackend`] (`backend`): the world plus the grippers' finger drives, one
+//!   step of both, copying the simulated state into another configuration.
 //! - [`FingerDrive`] (`finger`): a gripper's finger joint driven to a width and squeezing
 //!   what it closes on (robotic's position reference with a capped step).
 //!
@@ -16,12 +18,14 @@
 //! 0.34, the versions `ry_geo` uses, so the workspace has one geometry stack; rapier
 //! 0.32 and later moved to parry 0.26 and glam types (see `docs/physics.md`).
 
+mod backend;
 mod finger;
 mod params;
 mod scene;
 mod shapes;
 mod world;
 
+pub use backend::PhysicsBackend;
 pub use finger::FingerDrive;
 pub use params::PhysicsParams;
 pub use scene::{

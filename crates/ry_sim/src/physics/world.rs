@@ -457,6 +457,43 @@ impl PhysicsWorld {
         Ok(())
     }
 
+    /// The drive gains `(kp, kd)` of joint `frame`, if it is a driven joint.
+    #[must_use]
+    pub fn gains(&self, config: &Config, frame: FrameId) -> Option<(f64, f64)> {
+        let uid = config.frames().get(frame.0)?.uid;
+        self.joints
+            .iter()
+            .find(|j| j.frame.uid() == uid)
+            .map(|j| (j.kp, j.kd))
+    }
+
+    /// Moves the body of a free frame to the configuration's pose of that frame, at rest.
+    ///
+    /// # Errors
+    /// A frame that is not a free frame.
+    pub fn set_free_pose(&mut self, config: &mut Config, frame: FrameId) -> Result<()> {
+        let uid = config.frame(frame)?.uid;
+        let pose = config.world(frame)?;
+        let body = self
+            .free
+            .iter()
+            .map(|&l| &self.links[l])
+            .find(|l| l.frame.uid() == uid)
+            .and_then(|l| l.body)
+            .ok_or_else(|| {
+                SimError::invalid(
+                    "physics",
+                    format!("frame '{}' is not a free frame", config.frames()[frame.0].name),
+                )
+            })?;
+        if let Some(b) = self.bodies.get_mut(body) {
+            b.set_position(pose, true);
+            b.set_linvel(Vector3::zeros(), true);
+            b.set_angvel(Vector3::zeros(), true);
+        }
+        Ok(())
+    }
+
     /// Advances the world by `dt` seconds.
     pub fn step(&mut self, dt: f64) {
         if !(dt > 0.0 && dt.is_finite()) {
