@@ -9,23 +9,23 @@ Map of the module:
   repeated `degree // 2` times, the knots the times clamped at both ends, or their
   midpoints for even degrees).
 * `BotOp` — the robot runs in a control loop in a Rust thread (`_native._BotSim`) that
-  tracks the reference spline in steps of 1 ms of control time; the kinematic robot
-  follows the reference exactly. Control time is real time multiplied by a time scale
-  (1 = real time; the keyword `timeScale` or the environment variable
-  `RY_BOTOP_TIME_SCALE` accelerates it, for tests and data generation). The state at a
+  tracks the reference spline in steps of 1 ms of control time, on physics (default:
+  drives pull the joints along the reference, objects fall and are pushed, fingers hold
+  by friction; see docs/physics.md) or kinematic (`engine='kinematic'` or the parameter
+  `botsim/engine`: the robot follows the reference exactly, a closing gripper attaches
+  the object between its fingers, opening drops it straight down). Control time is real
+  time multiplied by a time scale (1 = real time; the keyword `timeScale` or the
+  environment variable `RY_BOTOP_TIME_SCALE` accelerates it, for tests and data
+  generation; a simulation slower than that runs as fast as it can). The state at a
   control time depends only on the commands and the control times they were given at,
   never on thread timing. Moves append to the reference (the old end passed at rest) or
-  overwrite it continuing position and velocity. Grippers move their width linearly; a
-  closing gripper grasps (attaches, in the simulation) the object between its fingers
-  once closed; opening releases it, and it drops straight down onto the collision shape
-  below it (robotic's simulated BotOp has physics, where released objects fall). `sync(C)`
-  copies joints, fingers and moved objects into C and updates C's viewer if one is open.
-  Camera images come from the CPU renderer (`CameraView`) on a copy of the simulated
-  configuration.
-* `Simulation` — RAI's stepped simulation with the kinematic engine, on the user's
-  `Config` in place (`_native._Simulation`): `step(u_control, tau, u_mode)`,
-  `setSplineRef`, the gripper, `getState`/`setState`, `getImageAndDepth`. Released
-  objects stay where they are (robotic's kinematic engine has no gravity).
+  overwrite it continuing position and velocity. `sync(C)` copies joints, fingers and
+  objects into C and updates C's viewer if one is open. Camera images come from the CPU
+  renderer (`CameraView`) on a copy of the simulated configuration.
+* `Simulation` — RAI's stepped simulation on the user's `Config` in place
+  (`_native._Simulation`): physics for `SimulationEngine.physx`/`bullet`, the kinematic
+  engine for `kinematic`: `step(u_control, tau, u_mode)`, `setSplineRef`, the gripper,
+  `getState`/`setState`, `getImageAndDepth`, `getScreenshot`.
 
 Timing of `moveTo` (measured on robotic 0.4.2): a rest-to-rest cubic of duration
 T = sqrt(6·|Δq| / timeCost), i.e. `timeCost` is the peak acceleration (6·|Δq|/T²);
@@ -38,7 +38,6 @@ from __future__ import annotations
 
 import math
 import os
-import warnings
 from typing import Any
 
 import numpy as np
@@ -62,6 +61,18 @@ def _time_scale(explicit: float | None) -> float:
     return s
 
 
+def _botsim_physics(engine: str | None) -> bool:
+    """Whether BotOp runs on physics: `engine` ('physx', 'bullet' or 'kinematic'), else
+    robotic's parameter `botsim/engine`, else physics."""
+    from . import _params
+
+    name = engine if engine is not None else _params.get("botsim/engine", "physx")
+    name = str(name)
+    if name not in ("physx", "bullet", "kinematic"):
+        raise ValueError(f"BotOp: unknown engine '{name}' (physx, bullet or kinematic)")
+    return name != "kinematic"
+
+
 def _value(x: Any) -> int:
     """An enum member (or an int) as its integer value."""
     return int(getattr(x, "value", x))
@@ -73,16 +84,17 @@ def _name(x: Any) -> str:
 
 
 class BotOp:
-    """Robot operation in simulation (`useRealRobot=False`): a kinematic robot that follows
-    a reference spline exactly, stepped by a control loop in its own thread; see the
-    module doc for the time model."""
+    """Robot operation in simulation (`useRealRobot=False`): the robot tracks a reference
+    spline, stepped by a control loop in its own thread; on physics (default; `engine=
+    'kinematic'` or `ry.params_add({'botsim/engine': 'kinematic'})` for the kinematic
+    robot that follows the reference exactly); see the module doc for the time model."""
 
-    def __init__(self, C: Any, useRealRobot: bool = False, auto_launch: bool = True, timeScale: float | None = None) -> None:
+    def __init__(self, C: Any, useRealRobot: bool = False, auto_launch: bool = True, timeScale: float | None = None, engine: str | None = None) -> None:
         if useRealRobot:
             raise RuntimeError("BotOp: robotic_rs has no real-robot interface; use useRealRobot=False")
         del auto_launch
         self._scale = _time_scale(timeScale)
-        self._bot = _native._BotSim(C, self._scale)
+        self._bot = _native._BotSim(C, self._scale, _botsim_physics(engine), _physx_params())
         self._n = int(np.asarray(C.getJointState()).size)
         self._camera_config: Any = None
         self._cameras: dict[str, Any] = {}
@@ -106,7 +118,7 @@ class BotOp:
         return self._bot.get_qHome()
 
     def get_tauExternal(self) -> np.ndarray:
-        """External torques (always 0 in the kinematic simulation)."""
+        """External torques (not simulated: 0)."""
         return np.zeros(self._n)
 
     def getTimeToEnd(self) -> float:
@@ -194,19 +206,22 @@ class BotOp:
     # --- gripper --------------------------------------------------------------------
 
     def gripperMove(self, leftRight: Any, width: float = 0.075, speed: float = 0.2) -> None:
-        """Moves the gripper to the opening `width` (m) at `speed` (m/s); opening releases
-        a held object, which drops onto what is below it."""
+        """Moves the gripper to the opening `width` (m) at `speed` (m/s). On physics a
+        finger that meets an object squeezes it (10 N) and friction holds it; opening lets
+        it go. Kinematic: opening drops a held object onto what is below it."""
         self._bot.gripperMove(_value(leftRight), float(width), float(speed))
 
     def gripperClose(self, leftRight: Any, force: float = 10.0, width: float = 0.05, speed: float = 0.1) -> None:
-        """Closes the gripper; the object between the fingers (if any) is grasped."""
-        del force, width
-        self._bot.gripperClose(_value(leftRight), float(speed))
+        """Closes the gripper: on physics squeezing what it meets with `force` (N);
+        kinematic: the object between the fingers (if any) is attached."""
+        del width
+        self._bot.gripperClose(_value(leftRight), float(speed), None, float(force))
 
     def gripperCloseGrasp(self, leftRight: Any, objName: str, force: float = 10.0, width: float = 0.05, speed: float = 0.1) -> None:
-        """Closes the gripper on `objName` and grasps it when closed."""
-        del force, width
-        self._bot.gripperClose(_value(leftRight), float(speed), _name(objName))
+        """Closes the gripper on `objName` (physics: as `gripperClose`; kinematic: attaches
+        it when closed)."""
+        del width
+        self._bot.gripperClose(_value(leftRight), float(speed), _name(objName), float(force))
 
     def gripperDone(self, leftRight: Any) -> bool:
         """Whether the last gripper command has completed."""
@@ -284,18 +299,32 @@ class BotOp:
         return rgb, depth, pts
 
 
-class Simulation:
-    """RAI's `Simulation` with the kinematic engine, on the given `Config` in place: time
-    advances only by `step(u_control, tau, u_mode)`, so runs are deterministic. Other
-    engines (physx, bullet) are simulated kinematically too (a warning says so)."""
+def _physx_params() -> list[tuple[str, float]]:
+    """The `physx/*` parameters set by `ry.params_add`, as (name, value)."""
+    from . import _params
 
-    def __init__(self, C: Any, engine: Any = 3, verbose: int = 2) -> None:
+    out = []
+    for k, v in _params.items():
+        if isinstance(k, str) and k.startswith("physx/") and isinstance(v, (int, float)) and not isinstance(v, bool):
+            out.append((k, float(v)))
+    return out
+
+
+class Simulation:
+    """RAI's `Simulation` on the given `Config` in place: time advances only by
+    `step(u_control, tau, u_mode)`, so runs are deterministic. `SimulationEngine.physx`
+    (and `bullet`) run rigid-body physics (crate `ry_sim::physics`, on rapier): frames with
+    a mass fall, tip, slide and are pushed by the robot, whose joints are PD-driven to the
+    references; `physx/*` parameters of `ry.params_add` (defaultFriction,
+    defaultRestitution, angularDamping, motorKp, motorKd, motorLimit) apply.
+    `SimulationEngine.kinematic` sets the joints exactly and moves nothing else."""
+
+    def __init__(self, C: Any, engine: Any = 1, verbose: int = 2) -> None:
         # robotic's simulation with verbose > 1 has a display thread showing C
         self._display = int(verbose) > 1
-        if _value(engine) != 3:
-            warnings.warn("Simulation: only the kinematic engine exists in robotic_rs; simulating kinematically", stacklevel=2)
+        self._engine_name = "kinematic" if _value(engine) == 3 else "physx"
         self._C = C
-        self._sim = _native._Simulation(C)
+        self._sim = _native._Simulation(C, _value(engine) != 3, _physx_params())
         self._camera_view: Any = None
         self._camera_name: str | None = None
 
@@ -315,7 +344,7 @@ class Simulation:
 
     def _show(self) -> None:
         """Has the viewer's display thread show C (at its rate; the step never waits)."""
-        _viewer.show_later(self._C, f"Kin/Simulation [kinematic] - time: {self._sim.get_t():.3f}")
+        _viewer.show_later(self._C, f"Kin/Simulation [{self._engine_name}] - time: {self._sim.get_t():.3f}")
 
     def setSplineRef(self, path: Any, times: Any, append: bool = True) -> None:
         """Sets the reference: waypoints at times after the end of the current reference
@@ -348,6 +377,13 @@ class Simulation:
         """The joint velocity of the last step."""
         return self._sim.get_qDot()
 
+    def getScreenshot(self) -> np.ndarray:
+        """An RGB image (H × W × 3 uint8) of the scene from the viewer's default camera
+        (robotic: its simulation window), rendered on the CPU."""
+        view = _n.CameraView(self._C)
+        rgb, _ = view.computeImageAndDepth(self._C)
+        return rgb
+
     def getState(self) -> Any:
         """The state: `SimulationState` with `time`, `q`, `qDot`, `freePos` (F × 7 world
         poses of the free frames, `getFreeFrames()`), `freeVel` (F × 2 × 3)."""
@@ -371,8 +407,10 @@ class Simulation:
         self._sim.pushConfigToSim(frameVelocities, jointVelocities)
 
     def moveGripper(self, gripperFrameName: Any, width: float, speed: float = 0.3) -> None:
-        """Opens or closes the gripper to `width` (finger distance, m) at `speed`;
-        closing grasps the object between the fingers, opening releases it where it is."""
+        """Opens or closes the gripper to `width` (finger distance, m). On physics the
+        finger reference leads the finger by 0.01·speed, so a finger that closes on an
+        object squeezes it with motorKp·0.01·speed and friction holds it (robotic's rule);
+        kinematic: closing grasps the object between the fingers, opening releases it."""
         self._sim.moveGripper(_name(gripperFrameName), float(width), float(speed))
 
     def gripperIsDone(self, gripperFrameName: Any) -> bool:
@@ -384,13 +422,17 @@ class Simulation:
         return float(self._sim.getGripperWidth(_name(gripperFrameName)))
 
     def attach(self, from_: Any, to: Any) -> None:
-        """Attaches frame `to` to frame `from_` (keeping its world pose)."""
+        """Attaches frame `to` to frame `from_` where it is (on physics: glues their bodies
+        with a fixed joint, as robotic's physx engine does; the frame tree stays)."""
         self._sim.attach(_name(from_), _name(to))
 
     def detach(self, from_or_to: Any, to: Any = None) -> None:
-        """Releases frame `to` to the world, where it is (`detach(to)` or robotic's
-        `detach(from, to)`)."""
-        self._sim.detach(_name(from_or_to if to is None else to))
+        """Releases frame `to` where it is (`detach(to)`, or robotic's `detach(from, to)`:
+        on physics only from `from`)."""
+        if to is None:
+            self._sim.detach(_name(from_or_to))
+        else:
+            self._sim.detach(_name(to), _name(from_or_to))
 
     def setCamera(self, frame: Any) -> None:
         """The camera frame of `getImageAndDepth` (a Frame or its name)."""

@@ -1,5 +1,8 @@
 """BotOp in simulation and BSpline: tracking, timing, gripper, grasp, cameras.
 
+BotOp runs kinematic here (`engine="kinematic"`: exact tracking, attaching grasps);
+the physics BotOp is tested in test_physics.py.
+
 Reference numbers were recorded from robotic 0.4.2 (`ry.BotOp(C, False)` under xvfb-run):
 get_qHome() = [0, -.5, 0, -2, 0, 2, -.5]; moveTo(qHome + .2 e2) -> getTimeToEnd() = 1.0957
 (1.5420 for .4, 2.1865 for .8, .7750 with timeCost=2: the rule T = sqrt(6|dq|/timeCost));
@@ -11,7 +14,7 @@ at .5 and 2 = 1.125, .66667; move(path, [1.]) with K = 2, 3, 5 waypoints lasts 2
 fxycxy = [322.2, 322.2, 320, 180] and its global point cloud is the camera frame's pose
 applied to the depthImage2PointCloud points.
 
-Everything runs in accelerated time (timeScale=100) except the timing test, which needs a
+Everything runs in accelerated time (timeScale=1.0, engine="kinematic") except the timing test, which needs a
 few milliseconds of real time.
 """
 
@@ -61,7 +64,7 @@ def test_bspline_derivative_matches_finite_difference():
 
 def test_qhome_and_timing_rule():
     C = panda_single()
-    bot = ry.BotOp(C, useRealRobot=False, timeScale=1.0)
+    bot = ry.BotOp(C, useRealRobot=False, timeScale=1.0, engine="kinematic")
     q0 = bot.get_qHome()
     np.testing.assert_allclose(q0, [0, -0.5, 0, -2, 0, 2, -0.5], atol=1e-12)
     q1 = q0.copy()
@@ -84,7 +87,7 @@ def test_qhome_and_timing_rule():
 
 def test_moveto_tracks_and_time_to_end_decreases():
     C = panda_single()
-    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST)
+    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST, engine="kinematic")
     q1 = bot.get_qHome()
     q1[1] += 0.4
     q1[3] += 0.2
@@ -104,7 +107,7 @@ def test_moveto_tracks_and_time_to_end_decreases():
 
 def test_move_path_tracks_waypoints_and_home():
     C = panda_single()
-    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST)
+    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST, engine="kinematic")
     q0 = bot.get_qHome()
     path = np.array([q0 + d * np.array([0.1, 0.2, 0, 0.1, 0, 0, 0.3]) for d in (1.0, 2.0, 3.0)])
     bot.move(path, [0.5, 1.0, 1.5], overwrite=False)
@@ -123,7 +126,7 @@ def test_move_path_tracks_waypoints_and_home():
 
 def test_overwrite_blends_from_current_velocity():
     C = panda_single()
-    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST)
+    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST, engine="kinematic")
     q1 = bot.get_qHome()
     q1[0] += 0.5
     bot.moveTo(q1)
@@ -151,7 +154,7 @@ def test_time_scale_from_environment(monkeypatch):
 
 def test_gripper_width_reaches_target():
     C = panda_single()
-    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST)
+    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST, engine="kinematic")
     assert abs(bot.getGripperPos(ry._left) - 0.08) < 1e-12  # finger joint q = .04 in the model
     bot.gripperMove(ry._left, width=0.02, speed=0.2)
     assert not bot.gripperDone(ry._left)
@@ -171,7 +174,7 @@ def test_grasp_moves_object_and_release_leaves_it():
     C = panda_single()
     center = C.getFrame("l_gripper").getPosition()
     C.addFrame("box").setShape(ry.ST.ssBox, [0.04, 0.04, 0.04, 0.005]).setPosition(center).setColor([1, 0.5, 0])
-    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST)
+    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST, engine="kinematic")
     bot.gripperCloseGrasp(ry._left, "box")
     bot.wait(C, forKeyPressed=False, forTimeToEnd=False, forGripper=True)
     assert abs(bot.getGripperPos(ry._left) - 0.04) < 1e-12
@@ -196,7 +199,7 @@ def test_gripper_close_grasps_nearest_object():
     C = panda_single()
     center = C.getFrame("l_gripper").getPosition()
     C.addFrame("cube").setShape(ry.ST.box, [0.03, 0.05, 0.05]).setPosition(center)
-    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST)
+    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST, engine="kinematic")
     bot.gripperClose(ry._left)
     bot.wait(C, forKeyPressed=False, forTimeToEnd=False, forGripper=True)
     assert abs(bot.getGripperPos(ry._left) - 0.03) < 1e-12
@@ -209,7 +212,7 @@ def test_gripper_close_grasps_nearest_object():
 
 def test_camera_images_and_point_clouds():
     C = panda_single()
-    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST)
+    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST, engine="kinematic")
     np.testing.assert_allclose(bot.getCameraFxycxy("cameraWrist"), [322.2, 322.2, 320, 180], atol=1e-3)
     rgb, depth, world = bot.getImageDepthPcl("cameraTop", globalCoordinates=True)
     assert rgb.shape == (360, 640, 3) and rgb.dtype == np.uint8
@@ -229,7 +232,7 @@ def test_camera_images_and_point_clouds():
 
 def test_tutorial_calls_run():
     C = panda_single()
-    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST)
+    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST, engine="kinematic")
     bot.home(C)
     q = bot.get_qHome()
     q[1] += 0.2

@@ -2,6 +2,9 @@
 tracking in the control thread, grasp and drop, reactive overwriting, thread shutdown,
 and the BSpline operations.
 
+BotOp runs kinematic here (`engine="kinematic"`: exact tracking, attaching grasps);
+the physics BotOp is tested in test_physics.py.
+
 Reference numbers recorded from robotic 0.4.2: `getState()` (physx engine; its kinematic
 engine aborts the process on getState) returns a `SimulationState` with `time`, `q` (n),
 `qDot` (n), `freePos` (F × 7) and `freeVel` (F × 2 × 3), and `setState` restores time and
@@ -107,7 +110,7 @@ def test_simulation_frame_velocities_and_push_config():
 
 def test_move_and_move_to_track_and_time_to_end_reaches_zero():
     C = panda_single()
-    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST)
+    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST, engine="kinematic")
     q0 = bot.get_qHome()
     path = np.array([q0 + s * np.array([0.3, -0.2, 0.1, 0.2, 0.0, -0.1, 0.4]) for s in (0.3, 0.7, 1.0)])
     bot.move(path, [0.4, 0.8, 1.2])
@@ -137,7 +140,7 @@ def test_release_drops_the_object_onto_the_table_and_back_into_view():
     C = panda_single()
     center = C.getFrame("l_gripper").getPosition()
     C.addFrame("cube").setShape(ry.ST.ssBox, [0.05, 0.05, 0.05, 0.005]).setPosition(center).setColor([0, 0, 1])
-    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST)
+    bot = ry.BotOp(C, useRealRobot=False, timeScale=FAST, engine="kinematic")
     bot.gripperClose(ry._left)
     bot.wait(C, forKeyPressed=False, forTimeToEnd=False, forGripper=True)
     q1 = bot.get_qHome()
@@ -163,7 +166,7 @@ def test_release_drops_the_object_onto_the_table_and_back_into_view():
 
 def test_reactive_move_to_overwrite_blends_velocity_continuously():
     C = panda_single()
-    bot = ry.BotOp(C, useRealRobot=False, timeScale=1.0)
+    bot = ry.BotOp(C, useRealRobot=False, timeScale=1.0, engine="kinematic")
     q0 = bot.get_qHome()
     exact = 0
     for k in range(30):
@@ -187,7 +190,7 @@ def test_reactive_move_to_overwrite_blends_velocity_continuously():
 @pytest.mark.skipif(not os.path.isdir("/proc/self/task"), reason="counts threads in /proc")
 def test_control_threads_end_with_their_botop():
     before = len(os.listdir("/proc/self/task"))
-    bots = [ry.BotOp(panda_single(), useRealRobot=False, timeScale=FAST) for _ in range(4)]
+    bots = [ry.BotOp(panda_single(), useRealRobot=False, timeScale=FAST, engine="kinematic") for _ in range(4)]
     assert len(os.listdir("/proc/self/task")) == before + 4
     for b in bots:
         b.moveTo(b.get_qHome() + 0.1)

@@ -32,16 +32,31 @@ impl PyBotSim {
 
 #[pymethods]
 impl PyBotSim {
-    /// Starts the simulated robot on a copy of `config` (its active joints, at rest).
+    /// Starts the simulated robot on a copy of `config` (its active joints, at rest): on
+    /// physics with these `physx/*` parameters (`physics=True`), or kinematic.
     #[new]
-    fn new(config: &Bound<'_, PyConfig>, timeScale: f64) -> PyResult<PyBotSim> {
+    #[pyo3(signature = (config, timeScale, physics = true, params = None))]
+    fn new(
+        config: &Bound<'_, PyConfig>,
+        timeScale: f64,
+        physics: bool,
+        params: Option<Vec<(String, f64)>>,
+    ) -> PyResult<PyBotSim> {
+        let physics = physics.then(|| {
+            let mut p = ry_sim::physics::PhysicsParams::default();
+            for (k, v) in params.unwrap_or_default() {
+                p.set(&k, v);
+            }
+            p
+        });
         let inner = {
             let mut c = write(config, "the Config")?;
             c.inner.ensure_kinematics();
             c.inner.clone()
         };
         let n = inner.joint_dim();
-        let control = guard_sim(|| ControlLoop::spawn(inner, ClockMode::RealTime { scale: timeScale }))?;
+        let control =
+            guard_sim(|| ControlLoop::spawn_with(inner, ClockMode::RealTime { scale: timeScale }, physics))?;
         Ok(PyBotSim { control, n })
     }
 
@@ -125,14 +140,21 @@ impl PyBotSim {
         })
     }
 
-    /// Closes gripper `id` on `objName` (None: the object between the fingers).
-    #[pyo3(signature = (id, speed, objName = None))]
-    fn gripperClose(&self, id: usize, speed: f64, objName: Option<String>) -> PyResult<()> {
+    /// Closes gripper `id` on `objName` (None: the object between the fingers),
+    /// squeezing with `force` (N) on physics.
+    #[pyo3(signature = (id, speed, objName = None, force = ry_sim::GRIP_FORCE))]
+    fn gripperClose(&self, id: usize, speed: f64, objName: Option<String>, force: f64) -> PyResult<()> {
         self.send(Command::GripperClose {
             gripper: id,
             object: objName,
             speed,
+            force,
         })
+    }
+
+    /// Whether the robot runs on physics.
+    fn isPhysics(&self) -> PyResult<bool> {
+        self.robot(|r| Ok(r.is_physics()))
     }
 
     /// Whether gripper `id` completed its command.

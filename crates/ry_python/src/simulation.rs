@@ -1,5 +1,5 @@
-//! `_Simulation`: the stepped kinematic simulation on a `Config` in place;
-//! `robotic_rs.Simulation` wraps it with robotic's Python API.
+//! `_Simulation`: the stepped simulation (physics or kinematic, `ry_sim::Simulation`) on
+//! a `Config` in place; `robotic_rs.Simulation` wraps it with robotic's Python API.
 
 use crate::config::{frame_id, PyConfig};
 use crate::conv::{arr1, path_arg, rows, vec_f64, vec_finite, vel_array};
@@ -9,8 +9,8 @@ use numpy::{PyArray1, PyArray3};
 use pyo3::prelude::*;
 use ry_sim::ControlMode;
 
-/// The stepped kinematic simulation of a `Config`, in place (robotic's `Simulation`
-/// with the kinematic engine; `robotic_rs.Simulation` wraps it).
+/// The stepped simulation of a `Config`, in place (robotic's `Simulation`;
+/// `robotic_rs.Simulation` wraps it).
 #[pyclass(module = "robotic_rs._native", name = "_Simulation")]
 #[derive(Debug)]
 pub struct PySimulation {
@@ -40,12 +40,27 @@ impl PySimulation {
 
 #[pymethods]
 impl PySimulation {
-    /// The simulation of `config` (acted on in place) at time 0.
+    /// The simulation of `config` (acted on in place) at time 0: on physics with these
+    /// `physx/*` parameters (`physics=True`), or kinematic.
     #[new]
-    fn new(config: &Bound<'_, PyConfig>) -> PyResult<PySimulation> {
+    #[pyo3(signature = (config, physics = false, params = None))]
+    fn new(
+        config: &Bound<'_, PyConfig>,
+        physics: bool,
+        params: Option<Vec<(String, f64)>>,
+    ) -> PyResult<PySimulation> {
+        let engine = if physics {
+            let mut p = ry_sim::physics::PhysicsParams::default();
+            for (k, v) in params.unwrap_or_default() {
+                p.set(&k, v);
+            }
+            ry_sim::Engine::Physics(p)
+        } else {
+            ry_sim::Engine::Kinematic(ry_sim::Release::InPlace)
+        };
         let sim = {
             let mut c = write(config, "the Config")?;
-            guard_sim(|| ry_sim::Simulation::new(&mut c.inner))?
+            guard_sim(|| ry_sim::Simulation::with_engine(&mut c.inner, engine))?
         };
         Ok(PySimulation {
             config: config.clone().unbind(),
@@ -122,13 +137,13 @@ impl PySimulation {
     }
 
     /// Whether the gripper reached its target.
-    fn gripperIsDone(&self, gripperFrameName: &str) -> PyResult<bool> {
-        guard_sim(|| self.sim.gripper_is_done(gripperFrameName))
+    fn gripperIsDone(&mut self, py: Python<'_>, gripperFrameName: &str) -> PyResult<bool> {
+        self.with(py, |s, c| s.gripper_is_done(c, gripperFrameName))
     }
 
     /// The finger joint position (half the opening width).
-    fn getGripperWidth(&self, gripperFrameName: &str) -> PyResult<f64> {
-        guard_sim(|| self.sim.gripper_width(gripperFrameName))
+    fn getGripperWidth(&mut self, py: Python<'_>, gripperFrameName: &str) -> PyResult<f64> {
+        self.with(py, |s, c| s.gripper_width(c, gripperFrameName))
     }
 
     /// Attaches frame `to` to frame `from_` where it is.
@@ -137,10 +152,22 @@ impl PySimulation {
         self.with(py, |s, c| s.attach(c, a, b))
     }
 
-    /// Releases frame `to` to the world where it is.
-    fn detach(&mut self, py: Python<'_>, to: &Bound<'_, PyAny>) -> PyResult<()> {
+    /// Releases frame `to` where it is (from `from_`, or from everything).
+    #[pyo3(signature = (to, from_ = None))]
+    fn detach(
+        &mut self,
+        py: Python<'_>,
+        to: &Bound<'_, PyAny>,
+        from_: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
         let b = self.frame(py, to)?;
-        self.with(py, |s, c| s.detach(c, b))
+        let a = from_.map(|f| self.frame(py, f)).transpose()?;
+        self.with(py, |s, c| s.detach(c, a, b))
+    }
+
+    /// Whether the simulation runs on physics.
+    fn isPhysics(&self) -> bool {
+        self.sim.is_physics()
     }
 
     /// The state: time, q, qDot, free frame poses and velocities.

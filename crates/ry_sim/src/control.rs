@@ -1,8 +1,8 @@
 //! BotOp's robot in simulation: a control loop in its own thread that tracks a reference.
 //!
-//! [`ControlLoop::spawn`] moves a configuration into a [`SimRobot`] (the configuration,
-//! the [`KinematicEngine`] with released objects dropping onto what is below them, and
-//! the [`Reference`]) behind a mutex, and starts a thread that steps it.
+//! [`ControlLoop::spawn_with`] moves a configuration into a [`SimRobot`] (on physics or
+//! the kinematic engine, see [`crate::robot`]) behind a mutex, and starts a thread that
+//! steps it.
 //!
 //! # Time and determinism
 //! Control time advances in fixed steps of [`CONTROL_STEP_SECS`] (1 ms): step k is at
@@ -14,25 +14,25 @@
 //! by whole steps up to the clock; every call of the API first does the same, under the
 //! lock, so what a call sees and where a command starts is the state at the current step.
 //!
-//! The robot state at step k is a function of the reference and k only: the kinematic
-//! robot follows the reference exactly (q and qDot are the reference at the step time).
-//! The only other events are grasps, which happen at the first step at or after the
-//! gripper has closed, whichever batch of steps that step falls in. So the state at a
-//! given control time never depends on when the thread ran, how often it woke, or how
-//! many steps one wake-up advanced; only the step at which each command was given
-//! matters (with the virtual clock, that is fixed by the calls alone). Since a step has
-//! no side effects besides these events, advancing n steps evaluates the state once, at
-//! the last step (and at the events), which keeps the thread cheap at high time scales.
+//! The robot state at step k is a function of the commands and the steps they were
+//! given at only: physics simulates every step in order (deterministically); the
+//! kinematic robot follows the reference exactly, its only other events being grasps at
+//! the first step at or after the gripper has closed, so it evaluates a batch of steps
+//! once, at its end (and at the events). So the state at a given control time never
+//! depends on when the thread ran, how often it woke, or how many steps one wake-up
+//! advanced (with the virtual clock, the steps of the commands are fixed by the calls
+//! alone). A physics robot slower than its time scale holds the real-time clock back: it
+//! then runs as fast as it can, never more than 50 ms of control time behind, and one
+//! catch-up simulates at most 100 steps, so API calls stay responsive.
 //!
 //! # Shutdown and errors
 //! Dropping the loop (or [`ControlLoop::stop`]) stops the thread and joins it. Nothing in
 //! the loop panics; a failing step stops the thread and its error is reported by every
 //! later call. A poisoned lock is reported as [`SimError::Poisoned`].
 
-use crate::engine::{KinematicEngine, Release};
 use crate::error::{Result, SimError};
-use crate::reference::{waypoint_times, Reference};
-use ry_kin::transform::pose_from_7;
+use crate::physics::PhysicsParams;
+use crate::robot::{Command, SimRobot};
 use ry_kin::Config;
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::thread::JoinHandle;
@@ -41,11 +41,16 @@ use std::time::{Duration, Instant};
 /// The control period (s of control time per step).
 pub const CONTROL_STEP_SECS: f64 = 1e-3;
 
+/// The most steps one catch-up of a physics robot simulates (so API calls wait for at
+/// most this many steps).
+const MAX_BACKLOG: u64 = 100;
+
+/// How far (s of control time) the real-time clock may run ahead of the simulation before
+/// it is held back.
+const MAX_LAG_SECS: f64 = 0.05;
+
 /// The shortest wall-clock time between two wake-ups of the control thread.
 const MIN_WAKE: Duration = Duration::from_millis(1);
-
-/// The gripper prefixes of BotOp's gripper ids: 0 = `l_`, 1 = `r_` (`ry._left`, `ry._right`).
-pub const BOTOP_GRIPPER_PREFIXES: [&str; 2] = ["l_", "r_"];
 
 /// How control time relates to wall time.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -75,7 +80,7 @@ impl Clock {
 }
 
 /// The time of step k.
-fn step_time(k: u64) -> f64 {
+pub(crate) fn step_time(k: u64) -> f64 {
     k as f64 * CONTROL_STEP_SECS
 }
 
@@ -95,413 +100,12 @@ fn step_at(t: f64) -> u64 {
 }
 
 /// The first step at or after control time t.
-fn first_step_from(t: f64) -> u64 {
+pub(crate) fn first_step_from(t: f64) -> u64 {
     let k = step_at(t);
     if step_time(k) >= t {
         k
     } else {
         k + 1
-    }
-}
-
-/// A command to the robot (what BotOp's motion and gripper calls send).
-#[derive(Debug, Clone, PartialEq)]
-pub enum Command {
-    /// Waypoints (row-major `K × n`) at `times` (one per waypoint, or one total time):
-    /// appended to the reference, or, with `overwrite`, replacing it from `cut_time`
-    /// (default: now) on, continuing its position and velocity there.
-    Move {
-        /// The waypoints.
-        path: Vec<f64>,
-        /// Their times relative to the start of the new piece.
-        times: Vec<f64>,
-        /// Replace instead of append.
-        overwrite: bool,
-        /// Where to cut when overwriting (absolute control time).
-        cut_time: Option<f64>,
-    },
-    /// A rest-to-rest motion to `q` of duration `sqrt(6·|Δq| / time_cost)` (robotic
-    /// 0.4.2's timing: `time_cost` is the peak acceleration), appended or overwriting.
-    MoveTo {
-        /// The target joint vector.
-        q: Vec<f64>,
-        /// The time cost (> 0).
-        time_cost: f64,
-        /// Replace instead of append.
-        overwrite: bool,
-    },
-    /// Waypoints appended, each segment lasting the larger of `|Δq|/max_vel` and
-    /// `sqrt(6·|Δq|/max_acc)` (at least 1 ms).
-    MoveAutoTimed {
-        /// The waypoints (row-major `K × n`).
-        path: Vec<f64>,
-        /// Velocity bound (> 0).
-        max_vel: f64,
-        /// Acceleration bound (> 0).
-        max_acc: f64,
-    },
-    /// Stop where the robot is now.
-    Hold,
-    /// Move gripper `gripper` to `width` at `speed`; opening releases what it holds.
-    GripperMove {
-        /// The gripper id (0 left, 1 right).
-        gripper: usize,
-        /// Opening width (m).
-        width: f64,
-        /// Speed (m/s).
-        speed: f64,
-    },
-    /// Close gripper `gripper` on `object` (by name; `None`: the object between the
-    /// fingers), grasping it when closed.
-    GripperClose {
-        /// The gripper id.
-        gripper: usize,
-        /// The object to grasp.
-        object: Option<String>,
-        /// Speed (m/s).
-        speed: f64,
-    },
-    /// Attach frame `object` rigidly to `parent` where it is.
-    Attach {
-        /// The new parent.
-        parent: String,
-        /// The attached frame.
-        object: String,
-    },
-    /// Release frame `object` to the world where it is.
-    Detach {
-        /// The frame.
-        object: String,
-    },
-    /// Set a frame's world pose `[x y z qw qx qy qz]`.
-    SetFramePose {
-        /// The frame.
-        frame: String,
-        /// The pose.
-        pose: [f64; 7],
-    },
-}
-
-/// The simulated robot a control loop steps (see the module doc).
-#[derive(Debug)]
-pub struct SimRobot {
-    config: Config,
-    engine: KinematicEngine,
-    reference: Reference,
-    q_home: Vec<f64>,
-    step: u64,
-    q: Vec<f64>,
-    q_dot: Vec<f64>,
-    gripper_ids: [Option<usize>; 2],
-}
-
-fn norm_diff(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt()
-}
-
-impl SimRobot {
-    /// The robot of a configuration at time 0, resting at its joint state (its home).
-    ///
-    /// # Errors
-    /// A configuration without joints.
-    pub fn new(mut config: Config) -> Result<SimRobot> {
-        let q = config.joint_state();
-        if q.is_empty() {
-            return Err(SimError::invalid(
-                "BotOp",
-                "the configuration has no active joints",
-            ));
-        }
-        let engine = KinematicEngine::new(&mut config, &BOTOP_GRIPPER_PREFIXES, Release::Drop)?;
-        let gripper_ids = BOTOP_GRIPPER_PREFIXES.map(|p| engine.gripper_index(&format!("{p}gripper")).ok());
-        let n = q.len();
-        let mut robot = SimRobot {
-            reference: Reference::new(&q, 0.0)?,
-            config,
-            engine,
-            q_home: q.clone(),
-            step: 0,
-            q,
-            q_dot: vec![0.0; n],
-            gripper_ids,
-        };
-        robot.apply_state()?;
-        Ok(robot)
-    }
-
-    /// The control time (of the current step).
-    #[must_use]
-    pub fn time(&self) -> f64 {
-        step_time(self.step)
-    }
-
-    /// The current step index.
-    #[must_use]
-    pub fn step_index(&self) -> u64 {
-        self.step
-    }
-
-    /// The joint vector now.
-    #[must_use]
-    pub fn q(&self) -> &[f64] {
-        &self.q
-    }
-
-    /// The joint velocity now.
-    #[must_use]
-    pub fn q_dot(&self) -> &[f64] {
-        &self.q_dot
-    }
-
-    /// The joint vector at construction.
-    #[must_use]
-    pub fn q_home(&self) -> &[f64] {
-        &self.q_home
-    }
-
-    /// The reference.
-    #[must_use]
-    pub fn reference(&self) -> &Reference {
-        &self.reference
-    }
-
-    /// The simulated configuration.
-    #[must_use]
-    pub fn config(&self) -> &Config {
-        &self.config
-    }
-
-    /// The engine.
-    #[must_use]
-    pub fn engine(&self) -> &KinematicEngine {
-        &self.engine
-    }
-
-    /// Remaining time of the reference (≤ 0: it has ended).
-    #[must_use]
-    pub fn time_to_end(&self) -> f64 {
-        self.reference.end_time() - self.time()
-    }
-
-    /// Advances to step `target` (no-op if already there), stopping at grasp events.
-    ///
-    /// # Errors
-    /// A failing joint update or attachment.
-    pub fn advance_to_step(&mut self, target: u64) -> Result<()> {
-        while self.step < target {
-            let next = match self.engine.next_event_time().map(first_step_from) {
-                Some(e) if e > self.step && e < target => e,
-                _ => target,
-            };
-            self.step = next;
-            self.apply_state()?;
-        }
-        Ok(())
-    }
-
-    /// Sets q, qDot and the configuration to the reference at the current step.
-    fn apply_state(&mut self) -> Result<()> {
-        let t = self.time();
-        self.reference.eval_into(t, &mut self.q, &mut self.q_dot)?;
-        self.config.set_joint_state(&self.q)?;
-        self.engine.update_grippers(&mut self.config, t)
-    }
-
-    fn gripper(&self, id: usize) -> Result<usize> {
-        self.gripper_ids
-            .get(id)
-            .copied()
-            .flatten()
-            .ok_or_else(|| SimError::NoGripper {
-                name: format!(
-                    "{id} (was not launched: the scene has no {}gripper)",
-                    BOTOP_GRIPPER_PREFIXES.get(id).unwrap_or(&"?")
-                ),
-                known: self
-                    .gripper_ids
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, g)| g.is_some())
-                    .map(|(i, _)| i.to_string())
-                    .collect::<Vec<_>>()
-                    .join(", "),
-            })
-    }
-
-    /// The opening width of gripper `id` now.
-    ///
-    /// # Errors
-    /// A gripper the scene does not have.
-    pub fn gripper_pos(&self, id: usize) -> Result<f64> {
-        let gi = self.gripper(id)?;
-        Ok(self.engine.grippers()[gi].width(self.time()))
-    }
-
-    /// Whether gripper `id` has completed its command.
-    ///
-    /// # Errors
-    /// A gripper the scene does not have.
-    pub fn gripper_done(&self, id: usize) -> Result<bool> {
-        let gi = self.gripper(id)?;
-        Ok(self.engine.grippers()[gi].is_done(self.time()))
-    }
-
-    /// Whether every gripper has completed its command.
-    #[must_use]
-    pub fn grippers_done(&self) -> bool {
-        let t = self.time();
-        self.engine.grippers().iter().all(|g| g.is_done(t))
-    }
-
-    fn dim(&self) -> usize {
-        self.q.len()
-    }
-
-    fn move_path(
-        &mut self,
-        path: &[f64],
-        times: &[f64],
-        overwrite: bool,
-        cut_time: Option<f64>,
-    ) -> Result<()> {
-        let n = self.dim();
-        if path.is_empty() || !path.len().is_multiple_of(n) {
-            return Err(SimError::invalid(
-                "BotOp.move",
-                format!("path must be K × {n}, given {} values", path.len()),
-            ));
-        }
-        let times = waypoint_times(path.len() / n, times, "BotOp.move")?;
-        let now = self.time();
-        if overwrite {
-            self.reference.overwrite(path, &times, cut_time.unwrap_or(now))?;
-        } else {
-            self.reference.append(path, &times, now, &self.q)?;
-        }
-        // a cut in the past changes the present
-        self.apply_state()
-    }
-
-    /// Executes a command at the current step.
-    ///
-    /// # Errors
-    /// Invalid arguments (shapes, non-finite values, non-positive times or speeds),
-    /// unknown grippers or frames.
-    pub fn execute(&mut self, command: Command) -> Result<()> {
-        let t = self.time();
-        match command {
-            Command::Move {
-                path,
-                times,
-                overwrite,
-                cut_time,
-            } => self.move_path(&path, &times, overwrite, cut_time),
-            Command::MoveTo {
-                q,
-                time_cost,
-                overwrite,
-            } => {
-                ry_kin::check_vector("BotOp.moveTo: q_target", &q, self.dim())?;
-                if !(time_cost > 0.0 && time_cost.is_finite()) {
-                    return Err(SimError::invalid("BotOp.moveTo", "timeCost must be positive"));
-                }
-                let start = if overwrite || t >= self.reference.end_time() {
-                    self.q.clone()
-                } else {
-                    self.reference.last_point()
-                };
-                let duration = (6.0 * norm_diff(&q, &start) / time_cost).sqrt();
-                if duration < 1e-6 {
-                    return Ok(());
-                }
-                self.move_path(&q, &[duration], overwrite, None)
-            }
-            Command::MoveAutoTimed {
-                path,
-                max_vel,
-                max_acc,
-            } => {
-                let n = self.dim();
-                if !(max_vel > 0.0 && max_acc > 0.0) {
-                    return Err(SimError::invalid(
-                        "BotOp.moveAutoTimed",
-                        "maxVel and maxAcc must be positive",
-                    ));
-                }
-                if path.is_empty() || path.len() % n != 0 {
-                    return Err(SimError::invalid(
-                        "BotOp.moveAutoTimed",
-                        format!("path must be K × {n}"),
-                    ));
-                }
-                let mut prev = if t < self.reference.end_time() {
-                    self.reference.last_point()
-                } else {
-                    self.q.clone()
-                };
-                let mut times = Vec::with_capacity(path.len() / n);
-                let mut total = 0.0;
-                for row in path.chunks(n) {
-                    let d = norm_diff(row, &prev);
-                    total += (d / max_vel).max((6.0 * d / max_acc).sqrt()).max(1e-3);
-                    times.push(total);
-                    prev = row.to_vec();
-                }
-                self.move_path(&path, &times, false, None)
-            }
-            Command::Hold => {
-                let q = self.q.clone();
-                self.reference.hold(&q, t)?;
-                self.apply_state()
-            }
-            Command::GripperMove {
-                gripper,
-                width,
-                speed,
-            } => {
-                let gi = self.gripper(gripper)?;
-                self.engine.gripper_move(&mut self.config, gi, width, speed, t)
-            }
-            Command::GripperClose {
-                gripper,
-                object,
-                speed,
-            } => {
-                let gi = self.gripper(gripper)?;
-                let obj = match object {
-                    Some(name) => Some(self.config.get(&name)?),
-                    None => self.engine.object_between(&mut self.config, gi)?,
-                };
-                self.engine
-                    .gripper_close(&mut self.config, gi, obj, 0.0, speed, t)
-            }
-            Command::Attach { parent, object } => {
-                let (p, o) = (self.config.get(&parent)?, self.config.get(&object)?);
-                self.engine.attach(&mut self.config, p, o)
-            }
-            Command::Detach { object } => {
-                let o = self.config.get(&object)?;
-                self.engine.detach(&mut self.config, o)
-            }
-            Command::SetFramePose { frame, pose } => {
-                ry_kin::check_vector("BotOp.cheat_setFramePose: pose", &pose, 7)?;
-                let f = self.config.get(&frame)?;
-                self.config.set_world(f, pose_from_7(&pose))?;
-                self.engine.mark_moved(&self.config, f)
-            }
-        }
-    }
-
-    /// Copies the robot state (joints, fingers, moved objects) into `dst` by frame name.
-    ///
-    /// # Errors
-    /// As [`KinematicEngine::sync_into`].
-    pub fn sync_into(&mut self, dst: &mut Config) -> Result<()> {
-        self.engine.sync_into(&mut self.config, dst)
     }
 }
 
@@ -518,10 +122,21 @@ impl Inner {
         if let Some(f) = &self.failure {
             return Err(SimError::Thread(f.clone()));
         }
-        let target = step_at(self.clock.now());
+        let mut target = step_at(self.clock.now());
+        if self.robot.is_physics() {
+            target = target.min(self.robot.step_index() + MAX_BACKLOG);
+        }
         if let Err(e) = self.robot.advance_to_step(target) {
             self.failure = Some(e.to_string());
             return Err(e);
+        }
+        // a simulation slower than its time scale runs as fast as it can: the clock waits
+        // for it instead of running away (each catch-up would take longer than the last)
+        if let Clock::RealTime { start, scale } = &mut self.clock {
+            let lag = start.elapsed().as_secs_f64() * *scale - self.robot.time();
+            if lag > MAX_LAG_SECS {
+                *start += Duration::from_secs_f64(lag / *scale);
+            }
         }
         Ok(())
     }
@@ -575,12 +190,25 @@ pub struct ControlLoop {
 
 impl ControlLoop {
     /// Starts the loop on a copy of a configuration (the robot = its active joints, at
-    /// rest at its joint state, at control time 0).
+    /// rest at its joint state, at control time 0) on the kinematic engine.
     ///
     /// # Errors
     /// A configuration without joints, a time scale that is not positive, a thread that
     /// cannot be started.
     pub fn spawn(config: Config, clock: ClockMode) -> Result<ControlLoop> {
+        ControlLoop::spawn_with(config, clock, None)
+    }
+
+    /// As [`ControlLoop::spawn`], the robot on physics with these parameters (`None`: the
+    /// kinematic engine).
+    ///
+    /// # Errors
+    /// As [`ControlLoop::spawn`]; joints physics cannot carry.
+    pub fn spawn_with(
+        config: Config,
+        clock: ClockMode,
+        physics: Option<PhysicsParams>,
+    ) -> Result<ControlLoop> {
         let clock = match clock {
             ClockMode::RealTime { scale } if scale > 0.0 && scale.is_finite() => Clock::RealTime {
                 start: Instant::now(),
@@ -596,7 +224,7 @@ impl ControlLoop {
         };
         let shared = Arc::new(Shared {
             inner: Mutex::new(Inner {
-                robot: SimRobot::new(config)?,
+                robot: SimRobot::with_physics(config, physics.as_ref())?,
                 clock,
                 running: true,
                 failure: None,
@@ -791,6 +419,7 @@ box (world): { Q: \"t(.3 0 1.15)\", shape: ssBox, size: [.04 .04 .04 .005] }
                 gripper: 0,
                 object: Some("box".into()),
                 speed: 0.3,
+                force: 10.0,
             })
             .unwrap();
         }
@@ -892,6 +521,7 @@ box (world): { Q: \"t(.3 0 1.15)\", shape: ssBox, size: [.04 .04 .04 .005] }
             gripper: 0,
             object: None,
             speed: 0.2,
+            force: 10.0,
         })
         .unwrap();
         lp.sleep(0.3).unwrap();

@@ -18,11 +18,17 @@
 //!   attaches the object between the fingers to the gripper, releasing re-parents it to
 //!   the world (and, for BotOp, drops it onto the shape below); free frames; copying the
 //!   simulated state into another configuration.
-//! - [`Simulation`], [`SimulationState`], [`ControlMode`] (`simulation`): RAI's stepped
-//!   simulation with the kinematic engine, `getState`/`setState`.
-//! - [`ControlLoop`], [`SimRobot`], [`Command`], [`ClockMode`] (`control`): the robot in a
-//!   thread that steps it at a fixed control period with a real-time (or scaled, or
-//!   virtual) clock; deterministic in control time.
+//! - [`physics`]: rigid-body physics on rapier (robotic's physx engine): the scene's
+//!   static, free and articulated bodies, joint drives, finger drives that grasp by
+//!   friction.
+//! - [`Simulation`], [`SimulationState`], [`ControlMode`], [`Engine`] (`simulation`):
+//!   RAI's stepped simulation on physics or the kinematic engine, `getState`/`setState`.
+//! - [`SimRobot`], [`Command`] (`robot`): BotOp's simulated robot on physics (default) or
+//!   the kinematic engine, tracking the reference in steps of 1 ms; an [`Observer`] hook
+//!   for displays.
+//! - [`ControlLoop`], [`ClockMode`] (`control`): the robot in a thread that steps it at a
+//!   fixed control period with a real-time (or scaled, or virtual) clock; deterministic in
+//!   control time.
 //! - [`SimError`]: the crate's error type.
 //!
 //! Conventions: times are seconds of control time; joint vectors are the active joints of
@@ -38,12 +44,14 @@ mod error;
 pub mod gripper;
 pub mod physics;
 pub mod reference;
+pub mod robot;
 pub mod simulation;
 
 pub use bspline::BSpline;
-pub use control::{ClockMode, Command, ControlLoop, SimRobot, CONTROL_STEP_SECS};
+pub use control::{ClockMode, ControlLoop, CONTROL_STEP_SECS};
 pub use engine::{KinematicEngine, Release};
 pub use error::{Result, SimError};
 pub use gripper::Gripper;
 pub use reference::{waypoint_times, Reference};
-pub use simulation::{ControlMode, Simulation, SimulationState};
+pub use robot::{Command, Observer, SimRobot, BOTOP_GRIPPER_PREFIXES, GRIP_FORCE};
+pub use simulation::{ControlMode, Engine, Simulation, SimulationState};

@@ -465,7 +465,7 @@ impl Simulation {
     pub fn attach(&mut self, config: &mut Config, parent: FrameId, obj: FrameId) -> Result<()> {
         match &mut self.backend {
             Backend::Kinematic(e) => e.attach(config, parent, obj),
-            Backend::Physics(p) => p.world.attach(config, parent, obj),
+            Backend::Physics(p) => p.attach(config, parent, obj),
         }
     }
 
@@ -477,13 +477,7 @@ impl Simulation {
     pub fn detach(&mut self, config: &mut Config, parent: Option<FrameId>, obj: FrameId) -> Result<()> {
         match &mut self.backend {
             Backend::Kinematic(e) => e.detach(config, obj),
-            Backend::Physics(p) => {
-                match parent {
-                    Some(from) => p.world.detach(config, from, obj)?,
-                    None => p.world.detach_all(config, obj)?,
-                };
-                Ok(())
-            }
+            Backend::Physics(p) => p.detach(config, parent, obj),
         }
     }
 
@@ -571,6 +565,7 @@ impl Simulation {
             }
         }
         if let Backend::Physics(p) = &mut self.backend {
+            p.reset(config)?;
             p.world.push_free(config, &state.free_vel)?;
             p.world.set_joints(config, Some(&q_dot))?;
         }
@@ -627,6 +622,7 @@ impl Simulation {
             ));
         }
         if let Backend::Physics(p) = &mut self.backend {
+            p.reset(config)?;
             p.world.push_free(config, frame_velocities)?;
             p.world.set_joints(config, Some(&q_dot))?;
         }

@@ -1,6 +1,8 @@
 //! The physics world on robotic's scenes: a box dropped on the table comes to rest on its
 //! surface, the robot holds its pose under its drives, and runs repeat bit for bit.
 
+#![allow(clippy::unwrap_used)]
+
 use ry_kin::Config;
 use ry_sim::physics::{PhysicsParams, PhysicsWorld};
 use std::path::PathBuf;

@@ -5,6 +5,7 @@
 use super::finger::FingerDrive;
 use super::params::PhysicsParams;
 use super::world::PhysicsWorld;
+use crate::engine::FrameRef;
 use crate::error::Result;
 use ry_kin::{Config, FrameId};
 
@@ -13,8 +14,11 @@ use ry_kin::{Config, FrameId};
 pub struct PhysicsBackend {
     /// The rapier world.
     pub world: PhysicsWorld,
-    /// Finger drives by the name of their gripper's centre frame.
-    fingers: Vec<(String, FingerDrive)>,
+    params: PhysicsParams,
+    /// Finger drives by the name of their gripper's centre frame, with their force.
+    fingers: Vec<(String, FingerDrive, Option<f64>)>,
+    /// What [`PhysicsBackend::attach`] glued, to glue it again after a reset.
+    attachments: Vec<(FrameRef, FrameRef)>,
     /// Names of the joints and free frames, for copying into other configurations.
     joint_names: Vec<String>,
     free_names: Vec<String>,
@@ -40,18 +44,20 @@ impl PhysicsBackend {
             .collect();
         Ok(PhysicsBackend {
             world,
+            params: params.clone(),
             fingers: Vec::new(),
+            attachments: Vec::new(),
             joint_names,
             free_names,
         })
     }
 
     fn finger_index(&mut self, config: &Config, gripper: &str) -> Result<usize> {
-        if let Some(k) = self.fingers.iter().position(|(n, _)| n == gripper) {
+        if let Some(k) = self.fingers.iter().position(|(n, _, _)| n == gripper) {
             return Ok(k);
         }
         let drive = FingerDrive::find(config, gripper)?;
-        self.fingers.push((gripper.to_string(), drive));
+        self.fingers.push((gripper.to_string(), drive, None));
         Ok(self.fingers.len() - 1)
     }
 
@@ -74,7 +80,57 @@ impl PhysicsBackend {
         let (kp, _) = self.world.gains(config, frame).unwrap_or((1.0, 1.0));
         let lead = if kp > 0.0 { force / kp } else { 0.0 };
         self.fingers[k].1.command(config, goal, lead, speed)?;
+        self.fingers[k].2 = Some(force);
         self.world.set_force_limit(config, frame, Some(force))
+    }
+
+    /// Glues the bodies of `from` and `to` where they are ([`PhysicsWorld::attach`]).
+    ///
+    /// # Errors
+    /// As [`PhysicsWorld::attach`].
+    pub fn attach(&mut self, config: &mut Config, from: FrameId, to: FrameId) -> Result<()> {
+        self.world.attach(config, from, to)?;
+        self.attachments
+            .push((FrameRef::new(config, from)?, FrameRef::new(config, to)?));
+        Ok(())
+    }
+
+    /// Undoes [`PhysicsBackend::attach`] of `to` (from `from`, or from everything).
+    ///
+    /// # Errors
+    /// Frames without simulated bodies.
+    pub fn detach(&mut self, config: &mut Config, from: Option<FrameId>, to: FrameId) -> Result<()> {
+        match from {
+            Some(f) => self.world.detach(config, f, to)?,
+            None => self.world.detach_all(config, to)?,
+        };
+        let (to_uid, from_uid) = (config.frame(to)?.uid, from.map(|f| config.frames()[f.0].uid));
+        self.attachments.retain(|(a, b)| {
+            let hit = |x: &FrameRef, y: &FrameRef| y.uid() == to_uid && from_uid.is_none_or(|u| x.uid() == u);
+            !(hit(a, b) || hit(b, a))
+        });
+        Ok(())
+    }
+
+    /// Rebuilds the world from the configuration as it is now (poses, joints), joints
+    /// and free bodies at rest, with the attachments and finger forces it had: what
+    /// `setState` and `pushConfigToSim` start from, so that the same state always gives
+    /// the same run (no contact or solver memory survives).
+    ///
+    /// # Errors
+    /// As [`PhysicsWorld::new`]; attached frames that were deleted.
+    pub fn reset(&mut self, config: &mut Config) -> Result<()> {
+        self.world = PhysicsWorld::new(config, &self.params)?;
+        for (a, b) in &self.attachments {
+            let (a, b) = (a.resolve(config)?, b.resolve(config)?);
+            self.world.attach(config, a, b)?;
+        }
+        for (_, f, force) in &self.fingers {
+            if force.is_some() {
+                self.world.set_force_limit(config, f.frame, *force)?;
+            }
+        }
+        Ok(())
     }
 
     /// Whether the finger of `gripper` has done its command.
@@ -111,7 +167,7 @@ impl PhysicsBackend {
     /// # Errors
     /// Frames that were deleted.
     pub fn step(&mut self, config: &mut Config, dt: f64, q_dot_ref: Option<&[f64]>) -> Result<Vec<f64>> {
-        for (_, f) in &mut self.fingers {
+        for (_, f, _) in &mut self.fingers {
             if f.is_active() {
                 f.update(config, dt)?;
             }

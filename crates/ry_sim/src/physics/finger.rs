@@ -104,8 +104,7 @@ impl FingerDrive {
     /// # Errors
     /// A goal, lead or speed that is not finite and positive where it must be.
     pub fn command(&mut self, config: &Config, goal: f64, lead: f64, speed: Option<f64>) -> Result<()> {
-        if !goal.is_finite()
-            || !(lead > 0.0 && lead.is_finite())
+        if !(goal.is_finite() && lead > 0.0 && lead.is_finite())
             || speed.is_some_and(|s| !(s > 0.0 && s.is_finite()))
         {
             return Err(SimError::invalid(

@@ -19,6 +19,9 @@ pub struct PhysicsParams {
     pub motor_kd: f64,
     /// `physx/motorLimit`: the largest drive force or torque (`motorLimit` overrides it).
     pub motor_limit: f64,
+    /// Natural frequency (Hz) of rapier's soft contacts (its default 30 Hz lets a finger
+    /// squeezing with 10 N sink millimetres into what it holds).
+    pub contact_frequency: f64,
     /// Solver iterations per step (rapier's default 4, as PhysX's default position
     /// iterations).
     pub solver_iterations: usize,
@@ -34,6 +37,7 @@ impl Default for PhysicsParams {
             motor_kp: 1000.0,
             motor_kd: 100.0,
             motor_limit: 1e8,
+            contact_frequency: 100.0,
             solver_iterations: 4,
         }
     }
@@ -52,6 +56,7 @@ impl PhysicsParams {
             "motorKd" => &mut self.motor_kd,
             "motorLimit" => &mut self.motor_limit,
             "gravity" => &mut self.gravity,
+            "contactFrequency" => &mut self.contact_frequency,
             "solverIterations" => {
                 if value >= 1.0 && value.is_finite() {
                     self.solver_iterations = value as usize;

@@ -13,8 +13,9 @@
 //!   **base**, the first link above them without such a joint (a robot's rigidly mounted
 //!   base, or a root). The base is fixed in the world; the articulation has no gravity
 //!   and no self-collisions, and each joint is driven by a PD motor.
-//! - Any other link is **dynamic** if it or one of its rigid subframes has a mass, else
-//!   **static**.
+//! - Any other link is **dynamic** if it or one of its rigid subframes has a mass and it
+//!   has a simulated shape, else **static** (a mass without a simulated shape, e.g. a
+//!   transparent one, stays where it is, as in robotic).
 //! - Masses: frames' inertias combined per link (about the link's centre of mass); an
 //!   articulation link without any mass gets the thin-shell mass of its simulated shapes
 //!   at [`SURFACE_DENSITY`] (RAI's `defaultMassDensity`), and at least [`MIN_MASS`].
@@ -198,16 +199,16 @@ impl Scene {
             };
         }
         let mut dofs: Vec<Option<JointDofs>> = vec![None; n];
-        for i in 0..n {
+        for (i, slot) in dofs.iter_mut().enumerate() {
             if let Some(j) = &config.frames()[i].joint {
-                dofs[i] = joint_dofs(j, &config.frames()[i].name)?;
+                *slot = joint_dofs(j, &config.frames()[i].name)?;
                 // a mimic moves by its own scale times its source's
                 let src_scale = j
                     .mimic
                     .and_then(|m| config.frames().get(m.0))
                     .and_then(|f| f.joint.as_ref())
                     .map_or(1.0, |sj| sj.scale);
-                if let Some(d) = dofs[i].as_mut() {
+                if let Some(d) = slot.as_mut() {
                     d.scale *= src_scale;
                     for l in d.limits.iter_mut().flatten() {
                         let (a, b) = (l.0 * src_scale, l.1 * src_scale);
@@ -228,7 +229,7 @@ impl Scene {
                 };
             }
         }
-        let is_base: Vec<bool> = (0..n).map(|i| base_of.iter().any(|b| *b == Some(i))).collect();
+        let is_base: Vec<bool> = (0..n).map(|i| base_of.contains(&Some(i))).collect();
 
         let order: Vec<usize> = {
             let mut o: Vec<usize> = (0..n).filter(|&i| link_of[i] == i).collect();
@@ -263,7 +264,7 @@ impl Scene {
                 LinkKind::Articulated
             } else if is_base[l] {
                 LinkKind::Base
-            } else if given.is_some() {
+            } else if given.is_some() && !shapes.is_empty() {
                 LinkKind::Dynamic
             } else {
                 LinkKind::Static
@@ -312,7 +313,7 @@ fn compound_mass(config: &mut Config, members: &[usize], link_pose: &Pose) -> Re
         let Some(inertia) = config.frames()[i].inertia.clone() else {
             continue;
         };
-        if !(inertia.mass > 0.0) {
+        if inertia.mass.is_nan() || inertia.mass <= 0.0 {
             continue;
         }
         let rel = link_pose.inverse() * config.world(FrameId(i))?;
@@ -327,7 +328,7 @@ fn compound_mass(config: &mut Config, members: &[usize], link_pose: &Pose) -> Re
 /// Masses at centres with tensors about them → one mass about the common centre.
 fn combine(parts: &[(f64, Point3<f64>, Matrix3<f64>)]) -> Option<LinkMass> {
     let mass: f64 = parts.iter().map(|p| p.0).sum();
-    if !(mass > 0.0) {
+    if mass.is_nan() || mass <= 0.0 {
         return None;
     }
     let com = Point3::from(parts.iter().map(|(m, c, _)| c.coords * *m).sum::<Vector3<f64>>() / mass);
@@ -427,9 +428,9 @@ ghost: { shape: box, size: [.1 .1 .1], simulate: false, mass: 1 }
         let bx = Inertia::default_for(0.1, c.frames()[c.get("box").unwrap().0].shape.as_ref());
         let expected = lid.tensor[0][0] + bx.tensor[0][0] + 2.0 * 0.1 * 0.015 * 0.015;
         assert!((m.tensor[(0, 0)] - expected).abs() < 1e-12);
-        // a shape that says `simulate: false` is not simulated, but its mass counts
+        // a mass without a simulated shape does not move (robotic: not even created)
         let g = by("ghost");
-        assert_eq!((g.kind, g.shapes.len()), (LinkKind::Dynamic, 0));
+        assert_eq!((g.kind, g.shapes.len()), (LinkKind::Static, 0));
     }
 
     use ry_kin::Inertia;

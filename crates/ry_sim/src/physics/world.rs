@@ -260,9 +260,14 @@ impl PhysicsWorld {
                 body,
             });
         }
-        let mut integration = IntegrationParameters::default();
-        integration.num_solver_iterations = params.solver_iterations.max(1);
-        integration.normalized_allowed_linear_error = ALLOWED_PENETRATION;
+        let mut integration = IntegrationParameters {
+            num_solver_iterations: params.solver_iterations.max(1),
+            normalized_allowed_linear_error: ALLOWED_PENETRATION,
+            ..IntegrationParameters::default()
+        };
+        if params.contact_frequency > 0.0 && params.contact_frequency.is_finite() {
+            integration.contact_softness.natural_frequency = params.contact_frequency;
+        }
         let mut world = PhysicsWorld {
             params: params.clone(),
             integration,
