@@ -1,9 +1,9 @@
 """Records robotic 0.4.2's physx results on our physics scenes -> physics.json.
 
-Run with the reference package (it needs a display for nothing here, but BotOp and views
-do; xvfb-run keeps it safe):
+Run with the Python that has the reference package (nothing here opens a window, but
+xvfb-run keeps robotic from needing a display):
 
-    xvfb-run -a /opt/rai-venv/bin/python tests/reference/generate_physics.py
+    xvfb-run -a python tests/reference/generate_physics.py
 
 The same file defines the scenes for both packages (`build_*` take the module `ry`), so
 tests/python/test_physics.py replays exactly these inputs on robotic_rs. Joint paths that
