@@ -64,9 +64,9 @@ def _time_scale(explicit: float | None) -> float:
 def _botsim_physics(engine: str | None) -> bool:
     """Whether BotOp runs on physics: `engine` ('physx', 'bullet' or 'kinematic'), else
     robotic's parameter `botsim/engine`, else physics."""
-    from . import _params
+    from . import params_get
 
-    name = engine if engine is not None else _params.get("botsim/engine", "physx")
+    name = engine if engine is not None else params_get("botsim/engine", "physx")
     name = str(name)
     if name not in ("physx", "bullet", "kinematic"):
         raise ValueError(f"BotOp: unknown engine '{name}' (physx, bullet or kinematic)")
@@ -299,14 +299,18 @@ class BotOp:
         return rgb, depth, pts
 
 
+_PHYSX_PARAMS = ("defaultFriction", "defaultRestitution", "angularDamping", "motorKp", "motorKd", "motorLimit", "gravity", "contactFrequency", "solverIterations")
+
+
 def _physx_params() -> list[tuple[str, float]]:
     """The `physx/*` parameters set by `ry.params_add`, as (name, value)."""
-    from . import _params
+    from . import params_get
 
     out = []
-    for k, v in _params.items():
-        if isinstance(k, str) and k.startswith("physx/") and isinstance(v, (int, float)) and not isinstance(v, bool):
-            out.append((k, float(v)))
+    for name in _PHYSX_PARAMS:
+        v = params_get("physx/" + name)
+        if isinstance(v, (int, float)) and not isinstance(v, bool):
+            out.append(("physx/" + name, float(v)))
     return out
 
 
