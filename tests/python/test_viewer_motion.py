@@ -216,7 +216,8 @@ def test_watch_file_returns_after_one_load_when_not_interactive(server, tmp_path
 def test_botop_sync_updates_the_viewer_from_the_display_thread(server):
     C = panda_single()
     C.view()
-    bot = ry.BotOp(C, False, timeScale=20)
+    # kinematic: C then ends exactly at q (the physics robot settles towards it)
+    bot = ry.BotOp(C, False, timeScale=20, engine="kinematic")
     q = bot.get_qHome()
     q[1] += 0.4
     bot.moveTo(q, 2.0)
