@@ -22,7 +22,7 @@
 
 use crate::error::{Result, SimError};
 use nalgebra::{Matrix3, Point3, Vector3};
-use ry_kin::{Config, FrameId, JointType, Pose, ShapeType};
+use ry_kin::{Config, FrameId, JointType, Pose, ShapeKind};
 
 /// Surface density (kg/m²) that gives articulation links without a mass theirs.
 pub const SURFACE_DENSITY: f64 = 5.0;
@@ -132,7 +132,7 @@ pub fn simulated_shape(config: &Config, i: usize) -> bool {
     };
     if matches!(
         shape.kind,
-        ShapeType::Marker | ShapeType::Camera | ShapeType::Quad | ShapeType::PointCloud | ShapeType::Sdf
+        ShapeKind::Marker | ShapeKind::Camera | ShapeKind::Quad | ShapeKind::PointCloud | ShapeKind::Sdf
     ) {
         return false;
     }

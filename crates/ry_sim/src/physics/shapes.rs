@@ -18,7 +18,7 @@ use super::params::PhysicsParams;
 use super::scene::attr_f64;
 use nalgebra::{Point3, UnitQuaternion, Vector3};
 use rapier3d_f64::prelude::{CoefficientCombineRule, ColliderBuilder};
-use ry_kin::{Config, FrameId, Pose, ShapeType};
+use ry_kin::{Config, FrameId, Pose, ShapeKind};
 
 /// The contact skin (m) every collider keeps: contacts act at this distance. With the
 /// solver's allowed penetration ([`ALLOWED_PENETRATION`]) as small, a resting box sits
@@ -48,9 +48,9 @@ pub(crate) fn collider(
     let tiny = 1e-6;
     let mut pose = *rel;
     let builder = match shape.kind {
-        ShapeType::Box => ColliderBuilder::cuboid(at(0) / 2.0, at(1) / 2.0, at(2) / 2.0),
-        ShapeType::SsBox | ShapeType::SsBoxElip => {
-            let r = if shape.kind == ShapeType::SsBox {
+        ShapeKind::Box => ColliderBuilder::cuboid(at(0) / 2.0, at(1) / 2.0, at(2) / 2.0),
+        ShapeKind::SsBox | ShapeKind::SsBoxElip => {
+            let r = if shape.kind == ShapeKind::SsBox {
                 at(3)
             } else {
                 at(6)
@@ -58,23 +58,23 @@ pub(crate) fn collider(
             let h = |v: f64| (v / 2.0 - r).max(tiny);
             ColliderBuilder::round_cuboid(h(at(0)), h(at(1)), h(at(2)), r)
         }
-        ShapeType::Sphere => ColliderBuilder::ball(at(0)),
-        ShapeType::Capsule => ColliderBuilder::capsule_z((at(0) / 2.0).max(0.0), at(1)),
-        ShapeType::Cylinder | ShapeType::SsCylinder => {
+        ShapeKind::Sphere => ColliderBuilder::ball(at(0)),
+        ShapeKind::Capsule => ColliderBuilder::capsule_z((at(0) / 2.0).max(0.0), at(1)),
+        ShapeKind::Cylinder | ShapeKind::SsCylinder => {
             // rapier's cylinders stand along y; RAI's along z
             pose *= UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
-            if shape.kind == ShapeType::Cylinder {
+            if shape.kind == ShapeKind::Cylinder {
                 ColliderBuilder::cylinder(at(0) / 2.0, at(1))
             } else {
                 let r = at(2);
                 ColliderBuilder::round_cylinder((at(0) / 2.0 - r).max(tiny), (at(1) - r).max(tiny), r)
             }
         }
-        ShapeType::Mesh => {
+        ShapeKind::Mesh => {
             let mesh = shape.mesh.as_ref()?;
             ColliderBuilder::convex_hull(&hull_points(mesh.vertices.iter().copied()))?
         }
-        ShapeType::SsCvx => {
+        ShapeKind::SsCvx => {
             let points: Vec<Point3<f64>> = match (&shape.core, &shape.mesh) {
                 (Some(core), _) => hull_points(core.iter().map(|p| Point3::from(*p))),
                 (None, Some(mesh)) => hull_points(mesh.vertices.iter().copied()),
