@@ -21,9 +21,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import load_reference
-
 import robotic_rs as ry
+from conftest import load_reference
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "reference"))
 import generate_physics as scenes  # noqa: E402

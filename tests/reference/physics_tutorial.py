@@ -145,7 +145,7 @@ def run_tutorial(ry) -> dict:
             q[0] = q[0] - tau * 1.0
             S.step(q, tau, ry.ControlMode.position)
 
-    def blocks():
+    def blocks(C=C):
         return [_pose(C.getFrame(f"block_{i}")) for i in range(5)]
 
     S = ry.Simulation(C, ry.SimulationEngine.physx, verbose=0)
