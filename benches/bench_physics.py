@@ -4,14 +4,18 @@
     python benches/bench_physics.py            # both packages
     python benches/bench_physics.py --quick    # fewer steps
     python benches/bench_physics.py --only robotic_rs
+    python benches/bench_physics.py --record   # -> tests/reference/physics_timings.json
 
-The scene: pandaSingle with 10 loose objects (boxes, balls, cylinders) dropped onto the
+Build the extension with `maturin develop --release` first. The scene
+(`build_clutter` in tests/reference/generate_physics.py, shared with the determinism
+test): pandaSingle with 10 loose objects (boxes, balls, cylinders) dropped onto the
 table around the gripper; the arm swings through them on a spline while
 `Simulation.step([], 0.001, ControlMode.spline)` is called. Each package runs in its
-own worker process (the reference lives in /opt/rai-venv); times are the median of
-several repetitions of a block of steps, on one core (both engines run their solver on
-the calling thread: robotic's PhysX dispatcher has one worker). "x real time" is
-simulated time per wall time.
+own worker process (`robotic` from this Python if it has it, else from
+$RY_REFERENCE_PYTHON or the reference venv), pinned to one CPU (`--core`; both engines
+run their solver on the calling thread, robotic's PhysX dispatcher has one worker);
+times are the median of several blocks of steps. "x real time" is simulated time per
+wall time.
 """
 
 from __future__ import annotations
@@ -19,62 +23,47 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import platform
 import subprocess
 import sys
 import time
 
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "tests", "reference"))
+import generate_physics as scenes  # noqa: E402
+
 MODULES = ["robotic_rs", "robotic"]
-REFERENCE_VENV_PYTHON = "/opt/rai-venv/bin/python"
+REFERENCE_VENV_PYTHON = os.environ.get("RY_REFERENCE_PYTHON", "/opt/rai-venv/bin/python")
+RECORD = os.path.join(HERE, "..", "tests", "reference", "physics_timings.json")
 
 
-def scene(ry):
-    C = ry.Config()
-    C.addFile(ry.raiPath("scenarios/pandaSingle.g"))
-    for i in range(10):
-        x = -0.3 + 0.15 * (i % 5)
-        y = 0.25 + 0.12 * (i // 5)
-        f = C.addFrame(f"obj{i}").setPosition([x, y, 0.75 + 0.02 * i])
-        if i % 3 == 0:
-            f.setShape(ry.ST.ssBox, [0.06, 0.06, 0.06, 0.005])
-        elif i % 3 == 1:
-            f.setShape(ry.ST.sphere, [0.03])
-        else:
-            f.setShape(ry.ST.ssCylinder, [0.06, 0.03, 0.005])
-        # robotic derives the inertia from the shape: the mass comes after it
-        f.setMass(0.1)
-    return C
-
-
-def worker(module: str, steps: int, reps: int) -> dict:
-    import numpy as np
-
+def worker(module: str, steps: int, reps: int, core: int | None) -> dict:
+    if core is not None:
+        # one core for the process, so neither engine's solver can use a second
+        os.sched_setaffinity(0, {core})
     ry = __import__(module)
     if module == "robotic":
         ry.params_add({"physx/verbose": 0})
-    C = scene(ry)
+    C = scenes.build_clutter(ry)
     t0 = time.perf_counter()
     S = ry.Simulation(C, ry.SimulationEngine.physx, 0)
     build = time.perf_counter() - t0
-    q0 = np.asarray(C.getJointState())
-    sweep = q0.copy()
-    sweep[0] += 1.0
-    sweep[1] += 0.5
-    sweep[3] += 0.6
-    S.setSplineRef(np.stack([sweep, q0, sweep, q0]), [1.0, 2.0, 3.0, 4.0])
+    scenes.start_clutter(ry, C, S)
     for _ in range(100):
-        S.step([], 0.001, ry.ControlMode.spline)
+        S.step([], scenes.TAU, ry.ControlMode.spline)
     blocks = []
     for _ in range(reps):
         t0 = time.perf_counter()
         for _ in range(steps):
-            S.step([], 0.001, ry.ControlMode.spline)
+            S.step([], scenes.TAU, ry.ControlMode.spline)
         blocks.append((time.perf_counter() - t0) / steps)
     blocks.sort()
     per_step = blocks[len(blocks) // 2]
-    return {"build_s": build, "step_s": per_step, "free": len(S.getFreeFrames())}
+    on_table = sum(1 for f in S.getFreeFrames() if f.getPosition()[2] > scenes.TABLE_TOP)
+    return {"build_s": build, "step_s": per_step, "step_min_s": blocks[0], "free": len(S.getFreeFrames()), "on_table": on_table}
 
 
-def run(module: str, steps: int, reps: int) -> dict | None:
+def run(module: str, steps: int, reps: int, core: int | None) -> dict | None:
     candidates = [sys.executable] + ([REFERENCE_VENV_PYTHON] if module == "robotic" else [])
     for py in candidates:
         if not os.path.exists(py):
@@ -82,7 +71,7 @@ def run(module: str, steps: int, reps: int) -> dict | None:
         ok = subprocess.run([py, "-c", f"import {module}"], capture_output=True)
         if ok.returncode != 0:
             continue
-        cmd = [py, os.path.abspath(__file__), "--worker", module, "--steps", str(steps), "--reps", str(reps)]
+        cmd = [py, os.path.abspath(__file__), "--worker", module, "--steps", str(steps), "--reps", str(reps)] + ([] if core is None else ["--core", str(core)])
         env = dict(os.environ, OMP_NUM_THREADS="1")
         out = subprocess.run(cmd, capture_output=True, text=True, env=env)
         for line in out.stdout.splitlines():
@@ -101,12 +90,15 @@ def main() -> None:
     ap.add_argument("--reps", type=int, default=5)
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--only", choices=MODULES)
+    ap.add_argument("--core", type=int, default=0, help="the one CPU both workers run on (-1: any)")
+    ap.add_argument("--record", action="store_true", help=f"write the results to {os.path.relpath(RECORD)}")
     args = ap.parse_args()
+    core = None if args.core < 0 else args.core
     if args.worker:
-        print("RESULT " + json.dumps(worker(args.worker, args.steps, args.reps)))
+        print("RESULT " + json.dumps(worker(args.worker, args.steps, args.reps, core)))
         return
     steps, reps = (200, 3) if args.quick else (args.steps, args.reps)
-    results = {m: run(m, steps, reps) for m in MODULES if args.only in (None, m)}
+    results = {m: run(m, steps, reps, core) for m in MODULES if args.only in (None, m)}
     print(f"pandaSingle + 10 loose objects, 1 ms steps ({steps} steps x {reps}, median)")
     print(f"{'module':<12} {'build':>9} {'per step':>10} {'x real time':>12}")
     for m, r in results.items():
@@ -117,6 +109,18 @@ def main() -> None:
     a, b = results.get("robotic_rs"), results.get("robotic")
     if a and b:
         print(f"ratio per step robotic_rs / robotic: {a['step_s'] / b['step_s']:.2f}")
+    if args.record:
+        out = {
+            "script": "benches/bench_physics.py --record",
+            "scene": "tests/reference/generate_physics.py build_clutter + start_clutter, Simulation.step([], 0.001, spline)",
+            "machine": f"{platform.machine()}, {os.cpu_count()} cpus (shared), pinned to cpu {core}",
+            "steps": steps,
+            "reps": reps,
+            "results": results,
+        }
+        with open(RECORD, "w") as fh:
+            json.dump(out, fh, indent=1)
+        print("wrote", os.path.relpath(RECORD))
 
 
 if __name__ == "__main__":

@@ -234,6 +234,34 @@ def test_state_round_trip_and_determinism() -> None:
     assert back.time == st.time
 
 
+def clutter_run(tau: float, steps: int) -> list[np.ndarray]:
+    C = scenes.build_clutter(ry)
+    S = physx(C)
+    scenes.start_clutter(ry, C, S)
+    out = []
+    for _ in range(steps):
+        S.step([], tau, ry.ControlMode.spline)
+        st = S.getState()
+        out.append(np.concatenate([st.q, st.qDot, st.freePos.ravel(), st.freeVel.ravel(), [S.getGripperWidth("l_gripper")]]))
+    return out
+
+
+def test_the_arm_sweeping_through_clutter_runs_the_same_bit_for_bit() -> None:
+    """The benchmark's scene (pandaSingle, 10 loose objects, the arm sweeping through
+    them while the gripper closes), twice from scratch: every joint, joint velocity, object
+    pose and velocity is equal bit for bit at every step. (4 ms steps keep the test short;
+    the step size does not change what determinism means.)"""
+    tau, steps = 0.004, 1000
+    first, second = clutter_run(tau, steps), clutter_run(tau, steps)
+    for k in range(steps):
+        assert np.array_equal(first[k], second[k]), f"step {k}"
+    # contacts happened: the arm pushed objects off their spots
+    n_obj = 10
+    pos0 = first[0][14 : 14 + 7 * n_obj].reshape(n_obj, 7)
+    pos1 = first[-1][14 : 14 + 7 * n_obj].reshape(n_obj, 7)
+    assert np.sum(np.linalg.norm(pos1[:, :2] - pos0[:, :2], axis=1) > 0.05) >= 2
+
+
 def test_bad_input_is_a_clear_error() -> None:
     C = scenes.build_drop(ry)
     S = physx(C)

@@ -86,6 +86,45 @@ def build_grasp(ry):
     return C
 
 
+def build_clutter(ry):
+    """pandaSingle with 10 loose objects (6 cm boxes, balls and cylinders, 0.1 kg) dropped
+    onto the table around the gripper: the benchmark's and the determinism test's scene."""
+    C = ry.Config()
+    C.addFile(ry.raiPath("scenarios/pandaSingle.g"))
+    for i in range(10):
+        x = -0.3 + 0.15 * (i % 5)
+        y = 0.25 + 0.12 * (i // 5)
+        f = C.addFrame(f"obj{i}").setPosition([x, y, 0.75 + 0.02 * i])
+        if i % 3 == 0:
+            f.setShape(ry.ST.ssBox, [0.06, 0.06, 0.06, 0.005])
+        elif i % 3 == 1:
+            f.setShape(ry.ST.sphere, [0.03])
+        else:
+            f.setShape(ry.ST.ssCylinder, [0.06, 0.03, 0.005])
+        # robotic derives the inertia from the shape: the mass comes after it
+        f.setMass(0.1)
+    return C
+
+
+# The gripper 3.5 cm above the table, 0.5 m in front of the arm's base, pointing down (IK).
+CLUTTER_LOW = [0.0, 0.445, 0.0, -2.369, 0.0, 2.815, -0.5]
+
+
+def start_clutter(ry, C, S):
+    """The arm's sweep through the clutter: down to the table in 1 s, then joint 1 swings
+    the gripper on an arc through the front row and back (3 s), while the gripper closes.
+    Dense waypoints, so that the reference spline passes close to them."""
+    q0, low = np.asarray(C.getJointState()), np.array(CLUTTER_LOW)
+    low[0] = 0.8
+    t = np.linspace(0.1, 4.0, 40)
+    down = np.clip(t, 0, 1)
+    swing = 0.8 * np.cos(np.pi * np.clip(t - 1, 0, 3) / 1.5)
+    path = q0[None, :] + down[:, None] * (low - q0)[None, :]
+    path[:, 0] = down * swing
+    S.setSplineRef(path, t.tolist())
+    S.moveGripper("l_gripper", 0.0, 0.3)
+
+
 # --- replays (shared by both packages) -------------------------------------------------
 
 
