@@ -7,7 +7,8 @@
 //! ```
 //!
 //! Map of the crate:
-//! - [`Config`], [`Frame`], [`FrameId`], [`State`], [`Layout`] (`config`): the frame arena,
+//! - [`Config`], [`Frame`], [`FrameId`], [`State`], [`Layout`] (with [`FkStep`] and
+//!   [`FrameLink`]) (`config`): the frame arena,
 //!   the joint-vector layout, forward kinematics, position/angular Jacobians.
 //! - [`Joint`], [`JointType`] (`joint`): every RAI joint type with its transform, exact
 //!   local derivatives and the inverse map from a pose to coordinates.
@@ -39,7 +40,7 @@ pub mod urdf;
 mod write;
 
 pub use collision::Proxy;
-pub use config::{check_frame_name, check_vector, Config, Frame, FrameId, Layout, State};
+pub use config::{check_frame_name, check_vector, Config, FkStep, Frame, FrameId, FrameLink, Layout, State};
 pub use error::{KinError, Result};
 pub use fast_map::{FastHasher, FastMap};
 pub use features::{Feature, FeatureSymbol, Scale};

@@ -324,10 +324,6 @@ pub fn pose_from_numbers(v: &[f64]) -> Option<Pose> {
 pub fn parse_transform(text: &str) -> Result<Pose> {
     let mut pose = Pose::identity();
     let bytes = text.as_bytes();
-    let err = |pos: usize, msg: String| KinError::Transform {
-        text: text.to_string(),
-        message: format!("at character {}: {msg}", pos + 1),
-    };
     let mut i = 0;
     // A leading '<' is the legacy opening of `<T ...>`.
     while i < bytes.len() && bytes[i].is_ascii_whitespace() {
@@ -337,113 +333,42 @@ pub fn parse_transform(text: &str) -> Result<Pose> {
         i += 1;
     }
     while i < bytes.len() {
-        let c = bytes[i];
-        if c.is_ascii_whitespace() || c == b',' {
-            i += 1;
-            continue;
-        }
-        match c {
+        match bytes[i] {
+            c if c.is_ascii_whitespace() || c == b',' => i += 1,
             b'|' | b'>' => break,
-            b'T' => {
-                i += 1;
-            }
+            b'T' => i += 1,
             b'[' => {
                 let end = text[i..]
                     .find(']')
                     .map(|e| e + i)
-                    .ok_or_else(|| err(i, "missing ']'".into()))?;
-                let nums = parse_numbers(&text[i + 1..end]).map_err(|m| err(i + 1, m))?;
+                    .ok_or_else(|| transform_err(text, i, "missing ']'".into()))?;
+                let nums = parse_numbers(&text[i + 1..end]).map_err(|m| transform_err(text, i + 1, m))?;
                 if nums.len() != 7 {
-                    return Err(err(
-                        i,
-                        format!("a bracketed pose needs 7 numbers, given {}", nums.len()),
-                    ));
+                    let m = format!("a bracketed pose needs 7 numbers, given {}", nums.len());
+                    return Err(transform_err(text, i, m));
                 }
-                check_quaternion(&nums[3..]).map_err(|m| err(i, m))?;
+                check_quaternion(&nums[3..]).map_err(|m| transform_err(text, i, m))?;
                 apply_p(&mut pose, &nums);
                 i = end + 1;
             }
             b'0'..=b'9' | b'.' | b'-' | b'+' => {
-                let nums = parse_numbers(&text[i..]).map_err(|m| err(i, m))?;
+                let nums = parse_numbers(&text[i..]).map_err(|m| transform_err(text, i, m))?;
                 if nums.len() != 7 {
-                    return Err(err(
-                        i,
-                        format!("a bare pose needs 7 numbers, given {}", nums.len()),
-                    ));
+                    let m = format!("a bare pose needs 7 numbers, given {}", nums.len());
+                    return Err(transform_err(text, i, m));
                 }
-                check_quaternion(&nums[3..]).map_err(|m| err(i, m))?;
+                check_quaternion(&nums[3..]).map_err(|m| transform_err(text, i, m))?;
                 apply_p(&mut pose, &nums);
                 break;
             }
-            b't' | b'd' | b'r' | b'q' | b'E' | b'p' => {
-                let mut j = i + 1;
-                while j < bytes.len() && bytes[j].is_ascii_whitespace() {
-                    j += 1;
-                }
-                if j >= bytes.len() || bytes[j] != b'(' {
-                    return Err(err(
-                        j.min(bytes.len()),
-                        format!("expected '(' after '{}'", c as char),
-                    ));
-                }
-                let close = text[j..]
-                    .find(')')
-                    .map(|e| e + j)
-                    .ok_or_else(|| err(j, "missing ')'".into()))?;
-                let nums = parse_numbers(&text[j + 1..close]).map_err(|m| err(j + 1, m))?;
-                let want = match c {
-                    b't' | b'E' => 3,
-                    b'd' | b'r' | b'q' => 4,
-                    _ => 7,
-                };
-                if nums.len() != want {
-                    return Err(err(
-                        i,
-                        format!(
-                            "error reading '{}' parameters: expected {want} numbers, given {}",
-                            c as char,
-                            nums.len()
-                        ),
-                    ));
-                }
-                match c {
-                    b'q' => check_quaternion(&nums).map_err(|m| err(i, m))?,
-                    b'p' => check_quaternion(&nums[3..]).map_err(|m| err(i, m))?,
-                    b'd' | b'r' if nums[0] != 0.0 && nums[1..].iter().all(|v| *v == 0.0) => {
-                        return Err(err(i, format!("the rotation axis of '{}' is zero", c as char)))
-                    }
-                    _ => {}
-                }
-                match c {
-                    b't' => {
-                        pose.translation.vector += pose.rotation * Vector3::new(nums[0], nums[1], nums[2])
-                    }
-                    b'd' => {
-                        let r = axis_angle(Vector3::new(nums[1], nums[2], nums[3]), nums[0].to_radians());
-                        pose.rotation *= r;
-                    }
-                    b'r' => {
-                        let r = axis_angle(Vector3::new(nums[1], nums[2], nums[3]), nums[0]);
-                        pose.rotation *= r;
-                    }
-                    b'q' => {
-                        // Not normalized yet: RAI multiplies the raw quaternion and normalizes at the end.
-                        let q =
-                            pose.rotation.into_inner() * Quaternion::new(nums[0], nums[1], nums[2], nums[3]);
-                        pose.rotation = UnitQuaternion::new_unchecked(q);
-                    }
-                    b'E' => {
-                        let r = axis_angle(Vector3::x(), nums[0])
-                            * axis_angle(Vector3::y(), nums[1])
-                            * axis_angle(Vector3::z(), nums[2]);
-                        pose.rotation *= r;
-                    }
-                    _ => apply_p(&mut pose, &nums),
-                }
-                i = close + 1;
+            tag @ (b't' | b'd' | b'r' | b'q' | b'E' | b'p') => {
+                let (nums, next) = tag_arguments(text, i)?;
+                apply_tag(&mut pose, tag, &nums);
+                i = next;
             }
             other => {
-                return Err(err(i, format!("unknown transformation tag '{}'", other as char)));
+                let m = format!("unknown transformation tag '{}'", other as char);
+                return Err(transform_err(text, i, m));
             }
         }
     }
@@ -456,12 +381,85 @@ pub fn parse_transform(text: &str) -> Result<Pose> {
         .chain(q.coords.iter())
         .all(|v| v.is_finite());
     if !finite {
-        return Err(err(
+        return Err(transform_err(
+            text,
             text.len(),
             "the pose is not finite (its numbers overflow when combined)".to_owned(),
         ));
     }
     Ok(pose)
+}
+
+/// The error at byte `pos` of a transformation string (reported 1-based).
+fn transform_err(text: &str, pos: usize, msg: String) -> KinError {
+    KinError::Transform {
+        text: text.to_string(),
+        message: format!("at character {}: {msg}", pos + 1),
+    }
+}
+
+/// The parenthesized numbers after the tag at byte `i`, checked against the tag's count,
+/// and the position after the closing parenthesis.
+fn tag_arguments(text: &str, i: usize) -> Result<(Vec<f64>, usize)> {
+    let bytes = text.as_bytes();
+    let tag = bytes[i];
+    let mut j = i + 1;
+    while j < bytes.len() && bytes[j].is_ascii_whitespace() {
+        j += 1;
+    }
+    if j >= bytes.len() || bytes[j] != b'(' {
+        let m = format!("expected '(' after '{}'", tag as char);
+        return Err(transform_err(text, j.min(bytes.len()), m));
+    }
+    let close = text[j..]
+        .find(')')
+        .map(|e| e + j)
+        .ok_or_else(|| transform_err(text, j, "missing ')'".into()))?;
+    let nums = parse_numbers(&text[j + 1..close]).map_err(|m| transform_err(text, j + 1, m))?;
+    let want = match tag {
+        b't' | b'E' => 3,
+        b'd' | b'r' | b'q' => 4,
+        _ => 7,
+    };
+    if nums.len() != want {
+        let m = format!(
+            "error reading '{}' parameters: expected {want} numbers, given {}",
+            tag as char,
+            nums.len()
+        );
+        return Err(transform_err(text, i, m));
+    }
+    match tag {
+        b'q' => check_quaternion(&nums).map_err(|m| transform_err(text, i, m))?,
+        b'p' => check_quaternion(&nums[3..]).map_err(|m| transform_err(text, i, m))?,
+        b'd' | b'r' if nums[0] != 0.0 && nums[1..].iter().all(|v| *v == 0.0) => {
+            let m = format!("the rotation axis of '{}' is zero", tag as char);
+            return Err(transform_err(text, i, m));
+        }
+        _ => {}
+    }
+    Ok((nums, close + 1))
+}
+
+/// Composes one tagged operation onto `pose`, in the frame the previous ones define;
+/// `nums` has the count [`tag_arguments`] checked.
+fn apply_tag(pose: &mut Pose, tag: u8, nums: &[f64]) {
+    match tag {
+        b't' => pose.translation.vector += pose.rotation * Vector3::new(nums[0], nums[1], nums[2]),
+        b'd' => pose.rotation *= axis_angle(Vector3::new(nums[1], nums[2], nums[3]), nums[0].to_radians()),
+        b'r' => pose.rotation *= axis_angle(Vector3::new(nums[1], nums[2], nums[3]), nums[0]),
+        b'q' => {
+            // Not normalized yet: RAI multiplies the raw quaternion and normalizes at the end.
+            let q = pose.rotation.into_inner() * Quaternion::new(nums[0], nums[1], nums[2], nums[3]);
+            pose.rotation = UnitQuaternion::new_unchecked(q);
+        }
+        b'E' => {
+            pose.rotation *= axis_angle(Vector3::x(), nums[0])
+                * axis_angle(Vector3::y(), nums[1])
+                * axis_angle(Vector3::z(), nums[2]);
+        }
+        _ => apply_p(pose, nums),
+    }
 }
 
 fn apply_p(pose: &mut Pose, n: &[f64]) {

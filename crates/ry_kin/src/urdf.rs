@@ -367,6 +367,17 @@ struct JointSpec {
     revolute_like: bool,
 }
 
+/// The robot's links and joints indexed by name, with the tree they form.
+#[derive(Default)]
+struct Tree<'r> {
+    link_index: HashMap<&'r str, usize>,
+    joint_names: HashMap<&'r str, usize>,
+    /// The joint each child link hangs from.
+    parent_joint: HashMap<&'r str, usize>,
+    /// The joints below each parent link, in document order.
+    children: HashMap<&'r str, Vec<usize>>,
+}
+
 struct Builder<'a> {
     robot: &'a urdf_rs::Robot,
     file: &'a Path,
@@ -376,7 +387,7 @@ struct Builder<'a> {
     graph: Graph,
 }
 
-impl Builder<'_> {
+impl<'a> Builder<'a> {
     fn err(&self, line: usize, element: &str, message: impl std::fmt::Display) -> KinError {
         syntax(self.file, line, &format!("{element}: {message}"))
     }
@@ -401,10 +412,20 @@ impl Builder<'_> {
     }
 
     fn build(mut self) -> Result<Graph> {
+        let tree = self.tree()?;
+        let mut specs: Vec<JointSpec> = self.robot.joints.iter().map(joint_spec).collect();
+        self.align_mimics(&tree, &mut specs)?;
+        self.emit_depth_first(&tree, &specs)?;
+        Ok(self.graph)
+    }
+
+    /// Indexes links and joints by name and checks the tree: unique names, joints between
+    /// links of the robot, at most one parent joint per link.
+    fn tree(&self) -> Result<Tree<'a>> {
         let robot = self.robot;
-        let mut link_index: HashMap<&str, usize> = HashMap::new();
+        let mut tree = Tree::default();
         for (i, l) in robot.links.iter().enumerate() {
-            if link_index.insert(l.name.as_str(), i).is_some() {
+            if tree.link_index.insert(l.name.as_str(), i).is_some() {
                 let line = self.lines.element("link", &l.name);
                 return Err(self.err(
                     line,
@@ -418,20 +439,17 @@ impl Builder<'_> {
                 return Err(self.err(line, &format!("<link name=\"{}\">", l.name), why));
             }
         }
-        let mut parent_joint: HashMap<&str, usize> = HashMap::new();
-        let mut children: HashMap<&str, Vec<usize>> = HashMap::new();
-        let mut joint_names: HashMap<&str, usize> = HashMap::new();
         for (j, joint) in robot.joints.iter().enumerate() {
             let line = self.lines.element("joint", &joint.name);
             let element = format!("<joint name=\"{}\">", joint.name);
-            if joint_names.insert(joint.name.as_str(), j).is_some() {
+            if tree.joint_names.insert(joint.name.as_str(), j).is_some() {
                 return Err(self.err(line, &element, "a second joint of this name"));
             }
             if let Err(why) = ry_graph::check_frame_name(&joint.name) {
                 return Err(self.err(line, &element, why));
             }
             for (role, link) in [("parent", &joint.parent.link), ("child", &joint.child.link)] {
-                if !link_index.contains_key(link.as_str()) {
+                if !tree.link_index.contains_key(link.as_str()) {
                     return Err(self.err(
                         line,
                         &element,
@@ -439,7 +457,7 @@ impl Builder<'_> {
                     ));
                 }
             }
-            if let Some(&other) = parent_joint.get(joint.child.link.as_str()) {
+            if let Some(&other) = tree.parent_joint.get(joint.child.link.as_str()) {
                 let other = robot.joints.get(other).map_or("", |o| o.name.as_str());
                 return Err(self.err(
                     line,
@@ -450,25 +468,28 @@ impl Builder<'_> {
                     ),
                 ));
             }
-            parent_joint.insert(joint.child.link.as_str(), j);
-            children.entry(joint.parent.link.as_str()).or_default().push(j);
+            tree.parent_joint.insert(joint.child.link.as_str(), j);
+            tree.children
+                .entry(joint.parent.link.as_str())
+                .or_default()
+                .push(j);
         }
-        let mut specs: Vec<JointSpec> = robot.joints.iter().map(joint_spec).collect();
-        // A mimic joint must have its source's `.g` type: re-express it with alignment.
-        for j in 0..robot.joints.len() {
-            let Some(src) = robot
-                .joints
-                .get(j)
-                .and_then(|jt| jt.mimic.as_ref())
-                .map(|m| m.joint.clone())
-            else {
+        Ok(tree)
+    }
+
+    /// A mimic joint must have its source's `.g` type: re-expresses it with an alignment
+    /// turn (or as a `hinge` with its own axis).
+    fn align_mimics(&self, tree: &Tree<'_>, specs: &mut [JointSpec]) -> Result<()> {
+        let robot = self.robot;
+        for (j, joint) in robot.joints.iter().enumerate() {
+            let Some(src) = joint.mimic.as_ref().map(|m| m.joint.as_str()) else {
                 continue;
             };
-            let joint = &robot.joints[j];
             let line = self.lines.element("joint", &joint.name);
             let element = format!("<joint name=\"{}\">", joint.name);
-            let &s = joint_names
-                .get(src.as_str())
+            let &s = tree
+                .joint_names
+                .get(src)
                 .ok_or_else(|| self.err(line, &element, format!("mimic: no joint named '{src}'")))?;
             let (own, source) = (specs[j].clone(), specs[s].clone());
             let one_dof = |k: &str| {
@@ -484,34 +505,41 @@ impl Builder<'_> {
                     format!("mimic: cannot mimic '{src}', a joint of another kind"),
                 ));
             }
-            if own.kind != source.kind {
-                if source.kind == "hinge" {
-                    specs[j] = JointSpec {
-                        kind: "hinge",
-                        axis: Some(own.unit_axis),
-                        align: UnitQuaternion::identity(),
-                        scale: 1.0,
-                        ..own
-                    };
-                } else {
-                    let target = principal(source.kind);
-                    specs[j] = JointSpec {
-                        kind: source.kind,
-                        axis: None,
-                        align: rotation_between(&target, &own.unit_axis),
-                        scale: 1.0,
-                        ..own
-                    };
-                }
+            if own.kind == source.kind {
+                continue;
             }
+            specs[j] = if source.kind == "hinge" {
+                JointSpec {
+                    kind: "hinge",
+                    axis: Some(own.unit_axis),
+                    align: UnitQuaternion::identity(),
+                    scale: 1.0,
+                    ..own
+                }
+            } else {
+                JointSpec {
+                    kind: source.kind,
+                    axis: None,
+                    align: rotation_between(&principal(source.kind), &own.unit_axis),
+                    scale: 1.0,
+                    ..own
+                }
+            };
         }
-        // Depth-first from every root link, children in document order.
+        Ok(())
+    }
+
+    /// Emits the frames depth-first from every root link, children in document order;
+    /// a joint's frames come right before its child link, so frames (and the joint
+    /// vector) are in depth-first order. Links no root reaches are a cycle.
+    fn emit_depth_first(&mut self, tree: &Tree<'_>, specs: &[JointSpec]) -> Result<()> {
+        let robot = self.robot;
         let roots: Vec<usize> = (0..robot.links.len())
             .filter(|&i| {
                 robot
                     .links
                     .get(i)
-                    .is_some_and(|l| !parent_joint.contains_key(l.name.as_str()))
+                    .is_some_and(|l| !tree.parent_joint.contains_key(l.name.as_str()))
             })
             .collect();
         if roots.is_empty() && !robot.links.is_empty() {
@@ -523,8 +551,7 @@ impl Builder<'_> {
         }
         let mut visited = vec![false; robot.links.len()];
         for root in roots {
-            // (link, the joint it hangs from): the joint's frames come right before its
-            // child link, so frames (and the joint vector) are in depth-first order.
+            // (link, the joint it hangs from)
             let mut stack: Vec<(usize, Option<usize>)> = vec![(root, None)];
             while let Some((link, via)) = stack.pop() {
                 if std::mem::replace(&mut visited[link], true) {
@@ -539,12 +566,13 @@ impl Builder<'_> {
                     ),
                 };
                 self.link(l, parent_name, &child_turn)?;
-                let kids = children
+                let kids = tree
+                    .children
                     .get(l.name.as_str())
                     .map(Vec::as_slice)
                     .unwrap_or_default();
                 for &j in kids.iter().rev() {
-                    if let Some(&c) = link_index.get(robot.joints[j].child.link.as_str()) {
+                    if let Some(&c) = tree.link_index.get(robot.joints[j].child.link.as_str()) {
                         stack.push((c, Some(j)));
                     }
                 }
@@ -559,7 +587,7 @@ impl Builder<'_> {
                 "unreachable from any root link (the joints form a cycle)",
             ));
         }
-        Ok(self.graph)
+        Ok(())
     }
 
     /// Emits the joint's frames; returns the turn its child link frame needs.

@@ -418,6 +418,57 @@ impl SimRobot {
         self.apply_state()
     }
 
+    /// `moveTo`: a single waypoint, timed by its distance from where the reference ends
+    /// (or from the current state when overwriting or idle).
+    fn move_to(&mut self, q: &[f64], time_cost: f64, overwrite: bool) -> Result<()> {
+        ry_kin::check_vector("BotOp.moveTo: q_target", q, self.dim())?;
+        if !(time_cost > 0.0 && time_cost.is_finite()) {
+            return Err(SimError::invalid("BotOp.moveTo", "timeCost must be positive"));
+        }
+        let start = if overwrite || self.time() >= self.reference.end_time() {
+            self.q.clone()
+        } else {
+            self.reference.last_point()
+        };
+        let duration = (6.0 * norm_diff(q, &start) / time_cost).sqrt();
+        if duration < 1e-6 {
+            return Ok(());
+        }
+        self.move_path(q, &[duration], overwrite, None)
+    }
+
+    /// `moveAutoTimed`: each segment takes the longer of its velocity- and
+    /// acceleration-limited durations (at least 1 ms), appended to the reference.
+    fn move_auto_timed(&mut self, path: &[f64], max_vel: f64, max_acc: f64) -> Result<()> {
+        let n = self.dim();
+        if !(max_vel > 0.0 && max_acc > 0.0) {
+            return Err(SimError::invalid(
+                "BotOp.moveAutoTimed",
+                "maxVel and maxAcc must be positive",
+            ));
+        }
+        if path.is_empty() || !path.len().is_multiple_of(n) {
+            return Err(SimError::invalid(
+                "BotOp.moveAutoTimed",
+                format!("path must be K × {n}"),
+            ));
+        }
+        let mut prev = if self.time() < self.reference.end_time() {
+            self.reference.last_point()
+        } else {
+            self.q.clone()
+        };
+        let mut times = Vec::with_capacity(path.len() / n);
+        let mut total = 0.0;
+        for row in path.chunks(n) {
+            let d = norm_diff(row, &prev);
+            total += (d / max_vel).max((6.0 * d / max_acc).sqrt()).max(1e-3);
+            times.push(total);
+            prev = row.to_vec();
+        }
+        self.move_path(path, &times, false, None)
+    }
+
     /// Executes a command at the current step.
     ///
     /// # Errors
@@ -436,55 +487,12 @@ impl SimRobot {
                 q,
                 time_cost,
                 overwrite,
-            } => {
-                ry_kin::check_vector("BotOp.moveTo: q_target", &q, self.dim())?;
-                if !(time_cost > 0.0 && time_cost.is_finite()) {
-                    return Err(SimError::invalid("BotOp.moveTo", "timeCost must be positive"));
-                }
-                let start = if overwrite || t >= self.reference.end_time() {
-                    self.q.clone()
-                } else {
-                    self.reference.last_point()
-                };
-                let duration = (6.0 * norm_diff(&q, &start) / time_cost).sqrt();
-                if duration < 1e-6 {
-                    return Ok(());
-                }
-                self.move_path(&q, &[duration], overwrite, None)
-            }
+            } => self.move_to(&q, time_cost, overwrite),
             Command::MoveAutoTimed {
                 path,
                 max_vel,
                 max_acc,
-            } => {
-                let n = self.dim();
-                if !(max_vel > 0.0 && max_acc > 0.0) {
-                    return Err(SimError::invalid(
-                        "BotOp.moveAutoTimed",
-                        "maxVel and maxAcc must be positive",
-                    ));
-                }
-                if path.is_empty() || !path.len().is_multiple_of(n) {
-                    return Err(SimError::invalid(
-                        "BotOp.moveAutoTimed",
-                        format!("path must be K × {n}"),
-                    ));
-                }
-                let mut prev = if t < self.reference.end_time() {
-                    self.reference.last_point()
-                } else {
-                    self.q.clone()
-                };
-                let mut times = Vec::with_capacity(path.len() / n);
-                let mut total = 0.0;
-                for row in path.chunks(n) {
-                    let d = norm_diff(row, &prev);
-                    total += (d / max_vel).max((6.0 * d / max_acc).sqrt()).max(1e-3);
-                    times.push(total);
-                    prev = row.to_vec();
-                }
-                self.move_path(&path, &times, false, None)
-            }
+            } => self.move_auto_timed(&path, max_vel, max_acc),
             Command::Hold => {
                 let q = self.q.clone();
                 self.reference.hold(&q, t)?;

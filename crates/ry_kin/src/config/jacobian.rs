@@ -1,7 +1,7 @@
 //! Position and angular Jacobians of points on frames (and their time derivatives),
 //! walked along the joints that move a frame.
 
-use super::{Config, FrameId, Layout};
+use super::{Config, FrameId, FrameLink, Layout};
 use crate::joint::JointType;
 use nalgebra::{DMatrix, Vector3};
 
@@ -16,7 +16,12 @@ impl Config {
                 q_index: &self.layout.q_index,
             },
             None => ChainJoints::Walk {
-                cur: self.layout.joint_above.get(id).copied().unwrap_or(u32::MAX),
+                cur: self
+                    .layout
+                    .joint_above
+                    .get(id)
+                    .copied()
+                    .unwrap_or(FrameLink::NONE),
                 layout: &self.layout,
             },
         }
@@ -143,7 +148,7 @@ pub(crate) enum ChainJoints<'a> {
         q_index: &'a [Option<usize>],
     },
     /// Up the nearest-joint-above links.
-    Walk { cur: u32, layout: &'a Layout },
+    Walk { cur: FrameLink, layout: &'a Layout },
 }
 
 impl Iterator for ChainJoints<'_> {
@@ -157,13 +162,11 @@ impl Iterator for ChainJoints<'_> {
                 q_index.get(f).copied().flatten().map(|col| (f, col))
             }),
             ChainJoints::Walk { cur, layout } => {
-                let i = *cur as usize;
+                let i = cur.get()?;
                 let col = layout.q_index.get(i).copied().flatten()?;
-                *cur = match layout.parent.get(i) {
-                    Some(&p) if p != u32::MAX => {
-                        layout.joint_above.get(p as usize).copied().unwrap_or(u32::MAX)
-                    }
-                    _ => u32::MAX,
+                *cur = match layout.parent.get(i).and_then(|p| p.get()) {
+                    Some(p) => layout.joint_above.get(p).copied().unwrap_or(FrameLink::NONE),
+                    None => FrameLink::NONE,
                 };
                 Some((i, col))
             }

@@ -1,7 +1,7 @@
 //! Forward kinematics: world poses computed lazily from relative poses, their caches,
 //! and setting world or relative poses.
 
-use super::{Config, FrameId, State};
+use super::{Config, FrameId, FrameLink, State};
 use crate::transform::{canonical_sign, compose, pose_to_7, Pose};
 use crate::{KinError, Result};
 
@@ -23,14 +23,12 @@ impl Config {
         // it from the local instead of re-reading the store just issued (a 16-byte load
         // over two 8-byte stores cannot be forwarded and stalls each step).
         let mut prev = (usize::MAX, Pose::identity());
-        for &(i, p) in &self.layout.fk_pairs {
-            let (i, p) = (i as usize, p as usize);
-            let w = if p == u32::MAX as usize {
-                rel[i]
-            } else if p == prev.0 {
-                compose(&prev.1, &rel[i])
-            } else {
-                compose(&world[p], &rel[i])
+        for step in &self.layout.fk_steps {
+            let i = step.frame();
+            let w = match step.parent() {
+                None => rel[i],
+                Some(p) if p == prev.0 => compose(&prev.1, &rel[i]),
+                Some(p) => compose(&world[p], &rel[i]),
             };
             world[i] = w;
             prev = (i, w);
@@ -98,13 +96,13 @@ impl Config {
         let parents = &self.layout.parent;
         let clean = &self.state.clean;
         let generation = self.state.generation;
-        let mut cur = u32::try_from(i).unwrap_or(u32::MAX);
-        while (cur as usize) < parents.len() && clean.get(cur as usize).is_some_and(|g| *g != generation) {
-            chain.push(cur);
+        let mut cur = Some(i);
+        while let Some(c) = cur.filter(|&c| clean.get(c).is_some_and(|g| *g != generation)) {
+            chain.push(u32::try_from(c).unwrap_or(u32::MAX));
             if chain.len() > parents.len() {
                 break;
             }
-            cur = parents[cur as usize];
+            cur = parents.get(c).and_then(|p| p.get());
         }
         chain.reverse();
         compose_down(parents, &chain, &mut self.state);
@@ -258,16 +256,16 @@ impl Config {
 /// current) from their relative poses, marked current. The running pose stays in
 /// registers: re-reading the parent's pose just stored (a 16-byte load over 8-byte
 /// stores) cannot be store-forwarded and stalled every step.
-fn compose_down(parents: &[u32], frames: &[u32], state: &mut State) {
+fn compose_down(parents: &[FrameLink], frames: &[u32], state: &mut State) {
     let Some(&top) = frames.first() else { return };
     let (world, rel, clean) = (&mut state.world, &state.rel, &mut state.clean);
-    let mut w = match parents.get(top as usize) {
-        Some(&p) if p != u32::MAX => world[p as usize],
-        _ => Pose::identity(),
+    let mut w = match parents.get(top as usize).and_then(|p| p.get()) {
+        Some(p) => world[p],
+        None => Pose::identity(),
     };
     for &f in frames {
         let f = f as usize;
-        w = if parents[f] == u32::MAX {
+        w = if parents[f].is_none() {
             rel[f]
         } else {
             compose(&w, &rel[f])

@@ -100,20 +100,85 @@ impl State {
     }
 }
 
+/// A frame index in 4 bytes, or no frame: the entries of the dense per-frame arrays that
+/// forward kinematics and the Jacobians read in their inner loops ([`Layout::parent`],
+/// [`Layout::joint_above`], [`FkStep::parent`]), kept at half the size of an
+/// `Option<usize>` so that more of them stay in cache.
+///
+/// The niche: `u32::MAX` means "none". A frame index never reaches it (2^32 frame records
+/// do not fit in memory), so every index is representable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct FrameLink(u32);
+
+impl FrameLink {
+    /// No frame (a root's parent; no joint above).
+    pub const NONE: FrameLink = FrameLink(u32::MAX);
+
+    /// The link to frame index `i`.
+    #[inline]
+    #[must_use]
+    pub fn to(i: usize) -> FrameLink {
+        FrameLink(u32::try_from(i).unwrap_or(u32::MAX))
+    }
+
+    /// The frame index, `None` for [`FrameLink::NONE`].
+    #[inline]
+    #[must_use]
+    pub fn get(self) -> Option<usize> {
+        (self.0 != u32::MAX).then_some(self.0 as usize)
+    }
+
+    /// Whether this links no frame.
+    #[inline]
+    #[must_use]
+    pub fn is_none(self) -> bool {
+        self.0 == u32::MAX
+    }
+}
+
+impl From<Option<FrameId>> for FrameLink {
+    fn from(f: Option<FrameId>) -> FrameLink {
+        f.map_or(FrameLink::NONE, |f| FrameLink::to(f.0))
+    }
+}
+
+/// One step of the forward-kinematics pass: a frame and its parent, all the FK loop
+/// reads (8 bytes, not the large frame records).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FkStep {
+    frame: u32,
+    parent: FrameLink,
+}
+
+impl FkStep {
+    /// The frame this step computes.
+    #[inline]
+    #[must_use]
+    pub fn frame(self) -> usize {
+        self.frame as usize
+    }
+
+    /// Its parent (`None` for a root, whose world pose is its relative pose).
+    #[inline]
+    #[must_use]
+    pub fn parent(self) -> Option<usize> {
+        self.parent.get()
+    }
+}
+
 /// Derived structure: evaluation order, the joint vector layout, name lookup.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Layout {
     /// Parents before children.
     pub fk_order: Vec<usize>,
-    /// `(frame, parent or u32::MAX)` in FK order: the FK loop reads only this, not the
-    /// (large) frame records.
-    pub fk_pairs: Vec<(u32, u32)>,
-    /// Parent of each frame (`u32::MAX` for roots): the chain walks of lazy FK and of the
-    /// Jacobians read this dense array instead of the large frame records.
-    pub parent: Vec<u32>,
-    /// For each frame: the nearest of itself and its ancestors that has a column in q
-    /// (`u32::MAX` if none), so a Jacobian visits only the joints of its chain.
-    pub joint_above: Vec<u32>,
+    /// The frames of `fk_order` with their parents: the FK loop reads only this.
+    pub fk_steps: Vec<FkStep>,
+    /// Parent of each frame: the chain walks of lazy FK and of the Jacobians read this
+    /// dense array instead of the large frame records.
+    pub parent: Vec<FrameLink>,
+    /// For each frame: the nearest of itself and its ancestors that has a column in q, so
+    /// a Jacobian visits only the joints of its chain.
+    pub joint_above: Vec<FrameLink>,
     /// Root-to-frame paths of all frames, flattened (`paths[path_start[i]..path_start[i+1]]`
     /// for frame i): lazy FK reads a frame's ancestors as one contiguous slice instead of
     /// chasing parent links. Empty when they would exceed 2^20 entries.

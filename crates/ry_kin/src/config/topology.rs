@@ -1,7 +1,7 @@
 //! Editing the frame tree: adding, deleting, re-parenting and attaching frames, and
 //! rebuilding the derived [`Layout`] after a change ([`Config::structure_changed`]).
 
-use super::{Config, Frame, FrameId, Layout, State, MAX_PATH_ENTRIES, NEXT_UID};
+use super::{Config, FkStep, Frame, FrameId, FrameLink, Layout, State, MAX_PATH_ENTRIES, NEXT_UID};
 use crate::joint::{Joint, JointType};
 use crate::transform::Pose;
 use crate::{KinError, Result};
@@ -39,148 +39,35 @@ impl Config {
     /// Rebuilds the derived layout; call after changing parents, joints or activity.
     pub fn structure_changed(&mut self) {
         self.topology_version += 1;
-        let n_frames = self.frames.len();
         let mut layout = Layout {
-            children: vec![Vec::new(); n_frames],
+            children: vec![Vec::new(); self.frames.len()],
             ..Layout::default()
         };
         for (i, f) in self.frames.iter().enumerate() {
-            if let Some(p) = f.parent {
-                if let Some(c) = layout.children.get_mut(p.0) {
-                    c.push(i);
-                }
+            if let Some(c) = f.parent.and_then(|p| layout.children.get_mut(p.0)) {
+                c.push(i);
             }
             layout.by_name.entry(f.name.clone()).or_insert(i);
             layout.by_uid.insert(f.uid, i);
         }
-        // Depth-first from the roots; a frame whose parent chain loops is never reached and
-        // is then treated as a root, so a corrupt tree cannot hang FK.
-        let mut visited = vec![false; n_frames];
-        let mut stack: Vec<usize> = Vec::new();
-        for root in (0..n_frames).rev() {
-            if self.frames[root].parent.is_none() {
-                stack.push(root);
-            }
-        }
-        let mut order = Vec::with_capacity(n_frames);
-        while let Some(i) = stack.pop() {
-            if std::mem::replace(&mut visited[i], true) {
-                continue;
-            }
-            order.push(i);
-            for &c in layout.children[i].iter().rev() {
-                stack.push(c);
-            }
-        }
-        for (i, v) in visited.iter_mut().enumerate() {
-            if !*v {
-                self.frames[i].parent = None;
-                order.push(i);
-                *v = true;
-            }
-        }
-        layout.fk_pairs = order
+        layout.fk_order = fk_order(&mut self.frames, &layout.children);
+        layout.fk_steps = layout
+            .fk_order
             .iter()
-            .map(|&i| {
-                let p = self.frames[i]
-                    .parent
-                    .map_or(u32::MAX, |p| u32::try_from(p.0).unwrap_or(u32::MAX));
-                (u32::try_from(i).unwrap_or(u32::MAX), p)
+            .map(|&i| FkStep {
+                frame: u32::try_from(i).unwrap_or(u32::MAX),
+                parent: self.frames[i].parent.into(),
             })
             .collect();
-        layout.mimics = (0..n_frames)
+        layout.parent = self.frames.iter().map(|f| f.parent.into()).collect();
+        layout.mimics = (0..self.frames.len())
             .filter(|&i| self.frames[i].joint.as_ref().is_some_and(|j| j.mimic.is_some()))
             .collect();
-        layout.fk_order = order;
-        // Joint vector layout.
-        layout.q_index = vec![None; n_frames];
-        layout.inactive_index = vec![None; n_frames];
-        let mut n = 0;
-        let mut n_inactive = 0;
-        for (i, f) in self.frames.iter().enumerate() {
-            let Some(j) = &f.joint else { continue };
-            if j.dim() == 0 || j.mimic.is_some() || f.parent.is_none() {
-                continue;
-            }
-            if j.active {
-                layout.q_index[i] = Some(n);
-                layout.active.push(i);
-                n += j.dim();
-            } else {
-                layout.inactive_index[i] = Some(n_inactive);
-                layout.inactive.push(i);
-                n_inactive += j.dim();
-            }
-        }
-        for (i, f) in self.frames.iter().enumerate() {
-            let Some(j) = &f.joint else { continue };
-            if j.dim() == 0 || f.parent.is_none() {
-                continue;
-            }
-            match j.mimic {
-                Some(src) => {
-                    layout.q_index[i] = layout.q_index.get(src.0).copied().flatten();
-                    layout.inactive_index[i] = layout.inactive_index.get(src.0).copied().flatten();
-                    if layout.q_index[i].is_some() {
-                        layout.active_with_mimics.push(i);
-                    }
-                }
-                None if j.active => layout.active_with_mimics.push(i),
-                None => {}
-            }
-        }
-        layout.n = n;
-        layout.parent = self
-            .frames
-            .iter()
-            .map(|f| {
-                f.parent
-                    .map_or(u32::MAX, |p| u32::try_from(p.0).unwrap_or(u32::MAX))
-            })
-            .collect();
-        // Parents come before children in `fk_order`, so one pass fills `joint_above`.
-        layout.joint_above = vec![u32::MAX; n_frames];
-        for &i in &layout.fk_order {
-            layout.joint_above[i] = if layout.q_index[i].is_some() {
-                u32::try_from(i).unwrap_or(u32::MAX)
-            } else {
-                match layout.parent[i] {
-                    u32::MAX => u32::MAX,
-                    p => layout.joint_above[p as usize],
-                }
-            };
-        }
-        // Every frame's root-to-frame path, flattened (bounded: very deep, large trees
-        // fall back to walking the parent array).
-        let total: usize = {
-            let mut depth = vec![0_usize; n_frames];
-            for &i in &layout.fk_order {
-                depth[i] = match layout.parent[i] {
-                    u32::MAX => 1,
-                    p => depth[p as usize] + 1,
-                };
-            }
-            depth.iter().sum()
-        };
-        if total <= MAX_PATH_ENTRIES {
-            layout.path_start = Vec::with_capacity(n_frames + 1);
-            layout.paths = Vec::with_capacity(total);
-            let mut buf = Vec::new();
-            for i in 0..n_frames {
-                layout
-                    .path_start
-                    .push(u32::try_from(layout.paths.len()).unwrap_or(u32::MAX));
-                buf.clear();
-                let mut cur = u32::try_from(i).unwrap_or(u32::MAX);
-                while (cur as usize) < n_frames && buf.len() <= n_frames {
-                    buf.push(cur);
-                    cur = layout.parent[cur as usize];
-                }
-                layout.paths.extend(buf.iter().rev());
-            }
-            layout
-                .path_start
-                .push(u32::try_from(layout.paths.len()).unwrap_or(u32::MAX));
+        joint_columns(&self.frames, &mut layout);
+        layout.joint_above = joint_above(&layout);
+        if let Some((paths, path_start)) = root_paths(&layout) {
+            layout.paths = paths;
+            layout.path_start = path_start;
         }
         self.layout = layout;
         self.state.invalidate();
@@ -299,4 +186,116 @@ impl Config {
         }
         Ok(())
     }
+}
+
+/// Parents before children: depth first from the roots, children in ID order. A frame
+/// whose parent chain loops is never reached and becomes a root, so a corrupt tree cannot
+/// hang FK.
+fn fk_order(frames: &mut [Frame], children: &[Vec<usize>]) -> Vec<usize> {
+    let n_frames = frames.len();
+    let mut visited = vec![false; n_frames];
+    let mut stack: Vec<usize> = (0..n_frames)
+        .rev()
+        .filter(|&i| frames[i].parent.is_none())
+        .collect();
+    let mut order = Vec::with_capacity(n_frames);
+    while let Some(i) = stack.pop() {
+        if std::mem::replace(&mut visited[i], true) {
+            continue;
+        }
+        order.push(i);
+        stack.extend(children[i].iter().rev());
+    }
+    for (i, v) in visited.iter().enumerate() {
+        if !*v {
+            frames[i].parent = None;
+            order.push(i);
+        }
+    }
+    order
+}
+
+/// The joint vector layout: columns of the active non-mimic joints in ID order, slots of
+/// the inactive ones, and the mimics' columns (their sources').
+fn joint_columns(frames: &[Frame], layout: &mut Layout) {
+    layout.q_index = vec![None; frames.len()];
+    layout.inactive_index = vec![None; frames.len()];
+    let (mut n, mut n_inactive) = (0, 0);
+    for (i, f) in frames.iter().enumerate() {
+        let Some(j) = &f.joint else { continue };
+        if j.dim() == 0 || j.mimic.is_some() || f.parent.is_none() {
+            continue;
+        }
+        if j.active {
+            layout.q_index[i] = Some(n);
+            layout.active.push(i);
+            n += j.dim();
+        } else {
+            layout.inactive_index[i] = Some(n_inactive);
+            layout.inactive.push(i);
+            n_inactive += j.dim();
+        }
+    }
+    for (i, f) in frames.iter().enumerate() {
+        let Some(j) = &f.joint else { continue };
+        if j.dim() == 0 || f.parent.is_none() {
+            continue;
+        }
+        match j.mimic {
+            Some(src) => {
+                layout.q_index[i] = layout.q_index.get(src.0).copied().flatten();
+                layout.inactive_index[i] = layout.inactive_index.get(src.0).copied().flatten();
+                if layout.q_index[i].is_some() {
+                    layout.active_with_mimics.push(i);
+                }
+            }
+            None if j.active => layout.active_with_mimics.push(i),
+            None => {}
+        }
+    }
+    layout.n = n;
+}
+
+/// For each frame the nearest of itself and its ancestors with a column in q (one pass:
+/// parents come before children in `fk_order`).
+fn joint_above(layout: &Layout) -> Vec<FrameLink> {
+    let mut above = vec![FrameLink::NONE; layout.parent.len()];
+    for &i in &layout.fk_order {
+        above[i] = if layout.q_index[i].is_some() {
+            FrameLink::to(i)
+        } else {
+            layout.parent[i].get().map_or(FrameLink::NONE, |p| above[p])
+        };
+    }
+    above
+}
+
+/// Every frame's root-to-frame path, flattened, with the start of each (n + 1 entries);
+/// `None` past [`MAX_PATH_ENTRIES`] (very deep, large trees walk the parent array).
+fn root_paths(layout: &Layout) -> Option<(Vec<u32>, Vec<u32>)> {
+    let n_frames = layout.parent.len();
+    let mut depth = vec![0_usize; n_frames];
+    for &i in &layout.fk_order {
+        depth[i] = layout.parent[i].get().map_or(1, |p| depth[p] + 1);
+    }
+    let total: usize = depth.iter().sum();
+    if total > MAX_PATH_ENTRIES {
+        return None;
+    }
+    let offset = |paths: &Vec<u32>| u32::try_from(paths.len()).unwrap_or(u32::MAX);
+    let mut path_start = Vec::with_capacity(n_frames + 1);
+    let mut paths = Vec::with_capacity(total);
+    let mut buf = Vec::new();
+    for i in 0..n_frames {
+        path_start.push(offset(&paths));
+        buf.clear();
+        let mut cur = Some(i);
+        while let Some(c) = cur.filter(|_| buf.len() <= n_frames) {
+            buf.push(u32::try_from(c).unwrap_or(u32::MAX));
+            cur = layout.parent.get(c).and_then(|p| p.get());
+        }
+        paths.extend(buf.iter().rev());
+    }
+    path_start.push(offset(&paths));
+    Some((paths, path_start))
 }
