@@ -450,7 +450,7 @@ pub fn table_features(c: &Config) -> Result<Vec<(&'static str, Box<dyn Feature>)
     ];
     let mut out = Vec::with_capacity(list.len());
     for (name, fs, frames) in list {
-        out.push((name, make_feature(fs as i32, frames)?));
+        out.push((name, make_feature(fs, frames)?));
     }
     Ok(out)
 }

@@ -28,8 +28,7 @@ fn states(cfg: &Config, count: usize, seed: u64) -> Vec<Vec<f64>> {
 }
 
 fn bench_scene(c: &mut Criterion, name: &str, mut cfg: Config, with_home: bool) {
-    let acc =
-        make_feature(FeatureSymbol::AccumulatedCollisions as i32, Vec::new()).expect("accumulatedCollisions");
+    let acc = make_feature(FeatureSymbol::AccumulatedCollisions, Vec::new()).expect("accumulatedCollisions");
     let mut g = c.benchmark_group(name);
     if with_home {
         // At home: the state never changes, so only the narrow phase and the feature run.

@@ -49,7 +49,7 @@ fn panda_fk(c: &mut Criterion) {
         });
     });
 
-    let position = make_feature(FeatureSymbol::Position as i32, vec![gripper]).expect("position feature");
+    let position = make_feature(FeatureSymbol::Position, vec![gripper]).expect("position feature");
     g.bench_function("FK + eval(position, gripper) [y, J]", |b| {
         b.iter(|| {
             set(&mut cfg, cy.next());

@@ -55,7 +55,7 @@ impl Mesh {
         for (t, tri) in self.triangles.iter().enumerate() {
             if let Some(&bad) = tri.iter().find(|&&i| i as usize >= n) {
                 return Err(GeoError::InvalidMesh {
-                    reason: format!("triangle {t} refers to vertex {bad}, but the mesh has {n} vertices"),
+                    reason: format!("the triangles refer to vertex {bad} (in triangle {t}), but the mesh has {n} vertices"),
                 });
             }
         }

@@ -78,18 +78,6 @@ impl ShapeKind {
         }
     }
 
-    /// The type of an integer value; `None` for −1 (`ST.none`) and unknown values.
-    ///
-    /// ```
-    /// use ry_geo::ShapeKind;
-    /// assert_eq!(ShapeKind::from_value(8), Some(ShapeKind::SsBox));
-    /// assert_eq!(ShapeKind::from_value(-1), None);
-    /// ```
-    #[must_use]
-    pub fn from_value(value: i32) -> Option<Self> {
-        Self::ALL.into_iter().find(|k| k.value() == value)
-    }
-
     /// RAI's name of the type, as written in `.g` files and in `ry.ST` (`"ssBox"`, `"pointCloud"`).
     #[must_use]
     pub fn name(self) -> &'static str {
@@ -128,6 +116,25 @@ impl ShapeKind {
             Self::SsBoxElip => Some(7),
             Self::Mesh | Self::Marker | Self::PointCloud | Self::Camera | Self::Sdf => None,
         }
+    }
+}
+
+/// The type of RAI's integer value; the value itself for −1 (`ST.none`) and values that
+/// name no type.
+///
+/// ```
+/// use ry_geo::ShapeKind;
+/// assert_eq!(ShapeKind::try_from(8), Ok(ShapeKind::SsBox));
+/// assert_eq!(ShapeKind::try_from(-1), Err(-1));
+/// ```
+impl TryFrom<i32> for ShapeKind {
+    type Error = i32;
+
+    fn try_from(value: i32) -> Result<ShapeKind, i32> {
+        ShapeKind::ALL
+            .into_iter()
+            .find(|k| k.value() == value)
+            .ok_or(value)
     }
 }
 

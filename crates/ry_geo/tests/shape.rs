@@ -24,11 +24,11 @@ fn values_and_names_follow_ry_st() {
     for (name, value) in expected {
         let kind = ShapeKind::from_name(name).unwrap();
         assert_eq!(kind.value(), value);
-        assert_eq!(ShapeKind::from_value(value), Some(kind));
+        assert_eq!(ShapeKind::try_from(value), Ok(kind));
         assert_eq!(kind.to_string(), name);
     }
-    assert_eq!(ShapeKind::from_value(-1), None);
-    assert_eq!(ShapeKind::from_value(14), None);
+    assert_eq!(ShapeKind::try_from(-1), Err(-1));
+    assert_eq!(ShapeKind::try_from(14), Err(14));
 }
 
 #[test]

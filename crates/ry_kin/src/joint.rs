@@ -13,7 +13,7 @@
 use crate::transform::{axis_angle, quat_normalized, Pose};
 use nalgebra::{Quaternion, Translation3, UnitQuaternion, Vector3};
 
-/// RAI's joint types (`ry.JT`; values in [`JointType::rai_value`]).
+/// RAI's joint types (`ry.JT`; values in [`JointType::value`]).
 #[derive(Debug, Clone, PartialEq)]
 pub enum JointType {
     /// No joint (the frame is rigidly attached).
@@ -123,7 +123,7 @@ impl JointType {
 
     /// The integer of `ry.JT` (circleZ 8 is not exposed by RAI's enum but keeps its C++ value).
     #[must_use]
-    pub fn rai_value(&self) -> i32 {
+    pub fn value(&self) -> i32 {
         match self {
             JointType::None => 0,
             JointType::HingeX => 1,
@@ -147,34 +147,6 @@ impl JointType {
             JointType::Generic(_) => 19,
             JointType::Tau => 20,
         }
-    }
-
-    /// The type for an `ry.JT` integer (generic codes cannot be made this way).
-    #[must_use]
-    pub fn from_rai_value(v: i32) -> Option<JointType> {
-        Some(match v {
-            0 => JointType::None,
-            1 => JointType::HingeX,
-            2 => JointType::HingeY,
-            3 => JointType::HingeZ,
-            4 => JointType::TransX,
-            5 => JointType::TransY,
-            6 => JointType::TransZ,
-            7 => JointType::Hinge,
-            8 => JointType::CircleZ,
-            9 => JointType::TransXY,
-            10 => JointType::Trans3,
-            11 => JointType::TransXYPhi,
-            12 => JointType::TransYPhi,
-            13 => JointType::Universal,
-            14 => JointType::Rigid,
-            15 => JointType::QuatBall,
-            16 => JointType::PhiTransXY,
-            17 => JointType::XBall,
-            18 => JointType::Free,
-            20 => JointType::Tau,
-            _ => return None,
-        })
     }
 
     /// Number of coordinates.
@@ -222,6 +194,38 @@ fn generic_code_valid(code: &str) -> bool {
     ok_letters && w_ok
 }
 
+/// The type for an `ry.JT` integer; the value itself when it names none (generic codes
+/// cannot be made this way).
+impl TryFrom<i32> for JointType {
+    type Error = i32;
+
+    fn try_from(v: i32) -> Result<JointType, i32> {
+        Ok(match v {
+            0 => JointType::None,
+            1 => JointType::HingeX,
+            2 => JointType::HingeY,
+            3 => JointType::HingeZ,
+            4 => JointType::TransX,
+            5 => JointType::TransY,
+            6 => JointType::TransZ,
+            7 => JointType::Hinge,
+            8 => JointType::CircleZ,
+            9 => JointType::TransXY,
+            10 => JointType::Trans3,
+            11 => JointType::TransXYPhi,
+            12 => JointType::TransYPhi,
+            13 => JointType::Universal,
+            14 => JointType::Rigid,
+            15 => JointType::QuatBall,
+            16 => JointType::PhiTransXY,
+            17 => JointType::XBall,
+            18 => JointType::Free,
+            20 => JointType::Tau,
+            _ => return Err(v),
+        })
+    }
+}
+
 /// A joint on a frame. The coordinates themselves live in the configuration's state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Joint {
@@ -266,6 +270,14 @@ impl Joint {
         if let Some(v) = self.limits.iter().find(|v| v.is_nan()) {
             return Err(format!("the joint limits must be numbers, given {v}"));
         }
+        let d = self.dim();
+        if !self.limits.is_empty() && self.limits.len() < 2 * d {
+            return Err(format!(
+                "the joint limits need {} numbers [lo_1..lo_{d}, hi_1..hi_{d}], given {}",
+                2 * d,
+                self.limits.len()
+            ));
+        }
         if let Some(v) = self.q0.iter().find(|v| !v.is_finite()) {
             return Err(format!("the joint coordinates must be finite, given {v}"));
         }
@@ -273,6 +285,13 @@ impl Joint {
             return Err(format!("ctrl_H must be finite, given {}", self.ctrl_h));
         }
         Ok(())
+    }
+
+    /// Sets the rotation axis of a `hinge`, normalized. A zero or non-finite axis is kept
+    /// as given, for [`Joint::check`] to refuse.
+    pub fn set_axis(&mut self, axis: Vector3<f64>) {
+        let n = axis.norm();
+        self.axis = if n > 0.0 && n.is_finite() { axis / n } else { axis };
     }
 
     /// A joint of this type with scale 1, no limits, zero default.

@@ -57,7 +57,7 @@ fn set_of(pairs: &[(&str, &str)]) -> BTreeSet<(String, String)> {
 
 fn feature(c: &mut Config, sym: FeatureSymbol, frames: &[&str]) -> Evaluation {
     let ids: Vec<FrameId> = frames.iter().map(|n| c.get(n).unwrap()).collect();
-    let f = make_feature(sym as i32, ids).unwrap();
+    let f = make_feature(sym, ids).unwrap();
     eval(c, f.as_ref(), &[], &Scale::None).unwrap()
 }
 
@@ -376,7 +376,7 @@ cyl: { shape: cylinder, size: [.4 .05] }
 
     // insideBox / aboveBox need an ssBox as the second frame.
     let f = make_feature(
-        FeatureSymbol::InsideBox as i32,
+        FeatureSymbol::InsideBox,
         vec![c.get("s").unwrap(), c.get("cap").unwrap()],
     )
     .unwrap();

@@ -203,7 +203,7 @@ fn refused() -> BTreeSet<i32> {
 /// covers them all at a fraction of the cost.
 fn cases(v: i32, sc: &Scene, k: usize) -> Vec<(Vec<&'static str>, Check)> {
     use FeatureSymbol as F;
-    let Some(sym) = FeatureSymbol::from_value(v) else {
+    let Ok(sym) = FeatureSymbol::try_from(v) else {
         return vec![(vec![], Check::Full(TOL))];
     };
     let full = Check::Full(TOL);
@@ -279,7 +279,10 @@ fn check_all_features(c: &mut Config, sc: &Scene, k: usize, tally: &mut Tally) {
     for v in 0..=52 {
         for (names, check) in cases(v, sc, k) {
             let frames = ids(c, &names);
-            let f = match make_feature(v, frames) {
+            let made = FeatureSymbol::try_from(v)
+                .map_err(|v| format!("no symbol has the value {v}"))
+                .and_then(|sym| make_feature(sym, frames).map_err(|e| e.to_string()));
+            let f = match made {
                 Ok(f) => f,
                 Err(e) => {
                     assert!(
@@ -325,7 +328,7 @@ fn check_all_features(c: &mut Config, sc: &Scene, k: usize, tally: &mut Tally) {
                     }
                 }
                 Check::NormalComponent => {
-                    let dist = make_feature(FeatureSymbol::NegDistance as i32, ids(c, &names)).unwrap();
+                    let dist = make_feature(FeatureSymbol::NegDistance, ids(c, &names)).unwrap();
                     if ev(c, dist.as_ref()).y[0] < 0.0 {
                         jobs.push(Job {
                             f,
@@ -737,8 +740,8 @@ fn quaternion_joints_use_raw_coordinates() {
         "",
     )
     .unwrap();
-    let qn = make_feature(FeatureSymbol::QQuaternionNorms as i32, vec![]).unwrap();
-    let pos = make_feature(FeatureSymbol::Position as i32, ids(&c, &["b"])).unwrap();
+    let qn = make_feature(FeatureSymbol::QQuaternionNorms, vec![]).unwrap();
+    let pos = make_feature(FeatureSymbol::Position, ids(&c, &["b"])).unwrap();
     c.set_joint_state(&[0.5, 0.5, -0.5, 1.0]).unwrap();
     let e = ev(&mut c, qn.as_ref());
     assert!((e.y[0] - (0.25 + 0.25 + 0.25 + 1.0 - 1.0)).abs() < 1e-15);
@@ -782,7 +785,7 @@ fn eval_sym(
     target: &[f64],
     scale: &Scale,
 ) -> Result<Evaluation, KinError> {
-    let f = make_feature(sym as i32, ids(c, frames))?;
+    let f = make_feature(sym, ids(c, frames))?;
     eval(c, f.as_ref(), target, scale)
 }
 
@@ -1047,14 +1050,12 @@ fn wrong_frame_counts() {
         (FeatureSymbol::NegDistance, 3),
     ] {
         let frames = ids(&c, &["gripper", "B", "panda_coll7"])[..n].to_vec();
-        match make_feature(sym as i32, frames) {
+        match make_feature(sym, frames) {
             Err(KinError::Shape { given, .. }) => assert_eq!(given, n),
             other => panic!("{sym:?} with {n} frames: {other:?}"),
         }
     }
-    let err = make_feature(FeatureSymbol::StandingAbove as i32, vec![])
-        .err()
-        .unwrap();
+    let err = make_feature(FeatureSymbol::StandingAbove, vec![]).err().unwrap();
     assert!(err.to_string().contains("standingAbove"), "{err}");
 }
 
@@ -1083,6 +1084,6 @@ impl Feature for OffByAlittle {
 #[should_panic(expected = "finite differences give")]
 fn harness_detects_a_wrong_jacobian() {
     let (mut c, _) = panda_scene();
-    let f = OffByAlittle(make_feature(FeatureSymbol::Position as i32, ids(&c, &["gripper"])).unwrap());
+    let f = OffByAlittle(make_feature(FeatureSymbol::Position, ids(&c, &["gripper"])).unwrap());
     check_feature(&mut c, &f, TOL);
 }

@@ -506,7 +506,7 @@ fn round_trip_urdf_to_g_to_config() {
     }
     // Collision geometry: the URDF's collision box is a collider of the right extent.
     let coll = id(&from_urdf, "base_link_coll0");
-    let probe = from_urdf.add_frame("probe", None);
+    let probe = from_urdf.add_frame("probe", None).unwrap();
     from_urdf
         .set_world(probe, Isometry3::translation(1.0, 0.0, 0.05))
         .unwrap();

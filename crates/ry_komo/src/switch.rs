@@ -542,7 +542,7 @@ impl Komo {
             c.ensure_kinematics();
             let parent = match spec.pre {
                 Some(pre) => {
-                    let id = c.add_frame(&format!("{name}_origin"), Some(from));
+                    let id = c.add_frame(&format!("{name}_origin"), Some(from))?;
                     c.set_rel(id, pre)?;
                     id
                 }

@@ -83,7 +83,7 @@ fn order_0_equals_the_generic_feature() {
                 .iter()
                 .map(|&i| FrameId(i))
                 .collect();
-            let f = make_feature(FS::QItself as i32, joints).expect("feature");
+            let f = make_feature(FS::QItself, joints).expect("feature");
             let d = f.dim(s);
             let mut y = vec![0.0; d];
             let mut j = nalgebra::DMatrix::zeros(d, s.joint_dim());

@@ -43,14 +43,6 @@ impl ObjectiveType {
         ObjectiveType::None,
     ];
 
-    /// The type with RAI value `value` (`f` 0 … `none` 6).
-    #[must_use]
-    pub fn from_value(value: i64) -> Option<Self> {
-        usize::try_from(value)
-            .ok()
-            .and_then(|i| Self::ALL.get(i).copied())
-    }
-
     /// RAI's value of this type.
     #[must_use]
     pub fn value(self) -> i64 {
@@ -84,6 +76,19 @@ impl ObjectiveType {
     #[must_use]
     pub fn is_constraint(self) -> bool {
         self == ObjectiveType::Eq || self.is_inequality()
+    }
+}
+
+/// The type with RAI value `value` (`f` 0 … `none` 6); the value itself when it names
+/// none.
+impl TryFrom<i64> for ObjectiveType {
+    type Error = i64;
+
+    fn try_from(value: i64) -> Result<ObjectiveType, i64> {
+        usize::try_from(value)
+            .ok()
+            .and_then(|i| ObjectiveType::ALL.get(i).copied())
+            .ok_or(value)
     }
 }
 

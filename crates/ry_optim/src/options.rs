@@ -121,12 +121,6 @@ impl Method {
         Method::Sqp,
     ];
 
-    /// The method with the given value (RAI's `OptMethod` value, or 100 for `Sqp`).
-    #[must_use]
-    pub fn from_value(value: i64) -> Option<Self> {
-        Self::ALL.iter().copied().find(|m| m.value() == value)
-    }
-
     /// The method's value.
     #[must_use]
     pub fn value(self) -> i64 {
@@ -174,6 +168,20 @@ impl Method {
                 | Method::SingleSquaredPenalty
                 | Method::Sqp
         )
+    }
+}
+
+/// The method with RAI's `OptMethod` value (100 for `Sqp`); the value itself when it
+/// names none.
+impl TryFrom<i64> for Method {
+    type Error = i64;
+
+    fn try_from(value: i64) -> Result<Method, i64> {
+        Method::ALL
+            .iter()
+            .copied()
+            .find(|m| m.value() == value)
+            .ok_or(value)
     }
 }
 

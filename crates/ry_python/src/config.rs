@@ -105,8 +105,7 @@ impl PyConfig {
                         }
                     }
                 };
-                guard(|| Ok(ry_kin::check_frame_name(name)?))?;
-                let id = c.inner.add_frame(name, parent_id);
+                let id = guard(|| Ok(c.inner.add_frame(name, parent_id)?))?;
                 if !args.is_empty() {
                     let r = guard(|| Ok(c.inner.set_frame_attributes_text(id, args)?));
                     if let Err(e) = r {
@@ -188,7 +187,9 @@ impl PyConfig {
         let scale = scale_arg(py, scale)?;
         let target = target_arg(py, target)?;
         let ev = guard(|| {
-            let f = features::make_feature(featureSymbol, ids)?;
+            let symbol = features::FeatureSymbol::try_from(featureSymbol)
+                .map_err(|v| CoreError::Runtime(format!("unknown feature symbol {v}")))?;
+            let f = features::make_feature(symbol, ids)?;
             if order > 0 || f.min_order() > 0 {
                 return Err(CoreError::Runtime(format!(
                 "{}: order {} needs several configurations (use it in KOMO); Config.eval evaluates order 0 only",

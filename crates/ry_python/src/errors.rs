@@ -46,7 +46,6 @@ pub(crate) enum CoreError {
     Render(ry_render::RenderError),
     Sim(ry_sim::SimError),
     Plan(ry_plan::PlanError),
-    Value(String),
     Runtime(String),
 }
 
@@ -119,7 +118,6 @@ impl From<CoreError> for PyErr {
             CoreError::Render(e) => PyValueError::new_err(e.to_string()),
             CoreError::Sim(e @ ry_sim::SimError::Invalid { .. }) => PyValueError::new_err(e.to_string()),
             CoreError::Sim(e) => RyError::new_err(e.to_string()),
-            CoreError::Value(m) => PyValueError::new_err(m),
             CoreError::Runtime(m) => RyError::new_err(m),
         }
     }

@@ -11,10 +11,11 @@ use crate::errors::{guard, CoreError};
 use nalgebra::{Translation3, Vector3};
 use numpy::PyArrayMethods;
 use numpy::{PyArray1, PyArray2};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use ry_kin::transform::{parse_transform, pose_to_7, quat_to_4, Pose};
-use ry_kin::{FrameId, Joint, JointType, Shape, ShapeKind};
+use ry_kin::{FrameId, Joint, JointType, ShapeKind};
 
 /// A frame of a configuration.
 #[pyclass(module = "robotic_rs._native", name = "Frame", frozen)]
@@ -105,11 +106,7 @@ impl PyFrame {
 
     #[setter]
     fn set_name(&self, py: Python<'_>, name: String) -> PyResult<()> {
-        self.with(py, |c, id| {
-            c.frame_mut(id)?.name = name;
-            c.structure_changed();
-            Ok(())
-        })
+        self.with(py, |c, id| Ok(c.set_frame_name(id, &name)?))
     }
 
     /// The frame's index in its configuration.
@@ -354,21 +351,9 @@ impl PyFrame {
     #[pyo3(signature = (r#type, size))]
     fn setShape<'py>(slf: Slf<'py>, r#type: i32, size: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
         let size = vec_finite(size, "setShape: size")?;
-        slf.with(slf.py(), |c, id| {
-            let kind = ShapeKind::from_value(r#type)
-                .ok_or_else(|| CoreError::Value(format!("setShape: unknown shape type {}", r#type)))?;
-            let name = c.frame(id)?.name.clone();
-            ry_geo::check_size(kind, &size).map_err(|m| CoreError::Value(format!("frame '{name}': {m}")))?;
-            let f = c.frame_mut(id)?;
-            match &mut f.shape {
-                Some(s) => {
-                    s.kind = kind;
-                    s.size = size;
-                }
-                None => f.shape = Some(Shape::new(kind, size)),
-            }
-            Ok(())
-        })?;
+        let kind = ShapeKind::try_from(r#type)
+            .map_err(|v| PyValueError::new_err(format!("setShape: unknown shape type {v}")))?;
+        slf.with(slf.py(), |c, id| Ok(c.set_shape(id, kind, size)?))?;
         Ok(slf)
     }
 
@@ -394,20 +379,8 @@ impl PyFrame {
 
     /// Sets the color: 1 to 4 values in [0, 1].
     fn setColor<'py>(slf: Slf<'py>, color: &Bound<'_, PyAny>) -> PyResult<Slf<'py>> {
-        let col = vec_finite(color, "setColor")?;
-        if !(1..=4).contains(&col.len()) {
-            return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "setColor: expected 1 to 4 values, given {}",
-                col.len()
-            )));
-        }
-        slf.with(slf.py(), |c, id| {
-            let f = c.frame_mut(id)?;
-            f.shape
-                .get_or_insert_with(|| Shape::new(ShapeKind::Marker, Vec::new()))
-                .color = Some(col);
-            Ok(())
-        })?;
+        let col = vec_f64(color, "setColor")?;
+        slf.with(slf.py(), |c, id| Ok(c.set_color(id, col)?))?;
         Ok(slf)
     }
 
@@ -425,22 +398,7 @@ impl PyFrame {
 
     /// Sets the collision flag (0 off, > 0 on, −k: not with the k nearest ancestor links).
     fn setContact<'py>(slf: Slf<'py>, cont: i32) -> PyResult<Slf<'py>> {
-        slf.with(slf.py(), |c, id| {
-            let f = c.frame_mut(id)?;
-            let name = f.name.clone();
-            match &mut f.shape {
-                Some(s) if s.kind == ShapeKind::Marker && cont != 0 => Err(CoreError::Runtime(format!(
-                    "frame '{name}': a marker cannot be collidable (setContact({cont}))"
-                ))),
-                Some(s) => {
-                    s.contact = cont;
-                    Ok(())
-                }
-                None => Err(CoreError::Runtime(format!(
-                    "frame '{name}': setContact needs a shape (call setShape first)"
-                ))),
-            }
-        })?;
+        slf.with(slf.py(), |c, id| Ok(c.set_contact(id, cont)?))?;
         Ok(slf)
     }
 
@@ -458,32 +416,19 @@ impl PyFrame {
         mass: f64,
         inertiaMatrix: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Slf<'py>> {
-        if !mass.is_finite() {
-            return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "setMass: mass must be finite, given {mass}"
-            )));
-        }
         let tensor = inertiaMatrix
-            .map(|m| vec_finite(m, "setMass: inertiaMatrix"))
+            .map(|m| vec_f64(m, "setMass: inertiaMatrix"))
             .transpose()?
-            .filter(|v| !v.is_empty());
-        if let Some(t) = &tensor {
-            if t.len() != 9 {
-                return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            .filter(|v| !v.is_empty())
+            .map(|t| match t[..] {
+                [a, b, c, d, e, f, g, h, i] => Ok([[a, b, c], [d, e, f], [g, h, i]]),
+                _ => Err(PyValueError::new_err(format!(
                     "setMass: inertiaMatrix must be 3 × 3 = 9 values, given {}",
                     t.len()
-                )));
-            }
-        }
-        slf.with(slf.py(), |c, id| {
-            let f = c.frame_mut(id)?;
-            let mut inertia = ry_kin::Inertia::default_for(mass, f.shape.as_ref());
-            if let Some(t) = tensor {
-                inertia.tensor = [[t[0], t[1], t[2]], [t[3], t[4], t[5]], [t[6], t[7], t[8]]];
-            }
-            f.inertia = Some(inertia);
-            Ok(())
-        })?;
+                ))),
+            })
+            .transpose()?;
+        slf.with(slf.py(), |c, id| Ok(c.set_mass(id, mass, tensor)?))?;
         Ok(slf)
     }
 
@@ -542,9 +487,9 @@ impl PyFrame {
         cvxParts: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Slf<'py>> {
         let _ = (colors, cvxParts);
-        let v = vec_finite(vertices, "setMesh: vertices")?;
+        let v = vec_f64(vertices, "setMesh: vertices")?;
         if v.len() % 3 != 0 {
-            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            return Err(PyValueError::new_err(format!(
                 "setMesh: vertices must be V × 3, given {} numbers",
                 v.len()
             )));
@@ -554,8 +499,13 @@ impl PyFrame {
             .map(|t| vec_f64(t, "setMesh: triangles"))
             .transpose()?
             .unwrap_or_default();
-        if t.len() % 3 != 0 || t.iter().any(|&i| i < 0.0 || i.fract() != 0.0 || i as usize >= nv) {
-            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+        // Indices past the vertices are the core's to refuse; here only what does not
+        // convert to vertex indices.
+        if t.len() % 3 != 0
+            || t.iter()
+                .any(|&i| !(0.0..=f64::from(u32::MAX)).contains(&i) || i.fract() != 0.0)
+        {
+            return Err(PyValueError::new_err(format!(
                 "setMesh: triangles must be T × 3 indices below {nv}"
             )));
         }
@@ -570,22 +520,7 @@ impl PyFrame {
                 .collect(),
             colors: None,
         };
-        slf.with(slf.py(), |c, id| {
-            let f = c.frame_mut(id)?;
-            let s = f
-                .shape
-                .get_or_insert_with(|| Shape::new(ShapeKind::Mesh, Vec::new()));
-            if !matches!(s.kind, ShapeKind::SsCvx) {
-                s.kind = if mesh.triangles.is_empty() {
-                    ShapeKind::PointCloud
-                } else {
-                    ShapeKind::Mesh
-                };
-            }
-            s.mesh = Some(std::sync::Arc::new(mesh));
-            s.mesh_file = None;
-            Ok(())
-        })?;
+        slf.with(slf.py(), |c, id| Ok(c.set_mesh(id, mesh)?))?;
         Ok(slf)
     }
 
@@ -606,17 +541,7 @@ impl PyFrame {
     /// Loads a mesh file as the shape.
     #[pyo3(signature = (filename, scale = 1.0))]
     fn setMeshFile<'py>(slf: Slf<'py>, filename: std::path::PathBuf, scale: f64) -> PyResult<Slf<'py>> {
-        slf.with(slf.py(), |c, id| {
-            let mesh = ry_kin::mesh::load_mesh(&filename, [scale; 3]).map_err(CoreError::Runtime)?;
-            let f = c.frame_mut(id)?;
-            let s = f
-                .shape
-                .get_or_insert_with(|| Shape::new(ShapeKind::Mesh, Vec::new()));
-            s.kind = ShapeKind::Mesh;
-            s.mesh = Some(mesh);
-            s.mesh_file = Some((filename, [scale; 3]));
-            Ok(())
-        })?;
+        slf.with(slf.py(), |c, id| Ok(c.set_mesh_file(id, &filename, scale)?))?;
         Ok(slf)
     }
 
@@ -644,32 +569,27 @@ impl PyFrame {
             .filter(|m| !m.is_none())
             .map(|m| slf.other(slf.py(), m))
             .transpose()?;
+        let kind = JointType::try_from(jointType)
+            .map_err(|v| PyValueError::new_err(format!("setJoint: unknown joint type {v}")))?;
+        let axis = match axis.as_deref() {
+            None => None,
+            Some(&[x, y, z]) => Some(Vector3::new(x, y, z)),
+            Some(a) => {
+                return Err(PyValueError::new_err(format!(
+                    "setJoint: axis must be a non-zero 3-vector, given {} values",
+                    a.len()
+                )))
+            }
+        };
         slf.with(slf.py(), |c, id| {
-            let kind = JointType::from_rai_value(jointType)
-                .ok_or_else(|| CoreError::Value(format!("setJoint: unknown joint type {jointType}")))?;
+            if kind == JointType::None {
+                return Ok(c.set_joint(id, None, false)?);
+            }
             let mut j = Joint::new(kind);
             j.scale = scale;
-            let d = j.dim();
-            if !limits.is_empty() {
-                if limits.len() < 2 * d {
-                    return Err(CoreError::Value(format!(
-                        "setJoint: limits need {} numbers [lo.., hi..], given {}",
-                        2 * d,
-                        limits.len()
-                    )));
-                }
-                j.limits = limits;
-            }
+            j.limits = limits;
             if let Some(a) = axis {
-                if a.len() != 3 || a.iter().all(|v| *v == 0.0) {
-                    return Err(CoreError::Value(
-                        "setJoint: axis must be a non-zero 3-vector".into(),
-                    ));
-                }
-                j.axis = Vector3::new(a[0], a[1], a[2]).normalize();
-            }
-            if jointType == 0 {
-                return Ok(c.set_joint(id, None, false)?);
+                j.set_axis(a);
             }
             j.mimic = mimic;
             Ok(c.set_joint(id, Some(j), true)?)
@@ -680,7 +600,7 @@ impl PyFrame {
     /// The joint type (`JT.none` without a joint).
     fn getJointType<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let v = self.with(py, |c, id| {
-            Ok(c.frame(id)?.joint.as_ref().map_or(0, |j| j.kind.rai_value()))
+            Ok(c.frame(id)?.joint.as_ref().map_or(0, |j| j.kind.value()))
         })?;
         rai_enum(py, "JT", v)
     }

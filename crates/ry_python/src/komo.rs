@@ -169,7 +169,7 @@ impl PyKomo {
             Some(v) if v.iter().all(|x| x.is_finite()) => v,
             _ => target_arg(py, target)?,
         };
-        let ot = ObjectiveType::from_value(r#type).ok_or_else(|| {
+        let ot = ObjectiveType::try_from(r#type).map_err(|_| {
             pyo3::exceptions::PyValueError::new_err(format!(
                 "addObjective: unknown objective type {}",
                 r#type

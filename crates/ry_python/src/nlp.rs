@@ -77,7 +77,7 @@ impl PyProblem {
             .try_iter()?
             .map(|t| {
                 let v: i64 = t?.extract()?;
-                ObjectiveType::from_value(v).ok_or_else(|| {
+                ObjectiveType::try_from(v).map_err(|_| {
                     pyo3::exceptions::PyValueError::new_err(format!("unknown objective type {v}"))
                 })
             })

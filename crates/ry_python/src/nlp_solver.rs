@@ -47,8 +47,8 @@ fn set_option(o: &mut SolverOptions, key: &str, v: &Bound<'_, PyAny>) -> PyResul
         "restarts" => o.restarts = u()?,
         "method" => {
             let m: i64 = v.extract()?;
-            o.method = Method::from_value(m)
-                .ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("unknown method {m}")))?;
+            o.method = Method::try_from(m)
+                .map_err(|_| pyo3::exceptions::PyValueError::new_err(format!("unknown method {m}")))?;
         }
         other => {
             return Err(pyo3::exceptions::PyTypeError::new_err(format!(
@@ -125,8 +125,8 @@ impl PyNlpSolver {
 
     /// Chooses the method (`ry.OptMethod`).
     fn setSolver<'py>(mut slf: PyRefMut<'py, Self>, solverID: i64) -> PyResult<PyRefMut<'py, Self>> {
-        slf.solver.options_mut().method = Method::from_value(solverID)
-            .ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("unknown method {solverID}")))?;
+        slf.solver.options_mut().method = Method::try_from(solverID)
+            .map_err(|_| pyo3::exceptions::PyValueError::new_err(format!("unknown method {solverID}")))?;
         Ok(slf)
     }
 

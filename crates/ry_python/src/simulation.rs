@@ -71,7 +71,7 @@ impl PySimulation {
     /// Advances time by tau: mode 5 (spline) follows the reference, 1 sets q = u, 2
     /// integrates q += u·tau, 3 integrates qDot += u·tau, 0 keeps q.
     fn step(&mut self, py: Python<'_>, u_control: &Bound<'_, PyAny>, tau: f64, u_mode: i32) -> PyResult<()> {
-        let mode = ControlMode::from_value(u_mode).ok_or_else(|| {
+        let mode = ControlMode::try_from(u_mode).map_err(|_| {
             pyo3::exceptions::PyValueError::new_err(format!("Simulation.step: unknown control mode {u_mode}"))
         })?;
         let u = vec_f64(u_control, "Simulation.step: u_control")?;

@@ -58,17 +58,20 @@ impl ControlMode {
             ControlMode::Spline => 5,
         }
     }
+}
 
-    /// The mode of an integer value.
-    #[must_use]
-    pub fn from_value(v: i32) -> Option<ControlMode> {
-        Some(match v {
+/// The mode of RAI's integer value; the value itself when it names none.
+impl TryFrom<i32> for ControlMode {
+    type Error = i32;
+
+    fn try_from(v: i32) -> Result<ControlMode, i32> {
+        Ok(match v {
             0 => ControlMode::None,
             1 => ControlMode::Position,
             2 => ControlMode::Velocity,
             3 => ControlMode::Acceleration,
             5 => ControlMode::Spline,
-            _ => return None,
+            _ => return Err(v),
         })
     }
 }

@@ -11,12 +11,14 @@
 //! change.
 //!
 //! Files: this one holds the types and lookups; `topology` edits the tree and rebuilds
-//! the [`Layout`], `joints` reads and writes q, `kinematics` computes world poses, and
-//! `jacobian` the Jacobians.
+//! the [`Layout`], `joints` reads and writes q, `shapes` sets names, shapes, colors,
+//! contacts and masses (checked), `kinematics` computes world poses, and `jacobian` the
+//! Jacobians.
 
 mod jacobian;
 mod joints;
 mod kinematics;
+mod shapes;
 mod topology;
 
 use crate::fast_map::FastMap;

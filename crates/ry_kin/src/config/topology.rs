@@ -10,10 +10,18 @@ use std::sync::atomic::Ordering;
 
 impl Config {
     /// Appends a frame with identity relative pose (so it sits at its parent).
-    pub fn add_frame(&mut self, name: &str, parent: Option<FrameId>) -> FrameId {
+    ///
+    /// # Errors
+    /// [`KinError::InvalidArgument`] for a name `write()` could not write back (see
+    /// [`crate::check_frame_name`]); a parent index past the end.
+    pub fn add_frame(&mut self, name: &str, parent: Option<FrameId>) -> Result<FrameId> {
+        crate::check_frame_name(name)?;
+        if let Some(p) = parent {
+            self.frame(p)?;
+        }
         let id = self.push_frame_raw(name, parent);
         self.structure_changed();
-        id
+        Ok(id)
     }
 
     /// Appends without rebuilding the layout (callers batch and call `structure_changed`).

@@ -9,15 +9,13 @@ use super::{Feature, FeatureSymbol};
 use crate::config::FrameId;
 use crate::{KinError, Result};
 
-/// The catalog: a feature object for an `FS` value and a frame list.
+/// The catalog: a feature object for an `FS` symbol and a frame list.
 ///
 /// # Errors
-/// An unknown symbol, the wrong number of frames, or a feature RAI itself does not
-/// provide (standingAbove, the obsolete and the force features).
-pub fn make_feature(symbol: i32, frames: Vec<FrameId>) -> Result<Box<dyn Feature>> {
+/// The wrong number of frames, or a feature RAI itself does not provide (standingAbove,
+/// the obsolete and the force features).
+pub fn make_feature(fs: FeatureSymbol, frames: Vec<FrameId>) -> Result<Box<dyn Feature>> {
     use FeatureSymbol as F;
-    let fs = FeatureSymbol::from_value(symbol)
-        .ok_or_else(|| KinError::Unsupported(format!("unknown feature symbol {symbol}")))?;
     let need = |k: usize| -> Result<()> {
         if frames.len() == k {
             Ok(())

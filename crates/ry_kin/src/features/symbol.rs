@@ -61,10 +61,11 @@ pub enum FeatureSymbol {
     AlignYWithDiff = 52,
 }
 
-impl FeatureSymbol {
-    /// The symbol of an `ry.FS` integer.
-    #[must_use]
-    pub fn from_value(v: i32) -> Option<FeatureSymbol> {
+/// The symbol of an `ry.FS` integer; the value itself when it names none.
+impl TryFrom<i32> for FeatureSymbol {
+    type Error = i32;
+
+    fn try_from(v: i32) -> Result<FeatureSymbol, i32> {
         use FeatureSymbol as F;
         const ALL: [FeatureSymbol; 52] = [
             F::Position,
@@ -120,6 +121,6 @@ impl FeatureSymbol {
             F::AlignXWithDiff,
             F::AlignYWithDiff,
         ];
-        ALL.into_iter().find(|s| *s as i32 == v)
+        ALL.into_iter().find(|s| *s as i32 == v).ok_or(v)
     }
 }

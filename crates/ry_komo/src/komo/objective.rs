@@ -171,9 +171,11 @@ impl Komo {
         deltas: (i64, i64),
     ) -> Result<usize> {
         super::timing::check_times(times, "addObjective")?;
+        let symbol = FeatureSymbol::try_from(symbol)
+            .map_err(|v| ry_kin::KinError::Unsupported(format!("unknown feature symbol {v}")))?;
         let mut frame_tag_of = None;
         let mut joint_list = None;
-        let feature: Box<dyn Feature> = if symbol == FeatureSymbol::QItself as i32 && ids.is_empty() {
+        let feature: Box<dyn Feature> = if symbol == FeatureSymbol::QItself && ids.is_empty() {
             let base = &self.original;
             let joints: Vec<FrameId> = base
                 .layout()
