@@ -305,15 +305,15 @@ pub fn tutorial_ik(
     if collisions {
         komo.add_objective(
             &[],
-            FeatureSymbol::AccumulatedCollisions as i32,
+            FeatureSymbol::AccumulatedCollisions,
             &[],
             ObjectiveType::Eq,
             Scale::None,
             Vec::new(),
-            -1,
+            None,
         )?;
     }
-    let js = FeatureSymbol::QItself as i32;
+    let js = FeatureSymbol::QItself;
     komo.add_objective(
         &[],
         js,
@@ -321,7 +321,7 @@ pub fn tutorial_ik(
         ObjectiveType::Sos,
         Scale::Vector(vec![1e-1]),
         q0,
-        -1,
+        None,
     )?;
     komo.add_objective(
         &[],
@@ -330,17 +330,17 @@ pub fn tutorial_ik(
         ObjectiveType::Sos,
         Scale::Vector(vec![1e-1]),
         q_home.to_vec(),
-        -1,
+        None,
     )?;
     let frames = [gripper.to_string(), target.to_string()];
     komo.add_objective(
         &[],
-        FeatureSymbol::PositionDiff as i32,
+        FeatureSymbol::PositionDiff,
         &frames,
         ObjectiveType::Eq,
         Scale::Vector(vec![1e1]),
         Vec::new(),
-        -1,
+        None,
     )?;
     let ret = solve(&mut komo)?;
     let q = komo.path().into_iter().next().unwrap_or_default();
@@ -359,31 +359,31 @@ pub fn komo_path(c: &Config, slices: usize) -> Result<Komo> {
     komo.add_control_objective(&[], 2, 1.0, Vec::new(), 0, 0)?;
     komo.add_objective(
         &[],
-        FeatureSymbol::AccumulatedCollisions as i32,
+        FeatureSymbol::AccumulatedCollisions,
         &[],
         ObjectiveType::Eq,
         Scale::None,
         Vec::new(),
-        -1,
+        None,
     )?;
     let frames = ["l_gripper".to_string(), "goal".to_string()];
     komo.add_objective(
         &[1.0],
-        FeatureSymbol::PositionDiff as i32,
+        FeatureSymbol::PositionDiff,
         &frames,
         ObjectiveType::Eq,
         Scale::Vector(vec![1e1]),
         Vec::new(),
-        -1,
+        None,
     )?;
     komo.add_objective(
         &[1.0],
-        FeatureSymbol::QItself as i32,
+        FeatureSymbol::QItself,
         &[],
         ObjectiveType::Eq,
         Scale::Vector(vec![1e1]),
         Vec::new(),
-        1,
+        Some(1),
     )?;
     Ok(komo)
 }

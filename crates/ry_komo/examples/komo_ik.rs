@@ -24,31 +24,23 @@ fn main() -> Result<(), Box<dyn Error>> {
     komo.add_control_objective(&[], 0, 1e-1, home, 0, 0)?;
     komo.add_objective(
         &[],
-        FS::AccumulatedCollisions as i32,
+        FS::AccumulatedCollisions,
         &[],
         OT::Eq,
         Scale::None,
         vec![],
-        -1,
+        None,
     )?;
-    komo.add_objective(
-        &[],
-        FS::JointLimits as i32,
-        &[],
-        OT::Ineq,
-        Scale::None,
-        vec![],
-        -1,
-    )?;
+    komo.add_objective(&[], FS::JointLimits, &[], OT::Ineq, Scale::None, vec![], None)?;
     let target = vec![0.3, 0.2, 1.1];
     komo.add_objective(
         &[],
-        FS::Position as i32,
+        FS::Position,
         &["l_gripper".into()],
         OT::Eq,
         Scale::Scalar(1e1),
         target,
-        -1,
+        None,
     )?;
 
     let mut options = SolverOptions::with_method(Method::Sqp);

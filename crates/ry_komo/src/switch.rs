@@ -117,13 +117,15 @@ pub enum SwitchMode {
     StableOnY,
 }
 
-impl SwitchMode {
-    /// The mode of an `ry.SY` value.
-    ///
-    /// # Errors
-    /// A symbol that is not one of the stable modes (dynamic, contact, ... are not
-    /// implemented).
-    pub fn from_sy(value: i32) -> Result<SwitchMode> {
+/// The mode of an `ry.SY` value.
+///
+/// # Errors
+/// A symbol that is not one of the stable modes (dynamic, contact, ... are not
+/// implemented), named in the message.
+impl TryFrom<i32> for SwitchMode {
+    type Error = KomoError;
+
+    fn try_from(value: i32) -> Result<SwitchMode> {
         Ok(match value {
             9 => SwitchMode::Stable,
             10 => SwitchMode::StableOn,
@@ -139,7 +141,9 @@ impl SwitchMode {
             }
         })
     }
+}
 
+impl SwitchMode {
     /// The `ry.SY` value.
     #[must_use]
     pub fn sy_value(self) -> i32 {
@@ -340,23 +344,23 @@ impl Komo {
         if t1 >= 0.0 {
             self.add_objective_ids(
                 &[t1],
-                FS::PoseRel as i32,
+                FS::PoseRel,
                 vec![to, from],
                 ObjectiveType::Eq,
                 Scale::Vector(vec![1e1]),
                 Vec::new(),
-                1,
+                Some(1),
                 (0, 0),
             )?;
             if self.k_order > 1 {
                 self.add_objective_ids(
                     &[t1],
-                    FS::LinAngVel as i32,
+                    FS::LinAngVel,
                     vec![to],
                     ObjectiveType::Eq,
                     Scale::Vector(vec![1e0]),
                     Vec::new(),
-                    2,
+                    Some(2),
                     (1, 1),
                 )?;
             }
@@ -487,34 +491,34 @@ impl Komo {
         match previous_parent {
             Some(p) => self.add_objective_ids(
                 &[time],
-                FS::PoseRel as i32,
+                FS::PoseRel,
                 vec![root, p],
                 ObjectiveType::Eq,
                 Scale::Vector(vec![1e1]),
                 Vec::new(),
-                1,
+                Some(1),
                 (0, 0),
             )?,
             None => self.add_objective_ids(
                 &[time],
-                FS::Pose as i32,
+                FS::Pose,
                 vec![root],
                 ObjectiveType::Eq,
                 Scale::Vector(vec![1e1]),
                 Vec::new(),
-                1,
+                Some(1),
                 (0, 0),
             )?,
         };
         if self.k_order > 1 {
             self.add_objective_ids(
                 &[time],
-                FS::LinAngVel as i32,
+                FS::LinAngVel,
                 vec![to],
                 ObjectiveType::Eq,
                 Scale::Vector(vec![1e0]),
                 Vec::new(),
-                2,
+                Some(2),
                 (1, 1),
             )?;
         }

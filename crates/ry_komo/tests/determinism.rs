@@ -27,12 +27,12 @@ fn problem() -> Komo {
     k.add_control_objective(&[], 2, 1.0, vec![], 0, 0).expect("acc");
     k.add_objective(
         &[1.0],
-        FS::Position as i32,
+        FS::Position,
         &["gripper".to_string()],
         OT::Eq,
         Scale::Vector(vec![10.0]),
         vec![0.3, 0.3, 0.6],
-        -1,
+        None,
     )
     .expect("target");
     k
@@ -55,12 +55,12 @@ fn problem_to(target: [f64; 3]) -> Komo {
     let mut k = problem();
     k.add_objective(
         &[1.0],
-        FS::Position as i32,
+        FS::Position,
         &["gripper".to_string()],
         OT::Sos,
         Scale::Vector(vec![1.0]),
         target.to_vec(),
-        -1,
+        None,
     )
     .expect("second target");
     k

@@ -121,33 +121,33 @@ fn objectives_on(c: &Config, slices: usize, one: &str, two: [&str; 2]) -> Komo {
     ];
     for order in 0..=2 {
         for s in singles {
-            k.add_objective(&[], s as i32, &names(&[one]), OT::Sos, Scale::None, vec![], order)
+            k.add_objective(&[], s, &names(&[one]), OT::Sos, Scale::None, vec![], Some(order))
                 .unwrap_or_else(|e| panic!("{s:?} order {order}: {e}"));
         }
         for s in pairs {
-            k.add_objective(&[], s as i32, &names(&two), OT::Eq, Scale::None, vec![], order)
+            k.add_objective(&[], s, &names(&two), OT::Eq, Scale::None, vec![], Some(order))
                 .unwrap_or_else(|e| panic!("{s:?} order {order}: {e}"));
         }
     }
     k.add_objective(
         &[],
-        FS::AngularVel as i32,
+        FS::AngularVel,
         &names(&[one]),
         OT::Sos,
         Scale::None,
         vec![],
-        1,
+        Some(1),
     )
     .expect("angularVel");
     // A scaled and targeted objective: the scale multiplies after the target.
     k.add_objective(
         &[0.5, 1.0],
-        FS::Position as i32,
+        FS::Position,
         &names(&[one]),
         OT::Ineq,
         Scale::Vector(vec![2.0, -1.0, 0.5]),
         vec![0.1, 0.2, 0.3],
-        1,
+        Some(1),
     )
     .expect("scaled");
     k.add_control_objective(&[], 2, 1.0, vec![], 0, 0).expect("acc");
@@ -203,12 +203,12 @@ fn jacobian_columns_of_a_velocity_only_touch_its_two_slices() {
     let mut k = Komo::new(&c, 1.0, 4, 2, false, 1.0).expect("komo");
     k.add_objective(
         &[0.75],
-        FS::Position as i32,
+        FS::Position,
         &names(&["gripper"]),
         OT::Sos,
         Scale::None,
         vec![],
-        1,
+        Some(1),
     )
     .expect("vel");
     assert_eq!(k.objectives()[0].steps, vec![2]);
@@ -246,32 +246,32 @@ fn quaternion_sign_is_aligned_before_differencing() {
     let tau = k.tau();
     k.add_objective(
         &[],
-        FS::Quaternion as i32,
+        FS::Quaternion,
         &names(&["b"]),
         OT::Sos,
         Scale::None,
         vec![],
-        1,
+        Some(1),
     )
     .expect("quat vel");
     k.add_objective(
         &[],
-        FS::Pose as i32,
+        FS::Pose,
         &names(&["b"]),
         OT::Sos,
         Scale::None,
         vec![],
-        1,
+        Some(1),
     )
     .expect("pose vel");
     k.add_objective(
         &[],
-        FS::Quaternion as i32,
+        FS::Quaternion,
         &names(&["b"]),
         OT::Sos,
         Scale::None,
         vec![],
-        2,
+        Some(2),
     )
     .expect("quat acc");
     // prefix θ = 3, 3; slice 0: θ = −3; slice 1: θ = −2.9
@@ -319,12 +319,12 @@ fn angular_velocity_of_a_hinge_in_closed_form() {
     let mut k = Komo::new(&c, 1.0, 2, 1, false, 1.0).expect("komo");
     k.add_objective(
         &[],
-        FS::AngularVel as i32,
+        FS::AngularVel,
         &names(&["b"]),
         OT::Sos,
         Scale::None,
         vec![],
-        1,
+        Some(1),
     )
     .expect("angularVel");
     let x = [0.3, 0.2];
@@ -350,24 +350,24 @@ fn angular_vel_at_order_zero_is_rejected() {
     assert!(k
         .add_objective(
             &[],
-            FS::AngularVel as i32,
+            FS::AngularVel,
             &names(&["tip"]),
             OT::Sos,
             Scale::None,
             vec![],
-            0
+            Some(0)
         )
         .is_err());
     // order −1 means the feature's own minimum order (1)
     let i = k
         .add_objective(
             &[],
-            FS::AngularVel as i32,
+            FS::AngularVel,
             &names(&["tip"]),
             OT::Sos,
             Scale::None,
             vec![],
-            -1,
+            None,
         )
         .expect("default order");
     assert_eq!(k.objectives()[i].order, 1);
@@ -386,34 +386,34 @@ fn constant_path_has_zero_derivatives() {
         for s in [FS::Position, FS::Quaternion, FS::Pose, FS::VectorZ] {
             k.add_objective(
                 &[],
-                s as i32,
+                s,
                 &names(&["tip"]),
                 OT::Sos,
                 Scale::None,
                 vec![],
-                order,
+                Some(order),
             )
             .expect("objective");
         }
         k.add_objective(
             &[],
-            FS::PositionDiff as i32,
+            FS::PositionDiff,
             &names(&["tip", "objTip"]),
             OT::Sos,
             Scale::None,
             vec![],
-            order,
+            Some(order),
         )
         .expect("objective");
     }
     k.add_objective(
         &[],
-        FS::AngularVel as i32,
+        FS::AngularVel,
         &names(&["tip"]),
         OT::Sos,
         Scale::None,
         vec![],
-        1,
+        Some(1),
     )
     .expect("angularVel");
     k.add_control_objective(&[], 1, 1.0, vec![], 0, 0).expect("vel");

@@ -64,12 +64,12 @@ fn order_0_equals_the_generic_feature() {
             let mut komo = Komo::new(&c, 1.0, 1, 0, false, 1.0).expect("komo");
             komo.add_objective(
                 &[],
-                FS::QItself as i32,
+                FS::QItself,
                 &[],
                 OT::Sos,
                 scale.clone(),
                 target.clone(),
-                0,
+                Some(0),
             )
             .expect("qItself");
             let x = x_of(komo.x_dim());
@@ -114,22 +114,22 @@ fn on_a_path_the_jacobian_matches_finite_differences() {
     let mut komo = Komo::new(&c, 1.0, 4, 2, false, 1.0).expect("komo");
     komo.add_objective(
         &[],
-        FS::QItself as i32,
+        FS::QItself,
         &[],
         OT::Sos,
         Scale::Vector(vec![2.0]),
         vec![0.1],
-        0,
+        Some(0),
     )
     .expect("order 0");
     komo.add_objective(
         &[0.5, 1.0],
-        FS::QItself as i32,
+        FS::QItself,
         &[],
         OT::Eq,
         Scale::None,
         vec![],
-        1,
+        Some(1),
     )
     .expect("order 1");
     let x = x_of(komo.x_dim());

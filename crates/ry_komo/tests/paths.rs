@@ -156,12 +156,12 @@ fn update_root_objects_moves_a_root_target_in_every_slice() {
     let mut k = Komo::new(&c, 1.0, 3, 2, false, 1.0).expect("komo");
     k.add_objective(
         &[],
-        FS::PositionDiff as i32,
+        FS::PositionDiff,
         &names(&["gripper", "target"]),
         OT::Eq,
         Scale::None,
         vec![],
-        -1,
+        None,
     )
     .expect("objective");
     let q = c.joint_state();
@@ -221,22 +221,22 @@ fn transx_ik_reaches_the_closed_form_optimum() {
         let mut k = Komo::new(&c, 1.0, 1, 0, false, 1.0).expect("komo");
         k.add_objective(
             &[],
-            FS::Position as i32,
+            FS::Position,
             &names(&["e"]),
             OT::Sos,
             Scale::Vector(vec![1.0]),
             vec![2.0, 0.0, 0.0],
-            -1,
+            None,
         )
         .expect("position");
         k.add_objective(
             &[],
-            FS::QItself as i32,
+            FS::QItself,
             &[],
             OT::Sos,
             Scale::Vector(vec![1.0]),
             vec![],
-            -1,
+            None,
         )
         .expect("jointState");
         let mut nlp = KomoNlp::new(&mut k);
@@ -263,22 +263,22 @@ fn constrained_path_reaches_its_end_target() {
     k.add_control_objective(&[], 2, 1.0, vec![], 0, 0).expect("acc");
     k.add_objective(
         &[1.0],
-        FS::Position as i32,
+        FS::Position,
         &names(&["e"]),
         OT::Eq,
         Scale::Vector(vec![10.0]),
         vec![3.0, 0.0, 0.0],
-        -1,
+        None,
     )
     .expect("end");
     k.add_objective(
         &[1.0],
-        FS::QItself as i32,
+        FS::QItself,
         &[],
         OT::Eq,
         Scale::Vector(vec![1.0]),
         vec![],
-        1,
+        Some(1),
     )
     .expect("rest");
     let x0 = k.x();

@@ -78,32 +78,32 @@ fn worked_example(c: &Config) -> Komo {
         .expect("control 2");
     k.add_objective(
         &[1.0],
-        FS::Position as i32,
+        FS::Position,
         &e,
         OT::Eq,
         Scale::Vector(vec![1.0]),
         vec![1.0, 0.0, 0.0],
-        -1,
+        None,
     )
     .expect("eq");
     k.add_objective(
         &[0.5, 1.5],
-        FS::Position as i32,
+        FS::Position,
         &e,
         OT::Ineq,
         Scale::Vector(vec![1.0]),
         vec![3.0, 0.0, 0.0],
-        -1,
+        None,
     )
     .expect("ineq");
     k.add_objective(
         &[2.0],
-        FS::Position as i32,
+        FS::Position,
         &e,
         OT::Sos,
         Scale::Vector(vec![1.0]),
         vec![],
-        1,
+        Some(1),
     )
     .expect("vel");
     k
@@ -265,7 +265,7 @@ fn time_indexing_through_objectives() {
         (vec![], 8),
     ] {
         let i = k
-            .add_objective(&times, FS::Position as i32, &e, OT::Sos, Scale::None, vec![], -1)
+            .add_objective(&times, FS::Position, &e, OT::Sos, Scale::None, vec![], None)
             .expect("objective");
         assert_eq!(k.objectives()[i].steps.len(), n, "times {times:?}");
         assert_eq!(k.objectives()[i].dim, 3);
@@ -382,12 +382,12 @@ fn control_order_above_k_order_is_an_error() {
     let e = k
         .add_objective(
             &[],
-            FS::Position as i32,
+            FS::Position,
             &names(&["e"]),
             OT::Sos,
             Scale::None,
             vec![],
-            2,
+            Some(2),
         )
         .expect_err("order 2 > k 1");
     match &e {
@@ -409,24 +409,24 @@ fn unknown_frame_is_an_error_naming_it() {
     let e = k
         .add_objective(
             &[],
-            FS::Position as i32,
+            FS::Position,
             &names(&["nope"]),
             OT::Sos,
             Scale::None,
             vec![],
-            -1,
+            None,
         )
         .expect_err("unknown frame");
     assert!(e.to_string().contains("nope"), "{e}");
     let e = k
         .add_objective(
             &[],
-            FS::Position as i32,
+            FS::Position,
             &names(&["e"]),
             OT::Sos,
             Scale::None,
             vec![1.0, 2.0],
-            -1,
+            None,
         )
         .expect_err("target of length 2");
     assert!(matches!(e, KomoError::Shape { .. } | KomoError::Kin(_)), "{e}");
@@ -482,22 +482,22 @@ fn phi_dimension_and_nnz_grow_linearly_with_t() {
         k.add_control_objective(&[], 2, 1.0, vec![], 0, 0).expect("acc");
         k.add_objective(
             &[],
-            FS::Position as i32,
+            FS::Position,
             &names(&["gripper"]),
             OT::Sos,
             Scale::None,
             vec![],
-            1,
+            Some(1),
         )
         .expect("vel");
         k.add_objective(
             &[1.0],
-            FS::Position as i32,
+            FS::Position,
             &names(&["gripper"]),
             OT::Eq,
             Scale::None,
             vec![0.3, 0.2, 0.6],
-            -1,
+            None,
         )
         .expect("end");
         let x = k.x();
@@ -569,12 +569,12 @@ fn report_and_error_traces() {
     // An objective with no active step reports slices [0, −1].
     k.add_objective(
         &[0.0],
-        FS::Position as i32,
+        FS::Position,
         &names(&["e"]),
         OT::Eq,
         Scale::None,
         vec![],
-        -1,
+        None,
     )
     .expect("empty");
     assert_eq!(k.report().expect("report")[5].slices, [0, -1]);

@@ -69,12 +69,12 @@ fn pick_and_place(slices: usize, place: SwitchMode) -> Komo {
         .expect("control 2");
     k.add_objective(
         &[1.0],
-        FS::PositionDiff as i32,
+        FS::PositionDiff,
         &names(&["l_gripper", "box"]),
         OT::Eq,
         Scale::Vector(vec![1e1]),
         vec![],
-        -1,
+        None,
     )
     .expect("grasp");
     k.add_mode_switch(
@@ -86,12 +86,12 @@ fn pick_and_place(slices: usize, place: SwitchMode) -> Komo {
     .expect("pick");
     k.add_objective(
         &[2.0],
-        FS::PositionDiff as i32,
+        FS::PositionDiff,
         &names(&["box", "target"]),
         OT::Eq,
         Scale::Vector(vec![1e1]),
         vec![],
-        -1,
+        None,
     )
     .expect("place");
     k.add_mode_switch(&[2.0, -1.0], place, &names(&["table", "box"]), false)
@@ -227,72 +227,72 @@ fn jacobian_with_switches_matches_finite_differences() {
         .expect("control 0");
     k.add_objective(
         &[],
-        FS::QItself as i32,
+        FS::QItself,
         &[],
         OT::Sos,
         Scale::Vector(vec![1.0]),
         vec![],
-        1,
+        Some(1),
     )
     .expect("qItself vel");
     k.add_objective(
         &[],
-        FS::JointLimits as i32,
+        FS::JointLimits,
         &[],
         OT::Ineq,
         Scale::Vector(vec![1.0]),
         vec![],
-        0,
+        Some(0),
     )
     .expect("limits");
     k.add_objective(
         &[],
-        FS::QQuaternionNorms as i32,
+        FS::QQuaternionNorms,
         &[],
         OT::Eq,
         Scale::Vector(vec![3.0]),
         vec![],
-        0,
+        Some(0),
     )
     .expect("norms");
     k.add_objective(
         &[],
-        FS::Position as i32,
+        FS::Position,
         &frames(&["box"]),
         OT::Sos,
         Scale::Vector(vec![1.0]),
         vec![],
-        2,
+        Some(2),
     )
     .expect("box acc");
     k.add_objective(
         &[],
-        FS::Quaternion as i32,
+        FS::Quaternion,
         &frames(&["box"]),
         OT::Sos,
         Scale::Vector(vec![1.0]),
         vec![],
-        1,
+        Some(1),
     )
     .expect("box quat vel");
     k.add_objective(
         &[],
-        FS::PoseDiff as i32,
+        FS::PoseDiff,
         &frames(&["box", "target"]),
         OT::Sos,
         Scale::Vector(vec![1.0]),
         vec![],
-        0,
+        Some(0),
     )
     .expect("pose diff");
     k.add_objective(
         &[],
-        FS::AngularVel as i32,
+        FS::AngularVel,
         &frames(&["box"]),
         OT::Sos,
         Scale::Vector(vec![1.0]),
         vec![],
-        2,
+        Some(2),
     )
     .expect("ang acc");
     k.add_mode_switch(
@@ -568,9 +568,9 @@ fn switch_at_time_zero_puts_its_coordinates_first() {
 fn invalid_switches_are_errors() {
     let c = scene();
     let mut k = Komo::new(&c, 2.0, 2, 2, false, 1.0).expect("komo");
-    let err = SwitchMode::from_sy(11).expect_err("dynamic");
+    let err = SwitchMode::try_from(11).expect_err("dynamic");
     assert!(err.to_string().contains("SY.dynamic"), "{err}");
-    assert_eq!(SwitchMode::from_sy(10).expect("stableOn"), SwitchMode::StableOn);
+    assert_eq!(SwitchMode::try_from(10).expect("stableOn"), SwitchMode::StableOn);
     assert!(
         k.add_mode_switch(&[1.0], SwitchMode::Stable, &names(&["l_gripper", "box"]), true)
             .is_err(),

@@ -12,6 +12,7 @@ use crate::nlp::{NlpSource, PyNlp};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
+use ry_kin::features::FeatureSymbol;
 use ry_optim::ObjectiveType;
 
 /// A KOMO path optimization problem over a copy of a configuration.
@@ -177,11 +178,15 @@ impl PyKomo {
         })?;
         let k = self.get()?;
         guard(|| {
-            k.add_objective(&times, feature, &frames, ot, scale, target, order)
+            let symbol = FeatureSymbol::try_from(feature)
+                .map_err(|v| CoreError::Runtime(format!("unknown feature symbol {v}")))?;
+            // A negative order is robotic's "the feature's own".
+            let order = usize::try_from(order).ok();
+            k.add_objective(&times, symbol, &frames, ot, scale, target, order)
                 .map_err(CoreError::from)
         })?;
         for w in k.warnings.drain(..) {
-            eprintln!("-- robotic_rs warning: {w}");
+            crate::errors::warn(py, &w);
         }
         Ok(())
     }
@@ -228,12 +233,12 @@ impl PyKomo {
         guard(|| {
             k.add_objective(
                 &times,
-                48,
+                FeatureSymbol::QQuaternionNorms,
                 &[],
                 ot,
                 ry_kin::Scale::Vector(vec![scale]),
                 Vec::new(),
-                0,
+                Some(0),
             )
             .map_err(CoreError::from)
         })?;
@@ -247,6 +252,7 @@ impl PyKomo {
     #[pyo3(signature = (times, newMode, frames, firstSwitch = true))]
     fn addModeSwitch(
         &mut self,
+        py: Python<'_>,
         times: &Bound<'_, PyAny>,
         newMode: i32,
         frames: Vec<String>,
@@ -255,12 +261,12 @@ impl PyKomo {
         let times = vec_f64(times, "addModeSwitch: times")?;
         let k = self.get()?;
         guard(|| {
-            let mode = ry_komo::SwitchMode::from_sy(newMode).map_err(CoreError::from)?;
+            let mode = ry_komo::SwitchMode::try_from(newMode).map_err(CoreError::from)?;
             k.add_mode_switch(&times, mode, &frames, firstSwitch)
                 .map_err(CoreError::from)
         })?;
         for w in k.warnings.drain(..) {
-            eprintln!("-- robotic_rs warning: {w}");
+            crate::errors::warn(py, &w);
         }
         Ok(())
     }
@@ -268,14 +274,20 @@ impl PyKomo {
     /// A rigid switch: from `times` (one phase time) on, `frames[1]` is rigidly attached to
     /// `frames[0]` with zero relative pose; `noJumpStart` adds the no-jump objectives.
     #[pyo3(signature = (times, frames, noJumpStart = true))]
-    fn addRigidSwitch(&mut self, times: f64, frames: Vec<String>, noJumpStart: bool) -> PyResult<()> {
+    fn addRigidSwitch(
+        &mut self,
+        py: Python<'_>,
+        times: f64,
+        frames: Vec<String>,
+        noJumpStart: bool,
+    ) -> PyResult<()> {
         let k = self.get()?;
         guard(|| {
             k.add_rigid_switch(times, &frames, noJumpStart)
                 .map_err(CoreError::from)
         })?;
         for w in k.warnings.drain(..) {
-            eprintln!("-- robotic_rs warning: {w}");
+            crate::errors::warn(py, &w);
         }
         Ok(())
     }
@@ -531,10 +543,15 @@ impl PyKomo {
     fn getConfig(&mut self, py: Python<'_>, t: i64) -> PyResult<Py<PyAny>> {
         let k = self.get()?;
         let c = guard(|| k.slice(t).map_err(CoreError::from))?.clone();
-        // An instance of the Python subclass, so that view() & co. are there.
-        let obj = py.import("robotic_rs")?.getattr("Config")?.call0()?;
-        write(obj.cast::<PyConfig>()?, "the new Config")?.inner = c;
-        Ok(obj.unbind())
+        // An instance of the package's subclass, so that view() & co. are there.
+        match crate::python_types::get(py, "Config")? {
+            Some(cls) => {
+                let obj = cls.call0()?;
+                write(obj.cast::<PyConfig>()?, "the new Config")?.inner = c;
+                Ok(obj.unbind())
+            }
+            None => Ok(Py::new(py, PyConfig { inner: c })?.into_any()),
+        }
     }
 
     // ---- manipulation extensions: frames with their own dofs, sub-problems, slice frames

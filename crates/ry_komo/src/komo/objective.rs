@@ -129,7 +129,8 @@ impl Feature for OriginalJointState {
 }
 
 impl Komo {
-    /// Adds a feature objective. `order < 0` means the feature's own (0, or its minimum).
+    /// Adds a feature objective of this order (`None`: the feature's own, 0 or its
+    /// minimum).
     ///
     /// # Errors
     /// Unknown frames, a bad feature, an order above the k-order, a bad target/scale.
@@ -140,12 +141,12 @@ impl Komo {
     pub fn add_objective(
         &mut self,
         times: &[f64],
-        symbol: i32,
+        symbol: FeatureSymbol,
         frames: &[String],
         ot: ObjectiveType,
         scale: Scale,
         target: Vec<f64>,
-        order: i32,
+        order: Option<usize>,
     ) -> Result<usize> {
         let ids: Vec<FrameId> = frames
             .iter()
@@ -162,17 +163,15 @@ impl Komo {
     pub(crate) fn add_objective_ids(
         &mut self,
         times: &[f64],
-        symbol: i32,
+        symbol: FeatureSymbol,
         ids: Vec<FrameId>,
         ot: ObjectiveType,
         scale: Scale,
         target: Vec<f64>,
-        order: i32,
+        order: Option<usize>,
         deltas: (i64, i64),
     ) -> Result<usize> {
         super::timing::check_times(times, "addObjective")?;
-        let symbol = FeatureSymbol::try_from(symbol)
-            .map_err(|v| ry_kin::KinError::Unsupported(format!("unknown feature symbol {v}")))?;
         let mut frame_tag_of = None;
         let mut joint_list = None;
         let feature: Box<dyn Feature> = if symbol == FeatureSymbol::QItself && ids.is_empty() {
@@ -201,11 +200,7 @@ impl Komo {
             make_feature(symbol, ids)?
         };
         let base = &self.original;
-        let order = if order < 0 {
-            feature.min_order()
-        } else {
-            order as usize
-        };
+        let order = order.unwrap_or_else(|| feature.min_order());
         let name = with_order_suffix(&feature.name(base), order);
         if order > self.k_order {
             return Err(KomoError::Order {
