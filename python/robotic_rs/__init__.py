@@ -34,6 +34,13 @@ from ._skeleton import Skeleton  # noqa: E402
 from .manipulation import KOMO_ManipulationHelper  # noqa: E402
 
 RRT_PathFinder = _native.RRT_PathFinder
+
+# The classes native calls return (KOMO.getConfig, NLP_Solver.getOptions, the enum
+# getters): handed to the native module so that it never imports this package back.
+_native._register_python_types(
+    {"Config": Config, "NLP_SolverOptions": NLP_SolverOptions, "ST": ST, "JT": JT, "OT": OT}
+)
+
 rnd_seed = _native.rnd_seed
 solveKOMOsParallel = _native.solveKOMOsParallel
 rnd_seed_random = _native.rnd_seed_random

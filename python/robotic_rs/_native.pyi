@@ -43,6 +43,7 @@ __all__ = [
     "SimulationState",
     "_Simulation",
     "_BotSim",
+    "_register_python_types",
     "RyError",
     "FrameNotFoundError",
     "ParseError",
@@ -540,6 +541,9 @@ def _view_signature(config: Config) -> int: ...
 def _view_frames(config: Config) -> tuple[int, list[tuple[Any, ...]]]: ...
 def _view_rel_poses(config: Config) -> NDArray[np.float64]: ...
 def _view_mesh(config: Config, index: int) -> tuple[Any, Any, Any] | None: ...
+
+# The package's classes that native calls return (robotic_rs/__init__.py registers them).
+def _register_python_types(classes: dict[str, type]) -> None: ...
 @final
 class _Renderer:
     """The CPU renderer with its tessellation cache."""

@@ -241,7 +241,9 @@ def test_not_provided_features_were_recorded(ref: dict[str, Any]) -> None:
 
 
 @pytest.mark.parametrize("si", range(6))
-def test_scale_and_target_cases(C: ry.Config, ref: dict[str, Any], si: int) -> None:
+def test_scale_and_target_cases(
+    C: ry.Config, ref: dict[str, Any], si: int, capfd: pytest.CaptureFixture[str]
+) -> None:
     state = ref["states"][si]
     C.setJointState(state["q"])
     for case in state["scale_target_cases"]:
@@ -253,9 +255,11 @@ def test_scale_and_target_cases(C: ry.Config, ref: dict[str, Any], si: int) -> N
                 call(C, case)
             continue
         if bare:
-            # A bare float is ignored as in RAI (behaviour.md §F1), with a warning.
-            with pytest.warns(UserWarning, match="ignored"):
-                compare_case(C, case, what)
+            # A bare float is ignored as in RAI (behaviour.md §F1), with a warning on stderr.
+            capfd.readouterr()
+            compare_case(C, case, what)
+            err = capfd.readouterr().err
+            assert "-- robotic_rs warning:" in err and "ignored" in err, err
         else:
             compare_case(C, case, what)
 

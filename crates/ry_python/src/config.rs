@@ -68,9 +68,9 @@ impl PyConfig {
         )
     }
 
-    fn print_warnings(&mut self) {
+    fn print_warnings(&mut self, py: Python<'_>) {
         for w in self.inner.warnings.drain(..) {
-            eprintln!("-- robotic_rs warning: {w}");
+            crate::errors::warn(py, &w);
         }
     }
 }
@@ -90,7 +90,7 @@ impl PyConfig {
         let id = {
             let mut c = write(slf, "the Config")?;
             if let Some(id) = c.inner.find(name) {
-                eprintln!("-- robotic_rs warning: frame '{name}' already exists; returning it");
+                crate::errors::warn(slf.py(), &format!("frame '{name}' already exists; returning it"));
                 id
             } else {
                 let parent_id = if parent.is_empty() {
@@ -130,7 +130,7 @@ impl PyConfig {
         let first = {
             let mut c = write(slf, "the Config")?;
             let r = guard(|| Ok(c.inner.add_file(&filename, namePrefix.unwrap_or(""))?));
-            c.print_warnings();
+            c.print_warnings(slf.py());
             r?
         };
         first.map(|id| PyConfig::frame_obj(slf, id)).transpose()
@@ -153,7 +153,7 @@ impl PyConfig {
             let mut c = write(slf, "the Config")?;
             let before = c.inner.frame_count();
             let r = guard(|| Ok(ry_kin::add_graph(&mut c.inner, &graph, prefix)?));
-            c.print_warnings();
+            c.print_warnings(slf.py());
             let first = r?;
             // Copy the exact relative poses (the written text is exact, this also keeps
             // poses set directly on joint frames).
@@ -282,7 +282,7 @@ impl PyConfig {
             Some(id) => Ok(Some(PyConfig::frame_obj(slf, id)?)),
             None => {
                 if warnIfNotExist {
-                    eprintln!("-- robotic_rs warning: frame '{frameName}' doesn't exist");
+                    crate::errors::warn(slf.py(), &format!("frame '{frameName}' doesn't exist"));
                 }
                 Ok(None)
             }

@@ -214,14 +214,13 @@ pub(crate) fn dict_to_graph(d: &Bound<'_, PyDict>) -> PyResult<Graph> {
 pub(crate) fn bare_scalar(py: Python<'_>, obj: &Bound<'_, PyAny>, what: &str) -> PyResult<bool> {
     let ndim0 = obj.getattr("ndim").ok().and_then(|d| d.extract::<usize>().ok()) == Some(0);
     if obj.is_instance_of::<pyo3::types::PyFloat>() || obj.is_instance_of::<pyo3::types::PyInt>() || ndim0 {
-        let warnings = py.import("warnings")?;
-        warnings.call_method1(
-            "warn",
-            (format!(
+        crate::errors::warn(
+            py,
+            &format!(
                 "{what} given as a bare number is ignored (as in robotic); pass a list, e.g. [{}]",
                 obj.str()?
-            ),),
-        )?;
+            ),
+        );
         return Ok(true);
     }
     Ok(false)
@@ -376,16 +375,6 @@ pub(crate) fn rot_rows(q: &UnitQuaternion<f64>) -> Vec<f64> {
 pub(crate) fn transform_rows(p: &Pose) -> Vec<f64> {
     let m = p.to_homogeneous();
     (0..4).flat_map(|r| (0..4).map(move |c| m[(r, c)])).collect()
-}
-
-/// The member of `robotic_rs.ST`/`JT` with this value, as the reference returns; a plain
-/// int for the types the Python enum does not list (circleZ, path, direction).
-pub(crate) fn rai_enum<'py>(py: Python<'py>, enum_name: &str, v: i32) -> PyResult<Bound<'py, PyAny>> {
-    let cls = py.import("robotic_rs._enums")?.getattr(enum_name)?;
-    match cls.call1((v,)) {
-        Ok(member) => Ok(member),
-        Err(_) => Ok(v.into_pyobject(py)?.into_any()),
-    }
 }
 
 // Spline points, paths and rows of the simulation classes.

@@ -182,3 +182,22 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("SolverError", py.get_type::<SolverError>())?;
     Ok(())
 }
+
+/// Writes a warning the one way this module warns: a line `-- robotic_rs warning: ...` on
+/// Python's `sys.stderr` (so a notebook shows it and a redirected stderr receives it), as
+/// the reference prints its warnings. Not `warnings.warn`: a warning must not become an
+/// exception where warnings are errors (`pytest -W error`), as the reference's do not.
+pub(crate) fn warn(py: Python<'_>, message: &str) {
+    let line = format!("-- robotic_rs warning: {message}\n");
+    let written = py
+        .import("sys")
+        .and_then(|sys| sys.getattr("stderr"))
+        .and_then(|err| {
+            err.call_method1("write", (line.as_str(),))?;
+            err.call_method0("flush")
+        });
+    if written.is_err() {
+        // No usable sys.stderr (pythonw, closed): the process's stderr.
+        eprint!("{line}");
+    }
+}

@@ -4,10 +4,11 @@
 
 use crate::config::{frame_id, PyConfig};
 use crate::conv::{
-    arr1, arr2, dict_to_graph, graph_to_dict, pose7, quat4, rai_enum, rot3, rot_rows, transform_rows,
-    vec_f64, vec_finite, vec_n, Vec1, Vec2,
+    arr1, arr2, dict_to_graph, graph_to_dict, pose7, quat4, rot3, rot_rows, transform_rows, vec_f64,
+    vec_finite, vec_n, Vec1, Vec2,
 };
 use crate::errors::{guard, CoreError};
+use crate::python_types;
 use nalgebra::{Translation3, Vector3};
 use numpy::PyArrayMethods;
 use numpy::{PyArray1, PyArray2};
@@ -362,7 +363,7 @@ impl PyFrame {
         let v = self.with(py, |c, id| {
             Ok(c.frame(id)?.shape.as_ref().map_or(-1, |s| s.kind.value()))
         })?;
-        rai_enum(py, "ST", v)
+        python_types::enum_member(py, "ST", v.into())
     }
 
     /// The shape's size.
@@ -602,7 +603,7 @@ impl PyFrame {
         let v = self.with(py, |c, id| {
             Ok(c.frame(id)?.joint.as_ref().map_or(0, |j| j.kind.value()))
         })?;
-        rai_enum(py, "JT", v)
+        python_types::enum_member(py, "JT", v.into())
     }
 
     /// This joint's coordinates.

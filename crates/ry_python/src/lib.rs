@@ -2,7 +2,9 @@
 //!
 //! A thin layer, one file per Python class or function (pinocchio's `expose-*.cpp`
 //! layout), plus the conversions (`conv`) and the exception tree with the map of every
-//! core error onto it (`errors`). Algorithms live in the core crates.
+//! core error onto it and the one way warnings go out (`errors`). The classes of the
+//! Python package that calls return are handed over by the package (`python_types`): the
+//! native module never imports the package. Algorithms live in the core crates.
 //!
 //! | Python name | file |
 //! |---|---|
@@ -24,6 +26,7 @@
 //! | `_Simulation` | `simulation.rs` |
 //! | `_BotSim` | `bot_sim.rs` |
 //! | `RyError`, `FrameNotFoundError`, `ParseError`, `SolverError` | `errors.rs` |
+//! | `_register_python_types` | `python_types.rs` |
 
 #![allow(non_snake_case, reason = "Python names are robotic's camelCase exactly")]
 
@@ -38,6 +41,7 @@ mod komo;
 mod nlp;
 mod nlp_factory;
 mod nlp_solver;
+mod python_types;
 mod renderer;
 mod rnd_seed;
 mod rrt_path_finder;
@@ -75,6 +79,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<simulation::PySimulation>()?;
     m.add_class::<bot_sim::PyBotSim>()?;
     m.add_class::<rrt_path_finder::PyRrtPathFinder>()?;
+    m.add_function(wrap_pyfunction!(python_types::_register_python_types, m)?)?;
     errors::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -256,10 +256,9 @@ impl PyNlp {
     /// The type of every φ entry (as `ry.OT` integers).
     fn getTypes(&self, py: Python<'_>) -> PyResult<Vec<Py<PyAny>>> {
         let types = with_nlp(py, &self.source, |n| Ok(n.feature_types()))?;
-        let ot = py.import("robotic_rs._enums")?.getattr("OT")?;
         types
             .into_iter()
-            .map(|t| Ok(ot.call1((t.value(),))?.unbind()))
+            .map(|t| Ok(crate::python_types::enum_member(py, "OT", t.value())?.unbind()))
             .collect()
     }
     /// The types.

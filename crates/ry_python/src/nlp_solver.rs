@@ -142,9 +142,10 @@ impl PyNlpSolver {
     /// The options as an `NLP_SolverOptions` object (`.dict()`, `set_<name>(v)`).
     fn getOptions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let d = options_dict(self.solver.options(), py)?;
-        py.import("robotic_rs._options")?
-            .getattr("NLP_SolverOptions")?
-            .call1((d,))
+        match crate::python_types::get(py, "NLP_SolverOptions")? {
+            Some(cls) => cls.call1((d,)),
+            None => Ok(d.into_any()),
+        }
     }
 
     /// Runs the solver. The start point is the initialization sample (with noise) when
