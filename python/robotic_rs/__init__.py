@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import os as _os
 
-from . import _native, test
+from . import _native, _viewer, test
 from ._botop import BotOp, BSpline, Simulation, SimulationState
 from ._config import Config
 from ._enums import FS, JT, OT, ST, SY, ArgWord, ControlMode, OptMethod, SimulationEngine, _left, _right
@@ -34,12 +34,6 @@ from ._skeleton import Skeleton  # noqa: E402
 from .manipulation import KOMO_ManipulationHelper  # noqa: E402
 
 RRT_PathFinder = _native.RRT_PathFinder
-
-# The classes native calls return (KOMO.getConfig, NLP_Solver.getOptions, the enum
-# getters): handed to the native module so that it never imports this package back.
-_native._register_python_types(
-    {"Config": Config, "NLP_SolverOptions": NLP_SolverOptions, "ST": ST, "JT": JT, "OT": OT}
-)
 
 rnd_seed = _native.rnd_seed
 solveKOMOsParallel = _native.solveKOMOsParallel
@@ -139,3 +133,19 @@ def version() -> str:
 def compiled() -> str:
     """Version and build information of the native module."""
     return f"robotic_rs {__version__} (Rust core, abi3 extension {_native.__file__})"
+
+
+# What native calls return or call (KOMO.getConfig, NLP_Solver.getOptions, the enum
+# getters, RRT_PathFinder's parameters and view): handed to the native module, so that it
+# never imports this package back.
+_native._register_python_types(
+    {
+        "Config": Config,
+        "NLP_SolverOptions": NLP_SolverOptions,
+        "ST": ST,
+        "JT": JT,
+        "OT": OT,
+        "params_get": params_get,
+        "path_view": _viewer.path_view,
+    }
+)

@@ -108,16 +108,16 @@ fn add_frames(
     };
     let f = match origin_rel {
         Some(rel) if jointed => {
-            let o = c.add_frame(&format!("{name}_origin"), parent);
+            let o = c.add_frame(&format!("{name}_origin"), parent)?;
             place(c, o, rel)?;
-            c.add_frame(name, Some(o))
+            c.add_frame(name, Some(o))?
         }
         Some(rel) => {
-            let f = c.add_frame(name, parent);
+            let f = c.add_frame(name, parent)?;
             place(c, f, rel)?;
             f
         }
-        None => c.add_frame(name, parent),
+        None => c.add_frame(name, parent)?,
     };
     c.frame_mut(f)?.shape = Some(Shape::new(ShapeKind::Marker, vec![0.05]));
     if let Some(j) = joint {

@@ -464,7 +464,7 @@ impl Komo {
         // A parent that nothing moves (a table the object was attached to) stays behind
         // when the switch detaches the object, so the walk ends below it.
         let c = &self.slices[s];
-        let moves = |f: FrameId| c.layout().joint_above.get(f.0).is_some_and(|&j| j != u32::MAX);
+        let moves = |f: FrameId| c.layout().joint_above.get(f.0).is_some_and(|j| j.get().is_some());
         let mut root = to;
         while let Some(fr) = c.frames().get(root.0) {
             match fr.parent {

@@ -156,32 +156,32 @@ fn the_waypoint_jacobian_matches_finite_differences() {
     let mut k = pick_and_place_waypoints();
     k.add_objective(
         &[1.0],
-        FS::PositionDiff as i32,
+        FS::PositionDiff,
         &names(&["l_gripper", "box"]),
         OT::Eq,
         Scale::Vector(vec![1e1]),
         vec![],
-        -1,
+        None,
     )
     .expect("grasp");
     k.add_objective(
         &[2.0],
-        FS::Position as i32,
+        FS::Position,
         &names(&["box"]),
         OT::Eq,
         Scale::Vector(vec![1e1]),
         vec![0.2, 0.3, 0.9],
-        -1,
+        None,
     )
     .expect("place");
     k.add_objective(
         &[],
-        FS::AccumulatedCollisions as i32,
+        FS::AccumulatedCollisions,
         &[],
         OT::Eq,
         Scale::Vector(vec![1.0]),
         vec![],
-        -1,
+        None,
     )
     .expect("collisions");
     let x0 = k.x();
@@ -202,23 +202,23 @@ fn pick_and_place_waypoints_solve_and_carry_the_box() {
     let mut k = pick_and_place_waypoints();
     k.add_objective(
         &[1.0],
-        FS::PositionDiff as i32,
+        FS::PositionDiff,
         &names(&["l_gripper", "box"]),
         OT::Eq,
         Scale::Vector(vec![1e1]),
         vec![],
-        -1,
+        None,
     )
     .expect("grasp");
     let target = vec![0.2, 0.25, 0.68];
     k.add_objective(
         &[2.0],
-        FS::Position as i32,
+        FS::Position,
         &names(&["box"]),
         OT::Eq,
         Scale::Vector(vec![1e1]),
         target.clone(),
-        -1,
+        None,
     )
     .expect("place");
     let mut solver = Solver::new(SolverOptions::quiet());
@@ -364,22 +364,22 @@ fn straight_push_alignment_jacobian_matches_finite_differences() {
         .expect("hinge");
     k.add_objective(
         &[2.0],
-        FS::AlignYWithDiff as i32,
+        FS::AlignYWithDiff,
         &names(&["push_start", "box"]),
         OT::Eq,
         Scale::Vector(vec![1.0]),
         vec![],
-        1,
+        Some(1),
     )
     .expect("align");
     k.add_objective(
         &[1.0],
-        FS::NegDistance as i32,
+        FS::NegDistance,
         &names(&["l_gripper", "box"]),
         OT::Eq,
         Scale::Vector(vec![1e1]),
         vec![-0.025],
-        -1,
+        None,
     )
     .expect("touch");
     let x0 = k.x();
@@ -427,22 +427,22 @@ fn a_box_attached_to_the_table_is_grasped_where_it_stands() {
         .expect("snap");
     k.add_objective(
         &[1.0],
-        FS::PositionDiff as i32,
+        FS::PositionDiff,
         &names(&["l_gripper", "box"]),
         OT::Eq,
         Scale::Vector(vec![1e1]),
         vec![],
-        -1,
+        None,
     )
     .expect("grasp");
     k.add_objective(
         &[2.0],
-        FS::Position as i32,
+        FS::Position,
         &names(&["box"]),
         OT::Eq,
         Scale::Vector(vec![1e1]),
         vec![0.1, 0.25, 0.68],
-        -1,
+        None,
     )
     .expect("place");
     let mut solver = Solver::new(SolverOptions::quiet());

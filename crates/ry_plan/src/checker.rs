@@ -28,7 +28,7 @@
 
 use crate::{PlanError, Result};
 use ry_geo::{pair_distance, penetration_depth, Broadphase, Collider};
-use ry_kin::{Config, FrameId, Pose};
+use ry_kin::{Config, FkStep, FrameId, Pose};
 use std::sync::Arc;
 
 /// A collidable frame as the checker sees it.
@@ -93,9 +93,9 @@ pub struct CollisionChecker {
     /// World pose of every frame: fixed for static frames, recomputed per query for the
     /// frames in `fk_order`.
     world: Vec<Pose>,
-    /// `(frame, parent or u32::MAX)`, parents first: the moving frames the collidable
-    /// moving frames hang on.
-    fk_order: Vec<(u32, u32)>,
+    /// Frames with their parents, parents first: the moving frames the collidable moving
+    /// frames hang on.
+    fk_order: Vec<FkStep>,
     /// Per slot: its box at the current query (moving) or its fixed box.
     boxes: Vec<Aabb>,
     /// The slot pair that exhausted the budget in the last blocked query.
@@ -105,7 +105,7 @@ pub struct CollisionChecker {
 
 /// Whether frame `f` moves when q changes (an active joint on its path to the root).
 fn moves(c: &Config, f: usize) -> bool {
-    c.layout().joint_above.get(f).is_some_and(|&j| j != u32::MAX)
+    c.layout().joint_above.get(f).is_some_and(|j| j.get().is_some())
 }
 
 fn slot(c: &mut Config, frame: usize) -> Result<Slot> {
@@ -166,8 +166,12 @@ impl CollisionChecker {
         let mut broadphase = Broadphase::new(0.0);
         for (k, s) in slots.iter().enumerate() {
             // Shapes on one link never collide (`can_collide`); the group drops them early.
-            let link = c.layout().joint_above.get(s.frame).copied().unwrap_or(u32::MAX);
-            let group = if link == u32::MAX { None } else { Some(link) };
+            let group = c
+                .layout()
+                .joint_above
+                .get(s.frame)
+                .and_then(|link| link.get())
+                .and_then(|link| u32::try_from(link).ok());
             broadphase.push(k, &s.collider, &c.world_cached(FrameId(s.frame)), group);
         }
         CollisionChecker::build(
@@ -226,17 +230,17 @@ impl CollisionChecker {
         let layout = c.layout();
         let mut needed = vec![false; c.frame_count()];
         for s in slots.iter().filter(|s| s.moving) {
-            let mut f = s.frame as u32;
-            while (f as usize) < needed.len() && !needed[f as usize] && moves(c, f as usize) {
-                needed[f as usize] = true;
-                f = layout.parent.get(f as usize).copied().unwrap_or(u32::MAX);
+            let mut f = Some(s.frame);
+            while let Some(i) = f.filter(|&i| i < needed.len() && !needed[i] && moves(c, i)) {
+                needed[i] = true;
+                f = layout.parent.get(i).and_then(|p| p.get());
             }
         }
         let fk_order = layout
-            .fk_pairs
+            .fk_steps
             .iter()
             .copied()
-            .filter(|&(f, _)| needed[f as usize])
+            .filter(|step| needed[step.frame()])
             .collect();
         let distance = |a: &Slot, b: &Slot| {
             pair_distance(&a.collider, &world[a.frame], &b.collider, &world[b.frame]).distance
@@ -286,9 +290,9 @@ impl CollisionChecker {
     fn forward_kinematics(&mut self, c: &mut Config, q: &[f64]) -> Result<()> {
         c.set_joint_state(q)?;
         let rel = &c.state().rel;
-        for &(f, p) in &self.fk_order {
-            let (f, p) = (f as usize, p as usize);
-            self.world[f] = match self.world.get(p) {
+        for step in &self.fk_order {
+            let f = step.frame();
+            self.world[f] = match step.parent().and_then(|p| self.world.get(p)) {
                 Some(parent) => parent * rel[f],
                 None => rel[f],
             };

@@ -543,15 +543,7 @@ impl PyKomo {
     fn getConfig(&mut self, py: Python<'_>, t: i64) -> PyResult<Py<PyAny>> {
         let k = self.get()?;
         let c = guard(|| k.slice(t).map_err(CoreError::from))?.clone();
-        // An instance of the package's subclass, so that view() & co. are there.
-        match crate::python_types::get(py, "Config")? {
-            Some(cls) => {
-                let obj = cls.call0()?;
-                write(obj.cast::<PyConfig>()?, "the new Config")?.inner = c;
-                Ok(obj.unbind())
-            }
-            None => Ok(Py::new(py, PyConfig { inner: c })?.into_any()),
-        }
+        Ok(crate::python_types::new_config(py, c)?.into_any().unbind())
     }
 
     // ---- manipulation extensions: frames with their own dofs, sub-problems, slice frames
@@ -573,7 +565,7 @@ impl PyKomo {
         originFrameName: Option<&str>,
         originFrame: Option<&Bound<'_, PyFrame>>,
     ) -> PyResult<Py<PyFrame>> {
-        let kind = ry_kin::JointType::from_rai_value(jointType).ok_or_else(|| {
+        let kind = ry_kin::JointType::try_from(jointType).map_err(|_| {
             pyo3::exceptions::PyValueError::new_err(format!("addFrameDof: unknown joint type {jointType}"))
         })?;
         let origin = match (originFrameName.filter(|n| !n.is_empty()), originFrame) {
@@ -600,10 +592,7 @@ impl PyKomo {
                 .map_err(CoreError::from)
         })?;
         let c = guard(|| k.slice(0).map_err(CoreError::from))?.clone();
-        let obj = py.import("robotic_rs")?.getattr("Config")?.call0()?;
-        let cfg = obj.cast::<PyConfig>()?;
-        write(cfg, "the Config")?.inner = c;
-        PyConfig::frame_obj(cfg, id)
+        PyConfig::frame_obj(&crate::python_types::new_config(py, c)?, id)
     }
 
     /// `(C, q0, q1)` of one phase of a waypoint problem (one slice per phase): the
@@ -612,10 +601,8 @@ impl PyKomo {
     fn getSubProblem(&mut self, py: Python<'_>, phase: usize) -> PyResult<(Py<PyAny>, Py<PyAny>, Py<PyAny>)> {
         let k = self.get()?;
         let (c, q0, q1) = guard(|| k.sub_problem(phase).map_err(CoreError::from))?;
-        let obj = py.import("robotic_rs")?.getattr("Config")?.call0()?;
-        write(obj.cast::<PyConfig>()?, "the Config")?.inner = c;
         Ok((
-            obj.unbind(),
+            crate::python_types::new_config(py, c)?.into_any().unbind(),
             arr1(py, &q0).into_any().unbind(),
             arr1(py, &q1).into_any().unbind(),
         ))
@@ -631,9 +618,6 @@ impl PyKomo {
             let id = c.get(frameName)?;
             Ok((c, id))
         })?;
-        let obj = py.import("robotic_rs")?.getattr("Config")?.call0()?;
-        let cfg = obj.cast::<PyConfig>()?;
-        write(cfg, "the Config")?.inner = c;
-        PyConfig::frame_obj(cfg, id)
+        PyConfig::frame_obj(&crate::python_types::new_config(py, c)?, id)
     }
 }

@@ -25,7 +25,7 @@ pub struct PyRrtPathFinder {
 
 /// RAI's `rrt/...` parameter, if `params_add` set one.
 fn param<'py>(py: Python<'py>, key: &str) -> Option<Bound<'py, PyAny>> {
-    let get = py.import("robotic_rs").ok()?.getattr("params_get").ok()?;
+    let get = crate::python_types::get(py, "params_get").ok()??;
     get.call1((key,)).ok().filter(|v| !v.is_none())
 }
 
@@ -52,8 +52,8 @@ impl PyRrtPathFinder {
             .ok_or_else(|| RyError::new_err(format!("RRT_PathFinder.{what}: call setProblem(C) first")))
     }
 
-    /// RAI prints the contacts of an infeasible start or goal; so do we, to stderr.
-    fn warn_if_infeasible(&mut self, what: &str, q: &[f64]) -> PyResult<()> {
+    /// RAI prints the contacts of an infeasible start or goal; so do we, as a warning.
+    fn warn_if_infeasible(&mut self, py: Python<'_>, what: &str, q: &[f64]) -> PyResult<()> {
         let p = self.problem(what)?;
         let contacts = guard(|| p.contacts(q).map_err(CoreError::from))?;
         let pen: f64 = contacts.iter().map(|c| -c.2).sum();
@@ -62,10 +62,11 @@ impl PyRrtPathFinder {
                 .iter()
                 .map(|(a, b, d)| format!("{a}-{b} d={d:.6}"))
                 .collect();
-            eprintln!(
-                "-- RRT_PathFinder.setStartGoal: the {what} is infeasible (penetration {pen:.6}): {}",
+            let message = format!(
+                "RRT_PathFinder.setStartGoal: the {what} is infeasible (penetration {pen:.6}): {}",
                 list.join(", ")
             );
+            crate::errors::warn(py, &message);
         }
         Ok(())
     }
@@ -125,12 +126,17 @@ impl PyRrtPathFinder {
     }
 
     /// Start and goal joint vectors (`[q0]`, `[qT]` as in the tutorial, or plain vectors).
-    fn setStartGoal(&mut self, starts: &Bound<'_, PyAny>, goals: &Bound<'_, PyAny>) -> PyResult<()> {
+    fn setStartGoal(
+        &mut self,
+        py: Python<'_>,
+        starts: &Bound<'_, PyAny>,
+        goals: &Bound<'_, PyAny>,
+    ) -> PyResult<()> {
         let n = self.problem("setStartGoal")?.dim();
         let q0 = one_row(starts, n, "setStartGoal: starts")?;
         let qt = one_row(goals, n, "setStartGoal: goals")?;
-        self.warn_if_infeasible("start", &q0)?;
-        self.warn_if_infeasible("goal", &qt)?;
+        self.warn_if_infeasible(py, "start", &q0)?;
+        self.warn_if_infeasible(py, "goal", &qt)?;
         self.start = Some(q0);
         self.goal = Some(qt);
         Ok(())
@@ -268,13 +274,9 @@ impl PyRrtPathFinder {
         let n = self.path.first().map_or(0, Vec::len);
         let flat: Vec<f64> = self.path.iter().flatten().copied().collect();
         let path = arr2(py, self.path.len(), n, &flat)?;
-        py.import("robotic_rs._viewer")?.getattr("path_view")?.call1((
-            c.bind(py),
-            path,
-            pause,
-            message,
-            play,
-        ))?;
+        if let Some(path_view) = crate::python_types::get(py, "path_view")? {
+            path_view.call1((c.bind(py), path, pause, message, play))?;
+        }
         Ok(())
     }
 }
