@@ -32,11 +32,18 @@ ruff check python tests scripts benches examples
 echo "== cargo test (workspace, without the Python binding crate)"
 cargo test --workspace --exclude ry_python 2>&1 | tail -n +1
 
-echo "== every crate's example runs (cargo test built them)"
+echo "== every crate's example runs"
+# Built for the whole workspace in one go, with the features cargo test unified (so no
+# dependency is rebuilt); `cargo run -p <crate>` would resolve each crate's features on
+# its own and rebuild parry, nalgebra and rapier once per crate. Each runs from target/,
+# not from its crate: the examples find their files without a working directory.
+cargo build --workspace --exclude ry_python --examples --quiet
+examples_dir="$(cargo metadata --format-version 1 --no-deps \
+  | python -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')/debug/examples"
 for example in ry_graph:read_scene ry_geo:pair_distance ry_kin:fk_jacobian ry_optim:solve_nlp \
   ry_komo:komo_ik ry_render:render ry_sim:simulate ry_plan:find_path; do
   crate=${example%%:*} name=${example#*:}
-  (cd target && cargo run --quiet -p "$crate" --example "$name" >/dev/null) \
+  (cd target && "$examples_dir/$name" >/dev/null) \
     || { echo "example $name of $crate failed"; exit 1; }
 done
 echo "8 examples ran"
