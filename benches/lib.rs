@@ -17,6 +17,7 @@ use ry_kin::features::make_feature;
 use ry_kin::{Config, Feature, FeatureSymbol, Pose, Scale};
 use ry_komo::{Komo, KomoNlp};
 use ry_optim::{Method, ObjectiveType, Solver, SolverOptions, SolverReturn};
+use ry_rand::SplitMix64;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -80,30 +81,25 @@ pub fn panda() -> Result<Config> {
     Ok(c)
 }
 
-/// A seeded SplitMix64 generator.
+/// A seeded generator: the workspace's SplitMix64, with the draws the benches need.
 #[derive(Debug, Clone)]
-pub struct Rng(u64);
+pub struct Rng(SplitMix64);
 
 impl Rng {
     /// A generator with a fixed seed.
     #[must_use]
     pub fn new(seed: u64) -> Rng {
-        Rng(seed ^ 0x5DEE_CE66_D1CE_4E5B)
+        Rng(SplitMix64::new(seed ^ 0x5DEE_CE66_D1CE_4E5B))
     }
 
     /// The next 64 random bits.
     pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     /// Uniform in `[lo, hi)`.
     pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        let u = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
+        self.0.uniform(lo, hi)
     }
 
     /// A uniformly distributed unit quaternion `[w, x, y, z]` (Shoemake's method).

@@ -439,13 +439,8 @@ mod tests {
             !hull.offsets.is_empty(),
             "the test mesh must be large enough to hill-climb"
         );
-        let mut seed = 12345u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut rng = ry_rand::SplitMix64::new(12345);
+        let mut next = || rng.uniform(-0.5, 0.5);
         for _ in 0..500 {
             let d = Vector3::new(next(), next(), next());
             let fast = hull.support(&d).coords.dot(&d);

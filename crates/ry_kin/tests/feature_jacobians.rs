@@ -19,6 +19,7 @@
 use nalgebra::{DMatrix, Quaternion, UnitQuaternion, Vector3};
 use ry_kin::features::{eval, make_feature, Evaluation, Feature, FeatureSymbol, Scale};
 use ry_kin::{Config, FrameId, JointType, KinError, Pose};
+use ry_rand::SplitMix64;
 use std::collections::BTreeSet;
 use std::path::PathBuf;
 
@@ -33,28 +34,6 @@ fn model(rel: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../../models")
         .join(rel)
-}
-
-/// A 64-bit LCG (Knuth's MMIX constants): deterministic, no dependency.
-struct Lcg(u64);
-
-impl Lcg {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        self.0
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() >> 33) as usize % n
-    }
 }
 
 fn ev(c: &mut Config, f: &dyn Feature) -> Evaluation {
@@ -428,15 +407,15 @@ fing (panda_joint5): { Q: "t(0 .1 0)", shape: sphere, size: [.03] }
     (c, sc)
 }
 
-fn random_q_in_limits(c: &Config, rng: &mut Lcg) -> Vec<f64> {
+fn random_q_in_limits(c: &Config, rng: &mut SplitMix64) -> Vec<f64> {
     let (lo, hi) = c.joint_limits();
     lo.iter()
         .zip(&hi)
         .map(|(l, h)| {
             if h > l {
-                rng.range(*l, *h)
+                rng.uniform(*l, *h)
             } else {
-                rng.range(-3.0, 3.0)
+                rng.uniform(-3.0, 3.0)
             }
         })
         .collect()
@@ -445,7 +424,7 @@ fn random_q_in_limits(c: &Config, rng: &mut Lcg) -> Vec<f64> {
 #[test]
 fn panda_jacobians_match_finite_differences() {
     let (mut c, sc) = panda_scene();
-    let mut rng = Lcg(20_240_601);
+    let mut rng = SplitMix64::new(20_240_601);
     let mut tally = Tally::default();
     for k in 0..=20 {
         if k > 0 {
@@ -570,7 +549,7 @@ const JOINTS: &[JointSpec] = &[
 /// Three chains 10 m apart (so that pairs across chains never touch), each a sequence of
 /// `o_k` (random offset) – `j_k` (joint) segments with shapes at the tips, and a mimic joint
 /// copying the plain hingeZ with joint_scale −1.
-fn random_tree(rng: &mut Lcg) -> String {
+fn random_tree(rng: &mut SplitMix64) -> String {
     let mut order: Vec<usize> = (0..JOINTS.len()).collect();
     for i in (1..order.len()).rev() {
         order.swap(i, rng.below(i + 1));
@@ -588,13 +567,13 @@ fn random_tree(rng: &mut Lcg) -> String {
             let (o, j) = (format!("o{chain}_{k}"), format!("j{chain}_{k}"));
             text += &format!(
                 "{o} ({parent}): {{ Q: \"t({:.3} {:.3} {:.3}) d({:.1} {:.2} {:.2} {:.2})\" }}\n",
-                rng.range(-0.1, 0.1),
-                rng.range(-0.1, 0.1),
-                rng.range(0.05, 0.15),
-                rng.range(-90.0, 90.0),
-                rng.range(-1.0, 1.0),
-                rng.range(-1.0, 1.0),
-                rng.range(0.1, 1.0),
+                rng.uniform(-0.1, 0.1),
+                rng.uniform(-0.1, 0.1),
+                rng.uniform(0.05, 0.15),
+                rng.uniform(-90.0, 90.0),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(0.1, 1.0),
             );
             let sep = if spec.extra.is_empty() { "" } else { ", " };
             text += &format!("{j} ({o}): {{ joint: {}{sep}{} }}\n", spec.kind, spec.extra);
@@ -628,24 +607,24 @@ M (m): {{ Q: "t(.1 .1 0)", shape: sphere, size: [.02], contact: 1 }}
 }
 
 /// Random coordinates per joint type; quaternions deliberately unnormalized (norm 0.7–1.3).
-fn random_tree_q(c: &Config, rng: &mut Lcg) -> Vec<f64> {
+fn random_tree_q(c: &Config, rng: &mut SplitMix64) -> Vec<f64> {
     let mut q = Vec::new();
     for &i in &c.layout().active {
         let j = c.frames()[i].joint.as_ref().unwrap();
         let quat = j.kind.quaternion_offset();
-        let mut v: Vec<f64> = (0..j.dim()).map(|_| rng.range(-0.4, 0.4)).collect();
+        let mut v: Vec<f64> = (0..j.dim()).map(|_| rng.uniform(-0.4, 0.4)).collect();
         if matches!(j.kind, JointType::CircleZ) {
-            let (a, r) = (rng.range(-3.0, 3.0), rng.range(0.7, 1.3));
+            let (a, r) = (rng.uniform(-3.0, 3.0), rng.uniform(0.7, 1.3));
             v = vec![r * a.cos(), r * a.sin()];
         }
         if let Some(o) = quat {
             let raw = Quaternion::new(
-                rng.range(-1.0, 1.0),
-                rng.range(-1.0, 1.0),
-                rng.range(-1.0, 1.0),
-                rng.range(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
             );
-            let u = raw.normalize() * rng.range(0.7, 1.3);
+            let u = raw.normalize() * rng.uniform(0.7, 1.3);
             v[o..o + 4].copy_from_slice(&[u.w, u.i, u.j, u.k]);
         }
         q.extend(v);
@@ -685,7 +664,7 @@ fn check_random_trees(seeds: std::ops::Range<u64>, states: usize, k0: usize) {
     let mut tally = Tally::default();
     let mut k = k0;
     for seed in seeds {
-        let mut rng = Lcg(seed * 7919 + 17);
+        let mut rng = SplitMix64::new(seed * 7919 + 17);
         let text = random_tree(&mut rng);
         let mut c = Config::new();
         c.add_str(&text, None, "")
@@ -892,7 +871,7 @@ fn worked_values_of_pose_features() {
 fn value_identities_on_random_states() {
     use FeatureSymbol as F;
     let mut c = panda_with_b();
-    let mut rng = Lcg(99);
+    let mut rng = SplitMix64::new(99);
     let pairs = [
         ["gripper", "B"],
         ["panda_coll3", "gripper"],

@@ -11,6 +11,7 @@
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 use ry_kin::urdf::{read_urdf_str, resolve_uri, urdf_to_g, UrdfOptions};
 use ry_kin::{Config, FrameId, JointType, ShapeKind};
+use ry_rand::SplitMix64;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
@@ -30,17 +31,6 @@ fn load() -> Config {
 
 fn id(c: &Config, name: &str) -> FrameId {
     c.get(name).unwrap()
-}
-
-/// A tiny deterministic generator (xorshift), so the samples need no dependency.
-struct Rng(u64);
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
 }
 
 /// The URDF joint motion for coordinates `v` (1 value; planar x y phi; floating x y z qw qx qy qz).
@@ -234,7 +224,7 @@ fn joint_types_axes_and_limits() {
 fn forward_kinematics_matches_the_urdf() {
     let robot = urdf_rs::read_file(all_joints()).unwrap();
     let mut c = load();
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut rng = SplitMix64::new(0x9e37_79b9_7f4a_7c15);
     for sample in 0..50 {
         let mut values: HashMap<String, Vec<f64>> = HashMap::new();
         let mut q = Vec::new();
@@ -479,7 +469,7 @@ fn round_trip_urdf_to_g_to_config() {
     assert_eq!(from_g.frame_names(), from_urdf.frame_names());
     assert_eq!(from_g.joint_names(), from_urdf.joint_names());
     assert_eq!(from_g.joint_limits(), from_urdf.joint_limits());
-    let mut rng = Rng(7);
+    let mut rng = SplitMix64::new(7);
     let n = from_urdf.joint_dim();
     let q: Vec<f64> = (0..n).map(|_| rng.uniform(-0.5, 0.5)).collect();
     from_g.set_joint_state(&q).unwrap();

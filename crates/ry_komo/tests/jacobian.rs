@@ -17,6 +17,7 @@ use ry_kin::features::{FeatureSymbol as FS, Scale};
 use ry_kin::Config;
 use ry_komo::{Komo, KomoNlp};
 use ry_optim::{check_jacobian, Nlp, ObjectiveType as OT, SparseJacobian};
+use ry_rand::SplitMix64;
 use std::path::PathBuf;
 
 /// Absolute FD tolerance: central differences with h = 1e-6 have truncation error
@@ -55,31 +56,15 @@ fn chain() -> Config {
     c
 }
 
-/// A 64-bit LCG (Knuth's MMIX constants): deterministic, no dependency.
-struct Lcg(u64);
-
-impl Lcg {
-    fn unit(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-}
-
 /// A random joint vector: inside the limits (±2 where unlimited), unit quaternions.
-fn random_q(c: &Config, rng: &mut Lcg) -> Vec<f64> {
+fn random_q(c: &Config, rng: &mut SplitMix64) -> Vec<f64> {
     let (lo, hi) = c.joint_limits();
     let mut q: Vec<f64> = (0..c.joint_dim())
         .map(|i| {
             if lo[i] < hi[i] {
-                rng.range(lo[i] + 0.05, hi[i] - 0.05)
+                rng.uniform(lo[i] + 0.05, hi[i] - 0.05)
             } else {
-                rng.range(-2.0, 2.0)
+                rng.uniform(-2.0, 2.0)
             }
         })
         .collect();
@@ -90,7 +75,7 @@ fn random_q(c: &Config, rng: &mut Lcg) -> Vec<f64> {
             continue;
         };
         let s = col + off;
-        let quat: Vec<f64> = (0..4).map(|_| rng.range(-1.0, 1.0)).collect();
+        let quat: Vec<f64> = (0..4).map(|_| rng.uniform(-1.0, 1.0)).collect();
         let norm = quat.iter().map(|v| v * v).sum::<f64>().sqrt();
         for k in 0..4 {
             q[s + k] = quat[k] / norm;
@@ -100,7 +85,7 @@ fn random_q(c: &Config, rng: &mut Lcg) -> Vec<f64> {
 }
 
 /// The prefix stays at the configuration's state; the T optimized slices get random q.
-fn random_path(k: &Komo, c: &Config, rng: &mut Lcg) -> Vec<f64> {
+fn random_path(k: &Komo, c: &Config, rng: &mut SplitMix64) -> Vec<f64> {
     (0..k.t()).flat_map(|_| random_q(c, rng)).collect()
 }
 
@@ -155,7 +140,7 @@ fn objectives_on(c: &Config, slices: usize, one: &str, two: [&str; 2]) -> Komo {
 }
 
 fn check_random_paths(c: &mut Config, k: &mut Komo, seed: u64, paths: usize) {
-    let mut rng = Lcg(seed);
+    let mut rng = SplitMix64::new(seed);
     for p in 0..paths {
         // A random prefix too: the prefix columns are absent, but its values enter φ.
         let q_prefix = random_q(c, &mut rng);
@@ -212,7 +197,7 @@ fn jacobian_columns_of_a_velocity_only_touch_its_two_slices() {
     )
     .expect("vel");
     assert_eq!(k.objectives()[0].steps, vec![2]);
-    let mut rng = Lcg(3);
+    let mut rng = SplitMix64::new(3);
     let x = random_path(&k, &c, &mut rng);
     let mut nlp = KomoNlp::new(&mut k);
     let mut phi = Vec::new();
@@ -378,7 +363,7 @@ fn angular_vel_at_order_zero_is_rejected() {
 #[test]
 fn constant_path_has_zero_derivatives() {
     let mut c = chain();
-    let mut rng = Lcg(5);
+    let mut rng = SplitMix64::new(5);
     let q = random_q(&c, &mut rng);
     c.set_joint_state(&q).expect("q");
     let mut k = Komo::new(&c, 1.0, 3, 2, false, 1.0).expect("komo");

@@ -14,6 +14,7 @@ use ry_kin::features::{FeatureSymbol as FS, Scale};
 use ry_kin::{Config, FrameId, Pose};
 use ry_komo::{Komo, KomoNlp, SwitchMode};
 use ry_optim::{check_jacobian, Nlp, ObjectiveType as OT, Solver, SolverOptions};
+use ry_rand::SplitMix64;
 use std::path::PathBuf;
 
 /// Central differences with h = 1e-6 (see jacobian.rs): order-2 terms scale with 1/τ²
@@ -313,13 +314,8 @@ fn jacobian_with_switches_matches_finite_differences() {
         .expect("rigid");
     assert_eq!(k.x_dim(), 9 * 7 + 7 + 3);
     let (lo, hi) = k.bounds();
-    let mut state = 0x5eed_u64;
-    let mut unit = move || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = SplitMix64::new(0x5eed);
+    let mut unit = move || rng.unit();
     for trial in 0..3 {
         let x: Vec<f64> = lo
             .iter()

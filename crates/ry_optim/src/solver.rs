@@ -4,6 +4,8 @@
 use std::fmt;
 use std::time::Instant;
 
+use ry_rand::SplitMix64;
+
 use crate::eval::{Point, Problem};
 use crate::fmt::format_g;
 use crate::{
@@ -326,7 +328,7 @@ fn solve_sqp_with_restarts(
     let feasible = |p: &Point| p.errs[2] <= tol && p.errs[3] <= tol;
     let mut best = sqp::solve(prob, opts, x0, dual0)?;
     let start_violation = best.start_violation;
-    let mut rng = SplitMix(0x0005_EED0_F5A9);
+    let mut rng = SplitMix64::new(0x0005_EED0_F5A9);
     let mut iterations = best.iterations;
     for _ in 0..opts.restarts {
         let stuck = matches!(
@@ -353,7 +355,7 @@ fn solve_sqp_with_restarts(
                 } else {
                     2.0 * RESTART_NOISE * (1.0 + v.abs())
                 };
-                v + sigma * rng.gaussian()
+                v + sigma * restart_gaussian(&mut rng)
             })
             .collect();
         let again = sqp::solve(prob, opts, &x, None)?;
@@ -369,23 +371,13 @@ fn solve_sqp_with_restarts(
     Ok(best)
 }
 
-/// SplitMix64 with Box–Muller: the deterministic noise of restarts.
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn gaussian(&mut self) -> f64 {
-        let u1 = self.next().max(1e-300);
-        let u2 = self.next();
-        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-    }
+/// A standard normal sample of the restarts' deterministic noise (Box–Muller on the
+/// workspace's SplitMix64; the first draw is clamped away from 0, not offset, as it
+/// always was here).
+fn restart_gaussian(rng: &mut SplitMix64) -> f64 {
+    let u1 = rng.unit().max(1e-300);
+    let u2 = rng.unit();
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
 /// The problem with the caller's [`Interrupt`] asked before each evaluation.
