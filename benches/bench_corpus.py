@@ -58,7 +58,9 @@ import corpus
 from corpus import common
 
 MODULES = ["robotic_rs", "robotic"]
-REFERENCE_VENV_PYTHON = "/opt/rai-venv/bin/python"
+# Where robotic 0.4.2 is installed (tests/reference/README.md): $RY_REFERENCE_PYTHON, else the
+# reference venv that README sets up.
+REFERENCE_VENV_PYTHON = os.environ.get("RY_REFERENCE_PYTHON", "/opt/rai-venv/bin/python")
 REFERENCE_FILE = os.path.join(HERE, "corpus", "reference_robotic.json")
 REPO_VENV_PYTHON = os.path.join(os.path.dirname(HERE), ".venv", "bin", "python")
 

@@ -45,7 +45,9 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "tests", "reference"))
 MODULES = ["robotic_rs", "robotic"]
-REFERENCE_VENV_PYTHON = "/opt/rai-venv/bin/python"
+# Where robotic 0.4.2 is installed (tests/reference/README.md): $RY_REFERENCE_PYTHON, else the
+# reference venv that README sets up.
+REFERENCE_VENV_PYTHON = os.environ.get("RY_REFERENCE_PYTHON", "/opt/rai-venv/bin/python")
 GRIPPER, PALM, TABLE = "l_gripper", "l_palm", "table"
 
 # The two-Panda goal of the Rust bench (benches/benches/rrt.rs): both grippers over the

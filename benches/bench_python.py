@@ -40,7 +40,9 @@ import tempfile
 import time
 
 MODULES = ["robotic_rs", "robotic"]
-REFERENCE_VENV_PYTHON = "/opt/rai-venv/bin/python"
+# Where robotic 0.4.2 is installed (tests/reference/README.md): $RY_REFERENCE_PYTHON, else the
+# reference venv that README sets up.
+REFERENCE_VENV_PYTHON = os.environ.get("RY_REFERENCE_PYTHON", "/opt/rai-venv/bin/python")
 
 
 # --------------------------------------------------------------------------

@@ -252,8 +252,8 @@ def test_only_penetrations_at_margin_zero() -> None:
 
 
 def test_collisions_follow_pose_changes() -> None:
-    """RAI keeps stale proxies after setPosition even across computeCollisions (behaviour.md §F
-    §3); ours always reflect the current geometry."""
+    """RAI keeps stale proxies after setPosition even across computeCollisions (behaviour.md
+    §F3); ours always reflect the current geometry."""
     C = spheres(0.1)
     C.addFrame("rail")
     C.addFrame("C", "rail").setJoint(ry.JT.transX).setShape(ry.ST.sphere, [0.1]).setContact(1)

@@ -1,5 +1,5 @@
 """The `.g` format through `Config.addFile`: the worked example of behaviour.md §G7 against
-gformat.json (robotic 0.4.2), the transformation strings of §6 through `setPoseByText`,
+gformat.json (robotic 0.4.2), the transformation strings of behaviour.md §G6 through `setPoseByText`,
 and the fixtures under tests/fixtures/valid (expected values: behaviour.md §G rules)."""
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ def frame(C: ry.Config, name: str) -> ry.Frame:
     return f
 
 
-# ------------------------------------------------------------------ worked example (§7)
+# ------------------------------------------------------------------ worked example (§G7)
 
 
 def test_worked_example_structure(gref: dict[str, Any]) -> None:
@@ -82,16 +82,16 @@ def test_worked_example_after_zero_joint_state(gref: dict[str, Any]) -> None:
 
 
 def test_worked_example_hand_check() -> None:
-    # §7: arm1 turns 90° + 0.5 rad about z; link1 = arm1 + 0.3 (cos, sin, 0) of that angle.
+    # §G7: arm1 turns 90° + 0.5 rad about z; link1 = arm1 + 0.3 (cos, sin, 0) of that angle.
     C = load_file(GFORMAT_EXAMPLE)
     a = np.pi / 2 + 0.5
     assert_close(frame(C, "arm1").getQuaternion(), quat_axis_angle([0, 0, 1], a), 1e-15)
     assert_close(frame(C, "link1").getPosition(), [0.3 * np.cos(a), 0.3 * np.sin(a), 0.75], 1e-15)
-    # g_finger: `q` was given, so the `Q: "t(0 0 .03)"` offset is discarded (§4.1)
+    # g_finger: `q` was given, so the `Q: "t(0 0 .03)"` offset is discarded (§G4.1)
     assert_close(frame(C, "g_finger").getRelativePose(), [0.02, 0, 0, 1, 0, 0, 0], 1e-15)
 
 
-# ------------------------------------------------------------------ transformation strings (§6)
+# ------------------------------------------------------------------ transformation strings (§G6)
 
 
 def _pose_text_cases() -> list[dict[str, Any]]:
@@ -142,7 +142,7 @@ def test_relative_pose_by_text_matches_world_for_a_child_of_the_origin() -> None
 
 
 def test_fixture_syntax() -> None:
-    # §1: separators, comments, arrays, value types, quoted keys, names with '-', '.', '/'.
+    # §G1: separators, comments, arrays, value types, quoted keys, names with '-', '.', '/'.
     C = load_file(VALID / "syntax.g")
     assert C.getFrameNames() == ["a", "b", "c", "arrays", "values", "quoted", "end-effector", "glued"]
     for n in "abc":
@@ -161,7 +161,7 @@ def test_fixture_syntax() -> None:
 
 
 def test_fixture_poses() -> None:
-    # §4.1 and §6: 3 numbers = position, 4 = quaternion, 7 = both (normalized); X, then Q,
+    # §G4.1 and §G6: 3 numbers = position, 4 = quaternion, 7 = both (normalized); X, then Q,
     # then pose; a frame with X and a parent gets Q = X_parent⁻¹ ∘ X.
     C = load_file(VALID / "poses.g")
     assert_close(frame(C, "x3").getPose(), [1, 2, 3, 1, 0, 0, 0], 0.0)
@@ -224,7 +224,7 @@ def test_fixture_joints() -> None:
 
 
 def test_fixture_directives() -> None:
-    # §3: Delete (children become roots), Prefix on Include (parents resolved inside the
+    # §G3: Delete (children become roots), Prefix on Include (parents resolved inside the
     # include; cleared after it), Prefix: false, Edit (merge + re-parent), no-op Edit,
     # Quit does not stop reading, top-level q.
     C = load_file(VALID / "directives.g")

@@ -1,8 +1,8 @@
 """KOMO and its NLP view against behaviour.md §O and the numbers recorded from robotic 0.4.2
 (tests/reference/komo.json; README there for protocol and tolerances).
 
-Covered: the §5 phi layout through `komo.nlp()` (dimension, bounds, types, phi, the sparse
-(nnz, 3) triplets), the §1.3 control objectives, the path accessors, feature and objective
+Covered: the behaviour.md §O5 phi layout through `komo.nlp()` (dimension, bounds, types, phi, the sparse
+(nnz, 3) triplets), the §O1.3 control objectives, the path accessors, feature and objective
 names, error traces, `report()` (compared with robotic's report of the komo_1_intro
 problem), the deprecated `KOMO()` + `setTiming` + `setConfig` construction, path
 initializations, `updateRootObjects`, and the errors for a too large order and an

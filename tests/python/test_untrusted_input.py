@@ -38,7 +38,7 @@ def binary_stl(triangles: list[list[list[float]]], header: bytes = b"") -> bytes
 TRIANGLE = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]
 
 
-# ------------------------------------------------------------------ untrusted sizes (§1)
+# ------------------------------------------------------------------ untrusted sizes
 
 
 def test_ply_claiming_10e12_vertices_is_an_error_naming_the_count(tmp_path: Path) -> None:
@@ -80,7 +80,7 @@ def test_komo_too_large_for_memory_is_a_value_error_with_the_size(args: tuple) -
     assert re.search(r"would need about [\d.]+ [kMGTP]?B of memory, more than the limit of 2\.1 GB", message), message
 
 
-# ------------------------------------------------------------------ hangs (§2)
+# ------------------------------------------------------------------ hangs
 
 
 def test_include_fan_out_without_cycle_stops_at_the_budget(tmp_path: Path) -> None:
@@ -150,7 +150,7 @@ def test_a_10000_joint_chain_with_pre_loads_like_one_with_q(tmp_path: Path) -> N
     assert np.allclose(C.getFrame(f"x{n - 1}").getPosition(), [0, 0, n - 1])
 
 
-# ------------------------------------------------------------------ silent wrong results (§3)
+# ------------------------------------------------------------------ silent wrong results
 
 
 @pytest.mark.parametrize(
@@ -295,7 +295,7 @@ def test_cr_only_line_ends_give_the_right_error_line(tmp_path: Path) -> None:
     assert C.getFrameNames() == ["a", "b"]
 
 
-# ------------------------------------------------------------------ data loss (§4)
+# ------------------------------------------------------------------ data loss
 
 ALPHABET = " \t\n\r{}()[]<>:=,;#!~'\"/\\.-_aZ9é\u00a0\ufeff"
 

@@ -1,5 +1,5 @@
-//! The directive semantics checked against the statements of behaviour.md §G: the §7 worked
-//! example (`scene.g` + `parts/gripper.g`), §3.2 prefixes, §3.3 deletes, §3.4 edits.
+//! The directive semantics checked against the statements of behaviour.md: the §G7 worked
+//! example (`scene.g` + `parts/gripper.g`), §G3 prefixes, deletes and edits.
 
 mod common;
 

@@ -853,7 +853,7 @@ fn worked_values_of_pose_features() {
     );
     let pose = v(F::Pose, &["gripper"], &[0., 0., 0., 1., 0., 0., 0.]);
     assert!((pose[3] + 1.95906).abs() < 1e-5, "{pose:?}");
-    // jointLimits at home: (lo − q, q − hi) per joint (§2.2).
+    // jointLimits at home: (lo − q, q − hi) per joint (behaviour.md §F2.2).
     let lim = v(F::JointLimits, &[], &[]);
     assert_vec(
         &lim[..4],

@@ -1,6 +1,6 @@
 //! The φ layout of KOMO problems against behaviour.md §O and the numbers recorded from the real
 //! `robotic` 0.4.2 (tests/reference/komo.json, copied here because ry_komo has no JSON
-//! dev-dependency): the §5 worked example, the §1.1 time-indexing table, the §1.3 control
+//! dev-dependency): the §O5 worked example, the §O1.1 time-indexing table, the §O1.3 control
 //! objectives, bounds from joint limits, and the linear growth of φ with T.
 //!
 //! Tolerance: 1e-9 (tests/reference/README.md: NLP/KOMO evaluation is deterministic).
