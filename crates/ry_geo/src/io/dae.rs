@@ -411,112 +411,58 @@ impl<'a, 'i> Reader<'a, 'i> {
         let mut out = Vec::new();
         for prim in mesh.children().filter(Node::is_element) {
             let kind = name(prim);
-            if !matches!(kind, "triangles" | "polylist" | "polygons") {
-                continue;
+            if matches!(kind, "triangles" | "polylist" | "polygons") {
+                out.push(self.primitive(prim, kind)?);
             }
-            let inputs: Vec<Node<'a, 'i>> = children_named(prim, "input").collect();
-            let mut max_offset = 0usize;
-            for &input in &inputs {
-                max_offset = max_offset.max(usize_attribute(input, "offset")?.unwrap_or(0));
-            }
-            let stride = max_offset
-                .checked_add(1)
-                .ok_or_else(|| error(prim, format!("<{kind}>: input offset {max_offset} is too large")))?;
-            let vertex_input = inputs
-                .iter()
-                .copied()
-                .find(|i| i.attribute("semantic") == Some("VERTEX"))
-                .ok_or_else(|| error(prim, format!("<{kind}> without a VERTEX input")))?;
-            let offset = usize_attribute(vertex_input, "offset")?.unwrap_or(0);
-            let url = vertex_input.attribute("source").unwrap_or_default();
-            let vertices = self
-                .lookup(url)
-                .ok_or_else(|| error(vertex_input, format!("VERTEX source '{url}' not found")))?;
-            let points = self.positions_of(vertices)?;
-            // Polygons as lists of index-tuple positions (corner k is at k·stride + offset).
-            let corner = |p: &[u32], k: usize| {
-                k.checked_mul(stride)
-                    .and_then(|i| i.checked_add(offset))
-                    .and_then(|i| p.get(i))
-                    .copied()
-            };
-            let mut corners: Vec<u32> = Vec::new();
-            let mut sizes: Vec<u32> = Vec::new();
-            let mut push = |corners_of: &mut dyn Iterator<Item = u32>| {
-                let before = corners.len();
-                corners.extend(corners_of);
-                sizes.push((corners.len() - before) as u32);
-            };
-            match kind {
-                "triangles" => {
-                    if let Some(p) = child(prim, "p") {
-                        let idx = indices(p)?;
-                        for tri in 0..idx.len() / stride / 3 {
-                            push(&mut (0..3).filter_map(|k| corner(&idx, 3 * tri + k)));
-                        }
-                    }
-                }
-                "polylist" => {
-                    let counts = match child(prim, "vcount") {
-                        Some(v) => indices(v)?,
-                        None => Vec::new(),
-                    };
-                    let idx = match child(prim, "p") {
-                        Some(p) => indices(p)?,
-                        None => Vec::new(),
-                    };
-                    let tuples = idx.len() / stride;
-                    let mut next = 0usize;
-                    for &n in &counts {
-                        let end = next.saturating_add(n as usize);
-                        if end > tuples {
-                            return Err(error(
-                                prim,
-                                format!("<polylist>: <vcount> asks for {end} corners but <p> holds {tuples}"),
-                            ));
-                        }
-                        push(&mut (next..end).filter_map(|k| corner(&idx, k)));
-                        next = end;
-                    }
-                }
-                _ => {
-                    for c in prim.children().filter(Node::is_element) {
-                        let p = match name(c) {
-                            "p" => Some(c),
-                            "ph" => child(c, "p"),
-                            _ => None,
-                        };
-                        if let Some(p) = p {
-                            let idx = indices(p)?;
-                            push(&mut (0..idx.len() / stride).filter_map(|k| corner(&idx, k)));
-                        }
-                    }
-                }
-            }
-            if let Some(&bad) = corners.iter().find(|&&pi| pi as usize >= points.len()) {
-                return Err(error(
-                    prim,
-                    format!(
-                        "<{kind}>: vertex index {bad} but the source has {} points",
-                        points.len()
-                    ),
-                ));
-            }
-            let mut used = corners.clone();
-            used.sort_unstable();
-            used.dedup();
-            let triangle_count = sizes.iter().map(|&n| (n as usize).saturating_sub(2)).sum();
-            out.push(Primitive {
-                node: prim,
-                points,
-                corners,
-                sizes,
-                distinct: used.len(),
-                triangle_count,
-                material: prim.attribute("material"),
-            });
         }
         Ok(out)
+    }
+
+    /// One `<triangles>`, `<polylist>` or `<polygons>` element: its VERTEX source's points
+    /// and its polygons, every corner checked against those points.
+    fn primitive(&mut self, prim: Node<'a, 'i>, kind: &str) -> Result<Primitive<'a, 'i>, ParseError> {
+        let inputs: Vec<Node<'a, 'i>> = children_named(prim, "input").collect();
+        let mut max_offset = 0usize;
+        for &input in &inputs {
+            max_offset = max_offset.max(usize_attribute(input, "offset")?.unwrap_or(0));
+        }
+        let stride = max_offset
+            .checked_add(1)
+            .ok_or_else(|| error(prim, format!("<{kind}>: input offset {max_offset} is too large")))?;
+        let vertex_input = inputs
+            .iter()
+            .copied()
+            .find(|i| i.attribute("semantic") == Some("VERTEX"))
+            .ok_or_else(|| error(prim, format!("<{kind}> without a VERTEX input")))?;
+        let offset = usize_attribute(vertex_input, "offset")?.unwrap_or(0);
+        let url = vertex_input.attribute("source").unwrap_or_default();
+        let vertices = self
+            .lookup(url)
+            .ok_or_else(|| error(vertex_input, format!("VERTEX source '{url}' not found")))?;
+        let points = self.positions_of(vertices)?;
+        let (corners, sizes) = polygons(prim, kind, stride, offset)?;
+        if let Some(&bad) = corners.iter().find(|&&pi| pi as usize >= points.len()) {
+            return Err(error(
+                prim,
+                format!(
+                    "<{kind}>: vertex index {bad} but the source has {} points",
+                    points.len()
+                ),
+            ));
+        }
+        let mut used = corners.clone();
+        used.sort_unstable();
+        used.dedup();
+        let triangle_count = sizes.iter().map(|&n| (n as usize).saturating_sub(2)).sum();
+        Ok(Primitive {
+            node: prim,
+            points,
+            corners,
+            sizes,
+            distinct: used.len(),
+            triangle_count,
+            material: prim.attribute("material"),
+        })
     }
 
     /// The points of the POSITION source of a `<vertices>` element.
@@ -600,6 +546,77 @@ fn annotate(mut e: ParseError, instance: Node<'_, '_>) -> ParseError {
     let pos = instance.document().text_pos_at(instance.range().start);
     e.message = format!("{} (instanced at line {})", e.message, pos.row);
     e
+}
+
+/// The polygons of a primitive as point indices (`corners`, all polygons in a row) and
+/// corner counts (`sizes`): `<p>` holds index tuples of `stride` entries whose VERTEX
+/// entry is at `offset` (corner k is at k·stride + offset).
+fn polygons(
+    prim: Node<'_, '_>,
+    kind: &str,
+    stride: usize,
+    offset: usize,
+) -> Result<(Vec<u32>, Vec<u32>), ParseError> {
+    let corner = |p: &[u32], k: usize| {
+        k.checked_mul(stride)
+            .and_then(|i| i.checked_add(offset))
+            .and_then(|i| p.get(i))
+            .copied()
+    };
+    let mut corners: Vec<u32> = Vec::new();
+    let mut sizes: Vec<u32> = Vec::new();
+    let mut push = |corners_of: &mut dyn Iterator<Item = u32>| {
+        let before = corners.len();
+        corners.extend(corners_of);
+        sizes.push((corners.len() - before) as u32);
+    };
+    match kind {
+        "triangles" => {
+            if let Some(p) = child(prim, "p") {
+                let idx = indices(p)?;
+                for tri in 0..idx.len() / stride / 3 {
+                    push(&mut (0..3).filter_map(|k| corner(&idx, 3 * tri + k)));
+                }
+            }
+        }
+        "polylist" => {
+            let counts = match child(prim, "vcount") {
+                Some(v) => indices(v)?,
+                None => Vec::new(),
+            };
+            let idx = match child(prim, "p") {
+                Some(p) => indices(p)?,
+                None => Vec::new(),
+            };
+            let tuples = idx.len() / stride;
+            let mut next = 0usize;
+            for &n in &counts {
+                let end = next.saturating_add(n as usize);
+                if end > tuples {
+                    return Err(error(
+                        prim,
+                        format!("<polylist>: <vcount> asks for {end} corners but <p> holds {tuples}"),
+                    ));
+                }
+                push(&mut (next..end).filter_map(|k| corner(&idx, k)));
+                next = end;
+            }
+        }
+        _ => {
+            for c in prim.children().filter(Node::is_element) {
+                let p = match name(c) {
+                    "p" => Some(c),
+                    "ph" => child(c, "p"),
+                    _ => None,
+                };
+                if let Some(p) = p {
+                    let idx = indices(p)?;
+                    push(&mut (0..idx.len() / stride).filter_map(|k| corner(&idx, k)));
+                }
+            }
+        }
+    }
+    Ok((corners, sizes))
 }
 
 #[cfg(test)]

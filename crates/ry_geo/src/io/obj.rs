@@ -131,21 +131,7 @@ fn sanitize(bytes: &[u8]) -> Result<Clean, ParseError> {
         match tokens.next() {
             Some("v") => {
                 let values: Vec<&str> = tokens.collect();
-                if !matches!(values.len(), 3 | 4 | 6 | 7) {
-                    return Err(ParseError::at(
-                        line_no,
-                        1,
-                        format!("'v' needs 3, 4, 6 or 7 numbers, found {}", values.len()),
-                    ));
-                }
-                let mut p = [0.0; 3];
-                for (k, token) in values.iter().enumerate() {
-                    let v = finite(token, line, line_no, "vertex coordinate")?;
-                    if let Some(c) = p.get_mut(k) {
-                        *c = v;
-                    }
-                }
-                points.push(Point3::new(p[0], p[1], p[2]));
+                points.push(vertex(&values, line, line_no)?);
                 let keep = if colored { 6 } else { 3 };
                 text.push('v');
                 for token in values.iter().take(keep) {
@@ -158,42 +144,8 @@ fn sanitize(bytes: &[u8]) -> Result<Clean, ParseError> {
                 text.push('f');
                 let mut corners = 0;
                 for corner in tokens {
-                    let index_text = corner.split('/').next().unwrap_or_default();
                     let col = column(line, corner);
-                    let index: i64 = index_text.parse().map_err(|_| {
-                        ParseError::at(
-                            line_no,
-                            col,
-                            format!("face corner '{corner}' does not start with a vertex index"),
-                        )
-                    })?;
-                    let seen = points.len() as i64;
-                    let resolved = match index {
-                        0 => {
-                            return Err(ParseError::at(
-                                line_no,
-                                col,
-                                "face index 0 (OBJ indices start at 1)",
-                            ))
-                        }
-                        i if i > 0 => i - 1,
-                        i => seen.saturating_add(i),
-                    };
-                    if resolved < 0 {
-                        return Err(ParseError::at(
-                            line_no,
-                            col,
-                            format!("relative face index {index} points before the first vertex ({seen} read so far)"),
-                        ));
-                    }
-                    let resolved = resolved as u64;
-                    if resolved > u64::from(u32::MAX) {
-                        return Err(ParseError::at(
-                            line_no,
-                            col,
-                            format!("face index {index} is too large"),
-                        ));
-                    }
+                    let resolved = face_index(corner, line_no, col, points.len())?;
                     if resolved >= points.len() as u64 {
                         forward.push((line_no, col, resolved));
                     }
@@ -236,6 +188,66 @@ fn sanitize(bytes: &[u8]) -> Result<Clean, ParseError> {
         has_faces,
         points,
     })
+}
+
+/// The position of a `v` line's numbers (3, 4, 6 or 7 of them: x y z, w, colors).
+fn vertex(values: &[&str], line: &str, line_no: usize) -> Result<Point3<f64>, ParseError> {
+    if !matches!(values.len(), 3 | 4 | 6 | 7) {
+        return Err(ParseError::at(
+            line_no,
+            1,
+            format!("'v' needs 3, 4, 6 or 7 numbers, found {}", values.len()),
+        ));
+    }
+    let mut p = [0.0; 3];
+    for (k, token) in values.iter().enumerate() {
+        let v = finite(token, line, line_no, "vertex coordinate")?;
+        if let Some(c) = p.get_mut(k) {
+            *c = v;
+        }
+    }
+    Ok(Point3::new(p[0], p[1], p[2]))
+}
+
+/// The 0-based vertex a face corner (`i`, `i/t`, `i/t/n`; negative: relative to the
+/// `seen` vertices read so far) names; whether it exists is checked once all are read.
+fn face_index(corner: &str, line_no: usize, col: usize, seen: usize) -> Result<u64, ParseError> {
+    let index_text = corner.split('/').next().unwrap_or_default();
+    let index: i64 = index_text.parse().map_err(|_| {
+        ParseError::at(
+            line_no,
+            col,
+            format!("face corner '{corner}' does not start with a vertex index"),
+        )
+    })?;
+    let seen = seen as i64;
+    let resolved = match index {
+        0 => {
+            return Err(ParseError::at(
+                line_no,
+                col,
+                "face index 0 (OBJ indices start at 1)",
+            ))
+        }
+        i if i > 0 => i - 1,
+        i => seen.saturating_add(i),
+    };
+    if resolved < 0 {
+        return Err(ParseError::at(
+            line_no,
+            col,
+            format!("relative face index {index} points before the first vertex ({seen} read so far)"),
+        ));
+    }
+    let resolved = resolved as u64;
+    if resolved > u64::from(u32::MAX) {
+        return Err(ParseError::at(
+            line_no,
+            col,
+            format!("face index {index} is too large"),
+        ));
+    }
+    Ok(resolved)
 }
 
 fn finite(token: &str, line: &str, line_no: usize, what: &str) -> Result<f64, ParseError> {
