@@ -135,4 +135,37 @@ mod tests {
         let v = s2 / (2 * n) as f64 - m * m;
         assert!(m.abs() < 0.02 && (v - 1.0).abs() < 0.03, "mean {m}, variance {v}");
     }
+
+    #[test]
+    fn draws_are_bit_for_bit_the_formulas_the_crates_used_before() {
+        // The step and conversions as ry_komo, ry_plan and ry_optim wrote them inline
+        // before they shared this crate: their streams must not change.
+        fn step(s: &mut u64) -> u64 {
+            *s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = *s;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        }
+        let (mut g, mut s) = (SplitMix64::new(0x5851_F42D_4C95_7F2D), 0x5851_F42D_4C95_7F2D_u64);
+        for _ in 0..2000 {
+            let u = (step(&mut s) >> 11) as f64 / (1u64 << 53) as f64;
+            assert_eq!(g.unit().to_bits(), u.to_bits());
+            let n = 1 + (u * 100.0) as usize;
+            let b = ((u128::from(step(&mut s)) * n as u128) >> 64) as usize;
+            assert_eq!(g.below(n), b);
+            let u1 = ((step(&mut s) >> 11) as f64 + 1.0) / (1u64 << 53) as f64;
+            let u2 = (step(&mut s) >> 11) as f64 / (1u64 << 53) as f64;
+            let r = (-2.0 * u1.ln()).sqrt();
+            let (a, c) = g.normal_pair();
+            assert_eq!(
+                a.to_bits(),
+                (r * (2.0 * std::f64::consts::PI * u2).cos()).to_bits()
+            );
+            assert_eq!(
+                c.to_bits(),
+                (r * (2.0 * std::f64::consts::PI * u2).sin()).to_bits()
+            );
+        }
+    }
 }
