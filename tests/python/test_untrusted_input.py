@@ -77,7 +77,7 @@ def test_komo_too_large_for_memory_is_a_value_error_with_the_size(args: tuple) -
     assert time.monotonic() - started < 5
     message = str(e.value)
     assert "time slices, each a copy of the configuration" in message, message
-    assert re.search(r"would need about [\d.]+ [kMGTP]?B of memory, more than the limit of 2\.1 GB", message), message
+    assert re.search(r"would need at least [\d.]+ [kMGTP]?B of memory, more than the limit of 2\.1 GB", message), message
 
 
 # ------------------------------------------------------------------ hangs
@@ -353,3 +353,19 @@ def test_names_with_spaces_and_braces_survive_write(tmp_path: Path) -> None:
     assert D.getFrame("c {d}").getParent().name == "a b"
     with pytest.raises(ValueError, match="is a directive of the .g format"):
         C.addFrame("Include")
+
+
+# ------------------------------------------------------------------ counts from callers
+
+
+def test_caller_sizes_that_would_exhaust_memory_are_value_errors() -> None:
+    with pytest.raises(ValueError, match="degree 1000000000 is above the highest supported degree 64"):
+        ry.BSpline().set(10**9, np.zeros((3, 2)), np.array([0.0, 0.5, 1.0]))
+    p = ry.NLP_Factory()
+    p.setDimension(10**12)
+    with pytest.raises(ValueError, match="dimension 1000000000000 is above the 16777216 variables"):
+        ry.NLP_Solver(p).solve()
+    C = ry.Config()
+    C.addFile(ry.raiPath("scenarios/pandaSingle.g"))
+    with pytest.raises(ValueError, match="addControlObjective: scale must be finite numbers, given NaN"):
+        ry.KOMO(C, 1, 2, 2, False).addControlObjective([], 2, float("nan"))

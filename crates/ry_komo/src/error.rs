@@ -40,7 +40,7 @@ pub enum KomoError {
     },
     /// A problem whose time slices would not fit in memory.
     #[error(
-        "KOMO with {phases} phases × {slices_per_phase} slices per phase and kOrder {k_order} has {slices} time slices, each a copy of the configuration of about {bytes_per_slice} bytes: it would need about {} of memory, more than the limit of {} (ry_komo::MAX_SLICE_BYTES)",
+        "KOMO with {phases} phases × {slices_per_phase} slices per phase and kOrder {k_order} has {slices} time slices, each a copy of the configuration of at least {bytes_per_slice} bytes: it would need at least {} of memory, more than the limit of {} (ry_komo::MAX_SLICE_BYTES)",
         format_bytes(*bytes),
         format_bytes(*limit as f64)
     )]

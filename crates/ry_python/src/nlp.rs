@@ -33,6 +33,10 @@ pub struct PyNlp {
     pub(crate) source: NlpSource,
 }
 
+/// The most variables of a Python problem: its bounds, start point and every step are
+/// vectors of this length, and a mistaken `setDimension(10**12)` must not allocate them.
+const MAX_PYTHON_DIMENSION: usize = 1 << 24;
+
 /// An NLP written in Python: `dimension`, `bounds`, `types` and `evaluate(x) -> (phi, J)`.
 #[derive(Debug)]
 pub(crate) struct PyProblem {
@@ -62,6 +66,11 @@ impl PyProblem {
             "dimension"
         })?
         .extract()?;
+        if dim > MAX_PYTHON_DIMENSION {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "the problem's dimension {dim} is above the {MAX_PYTHON_DIMENSION} variables a Python problem may have"
+            )));
+        }
         let b = get(if o.hasattr("getBounds")? {
             "getBounds"
         } else {

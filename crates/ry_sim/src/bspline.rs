@@ -63,6 +63,21 @@ fn check_times(what: &str, times: &[f64]) -> Result<()> {
 }
 
 /// RAI's knot vector for points at `times` (see the module doc).
+/// The highest spline degree accepted. Paths use degrees 1 to 5; the knot vector and
+/// every evaluation grow with the degree, so a degree of 10^9 from a caller would take
+/// gigabytes and minutes.
+pub const MAX_SPLINE_DEGREE: usize = 64;
+
+fn check_degree(what: &str, degree: usize) -> Result<()> {
+    if degree > MAX_SPLINE_DEGREE {
+        return Err(SimError::invalid(
+            what,
+            format!("degree {degree} is above the highest supported degree {MAX_SPLINE_DEGREE}"),
+        ));
+    }
+    Ok(())
+}
+
 fn knots_from_times(degree: usize, times: &[f64]) -> Vec<f64> {
     let (Some(&first), Some(&last)) = (times.first(), times.last()) else {
         return Vec::new();
@@ -186,6 +201,7 @@ impl BSpline {
             ));
         }
         check_times("BSpline.set", times)?;
+        check_degree("BSpline.set", degree)?;
         let mut next = BSpline {
             degree,
             knots: knots_from_times(degree, times),
@@ -208,6 +224,7 @@ impl BSpline {
             return Err(SimError::invalid("BSpline.setKnots", "times must not be empty"));
         }
         check_times("BSpline.setKnots", times)?;
+        check_degree("BSpline.setKnots", degree)?;
         self.degree = degree;
         self.knots = knots_from_times(degree, times);
         self.ctrl.clear();

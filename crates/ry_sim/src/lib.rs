@@ -47,7 +47,7 @@ pub mod reference;
 pub mod robot;
 pub mod simulation;
 
-pub use bspline::BSpline;
+pub use bspline::{BSpline, MAX_SPLINE_DEGREE};
 pub use control::{ClockMode, ControlLoop, CONTROL_STEP_SECS};
 pub use engine::{KinematicEngine, Release};
 pub use error::{Result, SimError};

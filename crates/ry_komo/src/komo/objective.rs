@@ -325,6 +325,12 @@ impl Komo {
         delta_to: i64,
     ) -> Result<usize> {
         super::timing::check_times(times, "addControlObjective")?;
+        if !scale.is_finite() {
+            return Err(KomoError::NotFinite {
+                what: "addControlObjective: scale".to_owned(),
+                given: scale.to_string(),
+            });
+        }
         let base = &self.original;
         let mut dofs = Vec::new();
         let mut frame_names = Vec::new();
