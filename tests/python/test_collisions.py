@@ -290,3 +290,15 @@ def test_collidable_marker_is_an_error(tmp_path: Any) -> None:
     for call in (D.computeCollisions, D.getCollisions, D.coll_totalViolation):
         with pytest.raises(ry.RyError, match="marker"):
             call()
+
+
+def test_report_counts_the_proxies_of_the_last_computation():
+    C = ry.Config()
+    for name, z in (("a", 1.0), ("b", 1.15), ("c", 1.3)):
+        C.addFrame(name).setShape(ry.ST.sphere, [0.1]).setPosition([0, 0, z]).setContact(1)
+    assert "#proxies=0 " in C.report()
+    C.computeCollisions()
+    n = len(C.getCollisions())
+    assert n == 2 and f"#proxies={n} " in C.report()  # a–b and b–c overlap, a–c do not
+    C.getCollisions(1.0)  # a margin of 1 m takes every pair
+    assert "#proxies=3 " in C.report()

@@ -355,18 +355,20 @@ impl Config {
         self.kin_version
     }
 
-    /// A short summary line as RAI's `report`.
+    /// A short summary line as RAI's `report`; `#proxies` counts the collision proxies of
+    /// the last computation (`computeCollisions`, `getCollisions`, collision features).
     #[must_use]
     pub fn report(&self) -> String {
         let shapes = self.frames.iter().filter(|f| f.shape.is_some()).count();
         let inactive: usize = self.layout.inactive.iter().map(|&i| self.state.q[i].len()).sum();
         format!(
-            "Configuration: q.N={} #frames={} #dofs={} #qInactive.N={} #shapes={} #proxies=0 #forces=0 #evals=0",
+            "Configuration: q.N={} #frames={} #dofs={} #qInactive.N={} #shapes={} #proxies={} #forces=0 #evals=0",
             self.layout.n,
             self.frames.len(),
             self.layout.active.len(),
             inactive,
-            shapes
+            shapes,
+            self.coll.proxies.len()
         )
     }
 
