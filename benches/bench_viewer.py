@@ -6,6 +6,8 @@ Debian's chromium; without chromium it measures without a browser and says so).
 2. `komo.view_play` of a 40-slice path (plus its 2 prefix slices) timed for 25 frames per
    second: the achieved frame rate, the spread of the frame intervals, and the Python
    time each frame costs.
+3. A reactive BotOp loop (sync, moveTo with overwrite) with the viewer open: its rate
+   when sync hands C to the display thread, against a synchronous view() per iteration.
 
 Usage: python benches/bench_viewer.py [N]  (N view() updates, default 300)
 """
@@ -92,6 +94,25 @@ def main() -> int:
         f"interval median {ms(np.median(intervals))}, max {ms(intervals.max())}; Python per frame median {ms(np.median(costs))}, max {ms(max(costs))}"
         + ("" if server.clients() else " (no browser: waits skipped)")
     )
+    # 3. a reactive BotOp loop (sync + moveTo overwrite) for 2 s of wall time: with the
+    # display thread (what sync does) and with a synchronous C.view() per iteration
+    C.view()
+    rates = {}
+    for mode in ("display thread", "view() each iteration"):
+        bot = ry.BotOp(C, False)
+        q_home = bot.get_qHome()
+        n_loop, t_end = 0, time.perf_counter() + 2.0
+        shown0 = _viewer._PUMP.shown
+        while time.perf_counter() < t_end:
+            bot.sync(C, 0.0)
+            if mode != "display thread":
+                C.view()
+            bot.moveTo(q_home + 0.3 * np.sin(0.5 * n_loop / 100.0), 1.0, True)
+            n_loop += 1
+        rates[mode] = (n_loop / 2.0, (_viewer._PUMP.shown - shown0) / 2.0)
+        del bot
+    for mode, (rate, shown) in rates.items():
+        print(f"BotOp sync loop, {mode}: {rate:.0f} iterations/s, display thread updates {shown:.1f}/s")
     C.view_close()
     if chromium is not None:
         chromium.close()

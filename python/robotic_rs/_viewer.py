@@ -366,7 +366,7 @@ class _WebServer:
         if self.message.content != text:
             self.message.content = text
 
-    def show(self, C: Any, message: str | None) -> None:
+    def show(self, C: Any, message: str | None, notebook: bool = True) -> None:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             with self.server.atomic():
@@ -374,7 +374,8 @@ class _WebServer:
                 self.scene.update(C)
                 self.set_message(message)
         self.shown = weakref.ref(C)
-        self.notebook()
+        if notebook:
+            self.notebook()
 
     def notebook(self) -> None:
         """In a notebook: shows the viewer in the running cell (once per cell)."""
@@ -507,7 +508,8 @@ class _Pump:
             return
         try:
             with _LOCK:
-                server.show(C, item[1])
+                # the cell's output was made by show_later on the caller's thread
+                server.show(C, item[1], notebook=False)
             self.shown += 1
         except RuntimeError:
             # the configuration is borrowed by a call running on another thread: a later
@@ -583,8 +585,12 @@ def view(C: Any, pause: bool = False, message: str | None = None, offscreen: boo
 
 def show_later(C: Any, message: str | None = None) -> None:
     """Has the display thread show C soon (only when the viewer is open); returns at once."""
-    if _SERVER is not None:
+    server = _SERVER
+    if server is not None:
         viewer_of(C)._invalidate()
+        # in a notebook the viewer appears in the calling cell: IPython's display belongs
+        # to this thread, not to the display thread
+        server.notebook()
         _PUMP.post(C, message)
 
 

@@ -71,22 +71,24 @@ def test_each_viewing_cell_shows_the_viewer_and_earlier_cells_keep_a_still():
             "C.view()\nC.view()  # a second call in the same cell shows nothing new",
             "q = C.getJointState(); q[1] += 0.5; C.setJointState(q)",  # no view: no output
             "for k in range(3):\n    q[0] += 0.1; C.setJointState(q); C.view()",
+            # BotOp's syncs go through the display thread; the cell still gets the viewer
+            "bot = ry.BotOp(C, False, timeScale=50)\nq = bot.get_qHome(); q[1] += 0.3\nbot.moveTo(q)\nbot.wait(C, forKeyPressed=False)\ndel bot",
             "komo = ry.KOMO(C, 1, 3, 1, False)\nkomo.view()",
         ],
         kernel_env(),
     )
-    viewing = [1, 3, 4]
+    viewing = [1, 3, 4, 5]
     for i, cell in enumerate(nb.cells):
         d = displays(cell)
         assert len(d) == (1 if i in viewing else 0), (i, cell.outputs)
     # the last cell holds the live viewer: an iframe of the viewer's page
-    live = displays(nb.cells[4])[0]
+    live = displays(nb.cells[5])[0]
     html = live.data["text/html"]
     assert "<iframe" in html and "127.0.0.1:" in html
     port = int(html.split("127.0.0.1:")[1].split('"')[0].strip("/"))
     assert "robotic_rs viewer" in live.data["text/plain"]
     # the earlier viewing cells were frozen: a PNG of what they showed, no iframe
-    for i in (1, 3):
+    for i in (1, 3, 4):
         out = displays(nb.cells[i])[0]
         assert "image/png" in out.data and "text/html" not in out.data, out.data.keys()
         png = base64.b64decode(out.data["image/png"])
