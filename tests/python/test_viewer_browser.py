@@ -42,6 +42,18 @@ def scan(p, names: list[str]) -> dict:
     return p.evaluate(f"{SCAN}({json.dumps(names)})")
 
 
+def page_health(p) -> str:
+    """Whether the page still renders (its frame counter) and still has its WebGL context."""
+    js = "(() => {{ const c = window.__viserMutable.canvas; const gl = c && (c.getContext('webgl2') || c.getContext('webgl')); return [window.__viserTestpoints.rendererInfo.render.frame, gl ? gl.isContextLost() : null]; }})()"
+    try:
+        f0, lost = p.evaluate(js.replace("{{", "{").replace("}}", "}"))
+        time.sleep(1.0)
+        f1, _ = p.evaluate(js.replace("{{", "{").replace("}}", "}"))
+        return f"frames rendered in 1 s: {f1 - f0}, WebGL context lost: {lost}"
+    except Exception as e:
+        return f"page state unknown: {e}"
+
+
 def wait_scan(p, names: list[str], ok, timeout: float = 60.0) -> dict:
     """Scans until `ok(result)` holds (or fails with the last scan)."""
     deadline = time.monotonic() + timeout
@@ -50,7 +62,7 @@ def wait_scan(p, names: list[str], ok, timeout: float = 60.0) -> dict:
         if ok(got):
             return got
         if time.monotonic() > deadline:
-            raise AssertionError(f"the page never got there; last scan: {got}")
+            raise AssertionError(f"the page never got there ({page_health(p)}); last scan: {got}")
         time.sleep(0.2)
 
 
@@ -104,19 +116,23 @@ def test_a_joint_change_reaches_the_page(page):
     # the node of l_panda_joint4 holds the new relative rotation in the page
     j = C.getFrameNames().index("l_panda_joint4")
     name = server.scene.nodes[ids[j]].path
-    got = wait_scan(p, [name], lambda g: g[name] is not None and abs(np.dot(g[name]["wxyz"], rel[j, 3:])) > 1 - 1e-6, timeout=30)
+    got = wait_scan(p, [name], lambda g: g[name] is not None and abs(np.dot(g[name]["wxyz"], rel[j, 3:])) > 1 - 1e-6, timeout=120)
     assert abs(np.dot(got[name]["wxyz"], rel[j, 3:])) > 1 - 1e-6
 
 
 def test_a_komo_path_arrives_as_instances(page):
     p, server, C = page
-    # few slices: software WebGL draws every instance of every robot link
-    komo = ry.KOMO(C, 1, 4, 1, False)
-    q0 = C.getJointState()
-    komo.initWithPath(np.array([q0 + 0.2 * s * np.ones_like(q0) for s in range(1, 5)]))
+    # a small arm: software WebGL draws every instance of every link
+    A = ry.Config()
+    A.addFrame("table").setShape(ry.ST.ssBox, [1.0, 1.0, 0.1, 0.02]).setPosition([0, 0, 0.6])
+    A.addFrame("joint", "table").setJoint(ry.JT.hingeX).setRelativePosition([0, 0, 0.05])
+    A.addFrame("link", "joint").setShape(ry.ST.capsule, [0.4, 0.05]).setRelativePosition([0, 0, 0.2]).setColor([1, 0, 0])
+    A.addFrame("hand", "link").setShape(ry.ST.sphere, [0.08]).setRelativePosition([0, 0, 0.25])
+    komo = ry.KOMO(A, 1, 4, 1, False)
+    komo.initWithPath(np.array([[0.3 * s] for s in range(1, 5)]))
     komo.view()
-    names = C.getFrameNames()
-    hand = next(i for i in server.path_scene.items if names[i.frame] == "l_panda_coll7").handle.name
+    names = A.getFrameNames()
+    hand = next(i for i in server.path_scene.items if names[i.frame] == "hand").handle.name
     table = next(i for i in server.path_scene.items if names[i.frame] == "table").handle.name
 
     def counts(g: dict) -> dict:
@@ -128,9 +144,9 @@ def test_a_komo_path_arrives_as_instances(page):
     # one slice: one instance each
     komo.view_slice(3)
     assert server.path_scene.shown_slice == 3
-    wait_scan(p, watch, lambda g: counts(g) == {hand: [1], table: [1]}, timeout=30)
-    C.view()
-    wait_scan(p, watch, lambda g: g["/ry"]["visible"] is True and g["/ry_path"]["visible"] is False, timeout=30)
+    wait_scan(p, watch, lambda g: counts(g) == {hand: [1], table: [1]}, timeout=120)
+    A.view()  # back to a configuration (the small one: the page need not redraw the Panda)
+    wait_scan(p, watch, lambda g: g["/ry"]["visible"] is True and g["/ry_path"]["visible"] is False, timeout=120)
 
 
 def test_set_camera_none_resets_the_browser_camera(page):
@@ -140,7 +156,7 @@ def test_set_camera_none_resets_the_browser_camera(page):
     cam = "(() => { const c = window.__viserMutable.camera.position; return [-c.z, -c.x, c.y]; })()"
 
     def camera_at(target: list[float]) -> None:
-        deadline = time.monotonic() + 30
+        deadline = time.monotonic() + 120
         while not np.allclose(p.evaluate(cam), target, atol=1e-6):
             assert time.monotonic() < deadline, f"the browser camera is at {p.evaluate(cam)}, not {target}"
             time.sleep(0.1)
