@@ -311,6 +311,8 @@ const RESTART_VIOLATION_FRACTION: f64 = 0.05;
 /// Standard deviation of a restart's noise per bounded coordinate, relative to the width
 /// of its bounds (unbounded: relative to `1 + |x0_i|`).
 const RESTART_NOISE: f64 = 0.05;
+/// All restarts together may spend at most this multiple of the first solve's evaluations.
+const RESTART_BUDGET: f64 = 1.0;
 
 /// [`sqp::solve`], restarted from perturbed start points while it ends stuck infeasible
 /// near feasibility ([`SolverOptions::restarts`]).
@@ -320,14 +322,20 @@ fn solve_sqp_with_restarts(
     x0: &[f64],
     dual0: Option<&[f64]>,
 ) -> Result<MethodOutcome, OptimError> {
+    // The result's own feasibility rule decides whether a restart is needed.
     let tol = if opts.constraint_tolerance > 0.0 {
         opts.constraint_tolerance
     } else {
-        1e-3
+        0.1
     };
     let feasible = |p: &Point| p.errs[2] <= tol && p.errs[3] <= tol;
     let mut best = sqp::solve(prob, opts, x0, dual0)?;
     let start_violation = best.start_violation;
+    let budget_end = prob.evals + (RESTART_BUDGET * prob.evals as f64).ceil() as usize;
+    let limited = SolverOptions {
+        stop_evals: opts.stop_evals.min(budget_end),
+        ..opts.clone()
+    };
     let mut rng = SplitMix64::new(0x0005_EED0_F5A9);
     let mut iterations = best.iterations;
     for _ in 0..opts.restarts {
@@ -340,7 +348,7 @@ fn solve_sqp_with_restarts(
         );
         if feasible(&best.point)
             || !stuck
-            || prob.evals >= opts.stop_evals
+            || prob.evals >= limited.stop_evals
             || best.point.violation() > RESTART_VIOLATION_FRACTION * start_violation
         {
             break;
@@ -358,7 +366,7 @@ fn solve_sqp_with_restarts(
                 v + sigma * restart_gaussian(&mut rng)
             })
             .collect();
-        let again = sqp::solve(prob, opts, &x, None)?;
+        let again = sqp::solve(prob, &limited, &x, None)?;
         iterations += again.iterations;
         let better = (feasible(&again.point) && !feasible(&best.point))
             || (feasible(&again.point) == feasible(&best.point)
@@ -368,6 +376,11 @@ fn solve_sqp_with_restarts(
         }
     }
     best.iterations = iterations;
+    // A restart cut short by the restarts' own budget (not by stop_evals) still ends a
+    // finished solve.
+    if best.stop == StopReason::MaxEvals && prob.evals < opts.stop_evals {
+        best.done = true;
+    }
     Ok(best)
 }
 

@@ -1,6 +1,6 @@
 //! The SQP iteration: model, step, line search on the ℓ1 merit, trust radius, stopping.
 
-use super::state::{Sqp, BETA_REL_MAX, BETA_REL_MIN, CAP_MIN, NU_MIN};
+use super::state::{Sqp, BETA_REL_MAX, BETA_REL_MIN, CAP_MIN, NU_MIN, STALL_FRACTION, STALL_WIDE_FRACTION, STALL_WINDOW, LINE_STEPS_MAX};
 use crate::eval::{Point, Problem};
 use crate::linalg::abs_max;
 use crate::penalty::non_finite_at_start;
@@ -36,6 +36,9 @@ pub(crate) fn solve(
     let mut tiny_f = 0;
     let mut failures = 0;
     let x_tol = 0.01 * opts.stop_tolerance;
+    // Cost and violation after each of the last accepted steps (oldest first).
+    let mut history: std::collections::VecDeque<(f64, f64)> = std::collections::VecDeque::new();
+    let mut stalled_infeasible = false;
 
     let stop = loop {
         if iterations >= opts.stop_inners {
@@ -43,6 +46,18 @@ pub(crate) fn solve(
         }
         iterations += 1;
         sqp.build_model(prob, &pt);
+        if stalled_infeasible {
+            // Slow progress outside the tolerance: a local least violation only if no
+            // longer step could remove much more of it either (a tiny trust radius far
+            // from the solution also makes progress slow).
+            stalled_infeasible = false;
+            let v = pt.violation();
+            let wide = sqp.least_linear_violation(prob, &pt, sqp.cap_max);
+            if wide.is_none_or(|w| w > STALL_WIDE_FRACTION * v) {
+                break StopReason::LocallyInfeasible;
+            }
+            history.clear();
+        }
         let Some(mut step) = sqp.compute_step(prob, &pt) else {
             // A failed QP is retried with much more damping; repeated failure ends the solve.
             sqp.beta_rel = (sqp.beta_rel * 100.0).min(BETA_REL_MAX);
@@ -102,7 +117,12 @@ pub(crate) fn solve(
             continue;
         }
 
-        // Backtracking line search on the ℓ1 merit.
+        // Backtracking line search on the ℓ1 merit. With a residual violation within the
+        // flag's tolerance but above the convergence gate (a contact the constraints
+        // force), one backtrack: a point that good whose linearization no longer predicts
+        // what a step gains is as good as more evaluations would make it.
+        let within = sqp.flag_feasible(&pt) && !sqp.feasible(&pt);
+        let max_back = if within { 1 } else { LINE_STEPS_MAX };
         let mut alpha = 1.0;
         let mut line_steps = 0;
         let mut accepted = false;
@@ -149,7 +169,9 @@ pub(crate) fn solve(
                 }
             }
             line_steps += 1;
-            if line_steps > opts.stop_line_steps {
+            // Few backtracks: beyond them the QP within a smaller trust radius (no
+            // evaluation) gives a better step than the same direction shortened further.
+            if line_steps > opts.stop_line_steps.min(max_back) {
                 break;
             }
             alpha *= opts.step_dec;
@@ -159,9 +181,12 @@ pub(crate) fn solve(
         }
         if !accepted {
             sqp.beta_rel = (sqp.beta_rel * 16.0).min(BETA_REL_MAX);
-            sqp.cap = (0.25 * dmax).max(CAP_MIN);
+            sqp.cap = (alpha * dmax).max(CAP_MIN);
             failures += 1;
             tiny_x += 1;
+            if within {
+                break StopReason::Converged;
+            }
             if failures > 3 || tiny_x > opts.stop_tiny_steps {
                 break StopReason::LineSearchFailed;
             }
@@ -217,6 +242,21 @@ pub(crate) fn solve(
         tiny_f = if tiny_decrease { tiny_f + 1 } else { 0 };
         if tiny_x > opts.stop_tiny_steps {
             break StopReason::TinySteps;
+        }
+        // Stall: the merit (at today's ν) fell by less than STALL_FRACTION over the last
+        // STALL_WINDOW accepted steps. Within the feasibility tolerance that is a solution
+        // as good as more iterations would give; outside it, a local least violation.
+        history.push_back((pt.cost(), pt.violation()));
+        if history.len() > STALL_WINDOW + 1 {
+            history.pop_front();
+            let merit_of = |&(f, v): &(f64, f64)| f + sqp.nu * v;
+            let (old, new) = (history.front().map_or(f64::NAN, merit_of), merit_of(&(pt.cost(), pt.violation())));
+            if old - new < STALL_FRACTION * old.abs().max(1e-12) && !sqp.feasible(&pt) {
+                if sqp.flag_feasible(&pt) {
+                    break StopReason::Converged;
+                }
+                stalled_infeasible = true;
+            }
         }
         if tiny_f > opts.stop_tiny_steps {
             break StopReason::SmallImprovement;

@@ -101,6 +101,26 @@ impl Sqp {
         }
         v
     }
+    /// The least linearized violation within the ℓ∞ radius `radius` (a feasibility QP),
+    /// `None` if the QP engine fails. A model built at `pt` is required.
+    pub(super) fn least_linear_violation(&mut self, prob: &Problem, pt: &Point, radius: f64) -> Option<f64> {
+        self.ensure_convex(pt);
+        let scale = self.hess_qp.max_diag().max(BETA_FLOOR);
+        let cap = std::mem::replace(&mut self.cap, radius);
+        let lambda = std::mem::take(&mut self.sol.lambda);
+        self.assemble(prob, pt, 1e-6 * scale, 1.0, true);
+        self.cap = cap;
+        let solved = self.engine.solve(&self.qp, &mut self.sol) != QpStatus::Failed;
+        let v = if solved {
+            let d: Vec<f64> = self.sol.z.get(..self.n)?.to_vec();
+            Some(self.linear_violation(pt, &d))
+        } else {
+            None
+        };
+        self.sol.lambda = lambda;
+        v
+    }
+
     /// Solves the QP at `pt`, raising `ν` while that removes linearized violation that
     /// the linearization allows to remove (compared with the least violation within the
     /// trust region, found by a feasibility QP). `None` if the QP engine fails.

@@ -2,7 +2,7 @@
 //! factorization, with inertia correction and a few active-set iterations.
 
 use super::state::{
-    Sqp, Step, ACTIVE_SET_ITERS, BETA_FLOOR, COLLAPSED, EQP_MAX_ROWS, EQP_SHIFTS, EXTEND_MAX,
+    Sqp, Step, ACTIVE_SET_ITERS, BETA_FLOOR, EQP_MAX_ROWS, EQP_SHIFTS, EXTEND_MAX,
     KKT_MAX_ENVELOPE, NU_MAX, POOR_PROGRESS, SCALE_BACK_MAX, SHIFT_INIT,
 };
 use crate::eval::{Point, Problem};
@@ -67,16 +67,13 @@ impl Sqp {
             // to next to nothing; the elastic QP within the radius makes the most of it.
             // Only where the QP engine is the dense interior point: Clarabel would cost
             // more than the evaluations it saves.
+            // Far beyond the trust radius (nearly dependent rows near a singularity, an
+            // unreachable target), the scaled-back Newton step is dominated by the
+            // near-null-space direction the linearization cannot be trusted with; the
+            // elastic QP within the radius makes the most of the region instead.
             let dmax = abs_max(&d);
-            if dmax > SCALE_BACK_MAX * self.cap
-                && self.cap < COLLAPSED * self.cap_init
-                && self.engine_is_dense()
-            {
-                let v = pt.violation();
-                let scaled: Vec<f64> = d.iter().map(|x| x * self.cap / dmax).collect();
-                if v > self.tol_c && self.linear_violation(pt, &scaled) > (1.0 - POOR_PROGRESS) * v {
-                    return None;
-                }
+            if dmax > SCALE_BACK_MAX * self.cap && pt.violation() > self.tol_c {
+                return None;
             }
             // Multiplier signs (λ ≥ 0 for ineq and upper bounds, ≤ 0 for lower bounds).
             let wrong: Vec<usize> = work

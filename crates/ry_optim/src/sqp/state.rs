@@ -41,6 +41,22 @@ pub(super) const POOR_PROGRESS: f64 = 0.1;
 pub(super) const EXTEND_MAX: f64 = 10.0;
 /// Most rows for which the second-order correction forms a dense Gram matrix.
 pub(super) const SOC_MAX_ROWS: usize = 200;
+/// Accepted steps over which progress is judged for the stall test.
+pub(super) const STALL_WINDOW: usize = 4;
+/// A merit decrease below this fraction over [`STALL_WINDOW`] accepted steps is a stall:
+/// a superlinearly converging SQP gains far more, so slow linear progress means a
+/// nonsmooth residual (a contact the linearization does not see coming) or an
+/// inconsistent linearization, where further iterations buy little.
+pub(super) const STALL_FRACTION: f64 = 0.02;
+/// A stall outside the tolerance ends the solve unless a step of the largest trust radius
+/// could, by the linearization, leave less than this fraction of the violation.
+pub(super) const STALL_WIDE_FRACTION: f64 = 0.5;
+/// Largest trust radius in units of `step_max`.
+pub(super) const CAP_MAX_STEPS: f64 = 2.0;
+/// First trust radius in units of `step_max`.
+pub(super) const CAP_INIT_STEPS: f64 = 1.0;
+/// Most backtracking steps of one line search.
+pub(super) const LINE_STEPS_MAX: usize = 3;
 
 pub(super) struct Sqp {
     pub(super) n: usize,
@@ -72,6 +88,8 @@ pub(super) struct Sqp {
     /// The first trust radius.
     pub(super) cap_init: f64,
     pub(super) tol_c: f64,
+    /// The tolerance of the result's `feasible` flag (RAI's 0.1 when not set).
+    pub(super) tol_flag: f64,
     pub(super) dual: Vec<f64>,
     pub(super) secant: BlockSecant,
     /// Coordinate and "is a variable bound (not only the trust region)" of each box row.
@@ -149,21 +167,26 @@ impl Sqp {
             nu: 1.0,
             beta_rel: BETA_REL_INIT,
             cap: if opts.step_max > 0.0 {
-                2.0 * opts.step_max
+                CAP_INIT_STEPS * opts.step_max
             } else {
                 f64::INFINITY
             },
             cap_max: if opts.step_max > 0.0 {
-                10.0 * opts.step_max
+                CAP_MAX_STEPS * opts.step_max
             } else {
                 f64::INFINITY
             },
             cap_init: if opts.step_max > 0.0 {
-                2.0 * opts.step_max
+                CAP_INIT_STEPS * opts.step_max
             } else {
                 f64::INFINITY
             },
             tol_c,
+            tol_flag: if opts.constraint_tolerance > 0.0 {
+                opts.constraint_tolerance
+            } else {
+                0.1
+            },
             dual: vec![0.0; prob.m],
             secant: BlockSecant::default(),
             box_rows: Vec::new(),
@@ -182,5 +205,10 @@ impl Sqp {
 
     pub(super) fn feasible(&self, pt: &Point) -> bool {
         pt.errs[2] <= self.tol_c && pt.errs[3] <= self.tol_c
+    }
+
+    /// Feasible by the result's own rule (the `feasible` flag's tolerance).
+    pub(super) fn flag_feasible(&self, pt: &Point) -> bool {
+        pt.errs[2] <= self.tol_flag && pt.errs[3] <= self.tol_flag
     }
 }
