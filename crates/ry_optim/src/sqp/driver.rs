@@ -1,6 +1,9 @@
 //! The SQP iteration: model, step, line search on the ℓ1 merit, trust radius, stopping.
 
-use super::state::{Sqp, BETA_REL_MAX, BETA_REL_MIN, CAP_MIN, NU_MIN, STALL_FRACTION, STALL_WIDE_FRACTION, STALL_WINDOW, LINE_STEPS_MAX};
+use super::state::{
+    Sqp, BETA_REL_MAX, BETA_REL_MIN, CAP_MIN, NU_MIN, REJECT_SHRINK, STALL_FRACTION, STALL_WIDE_FRACTION,
+    STALL_WINDOW,
+};
 use crate::eval::{Point, Problem};
 use crate::linalg::abs_max;
 use crate::penalty::non_finite_at_start;
@@ -38,7 +41,9 @@ pub(crate) fn solve(
     let x_tol = 0.01 * opts.stop_tolerance;
     // Cost and violation after each of the last accepted steps (oldest first).
     let mut history: std::collections::VecDeque<(f64, f64)> = std::collections::VecDeque::new();
-    let mut stalled_infeasible = false;
+    // Slow progress or a rejected step above the convergence gate: whether the residual
+    // is one the constraints force is checked at the top of the next iteration.
+    let mut check_residual = false;
 
     let stop = loop {
         if iterations >= opts.stop_inners {
@@ -46,15 +51,27 @@ pub(crate) fn solve(
         }
         iterations += 1;
         sqp.build_model(prob, &pt);
-        if stalled_infeasible {
-            // Slow progress outside the tolerance: a local least violation only if no
-            // longer step could remove much more of it either (a tiny trust radius far
-            // from the solution also makes progress slow).
-            stalled_infeasible = false;
+        if std::mem::take(&mut check_residual) {
+            // The residual is forced if no step of the largest radius could remove most
+            // of it by the linearization (a trust radius cut small far from the solution
+            // also makes progress slow, but there a longer step would remove much more):
+            // within the flag's tolerance that is a solution as good as more iterations
+            // would make it (fingers in contact with what they grasp, a target inside an
+            // obstacle); outside it, a local least violation.
             let v = pt.violation();
             let wide = sqp.least_linear_violation(prob, &pt, sqp.cap_max);
+            if opts.verbose > 1 {
+                println!(
+                    "--sqp--   residual check: V {v:.3e}  least linearized within {:.2e}: {wide:?}",
+                    sqp.cap_max
+                );
+            }
             if wide.is_none_or(|w| w > STALL_WIDE_FRACTION * v) {
-                break StopReason::LocallyInfeasible;
+                break if sqp.flag_feasible(&pt) {
+                    StopReason::Converged
+                } else {
+                    StopReason::LocallyInfeasible
+                };
             }
             history.clear();
         }
@@ -117,101 +134,56 @@ pub(crate) fn solve(
             continue;
         }
 
-        // Backtracking line search on the ℓ1 merit. With a residual violation within the
-        // flag's tolerance but above the convergence gate (a contact the constraints
-        // force), one backtrack: a point that good whose linearization no longer predicts
-        // what a step gains is as good as more evaluations would make it.
-        let within = sqp.flag_feasible(&pt) && !sqp.feasible(&pt);
-        let max_back = if within { 1 } else { LINE_STEPS_MAX };
-        let mut alpha = 1.0;
-        let mut line_steps = 0;
-        let mut accepted = false;
-        let mut out_of_evals = false;
-        let mut merit_y = f64::NAN;
-        loop {
-            if prob.evals >= opts.stop_evals {
-                out_of_evals = true;
-                break;
-            }
-            for ((yi, xi), di) in y.iter_mut().zip(&pt.x).zip(&step.d) {
-                *yi = xi + alpha * di;
-            }
-            prob.clip(&mut y);
-            let finite = prob.evaluate(&y, &mut trial)?;
-            merit_y = if finite {
-                trial.cost() + sqp.nu * trial.violation()
-            } else {
-                f64::NAN
-            };
-            if merit_y <= merit + opts.wolfe * alpha * slope {
-                accepted = true;
-                break;
-            }
-            // Maratos effect: a full step that the constraints' curvature makes look bad
-            // gets a second-order correction before any backtracking.
-            if alpha >= 1.0 && finite && trial.violation() > step.v_lin && prob.evals < opts.stop_evals {
-                if let Some(corr) = sqp.second_order_correction(&trial) {
-                    for (i, yi) in y.iter_mut().enumerate() {
-                        *yi = pt.x[i] + step.d[i] + corr[i];
-                    }
-                    prob.clip(&mut y);
-                    let finite = prob.evaluate(&y, &mut trial)?;
-                    merit_y = if finite {
-                        trial.cost() + sqp.nu * trial.violation()
-                    } else {
-                        f64::NAN
-                    };
-                    if merit_y <= merit + opts.wolfe * slope {
-                        sqp.soc_steps += 1;
-                        accepted = true;
-                        break;
-                    }
-                }
-            }
-            line_steps += 1;
-            // Few backtracks: beyond them the QP within a smaller trust radius (no
-            // evaluation) gives a better step than the same direction shortened further.
-            if line_steps > opts.stop_line_steps.min(max_back) {
-                break;
-            }
-            alpha *= opts.step_dec;
-        }
-        if out_of_evals {
+        // Trust-region acceptance on the ℓ1 merit: the step is taken if the merit falls by
+        // at least `wolfe` of what the model's slope promises. Otherwise the radius shrinks
+        // to a quarter of the step and the QP is solved again, at no evaluation: on the
+        // corpus of benches/corpus that needs fewer evaluations than backtracking along
+        // the same direction or a second-order correction (each tried).
+        if prob.evals >= opts.stop_evals {
             break StopReason::MaxEvals;
         }
-        if !accepted {
+        for ((yi, xi), di) in y.iter_mut().zip(&pt.x).zip(&step.d) {
+            *yi = xi + di;
+        }
+        prob.clip(&mut y);
+        let merit_y = if prob.evaluate(&y, &mut trial)? {
+            trial.cost() + sqp.nu * trial.violation()
+        } else {
+            f64::NAN
+        };
+        // (A NaN merit is rejected too.)
+        if !(merit_y <= merit + opts.wolfe * slope) {
             sqp.beta_rel = (sqp.beta_rel * 16.0).min(BETA_REL_MAX);
-            sqp.cap = (alpha * dmax).max(CAP_MIN);
+            sqp.cap = (REJECT_SHRINK * dmax).max(CAP_MIN);
             failures += 1;
             tiny_x += 1;
-            if within {
-                break StopReason::Converged;
-            }
+            // Within the flag's tolerance a rejected step may mean the linearization no
+            // longer predicts what a step gains.
+            check_residual |= sqp.flag_feasible(&pt) && !sqp.feasible(&pt);
             if failures > 3 || tiny_x > opts.stop_tiny_steps {
                 break StopReason::LineSearchFailed;
             }
             continue;
         }
+        let just_rejected = failures > 0;
         failures = 0;
         let rho = if pred > 0.0 { (merit - merit_y) / pred } else { 0.0 };
         if opts.verbose > 2 {
             println!(
-                "--sqp--   alpha: {alpha}  rho: {rho:.3}  v_lin: {:.3e}  slope: {slope:.3e}  pred: {pred:.3e}",
+                "--sqp--   rho: {rho:.3}  v_lin: {:.3e}  slope: {slope:.3e}  pred: {pred:.3e}",
                 step.v_lin
             );
         }
         // The trust radius from the model's quality; the damping decays to its floor.
-        if alpha >= 1.0 {
-            sqp.beta_rel = (sqp.beta_rel / 10.0).max(BETA_REL_MIN);
-            if rho > 0.5 && at_radius {
-                sqp.cap = (2.0 * sqp.cap).min(sqp.cap_max);
-            } else if rho < 0.25 {
-                sqp.cap = (0.5 * dmax).max(CAP_MIN);
-            }
-        } else {
-            sqp.cap = (alpha * dmax).max(CAP_MIN);
+        // Right after a rejection the radius does not grow: doubling it again would repeat
+        // the rejected step's length.
+        sqp.beta_rel = (sqp.beta_rel / 10.0).max(BETA_REL_MIN);
+        if rho > 0.5 && at_radius && !just_rejected {
+            sqp.cap = (2.0 * sqp.cap).min(sqp.cap_max);
+        } else if rho < 0.25 {
+            sqp.cap = (0.5 * dmax).max(CAP_MIN);
         }
-        let moved = alpha * dmax;
+        let moved = dmax;
         let decrease = merit - merit_y;
         if step.v_lin <= 1e-9 + 1e-6 * v {
             // Multipliers of an elastic step sit at ±ν and say nothing about the curvature
@@ -228,7 +200,7 @@ pub(crate) fn solve(
         // A full step this short, not cut by the trust region, into the feasible set
         // leaves the next one shorter still (superlinear local convergence): the solve is
         // done without another evaluation.
-        if feasible && alpha >= 1.0 && !at_radius && moved <= x_tol {
+        if feasible && !at_radius && moved <= x_tol {
             break StopReason::Converged;
         }
         tiny_x = if moved < 1e-2 * opts.stop_tolerance {
@@ -244,18 +216,17 @@ pub(crate) fn solve(
             break StopReason::TinySteps;
         }
         // Stall: the merit (at today's ν) fell by less than STALL_FRACTION over the last
-        // STALL_WINDOW accepted steps. Within the feasibility tolerance that is a solution
-        // as good as more iterations would give; outside it, a local least violation.
+        // STALL_WINDOW accepted steps.
         history.push_back((pt.cost(), pt.violation()));
         if history.len() > STALL_WINDOW + 1 {
             history.pop_front();
             let merit_of = |&(f, v): &(f64, f64)| f + sqp.nu * v;
-            let (old, new) = (history.front().map_or(f64::NAN, merit_of), merit_of(&(pt.cost(), pt.violation())));
+            let (old, new) = (
+                history.front().map_or(f64::NAN, merit_of),
+                merit_of(&(pt.cost(), pt.violation())),
+            );
             if old - new < STALL_FRACTION * old.abs().max(1e-12) && !sqp.feasible(&pt) {
-                if sqp.flag_feasible(&pt) {
-                    break StopReason::Converged;
-                }
-                stalled_infeasible = true;
+                check_residual = true;
             }
         }
         if tiny_f > opts.stop_tiny_steps {
@@ -265,8 +236,8 @@ pub(crate) fn solve(
     if opts.verbose > 1 {
         let (setups, updates) = sqp.engine.clarabel_stats();
         println!(
-            "--sqp-- stop: {stop:?}  soc: {}  equality steps: {}  clarabel setups: {setups}  updates: {updates}  dense not solved: {}  qp secs: {:.4}",
-            sqp.soc_steps, sqp.eqp_steps, sqp.engine.dense_failures, sqp.engine.secs
+            "--sqp-- stop: {stop:?}  equality steps: {}  clarabel setups: {setups}  updates: {updates}  dense not solved: {}  qp secs: {:.4}",
+            sqp.eqp_steps, sqp.engine.dense_failures, sqp.engine.secs
         );
     }
     let done = !matches!(

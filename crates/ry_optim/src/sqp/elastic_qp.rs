@@ -79,17 +79,6 @@ impl Sqp {
         }
     }
 
-    /// Whether the QP engine takes this problem's QPs to the dense interior point.
-    pub(super) fn engine_is_dense(&self) -> bool {
-        let (ne, ni) = (self.eq_rows.len(), self.in_rows.len());
-        // As the QP `assemble` builds: n + ne + ni variables, two rows per constraint
-        // entry and up to two box rows per coordinate.
-        self.backend != QpBackend::Clarabel
-            && (self.backend == QpBackend::Dense
-                || (self.n + ne + ni <= crate::DENSE_QP_MAX_VARS
-                    && 2 * (ne + ni + self.n) <= crate::DENSE_QP_MAX_ROWS))
-    }
-
     /// Linearized violation `Σ |h + ∇h d| + Σ max(0, g + ∇g d)` at `pt`.
     pub(super) fn linear_violation(&self, pt: &Point, d: &[f64]) -> f64 {
         let mut v = 0.0;

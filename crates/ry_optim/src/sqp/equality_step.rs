@@ -2,8 +2,8 @@
 //! factorization, with inertia correction and a few active-set iterations.
 
 use super::state::{
-    Sqp, Step, ACTIVE_SET_ITERS, BETA_FLOOR, EQP_MAX_ROWS, EQP_SHIFTS, EXTEND_MAX,
-    KKT_MAX_ENVELOPE, NU_MAX, POOR_PROGRESS, SCALE_BACK_MAX, SHIFT_INIT,
+    Sqp, Step, ACTIVE_SET_ITERS, BETA_FLOOR, EQP_MAX_ROWS, EQP_SHIFTS, EXTEND_MAX, KKT_MAX_ENVELOPE, NU_MAX,
+    SCALE_BACK_MAX, SHIFT_INIT,
 };
 use crate::eval::{Point, Problem};
 use crate::linalg::{abs_max, dot};

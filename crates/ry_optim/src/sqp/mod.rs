@@ -1,6 +1,6 @@
 //! [`Method::Sqp`](crate::Method::Sqp): sequential quadratic programming with a
-//! Gauss-Newton model and an elastic (ℓ1) QP, globalized by a trust region and an
-//! ℓ1-merit line search with second-order correction.
+//! Gauss-Newton model and an elastic (ℓ1) QP, globalized by an ℓ∞ trust region on the
+//! ℓ1 merit.
 //!
 //! At an iterate `x` with features `φ`, Jacobian `J`, the step `d` solves
 //!
@@ -30,9 +30,9 @@
 //! within the trust radius. A working bound or inequality with a multiplier of the wrong
 //! sign is released, one the step violates joins, and the system is solved again (at
 //! most four solves). The result is accepted if it is then the elastic QP's solution, or
-//! scaled back into the trust region. Only otherwise, or when a step far beyond a
-//! collapsed trust radius would make no progress scaled back (small QPs only), the QP
-//! engine ([`QpBackend`](crate::QpBackend): Clarabel, or the dense interior point for
+//! scaled back into the trust region if it leaves it by less than 4x. Only otherwise
+//! (a Newton step far beyond the radius is dominated by nearly dependent rows near a
+//! singularity, and scaling it back wastes the region), the QP engine ([`QpBackend`](crate::QpBackend): Clarabel, or the dense interior point for
 //! small QPs) solves the elastic QP; it needs a convex model, so then (and only then)
 //! `B` is convexified by `σ Σ_active ∇c_iᵀ∇c_i` plus the matching linear term (the
 //! augmented-Lagrangian term `σ|c + ∇c d|²`, zero on the linearized constraints), and
@@ -43,27 +43,38 @@
 //! violation as far as the trust region allows. `ν` is raised while that removes
 //! linearized violation a feasibility QP shows to be removable (Byrd-Nocedal-Waltz
 //! steering) and follows the multipliers down once `x` is feasible. The trust radius
-//! `r` starts at `2 · step_max`, is at most `10 · step_max`, and follows the ratio of
-//! actual to predicted merit reduction. The line search backtracks on `F + ν V`
-//! (`V` = ℓ1 violation) with the Armijo constant `wolfe`; a rejected full step first
-//! gets a second-order correction (least-norm step removing `c(x + d)`, through the
-//! Jacobian at `x + d`, which also sees contacts that start there), against the Maratos
-//! effect. A solve that ends stuck infeasible near feasibility is restarted by the
-//! solver ([`SolverOptions::restarts`](crate::SolverOptions::restarts)).
+//! `r` starts at and is at most `2 · step_max` (RAI's largest Newton step is `step_max`),
+//! and follows the ratio of actual to predicted merit reduction, not growing right after
+//! a rejection. A step is accepted if the
+//! merit `F + ν V` (`V` = ℓ1 violation) falls by the Armijo fraction `wolfe` of the
+//! model's slope; a rejected one shrinks `r` to a quarter of its length and the QP is
+//! solved again, at no evaluation. (Backtracking along the rejected direction and a
+//! second-order correction both cost more evaluations on the corpus of
+//! `benches/corpus`; a radius of 10 `step_max` made steps of 2 rad that failed.)
+//! A solve that ends stuck infeasible near feasibility is restarted by the solver
+//! ([`SolverOptions::restarts`](crate::SolverOptions::restarts)), within a budget of the
+//! first solve's evaluations.
 //!
-//! Convergence: `max |d| <= 0.01 · stop_tolerance` with `eq` and `ineq` within
-//! `constraint_tolerance` (`1e-3` if that is not positive), or an accepted full step as
-//! short inside the trust region that ends feasible; the other stopping rules are those
-//! of [`StopReason`](crate::StopReason).
+//! Convergence, with `tol` = the `feasible` flag's tolerance
+//! ([`SolverOptions::constraint_tolerance`](crate::SolverOptions::constraint_tolerance))
+//! and the gate `min(tol, 1e-3)`:
+//! - `max |d| <= 0.01 · stop_tolerance` with `eq` and `ineq` within the gate, or an
+//!   accepted step as short inside the trust region that ends within the gate;
+//! - a forced residual: after a stall (the merit fell by less than 2% over 4 accepted
+//!   steps) above the gate, or a rejected step within `tol` but above the gate, a
+//!   feasibility QP of the largest radius checks whether the linearization could remove
+//!   at least half of the violation. If not, the residual is one the constraints force
+//!   (a target inside an obstacle, fingers pressing on what they grasp): within `tol`
+//!   the solve has converged, outside it is locally infeasible. (A small radius far from
+//!   the solution also makes progress slow; there a longer step would remove much more.)
+//! - the other rules of [`StopReason`](crate::StopReason).
 //!
 //! Map: `state` (the working state [`Sqp`](state::Sqp), the step, the tuning constants),
 //! `model` (gradient, Gauss-Newton Hessian plus secant estimate, convexification),
 //! `secant` (the block-diagonal secant estimate), `equality_step` (the working-set KKT
-//! shortcut), `elastic_qp` (the elastic QP for the QP engine and the `ν` steering),
-//! `correction` (the second-order correction), `driver` (the iteration: line search,
-//! trust radius, stopping).
+//! shortcut), `elastic_qp` (the elastic QP for the QP engine, the `ν` steering, the
+//! feasibility QP), `driver` (the iteration: acceptance, trust radius, stopping).
 
-mod correction;
 mod driver;
 mod elastic_qp;
 mod equality_step;

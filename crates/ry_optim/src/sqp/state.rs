@@ -32,15 +32,8 @@ pub(super) const ACTIVE_SET_ITERS: usize = 4;
 /// Longest equality-only step, relative to a shrunk trust radius, that is scaled back into
 /// it rather than left to the QP engine.
 pub(super) const SCALE_BACK_MAX: f64 = 4.0;
-/// A trust radius below this fraction of the first one has collapsed.
-pub(super) const COLLAPSED: f64 = 0.1;
-/// A scaled-back step that removes less than this fraction of the linearized violation
-/// makes no real progress.
-pub(super) const POOR_PROGRESS: f64 = 0.1;
 /// Largest factor by which a shifted equality-only step's tangential part is extended.
 pub(super) const EXTEND_MAX: f64 = 10.0;
-/// Most rows for which the second-order correction forms a dense Gram matrix.
-pub(super) const SOC_MAX_ROWS: usize = 200;
 /// Accepted steps over which progress is judged for the stall test.
 pub(super) const STALL_WINDOW: usize = 4;
 /// A merit decrease below this fraction over [`STALL_WINDOW`] accepted steps is a stall:
@@ -54,9 +47,9 @@ pub(super) const STALL_WIDE_FRACTION: f64 = 0.5;
 /// Largest trust radius in units of `step_max`.
 pub(super) const CAP_MAX_STEPS: f64 = 2.0;
 /// First trust radius in units of `step_max`.
-pub(super) const CAP_INIT_STEPS: f64 = 1.0;
-/// Most backtracking steps of one line search.
-pub(super) const LINE_STEPS_MAX: usize = 3;
+pub(super) const CAP_INIT_STEPS: f64 = 2.0;
+/// A rejected step shrinks the trust radius to this fraction of its length.
+pub(super) const REJECT_SHRINK: f64 = 0.25;
 
 pub(super) struct Sqp {
     pub(super) n: usize,
@@ -85,8 +78,6 @@ pub(super) struct Sqp {
     /// ℓ∞ trust radius.
     pub(super) cap: f64,
     pub(super) cap_max: f64,
-    /// The first trust radius.
-    pub(super) cap_init: f64,
     pub(super) tol_c: f64,
     /// The tolerance of the result's `feasible` flag (RAI's 0.1 when not set).
     pub(super) tol_flag: f64,
@@ -99,8 +90,6 @@ pub(super) struct Sqp {
     pub(super) sky: Skyline,
     /// Steps taken by the equality-only shortcut (statistics).
     pub(super) eqp_steps: usize,
-    /// Accepted second-order corrections (statistics).
-    pub(super) soc_steps: usize,
     /// `(coordinate, x_i - bound_i, weight)` of bound terms in the convexification.
     pub(super) sigma_bounds: Vec<(usize, f64, f64)>,
     /// `S + H_f` of the current model, the active bound per coordinate, and
@@ -176,11 +165,6 @@ impl Sqp {
             } else {
                 f64::INFINITY
             },
-            cap_init: if opts.step_max > 0.0 {
-                CAP_INIT_STEPS * opts.step_max
-            } else {
-                f64::INFINITY
-            },
             tol_c,
             tol_flag: if opts.constraint_tolerance > 0.0 {
                 opts.constraint_tolerance
@@ -194,7 +178,6 @@ impl Sqp {
             sigma_bounds: Vec::new(),
             sky: Skyline::default(),
             eqp_steps: 0,
-            soc_steps: 0,
             extra: None,
             at_bound: Vec::new(),
             convex: false,
