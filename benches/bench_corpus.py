@@ -485,6 +485,10 @@ def main():
         default="robotic_rs",
         help="whose collision engine measures the geometry of robotic's paths (default robotic_rs: exact depths)",
     )
+    ap.add_argument(
+        "--rs-options",
+        help="robotic_rs only: NLP_Solver options as key=value,... (e.g. method=AugmentedLag,restarts=0)",
+    )
     ap.add_argument("--worker", choices=MODULES, help=argparse.SUPPRESS)
     ap.add_argument("--paths", help=argparse.SUPPRESS)
     ap.add_argument("--records", help=argparse.SUPPRESS)
@@ -500,6 +504,8 @@ def main():
         judge_worker(args.judge, args.cls, args.records, args.paths, args.out)
         return
 
+    if args.rs_options:
+        os.environ["RY_CORPUS_RS_OPTIONS"] = args.rs_options
     if args.record and (args.only != "robotic" or args.quick):
         ap.error("--record needs --only robotic and the full corpus (no --quick)")
     classes = [c.strip() for c in args.classes.split(",")] if args.classes else list(corpus.CLASSES)

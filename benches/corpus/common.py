@@ -14,6 +14,7 @@ bench_corpus.py: robotic_rs's collision engine, whose penetration depths are exa
 own report underestimates deep penetrations of rounded boxes).
 """
 
+import os
 import time
 
 import numpy as np
@@ -150,10 +151,29 @@ def random_near_home(rng, sdv=0.5):
 # solving and recording
 
 
+def rs_solver_options(ry):
+    """robotic_rs's solver options from RY_CORPUS_RS_OPTIONS ("key=value,...", set by the
+    runner's --rs-options; method names are OptMethod members), for comparing variants of
+    our solver against robotic's defaults."""
+    text = os.environ.get("RY_CORPUS_RS_OPTIONS", "") if ry.__name__ == "robotic_rs" else ""
+    opts = {}
+    for item in filter(None, (t.strip() for t in text.split(","))):
+        key, value = item.split("=", 1)
+        if key == "method":
+            opts[key] = getattr(ry.OptMethod, value)
+        else:
+            opts[key] = int(value) if value.lstrip("-").isdigit() else float(value)
+    return opts
+
+
 def solve(ry, komo):
     """Solve with the solver's defaults, as the tutorials do; returns the record fields."""
     t0 = time.perf_counter()
-    ret = ry.NLP_Solver(komo.nlp(), verbose=0).solve()
+    solver = ry.NLP_Solver(komo.nlp(), verbose=0)
+    extra = rs_solver_options(ry)
+    if extra:
+        solver.setOptions(verbose=0, **extra)
+    ret = solver.solve()
     dt = time.perf_counter() - t0
     eq, ineq = float(ret.eq), float(ret.ineq)
     return {

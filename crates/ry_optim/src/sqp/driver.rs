@@ -152,7 +152,8 @@ pub(crate) fn solve(
             f64::NAN
         };
         // (A NaN merit is rejected too.)
-        if !(merit_y <= merit + opts.wolfe * slope) {
+        let accepted = merit_y <= merit + opts.wolfe * slope;
+        if !accepted {
             sqp.beta_rel = (sqp.beta_rel * 16.0).min(BETA_REL_MAX);
             sqp.cap = (REJECT_SHRINK * dmax).max(CAP_MIN);
             failures += 1;
