@@ -58,6 +58,8 @@ pub(crate) struct QpEngine {
     dense: dense::DenseIpm,
     clarabel: clarabel::ClarabelQp,
     pub(crate) dense_failures: usize,
+    /// QP solves so far.
+    pub(crate) solves: usize,
     /// Seconds spent in QP solves.
     pub(crate) secs: f64,
 }
@@ -73,6 +75,7 @@ impl QpEngine {
     /// Solves `qp` into `sol`; on a failure of the dense engine, Clarabel retries.
     pub(crate) fn solve(&mut self, qp: &Qp, sol: &mut QpSolution) -> QpStatus {
         let t0 = std::time::Instant::now();
+        self.solves += 1;
         let st = self.solve_inner(qp, sol);
         self.secs += t0.elapsed().as_secs_f64();
         st

@@ -237,8 +237,8 @@ pub(crate) fn solve(
     if opts.verbose > 1 {
         let (setups, updates) = sqp.engine.clarabel_stats();
         println!(
-            "--sqp-- stop: {stop:?}  equality steps: {}  clarabel setups: {setups}  updates: {updates}  dense not solved: {}  qp secs: {:.4}",
-            sqp.eqp_steps, sqp.engine.dense_failures, sqp.engine.secs
+            "--sqp-- stop: {stop:?}  iterations: {iterations}  equality steps: {}  qp solves: {}  clarabel setups: {setups}  updates: {updates}  dense not solved: {}  qp secs: {:.4}",
+            sqp.eqp_steps, sqp.engine.solves, sqp.engine.dense_failures, sqp.engine.secs
         );
     }
     let done = !matches!(
