@@ -19,18 +19,22 @@
 //! - Methods: [`Method::AugmentedLag`] (RAI's default, reproduced: damped Gauss-Newton
 //!   inner loop, multiplier and penalty updates between runs), [`Method::SquaredPenalty`],
 //!   [`Method::LogBarrier`], [`Method::SingleSquaredPenalty`], [`Method::Newton`]
-//!   (unconstrained), and [`Method::Sqp`]: Gauss-Newton SQP whose elastic QP steps are
-//!   solved by Clarabel (sparse; small problems by a dense interior point).
+//!   (unconstrained), [`Method::Sqp`]: Gauss-Newton SQP whose elastic QP steps are
+//!   solved by Clarabel (sparse; small problems by a dense interior point), and
+//!   [`Method::AugmentedLagSqp`]: the augmented Lagrangian, finished by SQP steps where
+//!   it stops short of the feasibility tolerance.
 //! - [`format_g`]: numbers printed like C++ iostreams, for RAI-identical output.
 //!
-//! Which method to use: [`Method::Sqp`] reaches tight constraint errors (`<= 1e-3`
-//! summed, typically `1e-6`) in few evaluations and reports infeasible problems quickly.
-//! Measured: the spec's textbook problem 3 evaluations (augmented Lagrangian: 9), the
-//! seed tutorial's panda IK 5 (RAI: 6, with `eq` 0.0018), komo_1_intro's 40-slice path
-//! 12 (RAI: 25), an unreachable IK target 59 (the augmented Lagrangian runs into
-//! `stop_evals`). It is the recommended default for users. [`Method::AugmentedLag`]
-//! stays the default of [`SolverOptions`] because it is RAI's, and reproduces RAI's
-//! iterates (the textbook problem to 6 digits, in 9 evaluations).
+//! Which method to use: [`Method::AugmentedLagSqp`] (the Python binding's default). On
+//! the optimizer corpus (`benches/corpus/`: grasps in contact, IK, paths, pick-and-place,
+//! pushes, infeasible targets) it needs as many evaluations as RAI (it runs RAI's
+//! algorithm, whose evaluations are cheap here) and reaches the 1e-2 tolerance on the
+//! problems where RAI stops between 1e-2 and 0.1. [`Method::Sqp`] reaches tight errors
+//! (typically 1e-6) and reports infeasible problems in fewer evaluations, but its
+//! iterations cost a QP each, which makes it slower than the augmented Lagrangian on
+//! grasps and long paths. [`Method::AugmentedLag`] stays the default of
+//! [`SolverOptions`] because it is RAI's, and reproduces RAI's iterates (the textbook
+//! problem to 6 digits, in 9 evaluations).
 //!
 //! Everything is deterministic (no randomness, no hashing) and `Send`; a solve never
 //! panics on user input: malformed problems give [`OptimError`], NaN evaluations are

@@ -92,11 +92,15 @@ pub enum Method {
     /// linearized constraints and bounds in an elastic (ℓ1) QP solved by Clarabel or,
     /// for small problems, a dense interior-point solver; ℓ1-merit line search.
     Sqp = 100,
+    /// RAI's augmented Lagrangian ([`Method::AugmentedLag`]); where it stops short of
+    /// [`SolverOptions::constraint_tolerance`], a few [`Method::Sqp`] iterations from its
+    /// point and multipliers finish the constraints (robotic-rs; the binding's default).
+    AugmentedLagSqp = 101,
 }
 
 impl Method {
     /// Every method, in the order of their values.
-    pub const ALL: [Method; 22] = [
+    pub const ALL: [Method; 23] = [
         Method::None,
         Method::GradientDescent,
         Method::Rprop,
@@ -119,6 +123,7 @@ impl Method {
         Method::LsCma,
         Method::Es,
         Method::Sqp,
+        Method::AugmentedLagSqp,
     ];
 
     /// The method's value.
@@ -127,7 +132,8 @@ impl Method {
         self as i64
     }
 
-    /// RAI's enum name (`"AugmentedLag"`, `"slackGN"`, ...; `"SQP"` for ours).
+    /// RAI's enum name (`"AugmentedLag"`, `"slackGN"`, ...; `"SQP"` and
+    /// `"AugmentedLag+SQP"` for ours).
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
@@ -153,6 +159,7 @@ impl Method {
             Method::LsCma => "LS_CMA",
             Method::Es => "ES",
             Method::Sqp => "SQP",
+            Method::AugmentedLagSqp => "AugmentedLag+SQP",
         }
     }
 
@@ -167,11 +174,12 @@ impl Method {
                 | Method::SquaredPenalty
                 | Method::SingleSquaredPenalty
                 | Method::Sqp
+                | Method::AugmentedLagSqp
         )
     }
 }
 
-/// The method with RAI's `OptMethod` value (100 for `Sqp`); the value itself when it
+/// The method with RAI's `OptMethod` value (100 for `Sqp`, 101 for `AugmentedLagSqp`); the value itself when it
 /// names none.
 impl TryFrom<i64> for Method {
     type Error = i64;

@@ -274,6 +274,8 @@ impl Solver {
             trivial(&mut prob, &x0)?
         } else if opts.method == Method::Sqp {
             solve_sqp_with_restarts(&mut prob, &opts, &x0, dual0)?
+        } else if opts.method == Method::AugmentedLagSqp {
+            solve_augmented_lag_then_sqp(&mut prob, &opts, &x0, dual0)?
         } else {
             penalty::solve(&mut prob, &opts, &x0, dual0)?
         };
@@ -322,6 +324,19 @@ fn solve_sqp_with_restarts(
     x0: &[f64],
     dual0: Option<&[f64]>,
 ) -> Result<MethodOutcome, OptimError> {
+    let first = sqp::solve(prob, opts, x0, dual0)?;
+    restart_while_stuck(prob, opts, x0, first)
+}
+
+/// Restarts [`sqp::solve`] from `x0` plus seeded noise while `best` ended stuck
+/// infeasible near feasibility, at most [`SolverOptions::restarts`] times and within
+/// [`RESTART_BUDGET`] times the evaluations spent so far; keeps the best result.
+fn restart_while_stuck(
+    prob: &mut Problem,
+    opts: &SolverOptions,
+    x0: &[f64],
+    mut best: MethodOutcome,
+) -> Result<MethodOutcome, OptimError> {
     // The result's own feasibility rule decides whether a restart is needed.
     let tol = if opts.constraint_tolerance > 0.0 {
         opts.constraint_tolerance
@@ -329,7 +344,6 @@ fn solve_sqp_with_restarts(
         0.1
     };
     let feasible = |p: &Point| p.errs[2] <= tol && p.errs[3] <= tol;
-    let mut best = sqp::solve(prob, opts, x0, dual0)?;
     let start_violation = best.start_violation;
     let budget_end = prob.evals + (RESTART_BUDGET * prob.evals as f64).ceil() as usize;
     let limited = SolverOptions {
@@ -382,6 +396,73 @@ fn solve_sqp_with_restarts(
         best.done = true;
     }
     Ok(best)
+}
+
+/// The SQP finish of [`Method::AugmentedLagSqp`] may spend at most this multiple of the
+/// augmented Lagrangian's evaluations (and at least [`FINISH_MIN_EVALS`]).
+const FINISH_BUDGET: f64 = 0.9;
+/// Smallest evaluation budget of the SQP finish.
+const FINISH_MIN_EVALS: usize = 3;
+/// The SQP finish runs only where the augmented Lagrangian's point violates the
+/// constraints by at most this multiple of the tolerance: near feasibility, where its
+/// steps converge fast. Farther out the augmented Lagrangian stopped at a residual it
+/// could not reduce, which the SQP (costlier per iteration on long paths) rarely removes.
+const FINISH_NEAR: f64 = 10.0;
+
+/// [`Method::AugmentedLagSqp`]: RAI's augmented Lagrangian, then, only if its point misses
+/// the constraint tolerance, SQP from that point and its multipliers. The augmented
+/// Lagrangian is cheap per evaluation and stops by RAI's rules near `eq ~ 1e-2`; from
+/// there the SQP's Gauss-Newton steps on the linearized constraints converge in a few
+/// evaluations. The finish is kept only where it is better.
+fn solve_augmented_lag_then_sqp(
+    prob: &mut Problem,
+    opts: &SolverOptions,
+    x0: &[f64],
+    dual0: Option<&[f64]>,
+) -> Result<MethodOutcome, OptimError> {
+    let tol = if opts.constraint_tolerance > 0.0 {
+        opts.constraint_tolerance
+    } else {
+        0.1
+    };
+    let feasible = |p: &Point| p.errs[2] <= tol && p.errs[3] <= tol;
+    let al_opts = SolverOptions {
+        method: Method::AugmentedLag,
+        ..opts.clone()
+    };
+    let al = penalty::solve(prob, &al_opts, x0, dual0)?;
+    let near = al.point.errs[2] <= FINISH_NEAR * tol && al.point.errs[3] <= FINISH_NEAR * tol;
+    if feasible(&al.point) || !near || prob.evals >= opts.stop_evals {
+        return Ok(al);
+    }
+    let budget = ((FINISH_BUDGET * prob.evals as f64).floor() as usize).max(FINISH_MIN_EVALS);
+    let sqp_opts = SolverOptions {
+        method: Method::Sqp,
+        stop_evals: opts.stop_evals.min(prob.evals + budget),
+        ..opts.clone()
+    };
+    let dual = (al.dual.len() == prob.m).then_some(al.dual.as_slice());
+    let mut finish = sqp::solve(prob, &sqp_opts, &al.point.x, dual)?;
+    finish.iterations += al.iterations;
+    finish.start_violation = al.start_violation;
+    let better = (feasible(&finish.point) && !feasible(&al.point))
+        || (feasible(&finish.point) == feasible(&al.point)
+            && finish.point.violation() < al.point.violation());
+    if !better {
+        // The augmented Lagrangian's point, with the reason the finish could not improve it.
+        finish = MethodOutcome {
+            iterations: finish.iterations,
+            stop: finish.stop,
+            ..al
+        };
+    }
+    // A finish cut short by its own budget (not by stop_evals) still ends a finished solve.
+    if finish.stop == StopReason::MaxEvals && prob.evals < opts.stop_evals {
+        finish.done = true;
+    }
+    // No restarts here: measured on the corpus they doubled the evaluations on forced
+    // contacts and freed one grasp in 250 (Method::Sqp restarts).
+    Ok(finish)
 }
 
 /// A standard normal sample of the restarts' deterministic noise (Box–Muller on the

@@ -110,7 +110,12 @@ fn bound_active() {
 
 #[test]
 fn equality_only() {
-    for m in [Method::Sqp, Method::AugmentedLag, Method::SquaredPenalty] {
+    for m in [
+        Method::Sqp,
+        Method::AugmentedLag,
+        Method::AugmentedLagSqp,
+        Method::SquaredPenalty,
+    ] {
         let r = solve(&mut common::equality_only(), opts(m));
         // The penalty methods stop by RAI's rules (steps below 0.01), Sqp converges.
         let eq_tol = if m == Method::Sqp { 1e-3 } else { 1e-2 };
@@ -156,7 +161,12 @@ fn rosenbrock() {
 
 #[test]
 fn infeasible_terminates_with_feasible_false() {
-    for m in [Method::Sqp, Method::AugmentedLag, Method::SquaredPenalty] {
+    for m in [
+        Method::Sqp,
+        Method::AugmentedLag,
+        Method::AugmentedLagSqp,
+        Method::SquaredPenalty,
+    ] {
         let r = solve(&mut infeasible(), opts(m));
         assert!(!r.feasible, "{m:?} {r}");
         assert!(r.evals < 1000, "{m:?} {r}");
@@ -441,4 +451,37 @@ fn verbose_output_and_zero_dimension() {
     let r = Solver::new(opts(Method::Sqp)).solve(&mut empty, None).unwrap();
     assert_eq!((r.f, r.evals, r.stop_reason), (3.0, 1, StopReason::Trivial));
     assert!(r.to_string().ends_with("f: 3, x-dim: [0] }"), "{r}");
+}
+
+#[test]
+fn augmented_lag_sqp_is_the_augmented_lagrangian_where_that_meets_the_tolerance() {
+    // At the default tolerance (1e-2) RAI's iterates are feasible: the combined method
+    // returns them unchanged, in the same 9 evaluations.
+    let al = solve(&mut textbook(), opts(Method::AugmentedLag));
+    let both = solve(&mut textbook(), opts(Method::AugmentedLagSqp));
+    assert_eq!(both.x, al.x);
+    assert_eq!(both.evals, al.evals);
+    assert!(both.feasible);
+}
+
+#[test]
+fn augmented_lag_sqp_finishes_where_the_augmented_lagrangian_stops_short() {
+    // At tolerance 1e-4 RAI's point (eq 1.5e-4, ineq 8e-4) misses: SQP steps from it and
+    // its multipliers reach the exact optimum in a few more evaluations.
+    let tight = |m| SolverOptions {
+        constraint_tolerance: 1e-4,
+        ..opts(m)
+    };
+    let al = solve(&mut textbook(), tight(Method::AugmentedLag));
+    assert!(!al.feasible, "{al}");
+    let both = solve(&mut textbook(), tight(Method::AugmentedLagSqp));
+    assert!(both.feasible && both.done, "{both}");
+    assert!(both.eq <= 1e-6 && both.ineq <= 1e-6, "{both}");
+    assert!(close(&both.x, &[0.6, 0.4], 1e-6), "{:?}", both.x);
+    assert!(close(&both.dual, &[0.0, 0.0, 1.0, -0.2], 1e-6), "{:?}", both.dual);
+    // The finish spends at most 0.9 times the augmented Lagrangian's evaluations.
+    assert!(
+        both.evals > al.evals && both.evals <= al.evals + (0.9 * al.evals as f64) as usize,
+        "{both} {al}"
+    );
 }

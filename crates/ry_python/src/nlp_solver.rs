@@ -59,10 +59,10 @@ fn set_option(o: &mut SolverOptions, key: &str, v: &Bound<'_, PyAny>) -> PyResul
     Ok(())
 }
 
-/// The default options of `NLP_Solver`: RAI's values, with our SQP method, which reaches
-/// constraint errors ≤ 1e-3 (RAI's augmented Lagrangian stops near 1e-2).
+/// The default options of `NLP_Solver`: RAI's values, with RAI's augmented Lagrangian
+/// finished by SQP where it stops short of the constraint tolerance.
 pub(crate) fn default_options(verbose: i32) -> SolverOptions {
-    let mut o = SolverOptions::with_method(Method::Sqp);
+    let mut o = SolverOptions::with_method(Method::AugmentedLagSqp);
     o.verbose = verbose;
     o
 }
