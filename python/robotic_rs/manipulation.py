@@ -36,6 +36,9 @@ from . import _native, _viewer
 from ._enums import FS, JT, OT, ST, OptMethod
 from ._komo import KOMO
 
+# robotic_rs's SQP as a solver method value (not a member of robotic's OptMethod).
+_SQP_METHOD = 100
+
 _AXIS = {"x": 0, "y": 1, "z": 2}
 
 # scalarProduct<A><B>(f1, f2) = e_A(f1) · e_B(f2); FS has no ZX or ZY, which are YX/XY...
@@ -416,7 +419,9 @@ class KOMO_ManipulationHelper:
         """An SQP solve from x; the better of it and `ret` (the path left at that one)."""
         sqp = _native.NLP_Solver(nlp, verbose=verbose - 1)
         sqp.setInitialization(x)
-        sqp.setOptions(stopEvals=evals)
+        # The SQP itself: the binding's default method is RAI's augmented Lagrangian with
+        # an SQP finish, which is what failed before this rescue.
+        sqp.setOptions(method=_SQP_METHOD, stopEvals=evals)
         other = sqp.solve(0)
         better = (other.feasible and not ret.feasible) or (other.feasible == ret.feasible and other.eq + other.ineq < ret.eq + ret.ineq)
         if better:

@@ -413,7 +413,8 @@ const FINISH_NEAR: f64 = 10.0;
 /// the constraint tolerance, SQP from that point and its multipliers. The augmented
 /// Lagrangian is cheap per evaluation and stops by RAI's rules near `eq ~ 1e-2`; from
 /// there the SQP's Gauss-Newton steps on the linearized constraints converge in a few
-/// evaluations. The finish is kept only where it is better.
+/// evaluations. Where they stall at once, the rest of the finish's budget goes to the SQP
+/// from the caller's start. The finish is kept only where it is better.
 fn solve_augmented_lag_then_sqp(
     prob: &mut Problem,
     opts: &SolverOptions,
@@ -441,14 +442,27 @@ fn solve_augmented_lag_then_sqp(
         stop_evals: opts.stop_evals.min(prob.evals + budget),
         ..opts.clone()
     };
+    let better = |a: &Point, b: &Point| {
+        (feasible(a) && !feasible(b)) || (feasible(a) == feasible(b) && a.violation() < b.violation())
+    };
     let dual = (al.dual.len() == prob.m).then_some(al.dual.as_slice());
     let mut finish = sqp::solve(prob, &sqp_opts, &al.point.x, dual)?;
+    if !feasible(&finish.point) && prob.evals < sqp_opts.stop_evals {
+        // From the augmented Lagrangian's point the SQP can stall at once (measured: a
+        // skeleton's touch constraint whose linearization there the steps cannot follow,
+        // four rejected steps); from the caller's start it takes its own route (27
+        // evaluations on that problem), within what is left of the same budget.
+        let retry = sqp::solve(prob, &sqp_opts, x0, dual0)?;
+        if better(&retry.point, &finish.point) {
+            finish = MethodOutcome {
+                iterations: finish.iterations + retry.iterations,
+                ..retry
+            };
+        }
+    }
     finish.iterations += al.iterations;
     finish.start_violation = al.start_violation;
-    let better = (feasible(&finish.point) && !feasible(&al.point))
-        || (feasible(&finish.point) == feasible(&al.point)
-            && finish.point.violation() < al.point.violation());
-    if !better {
+    if !better(&finish.point, &al.point) {
         // The augmented Lagrangian's point, with the reason the finish could not improve it.
         finish = MethodOutcome {
             iterations: finish.iterations,
