@@ -244,7 +244,7 @@ fn features(c: &Config, which: Family) -> Vec<(&'static str, Box<dyn Feature>)> 
     ]
     .into_iter()
     .filter(|(name, _, _)| which.holds(name))
-    .map(|(name, sym, frames)| (name, make_feature(sym as i32, frames).unwrap()))
+    .map(|(name, sym, frames)| (name, make_feature(sym, frames).unwrap()))
     .collect()
 }
 
