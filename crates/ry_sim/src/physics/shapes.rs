@@ -17,6 +17,7 @@
 use super::params::PhysicsParams;
 use super::scene::attr_f64;
 use nalgebra::{Point3, UnitQuaternion, Vector3};
+use rapier3d_f64::parry::transformation::try_convex_hull;
 use rapier3d_f64::prelude::{CoefficientCombineRule, ColliderBuilder};
 use ry_kin::{Config, FrameId, Pose, ShapeKind};
 
@@ -28,9 +29,52 @@ pub(crate) const CONTACT_SKIN: f64 = 1e-4;
 /// resting objects sink by that much).
 pub(crate) const ALLOWED_PENETRATION: f64 = 1e-4;
 
+/// The most vertices a mesh's convex hull keeps (PhysX's cooking limit, which robotic's
+/// engine runs with). rapier's convex colliders look at every vertex for their bounding
+/// box and support points each step, so the Panda's link hulls of several hundred
+/// vertices would cost more than the rest of a step.
+pub(crate) const MAX_HULL_VERTICES: usize = 255;
+
+/// The finite points of a shape, reduced to at most [`MAX_HULL_VERTICES`] vertices of
+/// their convex hull: the hull's extreme vertices along that many directions spread
+/// evenly over the sphere (a Fibonacci lattice), an inner approximation that keeps
+/// every vertex the directions find and so the hull's extent along all of them.
 fn hull_points(points: impl Iterator<Item = Point3<f64>>) -> Vec<Point3<f64>> {
-    points
+    let points: Vec<Point3<f64>> = points
         .filter(|p| p.coords.iter().all(|v| v.is_finite()))
+        .collect();
+    if points.len() <= MAX_HULL_VERTICES {
+        return points;
+    }
+    let Ok((hull, _)) = try_convex_hull(&points) else {
+        return points;
+    };
+    if hull.len() <= MAX_HULL_VERTICES {
+        return hull;
+    }
+    let centre = hull.iter().fold(Vector3::zeros(), |a, p| a + p.coords) / hull.len() as f64;
+    let n = MAX_HULL_VERTICES;
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    let mut keep = vec![false; hull.len()];
+    for k in 0..n {
+        let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        let a = golden * k as f64;
+        let dir = Vector3::new(r * a.cos(), r * a.sin(), z);
+        let mut best = (f64::NEG_INFINITY, 0);
+        for (i, p) in hull.iter().enumerate() {
+            let d = (p.coords - centre).dot(&dir);
+            if d > best.0 {
+                best = (d, i);
+            }
+        }
+        if let Some(slot) = keep.get_mut(best.1) {
+            *slot = true;
+        }
+    }
+    hull.into_iter()
+        .zip(keep)
+        .filter_map(|(p, k)| k.then_some(p))
         .collect()
 }
 
