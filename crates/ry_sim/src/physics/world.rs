@@ -33,6 +33,10 @@ use ry_kin::transform::pose_to_7;
 use ry_kin::{Config, FrameId, Pose};
 use std::collections::BTreeMap;
 
+/// The longest substep (s) of a step: a step of up to this length is integrated once,
+/// longer ones are split (a 10 ms step into 4).
+const MAX_SUBSTEP: f64 = 2.5e-3;
+
 /// A simulated link.
 #[derive(Debug, Clone)]
 struct BodyLink {
@@ -505,6 +509,14 @@ impl PhysicsWorld {
             return;
         }
         self.integration.dt = dt;
+        // rapier integrates every solver iteration as a substep, and each substep refactors
+        // the articulations' mass matrices (most of a step's cost). Short steps need no
+        // substeps: one integration with all iterations in it is PhysX's scheme; longer
+        // steps are cut into substeps of at most MAX_SUBSTEP for stability.
+        let iterations = self.params.solver_iterations.max(1);
+        let substeps = ((dt / MAX_SUBSTEP).ceil() as usize).clamp(1, iterations);
+        self.integration.num_solver_iterations = substeps;
+        self.integration.num_internal_pgs_iterations = iterations.div_ceil(substeps);
         let gravity = Vector3::new(0.0, 0.0, self.params.gravity);
         self.pipeline.step(
             &gravity,
