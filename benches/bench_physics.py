@@ -14,8 +14,9 @@ table around the gripper; the arm swings through them on a spline while
 own worker process (`robotic` from this Python if it has it, else from
 $RY_REFERENCE_PYTHON or the reference venv), pinned to one CPU (`--core`; both engines
 run their solver on the calling thread, robotic's PhysX dispatcher has one worker);
-times are the median of several blocks of steps. "x real time" is simulated time per
-wall time.
+times are the median of several blocks of steps, as wall time and as the process's CPU
+time (all its threads; on a machine shared with other work the CPU time is what a step
+costs on a core of its own). "x real time" is simulated time per wall (or CPU) time.
 """
 
 from __future__ import annotations
@@ -51,16 +52,18 @@ def worker(module: str, steps: int, reps: int, core: int | None) -> dict:
     scenes.start_clutter(ry, C, S)
     for _ in range(100):
         S.step([], scenes.TAU, ry.ControlMode.spline)
-    blocks = []
+    blocks, cpu = [], []
     for _ in range(reps):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         for _ in range(steps):
             S.step([], scenes.TAU, ry.ControlMode.spline)
         blocks.append((time.perf_counter() - t0) / steps)
+        cpu.append((time.process_time() - c0) / steps)
     blocks.sort()
+    cpu.sort()
     per_step = blocks[len(blocks) // 2]
     on_table = sum(1 for f in S.getFreeFrames() if f.getPosition()[2] > scenes.TABLE_TOP)
-    return {"build_s": build, "step_s": per_step, "step_min_s": blocks[0], "free": len(S.getFreeFrames()), "on_table": on_table}
+    return {"build_s": build, "step_s": per_step, "step_min_s": blocks[0], "step_cpu_s": cpu[len(cpu) // 2], "free": len(S.getFreeFrames()), "on_table": on_table}
 
 
 def run(module: str, steps: int, reps: int, core: int | None) -> dict | None:
@@ -100,15 +103,16 @@ def main() -> None:
     steps, reps = (200, 3) if args.quick else (args.steps, args.reps)
     results = {m: run(m, steps, reps, core) for m in MODULES if args.only in (None, m)}
     print(f"pandaSingle + 10 loose objects, 1 ms steps ({steps} steps x {reps}, median)")
-    print(f"{'module':<12} {'build':>9} {'per step':>10} {'x real time':>12}")
+    print(f"{'module':<12} {'build':>9} {'per step':>10} {'x real time':>12} {'CPU per step':>13} {'x real time':>12}")
     for m, r in results.items():
         if r is None:
             print(f"{m:<12} {'n/a':>9}")
             continue
-        print(f"{m:<12} {r['build_s'] * 1e3:>7.1f}ms {r['step_s'] * 1e6:>8.1f}µs {1e-3 / r['step_s']:>11.1f}x")
+        wall, cpu = r["step_s"], r["step_cpu_s"]
+        print(f"{m:<12} {r['build_s'] * 1e3:>7.1f}ms {wall * 1e6:>8.1f}µs {1e-3 / wall:>11.1f}x {cpu * 1e6:>11.1f}µs {1e-3 / cpu:>11.1f}x")
     a, b = results.get("robotic_rs"), results.get("robotic")
     if a and b:
-        print(f"ratio per step robotic_rs / robotic: {a['step_s'] / b['step_s']:.2f}")
+        print(f"ratio per step robotic_rs / robotic: wall {a['step_s'] / b['step_s']:.2f}, CPU {a['step_cpu_s'] / b['step_cpu_s']:.2f}")
     if args.record:
         out = {
             "script": "benches/bench_physics.py --record",
