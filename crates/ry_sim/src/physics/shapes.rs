@@ -141,3 +141,50 @@ pub(crate) fn collider(
             .density(0.0),
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Points on a sphere of radius 0.1 (a Fibonacci spiral of 3000, all on its hull).
+    fn sphere_points(n: usize) -> Vec<Point3<f64>> {
+        let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+        (0..n)
+            .map(|k| {
+                let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
+                let r = (1.0 - z * z).sqrt();
+                let a = golden * k as f64 + 0.3;
+                Point3::new(0.1 * r * a.cos(), 0.1 * r * a.sin(), 0.1 * z)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_big_hull_keeps_at_most_255_of_its_own_vertices_and_its_extent() {
+        let points = sphere_points(3000);
+        let kept = hull_points(points.iter().copied());
+        assert!(
+            kept.len() <= MAX_HULL_VERTICES && kept.len() > 200,
+            "{}",
+            kept.len()
+        );
+        assert!(kept.iter().all(|p| points.contains(p)));
+        // inside the sphere, and no direction loses more than the spacing of the kept
+        // vertices allows (a cap of angular radius ~ sqrt(4/255) rad: ~1.2 % of r)
+        for d in sphere_points(500) {
+            let dir = d.coords / 0.1;
+            let full = points.iter().map(|p| p.coords.dot(&dir)).fold(f64::MIN, f64::max);
+            let cut = kept.iter().map(|p| p.coords.dot(&dir)).fold(f64::MIN, f64::max);
+            assert!(cut <= full + 1e-12 && full - cut < 0.1 * 0.02, "{full} {cut}");
+        }
+    }
+
+    #[test]
+    fn small_point_sets_and_non_finite_points() {
+        let mut points = sphere_points(100);
+        points.push(Point3::new(f64::NAN, 0.0, 0.0));
+        let kept = hull_points(points.iter().copied());
+        assert_eq!(kept.len(), 100);
+        assert!(kept.iter().all(|p| p.coords.iter().all(|v| v.is_finite())));
+    }
+}
