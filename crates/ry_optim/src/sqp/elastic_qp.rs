@@ -1,6 +1,6 @@
 //! The elastic QP: assembling it for the QP engine, and the step with `ν` steering.
 
-use super::state::{Sqp, Step, BETA_FLOOR, NU_MAX};
+use super::state::{BoxRow, Sqp, Step, BETA_FLOOR, NU_MAX};
 use crate::eval::{Point, Problem};
 use crate::linalg::{abs_max, dot};
 use crate::qp::QpStatus;
@@ -68,13 +68,21 @@ impl Sqp {
                 g.push_entry(i, -1.0);
                 g.end_row();
                 h.push(below);
-                self.box_rows.push((i, -1, below < self.cap));
+                self.box_rows.push(BoxRow {
+                    var: i,
+                    side: -1,
+                    is_bound: below < self.cap,
+                });
             }
             if above.is_finite() {
                 g.push_entry(i, 1.0);
                 g.end_row();
                 h.push(above);
-                self.box_rows.push((i, 1, above < self.cap));
+                self.box_rows.push(BoxRow {
+                    var: i,
+                    side: 1,
+                    is_bound: above < self.cap,
+                });
             }
         }
     }
@@ -180,7 +188,15 @@ impl Sqp {
             let box_off = off + 2 * self.in_rows.len();
             let l_tol = 1e-6 * (1.0 + abs_max(&self.sol.lambda));
             self.bound_active.iter_mut().for_each(|b| *b = 0);
-            for (k, &(i, side, is_bound)) in self.box_rows.iter().enumerate() {
+            for (
+                k,
+                &BoxRow {
+                    var: i,
+                    side,
+                    is_bound,
+                },
+            ) in self.box_rows.iter().enumerate()
+            {
                 let row = box_off + k;
                 let Some(&hb) = self.qp.h.get(row) else { continue };
                 // The step must reach the bound and the bound must carry a multiplier.

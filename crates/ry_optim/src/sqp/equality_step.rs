@@ -8,6 +8,28 @@ use super::state::{
 use crate::eval::{Point, Problem};
 use crate::linalg::{abs_max, dot};
 
+/// A row of the equality-only step's working set, held as an equality.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum WorkRow {
+    /// An equality feature (its row of φ).
+    Eq(usize),
+    /// An inequality feature held active (its row of φ).
+    Ineq(usize),
+    /// The bound of coordinate `var` held active: `side` -1 the lower, +1 the upper one
+    /// (the convention of `Sqp::bound_active`).
+    Bound { var: usize, side: i8 },
+}
+
+impl WorkRow {
+    /// The row of φ, for a feature row.
+    fn feature_row(self) -> Option<usize> {
+        match self {
+            WorkRow::Eq(r) | WorkRow::Ineq(r) => Some(r),
+            WorkRow::Bound { .. } => None,
+        }
+    }
+}
+
 impl Sqp {
     /// The QP's solution by a few active-set iterations: first the inequality features
     /// and bounds active in the previous QP (plus coordinates sitting on a bound) are
@@ -23,12 +45,10 @@ impl Sqp {
     /// an inconsistent linearization) `None`, and the general QP engine decides.
     pub(super) fn try_equality_step(&mut self, prob: &Problem, pt: &Point, diag_add: f64) -> Option<Step> {
         let n = self.n;
-        // Working set: (kind, index, sign) with kind 0 = eq feature, 1 = ineq feature,
-        // 2 = bound of coordinate `index` (sign -1 lower, +1 upper).
-        let mut work: Vec<(u8, usize, i8)> = self.eq_rows.iter().map(|&r| (0, r, 0)).collect();
+        let mut work: Vec<WorkRow> = self.eq_rows.iter().map(|&r| WorkRow::Eq(r)).collect();
         for &r in &self.in_rows {
             if self.dual[r] > 0.0 {
-                work.push((1, r, 0));
+                work.push(WorkRow::Ineq(r));
             }
         }
         for i in 0..n {
@@ -38,16 +58,17 @@ impl Sqp {
             let at_lo = pt.x[i] <= prob.lo[i] + 1e-12 * (1.0 + prob.lo[i].abs());
             let at_hi = pt.x[i] >= prob.hi[i] - 1e-12 * (1.0 + prob.hi[i].abs());
             if self.bound_active[i] < 0 || (at_lo && self.bound_active[i] == 0) {
-                work.push((2, i, -1));
+                work.push(WorkRow::Bound { var: i, side: -1 });
             } else if self.bound_active[i] > 0 || at_hi {
-                work.push((2, i, 1));
+                work.push(WorkRow::Bound { var: i, side: 1 });
             }
         }
         // A feature row without Jacobian entries (a collision pair out of range) only
         // constrains d if it is violated, and then inconsistently.
         let mut inconsistent = false;
-        work.retain(|&(kind, idx, _)| {
-            if kind == 2 || !pt.jac.row(idx).0.is_empty() {
+        work.retain(|wk| {
+            let Some(idx) = wk.feature_row() else { return true };
+            if !pt.jac.row(idx).0.is_empty() {
                 return true;
             }
             inconsistent |= pt.phi[idx] != 0.0;
@@ -61,12 +82,6 @@ impl Sqp {
         let (d, lambda) = loop {
             active_iter += 1;
             let (mut d, lambda) = self.solve_working_set(prob, pt, &work, diag_add)?;
-            // Far beyond a trust radius that has collapsed (a linearization asking for much
-            // more than the model can be trusted with: an unreachable target, nearly
-            // dependent rows), scaling the step back shrinks every row's progress alike,
-            // to next to nothing; the elastic QP within the radius makes the most of it.
-            // Only where the QP engine is the dense interior point: Clarabel would cost
-            // more than the evaluations it saves.
             // Far beyond the trust radius (nearly dependent rows near a singularity, an
             // unreachable target), the scaled-back Newton step is dominated by the
             // near-null-space direction the linearization cannot be trusted with; the
@@ -80,10 +95,10 @@ impl Sqp {
                 .iter()
                 .zip(&lambda)
                 .enumerate()
-                .filter(|(_, (wk, &l))| match wk.0 {
-                    1 => l < 0.0,
-                    2 => f64::from(wk.2) * l < 0.0,
-                    _ => false,
+                .filter(|(_, (wk, &l))| match **wk {
+                    WorkRow::Ineq(_) => l < 0.0,
+                    WorkRow::Bound { side, .. } => f64::from(side) * l < 0.0,
+                    WorkRow::Eq(_) => false,
                 })
                 .map(|(k, _)| k)
                 .collect();
@@ -112,10 +127,9 @@ impl Sqp {
             let mut fixed = vec![false; n];
             let mut in_work = vec![false; pt.phi.len()];
             for wk in &work {
-                if wk.0 == 2 {
-                    fixed[wk.1] = true;
-                } else {
-                    in_work[wk.1] = true;
+                match *wk {
+                    WorkRow::Bound { var, .. } => fixed[var] = true,
+                    WorkRow::Eq(r) | WorkRow::Ineq(r) => in_work[r] = true,
                 }
             }
             let mut added = false;
@@ -125,10 +139,10 @@ impl Sqp {
                 }
                 // (A NaN step component counts as violating.)
                 if di.is_nan() || di <= prob.lo[i] - pt.x[i] {
-                    work.push((2, i, -1));
+                    work.push(WorkRow::Bound { var: i, side: -1 });
                     added = true;
                 } else if di >= prob.hi[i] - pt.x[i] {
-                    work.push((2, i, 1));
+                    work.push(WorkRow::Bound { var: i, side: 1 });
                     added = true;
                 }
             }
@@ -144,7 +158,7 @@ impl Sqp {
                     if pt.jac.row(r).0.is_empty() {
                         return None;
                     }
-                    work.push((1, r, 0));
+                    work.push(WorkRow::Ineq(r));
                     added = true;
                 }
             }
@@ -158,7 +172,7 @@ impl Sqp {
         };
         let mut lambda_max: f64 = 0.0;
         for (wk, &l) in work.iter().zip(&lambda) {
-            if wk.0 < 2 {
+            if wk.feature_row().is_some() {
                 lambda_max = lambda_max.max(l.abs());
             }
         }
@@ -180,11 +194,11 @@ impl Sqp {
         self.dual.iter_mut().for_each(|x| *x = 0.0);
         self.bound_active.iter_mut().for_each(|b| *b = 0);
         for (wk, &l) in work.iter().zip(&lambda) {
-            match wk.0 {
-                0 | 1 => self.dual[wk.1] = l,
-                _ => {
+            match *wk {
+                WorkRow::Eq(r) | WorkRow::Ineq(r) => self.dual[r] = l,
+                WorkRow::Bound { var, side } => {
                     if l != 0.0 {
-                        self.bound_active[wk.1] = wk.2;
+                        self.bound_active[var] = side;
                     }
                 }
             }
@@ -208,23 +222,22 @@ impl Sqp {
         &mut self,
         prob: &Problem,
         pt: &Point,
-        work: &[(u8, usize, i8)],
+        work: &[WorkRow],
         diag_add: f64,
     ) -> Option<(Vec<f64>, Vec<f64>)> {
         let n = self.n;
         let mw = work.len();
-        let row_rhs = |&(kind, idx, sign): &(u8, usize, i8)| -> f64 {
-            match kind {
-                0 | 1 => -pt.phi[idx],
-                _ if sign < 0 => prob.lo[idx] - pt.x[idx],
-                _ => prob.hi[idx] - pt.x[idx],
+        let row_rhs = |wk: &WorkRow| -> f64 {
+            match *wk {
+                WorkRow::Eq(r) | WorkRow::Ineq(r) => -pt.phi[r],
+                WorkRow::Bound { var, side } if side < 0 => prob.lo[var] - pt.x[var],
+                WorkRow::Bound { var, .. } => prob.hi[var] - pt.x[var],
             }
         };
-        let row_dot = |&(kind, idx, _): &(u8, usize, i8), v: &[f64]| -> f64 {
-            if kind == 2 {
-                v[idx]
-            } else {
-                pt.jac.row_dot(idx, v)
+        let row_dot = |wk: &WorkRow, v: &[f64]| -> f64 {
+            match *wk {
+                WorkRow::Bound { var, .. } => v[var],
+                WorkRow::Eq(r) | WorkRow::Ineq(r) => pt.jac.row_dot(r, v),
             }
         };
         // The KKT system [B + δI, Aᵀ; A, −εI] [d; λ] = [−g; r] of the model B itself (not
@@ -240,11 +253,11 @@ impl Sqp {
         let mut last = Vec::with_capacity(mw);
         let mut first_col = Vec::with_capacity(mw);
         for wk in work {
-            if wk.0 == 2 {
-                first_col.push(wk.1);
-                last.push(wk.1);
-            } else {
-                let (idx, _) = pt.jac.row(wk.1);
+            if let WorkRow::Bound { var, .. } = *wk {
+                first_col.push(var);
+                last.push(var);
+            } else if let Some(r) = wk.feature_row() {
+                let (idx, _) = pt.jac.row(r);
                 let (Some(&f), Some(&l)) = (idx.first(), idx.last()) else {
                     return None;
                 };
@@ -309,11 +322,11 @@ impl Sqp {
                 .fold(f64::INFINITY, f64::min)
                 .max(1e-12 * p_scale);
             for (k, wk) in work.iter().enumerate() {
-                if wk.0 == 2 {
-                    *kkt.at(pos_row[k], pos_var[wk.1]) += 1.0;
+                if let WorkRow::Bound { var, .. } = *wk {
+                    *kkt.at(pos_row[k], pos_var[var]) += 1.0;
                     row_norm_max = row_norm_max.max(1.0);
-                } else {
-                    let (idx, val) = pt.jac.row(wk.1);
+                } else if let Some(r) = wk.feature_row() {
+                    let (idx, val) = pt.jac.row(r);
                     for (&c, &a) in idx.iter().zip(val) {
                         *kkt.at(pos_row[k], pos_var[c]) += a;
                     }
@@ -346,10 +359,10 @@ impl Sqp {
                 }
                 for (k, wk) in work.iter().enumerate() {
                     let l = lambda[k];
-                    if wk.0 == 2 {
-                        r[pos_var[wk.1]] -= l;
-                    } else {
-                        let (idx, val) = pt.jac.row(wk.1);
+                    if let WorkRow::Bound { var, .. } = *wk {
+                        r[pos_var[var]] -= l;
+                    } else if let Some(row) = wk.feature_row() {
+                        let (idx, val) = pt.jac.row(row);
                         for (&c, &a) in idx.iter().zip(val) {
                             r[pos_var[c]] -= a * l;
                         }

@@ -1,7 +1,7 @@
 //! The quadratic model at an iterate: gradient, Gauss-Newton Hessian plus the secant
 //! estimate, and its convexification for the QP engine.
 
-use super::state::Sqp;
+use super::state::{BoundTerm, Sqp};
 use crate::eval::{Point, Problem};
 use crate::linalg::{Csr, Skyline, SymUpper};
 use crate::nlp::ObjectiveType;
@@ -90,8 +90,8 @@ impl Sqp {
                 coeff[r] = self.sigma * pt.phi[r];
             }
             pt.jac.add_transpose_times(&coeff, &mut self.grad_qp);
-            for &(i, off, w) in &self.sigma_bounds {
-                self.grad_qp[i] += self.sigma * w * off;
+            for t in &self.sigma_bounds {
+                self.grad_qp[t.var] += self.sigma * t.weight * t.offset;
             }
         }
         self.extra = extra;
@@ -142,10 +142,16 @@ impl Sqp {
         }
         let c_scale = c_diag.iter().copied().fold(0.0, f64::max).max(1.0);
         // Coordinates at a bound are active constraints too: + c_scale (x_i + d_i − b_i)².
-        let bound_terms: Vec<(usize, f64, f64)> = at_bound
+        let bound_terms: Vec<BoundTerm> = at_bound
             .iter()
             .enumerate()
-            .filter_map(|(i, b)| b.map(|b| (i, pt.x[i] - b, c_scale)))
+            .filter_map(|(i, b)| {
+                b.map(|b| BoundTerm {
+                    var: i,
+                    offset: pt.x[i] - b,
+                    weight: c_scale,
+                })
+            })
             .collect();
         self.hess_qp.clone_from(&self.hess);
         if !active.is_empty() || !bound_terms.is_empty() {
@@ -154,8 +160,8 @@ impl Sqp {
                 w_c[r] = 1.0;
             }
             let mut diag_c = vec![0.0; n];
-            for &(i, _, w) in &bound_terms {
-                diag_c[i] = w;
+            for t in &bound_terms {
+                diag_c[t.var] = t.weight;
             }
             let mut base = SymUpper::default();
             let c_vals = base.assign_split(&pt.jac, &self.jt, &self.weight, &w_c, extra, &diag_c);

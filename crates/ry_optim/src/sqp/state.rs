@@ -51,6 +51,30 @@ pub(super) const CAP_INIT_STEPS: f64 = 2.0;
 /// A rejected step shrinks the trust radius to this fraction of its length.
 pub(super) const REJECT_SHRINK: f64 = 0.25;
 
+/// A row `±d_i <= h` of the elastic QP's box: the trust region intersected with the
+/// variable bounds.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct BoxRow {
+    /// The coordinate.
+    pub(super) var: usize,
+    /// -1 for the lower side, +1 for the upper one (as `Sqp::bound_active`).
+    pub(super) side: i8,
+    /// The variable bound is nearer than the trust radius (the row can make the bound
+    /// active, not only the trust region).
+    pub(super) is_bound: bool,
+}
+
+/// A coordinate at its bound, added to the convexification as `weight (x_i + d_i - b_i)²`.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct BoundTerm {
+    /// The coordinate.
+    pub(super) var: usize,
+    /// `x_i - b_i`.
+    pub(super) offset: f64,
+    /// The term's weight.
+    pub(super) weight: f64,
+}
+
 pub(super) struct Sqp {
     pub(super) n: usize,
     pub(super) backend: QpBackend,
@@ -83,15 +107,15 @@ pub(super) struct Sqp {
     pub(super) tol_flag: f64,
     pub(super) dual: Vec<f64>,
     pub(super) secant: BlockSecant,
-    /// Coordinate and "is a variable bound (not only the trust region)" of each box row.
-    pub(super) box_rows: Vec<(usize, i8, bool)>,
+    /// The box rows of the elastic QP, in their order.
+    pub(super) box_rows: Vec<BoxRow>,
     /// Bounds active in the last QP: -1 lower, +1 upper, 0 none.
     pub(super) bound_active: Vec<i8>,
     pub(super) sky: Skyline,
     /// Steps taken by the equality-only shortcut (statistics).
     pub(super) eqp_steps: usize,
-    /// `(coordinate, x_i - bound_i, weight)` of bound terms in the convexification.
-    pub(super) sigma_bounds: Vec<(usize, f64, f64)>,
+    /// The bound terms of the convexification.
+    pub(super) sigma_bounds: Vec<BoundTerm>,
     /// `S + H_f` of the current model, the active bound per coordinate, and
     /// whether `hess_qp`/`grad_qp` are up to date (see `ensure_convex`).
     pub(super) extra: Option<Csr>,
