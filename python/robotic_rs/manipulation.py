@@ -106,6 +106,8 @@ class KOMO_ManipulationHelper:
         self.komo = KOMO()
         self.ret: Any = None
         self.path: np.ndarray | None = None
+        # A motion (many slices per phase) rather than waypoints: see solve().
+        self._motion = False
 
     # ------------------------------------------------------------------ objectives
 
@@ -163,6 +165,7 @@ class KOMO_ManipulationHelper:
     def setup_motion(self, C: Any, K: int, steps_per_phase: int, homing_scale: float = 0.0, acceleration_scale: float = 1e-1, accumulated_collisions: bool = True, joint_limits: bool = True, quaternion_norms: bool = True) -> None:
         """K phases of `steps_per_phase` slices, acceleration costs, at rest at the end."""
         self.komo.setTiming(float(K), int(steps_per_phase), 1.0, 2)
+        self._motion = int(steps_per_phase) > 1
         # Collisions are computed either way (robotic does the same).
         self.komo.setConfig(C, True)
         if homing_scale > 0.0:
@@ -386,8 +389,9 @@ class KOMO_ManipulationHelper:
 
         As robotic's helper: RAI's augmented Lagrangian with its options (damping 0.1,
         stopTolerance 1e-3, lambdaMax 100, 20 inner and 200 evaluations). When that ends
-        infeasible, the SQP solves from the same start; when it ends feasible with errors
-        above 1e-3, a few SQP steps polish its solution; the better result is kept."""
+        infeasible, the SQP solves from the same start (200 evaluations for waypoints, 50
+        for a motion); when a waypoint problem ends feasible with errors above 1e-3, a few
+        SQP steps polish its solution; the better result is kept."""
         nlp = self.komo.nlp()
         x0 = nlp.getInitializationSample()
         solver = _native.NLP_Solver(nlp, verbose=verbose - 1)
@@ -397,10 +401,14 @@ class KOMO_ManipulationHelper:
         if not ret.feasible:
             # The augmented Lagrangian can settle in a basin (a self-collision, a wrong
             # side of an object) that the SQP, from the same start, avoids.
-            ret = self._better(nlp, ret, x0, verbose, 200)
-        elif ret.eq > 1e-3 or ret.ineq > 1e-3:
+            # On a motion (hundreds of variables, a QP per step costing tens of ms) that
+            # rescue either works within a few dozen steps or not at all, so it gets fewer.
+            ret = self._better(nlp, ret, x0, verbose, 50 if self._motion else 200)
+        elif not self._motion and (ret.eq > 1e-3 or ret.ineq > 1e-3):
             # It stops with errors up to 1e-2 (millimetres of penetration in a grasp): a
-            # few SQP steps from there polish them to the SQP's precision.
+            # few SQP steps from there polish them to the SQP's precision. A motion's
+            # errors of that size are its endpoints' contacts (a placed object touching
+            # the table), which the SQP cannot remove either, at seconds per polish.
             ret = self._better(nlp, ret, ret.x, verbose, 50)
         self.ret = ret
         self.path = self.komo.getPath() if ret.feasible else None
