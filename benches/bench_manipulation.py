@@ -235,6 +235,34 @@ def case_pnp_motion(ry, np, reps, P):
     return run_trials(trials)
 
 
+def case_endless_pnp(ry, np, reps, P):
+    """The endless-box demo's waypoints from its start: 2 grasps x 6 placements of the long
+    box, most of them infeasible (the time is then the time to give up)."""
+    C = P.endless(ry)
+    table = np.asarray(C.getFrame(TABLE).getPosition())
+    i_box = C.getFrameNames().index("box")
+    trials = []
+    for grasp, place in [(g, p) for g in "yz" for p in ["x", "y", "z", "xNeg", "yNeg", "zNeg"]] * reps["grasp"]:
+
+        def trial(grasp=grasp, place=place):
+            t0 = time.perf_counter()
+            M = ry.KOMO_ManipulationHelper()
+            M.setup_pick_and_place_waypoints(C, GRIPPER, "box", homing_scale=1e-1)
+            M.grasp_box(1.0, GRIPPER, "box", PALM, grasp)
+            M.place_box(2.0, "box", TABLE, PALM, place)
+            M.no_collisions([], [PALM, TABLE])
+            M.target_relative_xy_position(2.0, "box", TABLE, [0.2, 0.3])
+            ret = solve_quiet(M)
+            dt = time.perf_counter() - t0
+            if not ret.feasible:
+                return dt, False
+            X = M.komo.getPathFrames()
+            return dt, np.linalg.norm(X[-1, i_box, :2] - table[:2] - [0.2, 0.3]) < 1e-2
+
+        trials.append(trial)
+    return run_trials(trials)
+
+
 def case_point_to_point(ry, np, reps, P):
     C = P.komo3(ry)
     G = ry.KOMO_ManipulationHelper()
@@ -338,6 +366,7 @@ CASES = [
     ("cylinder grasp with bias", case_cylinder_grasp, 1 / 2),
     ("pick-and-place waypoints", case_pnp_waypoints, 1 / 2),
     ("pick-and-place sub-motions", case_pnp_motion, 1 / 2),
+    ("endless-box pnp, 12 placements", case_endless_pnp, 1 / 2),
     ("point-to-point motion", case_point_to_point, 1 / 2),
     ("straight push waypoints", case_push, 1 / 2),
     ("RRT toy bar (3 dof)", case_rrt_toy, 1 / 3),
