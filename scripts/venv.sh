@@ -5,7 +5,7 @@ fi
 # shellcheck disable=SC1091
 source .venv/bin/activate
 python -m pip install --quiet --disable-pip-version-check --upgrade pip >/dev/null
-python -m pip install --quiet --disable-pip-version-check "maturin>=1.9.4,<2" "numpy>=1.22" "pytest>=7"
+python -m pip install --quiet --disable-pip-version-check "maturin>=1.9.4,<2" "numpy>=1.23.2" "pytest>=7"
 # The viewer extra (viser, client prebuilt in its wheel), so the viewer tests run too, and
 # what the notebook tests need: a kernel, nbclient, a Jupyter server with its proxy.
 python -m pip install --quiet --disable-pip-version-check "viser>=1.0" \
