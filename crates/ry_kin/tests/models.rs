@@ -45,3 +45,24 @@ fn scenarios_load() {
         assert_eq!((c.frame_count(), c.joint_dim()), (frames, dofs), "{file}");
     }
 }
+
+#[test]
+fn restore_state_puts_back_the_exact_state() {
+    let mut c = Config::new();
+    c.add_file(&model("panda/panda.g"), "").unwrap();
+    let q: Vec<f64> = c.joint_state().iter().map(|v| v + 0.123_456_789).collect();
+    c.set_joint_state(&q).unwrap();
+    let (rel, qs) = (c.state().rel.clone(), c.state().q.clone());
+    let before = c.frame_state();
+    let mut d = Config::new();
+    d.add_str(&c.write(), None, "").unwrap();
+    d.restore_state(&rel, &qs).unwrap();
+    assert_eq!(d.frame_state(), before);
+    assert_eq!(d.joint_state(), q);
+    // lengths that do not fit are refused, the state stays
+    assert!(d.restore_state(&rel[1..], &qs[1..]).is_err());
+    let mut bad = qs.clone();
+    bad[c.layout().active[0]].push(0.0);
+    assert!(d.restore_state(&rel, &bad).is_err());
+    assert_eq!(d.frame_state(), before);
+}

@@ -194,6 +194,18 @@ impl PyBSpline {
         self.getCtrlPoints(py)
     }
 
+    /// Pickling: `(type(self), (), state)` with degree, knots and control points.
+    fn __reduce__<'py>(slf: &Bound<'py, PyBSpline>) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+        let state = crate::pickle::bspline_state(slf.py(), &slf.borrow().inner)?;
+        crate::pickle::reduce(slf.as_any(), state.into_any())
+    }
+
+    /// Sets the spline from a `__reduce__` state.
+    fn __setstate__(&mut self, state: &Bound<'_, PyAny>) -> PyResult<()> {
+        self.inner = crate::pickle::bspline_from_state(state)?;
+        Ok(())
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "BSpline(degree={}, knots={}, ctrlPoints={}×{})",

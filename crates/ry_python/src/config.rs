@@ -474,6 +474,19 @@ impl PyConfig {
             .collect()
     }
 
+    /// Pickling: `(type(self), (), state)` with the `.g` text, the exact state and the
+    /// meshes set from arrays (see `pickle`).
+    fn __reduce__<'py>(slf: &Bound<'py, PyConfig>) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+        let state = crate::pickle::config_state(slf.py(), &read(slf, "the Config")?.inner)?;
+        crate::pickle::reduce(slf.as_any(), state.into_any())
+    }
+
+    /// Replaces the whole configuration by the one of a `__reduce__` state.
+    fn __setstate__(&mut self, state: &Bound<'_, PyAny>) -> PyResult<()> {
+        self.inner = crate::pickle::config_from_state(state)?;
+        Ok(())
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "<robotic_rs.Config with {} frames, {} dofs>",

@@ -9,10 +9,10 @@ use crate::conv::{
 use crate::errors::{guard, read, write, CoreError};
 use crate::frame::PyFrame;
 use crate::nlp::{NlpSource, PyNlp};
+use crate::pickle::{KomoBuild, KomoCall};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use ry_kin::features::FeatureSymbol;
 use ry_optim::ObjectiveType;
 
 /// A KOMO path optimization problem over a copy of a configuration.
@@ -27,6 +27,11 @@ pub struct PyKomo {
     /// A configuration given before the timing (`setConfig` then `setTiming`, the order
     /// of the ext_rrt tutorial): the problem is built when the timing arrives.
     pending: Option<(ry_kin::Config, bool)>,
+    /// How the problem was built, from which configuration (a copy: frame dofs add
+    /// frames to the problem's own), and the calls that shaped it since, in order: what
+    /// a pickled KOMO is rebuilt from (see `pickle`).
+    build: Option<(KomoBuild, ry_kin::Config)>,
+    calls: Vec<KomoCall>,
 }
 
 impl PyKomo {
@@ -62,6 +67,18 @@ impl PyKomo {
         Ok(komo)
     }
 
+    /// Makes a call on the problem and records it for pickling (only once it succeeded:
+    /// a failed call leaves the problem as it was).
+    fn apply(&mut self, py: Python<'_>, call: KomoCall) -> PyResult<()> {
+        let k = self.get()?;
+        guard(|| crate::pickle::apply_call(k, &call))?;
+        for w in k.warnings.drain(..) {
+            crate::errors::warn(py, &w);
+        }
+        self.calls.push(call);
+        Ok(())
+    }
+
     /// Puts back what [`PyKomo::take_for`] took.
     pub(crate) fn restore(&mut self, komo: ry_komo::Komo) {
         self.inner = Some(komo);
@@ -95,7 +112,11 @@ impl PyKomo {
             (Some(c), Some(p), Some(s), Some(k), Some(e)) => {
                 let c = read(c, "the Config")?;
                 let inner = guard(|| ry_komo::Komo::new(&c.inner, p, s, k, e, 1.0).map_err(CoreError::from))?;
-                Ok(PyKomo { inner: Some(inner), timing: None, busy: None, pending: None })
+                Ok(PyKomo {
+                    inner: Some(inner),
+                    build: Some(((p, s, 1.0, k, e), c.inner.clone())),
+                    ..PyKomo::default()
+                })
             }
             _ => Err(pyo3::exceptions::PyTypeError::new_err("KOMO(config, phases, slicesPerPhase, kOrder, enableCollisions): give all five arguments (or none, then setTiming and setConfig)")),
         }
@@ -117,6 +138,8 @@ impl PyKomo {
                 ry_komo::Komo::new(&c, phases, slicesPerPhase, kOrder, e, durationPerPhase)
                     .map_err(CoreError::from)
             })?);
+            self.build = Some(((phases, slicesPerPhase, durationPerPhase, kOrder, e), c));
+            self.calls.clear();
         }
         Ok(())
     }
@@ -130,11 +153,15 @@ impl PyKomo {
         let Some((p, s, d, k)) = self.timing else {
             self.pending = Some((c.inner.clone(), enableCollisions));
             self.inner = None;
+            self.build = None;
+            self.calls.clear();
             return Ok(());
         };
         self.inner = Some(guard(|| {
             ry_komo::Komo::new(&c.inner, p, s, k, enableCollisions, d).map_err(CoreError::from)
         })?);
+        self.build = Some(((p, s, d, k, enableCollisions), c.inner.clone()));
+        self.calls.clear();
         Ok(())
     }
 
@@ -176,25 +203,24 @@ impl PyKomo {
                 r#type
             ))
         })?;
-        let k = self.get()?;
-        guard(|| {
-            let symbol = FeatureSymbol::try_from(feature)
-                .map_err(|v| CoreError::Runtime(format!("unknown feature symbol {v}")))?;
-            // A negative order is robotic's "the feature's own".
-            let order = usize::try_from(order).ok();
-            k.add_objective(&times, symbol, &frames, ot, scale, target, order)
-                .map_err(CoreError::from)
-        })?;
-        for w in k.warnings.drain(..) {
-            crate::errors::warn(py, &w);
-        }
-        Ok(())
+        let call = KomoCall::Objective {
+            times,
+            feature,
+            frames,
+            ot,
+            scale,
+            target,
+            order,
+        };
+        self.apply(py, call)
     }
 
     /// Adds a control cost (sos) of the given order on the joint vector.
     #[pyo3(signature = (times, order, scale = 1.0, target = None, deltaFromSlice = 0, deltaToSlice = 0))]
+    #[allow(clippy::too_many_arguments, reason = "RAI's signature")]
     fn addControlObjective(
         &mut self,
+        py: Python<'_>,
         times: &Bound<'_, PyAny>,
         order: usize,
         scale: f64,
@@ -207,42 +233,46 @@ impl PyKomo {
             None => vec_f64(times, "addControlObjective: times")?,
         };
         let target = floats(target, "addControlObjective: target")?;
-        let k = self.get()?;
-        guard(|| {
-            k.add_control_objective(&times, order, scale, target, deltaFromSlice, deltaToSlice)
-                .map_err(CoreError::from)
-        })?;
-        Ok(())
+        self.apply(
+            py,
+            KomoCall::Control {
+                times,
+                order,
+                scale,
+                target,
+                delta_from: deltaFromSlice,
+                delta_to: deltaToSlice,
+            },
+        )
     }
 
     /// `qQuaternionNorms` on all frames (eq, or sos with `hard=False`).
     #[pyo3(signature = (times = None, scale = 3.0, hard = true))]
     fn addQuaternionNorms(
         &mut self,
+        py: Python<'_>,
         times: Option<&Bound<'_, PyAny>>,
         scale: f64,
         hard: bool,
     ) -> PyResult<()> {
         let times = floats(times, "times")?;
-        let k = self.get()?;
         let ot = if hard {
             ObjectiveType::Eq
         } else {
             ObjectiveType::Sos
         };
-        guard(|| {
-            k.add_objective(
-                &times,
-                FeatureSymbol::QQuaternionNorms,
-                &[],
+        self.apply(
+            py,
+            KomoCall::Objective {
+                times,
+                feature: 48,
+                frames: Vec::new(),
                 ot,
-                ry_kin::Scale::Vector(vec![scale]),
-                Vec::new(),
-                Some(0),
-            )
-            .map_err(CoreError::from)
-        })?;
-        Ok(())
+                scale: ry_kin::Scale::Vector(vec![scale]),
+                target: Vec::new(),
+                order: 0,
+            },
+        )
     }
 
     /// A mode switch: from `times[0]` on, `frames[1]` hangs below `frames[0]` through the
@@ -259,16 +289,15 @@ impl PyKomo {
         firstSwitch: bool,
     ) -> PyResult<()> {
         let times = vec_f64(times, "addModeSwitch: times")?;
-        let k = self.get()?;
-        guard(|| {
-            let mode = ry_komo::SwitchMode::try_from(newMode).map_err(CoreError::from)?;
-            k.add_mode_switch(&times, mode, &frames, firstSwitch)
-                .map_err(CoreError::from)
-        })?;
-        for w in k.warnings.drain(..) {
-            crate::errors::warn(py, &w);
-        }
-        Ok(())
+        self.apply(
+            py,
+            KomoCall::ModeSwitch {
+                times,
+                mode: newMode,
+                frames,
+                first_switch: firstSwitch,
+            },
+        )
     }
 
     /// A rigid switch: from `times` (one phase time) on, `frames[1]` is rigidly attached to
@@ -281,21 +310,19 @@ impl PyKomo {
         frames: Vec<String>,
         noJumpStart: bool,
     ) -> PyResult<()> {
-        let k = self.get()?;
-        guard(|| {
-            k.add_rigid_switch(times, &frames, noJumpStart)
-                .map_err(CoreError::from)
-        })?;
-        for w in k.warnings.drain(..) {
-            crate::errors::warn(py, &w);
-        }
-        Ok(())
+        self.apply(
+            py,
+            KomoCall::RigidSwitch {
+                time: times,
+                frames,
+                no_jump_start: noJumpStart,
+            },
+        )
     }
 
     /// Removes all objectives.
-    fn clearObjectives(&mut self) -> PyResult<()> {
-        self.get()?.clear_objectives();
-        Ok(())
+    fn clearObjectives(&mut self, py: Python<'_>) -> PyResult<()> {
+        self.apply(py, KomoCall::Clear)
     }
 
     /// The NLP view of this problem.
@@ -460,7 +487,10 @@ impl PyKomo {
     fn updateRootObjects(&mut self, config: &Bound<'_, PyConfig>) -> PyResult<()> {
         let mut c = write(config, "the Config")?;
         let k = self.get()?;
-        guard(|| k.update_root_objects(&mut c.inner).map_err(CoreError::from))
+        guard(|| k.update_root_objects(&mut c.inner).map_err(CoreError::from))?;
+        self.calls
+            .push(KomoCall::UpdateRootObjects(Box::new(c.inner.clone())));
+        Ok(())
     }
 
     /// A report dict: one entry `o<i>` per objective and the totals (and the specs).
@@ -538,6 +568,44 @@ impl PyKomo {
         Ok(d)
     }
 
+    /// Pickling: `(type(self), (), state)`; the state holds the construction, the recorded
+    /// calls, the decision vector and the draw count (see `pickle`).
+    fn __reduce__<'py>(slf: &Bound<'py, PyKomo>) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+        let py = slf.py();
+        let me = read(slf, "the KOMO")?;
+        me.check_idle()?;
+        let pending = me.pending.as_ref().map(|(c, e)| (c, *e));
+        let state = match (&me.build, me.inner.as_ref()) {
+            (Some((build, config)), Some(k)) => {
+                crate::pickle::komo_state(py, me.timing, pending, Some((*build, config, k, &me.calls)))?
+            }
+            _ => crate::pickle::komo_state(py, me.timing, pending, None)?,
+        };
+        drop(me);
+        crate::pickle::reduce(slf.as_any(), state.into_any())
+    }
+
+    /// Rebuilds the problem from the state of `__reduce__`.
+    fn __setstate__(&mut self, state: &Bound<'_, PyAny>) -> PyResult<()> {
+        self.check_idle()?;
+        let parts = crate::pickle::komo_parts(state)?;
+        self.timing = parts.pending_timing;
+        self.pending = parts.pending_config;
+        match parts.problem {
+            Some(problem) => {
+                self.inner = Some(crate::pickle::rebuild_komo(&problem)?);
+                self.build = Some((problem.build, problem.config));
+                self.calls = problem.calls;
+            }
+            None => {
+                self.inner = None;
+                self.build = None;
+                self.calls.clear();
+            }
+        }
+        Ok(())
+    }
+
     /// A copy of slice t's configuration (0 = first optimized slice).
     #[pyo3(signature = (t = 0))]
     fn getConfig(&mut self, py: Python<'_>, t: i64) -> PyResult<Py<PyAny>> {
@@ -592,6 +660,13 @@ impl PyKomo {
                 .map_err(CoreError::from)
         })?;
         let c = guard(|| k.slice(0).map_err(CoreError::from))?.clone();
+        self.calls.push(KomoCall::FrameDof {
+            name: name.to_string(),
+            parent: parent.map(str::to_string),
+            joint_type: jointType,
+            stable,
+            origin: origin.as_ref().map(ry_kin::transform::pose_to_7),
+        });
         PyConfig::frame_obj(&crate::python_types::new_config(py, c)?, id)
     }
 

@@ -25,6 +25,7 @@
 //! | `SimulationState` | `simulation_state.rs` |
 //! | `_Simulation` | `simulation.rs` |
 //! | `_BotSim` | `bot_sim.rs` |
+//! | pickling of `Config`, `KOMO`, `SolverReturn`, `BSpline` (`__reduce__` states) | `pickle.rs` |
 //! | `RyError`, `FrameNotFoundError`, `ParseError`, `SolverError` | `errors.rs` |
 //! | `_register_python_types` | `python_types.rs` |
 
@@ -41,6 +42,7 @@ mod komo;
 mod nlp;
 mod nlp_factory;
 mod nlp_solver;
+mod pickle;
 mod python_types;
 mod renderer;
 mod rnd_seed;

@@ -31,6 +31,39 @@ impl PySolverReturn {
 
 #[pymethods]
 impl PySolverReturn {
+    /// An empty result (as robotic's `SolverReturn()`: nothing solved, not feasible).
+    #[new]
+    fn empty() -> PySolverReturn {
+        PySolverReturn::new(ry_optim::SolverReturn {
+            x: Vec::new(),
+            dual: Vec::new(),
+            f: 0.0,
+            sos: 0.0,
+            eq: 0.0,
+            ineq: 0.0,
+            feasible: false,
+            done: false,
+            evals: 0,
+            time_secs: 0.0,
+            iterations: 0,
+            stop_reason: ry_optim::StopReason::Trivial,
+        })
+    }
+
+    /// Pickling: `(type(self), (), state)` with every field.
+    fn __reduce__<'py>(slf: &Bound<'py, PySolverReturn>) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+        let me = slf.borrow();
+        let state = crate::pickle::solver_return_state(slf.py(), &me.inner, me.shape)?;
+        drop(me);
+        crate::pickle::reduce(slf.as_any(), state.into_any())
+    }
+
+    /// Sets every field from a `__reduce__` state.
+    fn __setstate__(&mut self, state: &Bound<'_, PyAny>) -> PyResult<()> {
+        (self.inner, self.shape) = crate::pickle::solver_return_from_state(state)?;
+        Ok(())
+    }
+
     /// The solution: a vector, or for a path finder the path (rows × n).
     #[getter]
     fn x<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {

@@ -107,6 +107,44 @@ impl BSpline {
         }
     }
 
+    /// A spline from its parts as [`BSpline::degree`], [`BSpline::knots`],
+    /// [`BSpline::ctrl_points`] and [`BSpline::dim`] give them (what a pickled spline is
+    /// rebuilt from): an empty spline, knots without control points (after `setKnots`),
+    /// or knots with the control points that fit them.
+    ///
+    /// # Errors
+    /// Non-finite or decreasing knots, non-finite control points, or control points that
+    /// do not fit the knots.
+    pub fn from_parts(degree: usize, knots: Vec<f64>, ctrl: Vec<f64>, dim: usize) -> Result<BSpline> {
+        check_times("BSpline (rebuilt)", &knots)?;
+        check_degree("BSpline (rebuilt)", degree)?;
+        check_finite("BSpline (rebuilt)", &ctrl)?;
+        let spline = BSpline {
+            degree,
+            knots,
+            ctrl,
+            dim,
+        };
+        let ctrl_ok = if spline.dim == 0 || spline.ctrl.is_empty() {
+            spline.ctrl.is_empty()
+        } else {
+            spline.ctrl.len().is_multiple_of(spline.dim) && spline.is_set()
+        };
+        if !ctrl_ok {
+            return Err(SimError::invalid(
+                "BSpline (rebuilt)",
+                format!(
+                    "{} control point values of dimension {} do not fit {} knots of degree {}",
+                    spline.ctrl.len(),
+                    spline.dim,
+                    spline.knots.len(),
+                    spline.degree
+                ),
+            ));
+        }
+        Ok(spline)
+    }
+
     /// The degree.
     #[must_use]
     pub fn degree(&self) -> usize {
@@ -633,6 +671,30 @@ fn check_vel(what: &str, v: &[f64], dim: usize) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn from_parts_gives_back_the_spline() {
+        let mut b = BSpline::new();
+        b.set(
+            3,
+            &[0.0, 1.0, 2.0, 0.5, 3.0, -1.0],
+            2,
+            &[0.0, 1.0, 3.0],
+            None,
+            None,
+        )
+        .unwrap();
+        let c =
+            BSpline::from_parts(b.degree(), b.knots().to_vec(), b.ctrl_points().to_vec(), b.dim()).unwrap();
+        for t in [-1.0, 0.0, 0.3, 1.7, 3.0, 4.0] {
+            assert_eq!(c.eval(t, 1).unwrap(), b.eval(t, 1).unwrap());
+        }
+        assert!(BSpline::from_parts(3, Vec::new(), Vec::new(), 0).is_ok());
+        assert!(BSpline::from_parts(2, vec![0.0, 0.0, 1.0], Vec::new(), 0).is_ok());
+        assert!(BSpline::from_parts(3, vec![0.0, 1.0, 0.5], Vec::new(), 0).is_err());
+        assert!(BSpline::from_parts(3, b.knots().to_vec(), vec![1.0; 3], 2).is_err());
+        assert!(BSpline::from_parts(3, b.knots().to_vec(), vec![f64::NAN; 14], 2).is_err());
+    }
 
     fn close(a: &[f64], b: &[f64], tol: f64) {
         assert_eq!(a.len(), b.len(), "{a:?} vs {b:?}");

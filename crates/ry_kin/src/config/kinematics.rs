@@ -198,6 +198,41 @@ impl Config {
         Ok(())
     }
 
+    /// Puts back relative poses and joint coordinates exactly as [`Config::state`] gave
+    /// them (one pose per frame, each frame's coordinates of the length its joint has): the
+    /// bit-exact counterpart of reading a written configuration, whose text goes through
+    /// a parse and a quaternion normalization.
+    ///
+    /// # Errors
+    /// A number of poses or coordinates that does not fit the frames, or non-finite values.
+    pub fn restore_state(&mut self, rel: &[Pose], q: &[Vec<f64>]) -> Result<()> {
+        let n = self.frames.len();
+        if rel.len() != n || q.len() != n {
+            return Err(KinError::Shape {
+                what: "restored state".into(),
+                expected: format!("{n} poses and {n} coordinate vectors"),
+                given: rel.len().min(q.len()),
+            });
+        }
+        for (i, (qi, now)) in q.iter().zip(&self.state.q).enumerate() {
+            let finite = qi.iter().all(|v| v.is_finite()) && pose_to_7(&rel[i]).iter().all(|v| v.is_finite());
+            if qi.len() != now.len() || !finite {
+                return Err(KinError::Invalid {
+                    frame: self.frames[i].name.clone(),
+                    message: format!(
+                        "restored state: {} finite joint coordinates and a finite pose expected, given {} coordinates",
+                        now.len(),
+                        qi.len()
+                    ),
+                });
+            }
+        }
+        self.state.rel = rel.to_vec();
+        self.state.q = q.to_vec();
+        self.state.invalidate();
+        Ok(())
+    }
+
     /// World poses of all frames as `N × 7` rows, quaternion sign canonical.
     #[must_use]
     pub fn frame_state(&mut self) -> Vec<[f64; 7]> {

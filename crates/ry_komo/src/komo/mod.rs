@@ -121,6 +121,18 @@ impl Komo {
         })
     }
 
+    /// How many initialization noise draws this problem has made (solves draw one each).
+    #[must_use]
+    pub fn init_draws(&self) -> u64 {
+        self.init_draws
+    }
+
+    /// Sets the count of [`Komo::init_draws`]: a rebuilt copy of a problem then draws the
+    /// noise the original would draw next.
+    pub fn set_init_draws(&mut self, draws: u64) {
+        self.init_draws = draws;
+    }
+
     /// Number of optimized slices T.
     #[must_use]
     pub fn t(&self) -> usize {
