@@ -17,5 +17,8 @@ python -m pip install --quiet --disable-pip-version-check --no-deps "example-rob
 # mypy's stubtest checks the hand-written .pyi stubs against the built module; ruff lints
 # the Python sources (its rules are in pyproject.toml).
 python -m pip install --quiet --disable-pip-version-check "mypy>=1.10" "ruff>=0.6"
+# The dataset extra (robotic-rs[ray]: ray ~70 MB, pyarrow ~40 MB as wheels), so that
+# tests/python/test_dataset.py runs its Ray cluster and Parquet tests here too.
+python -m pip install --quiet --disable-pip-version-check "ray>=2.9" "pyarrow>=12"
 # auditwheel checks that the wheel is manylinux (scripts/test.sh).
 python -m pip install --quiet --disable-pip-version-check "auditwheel>=6"
