@@ -447,7 +447,10 @@ fn solve_augmented_lag_then_sqp(
     };
     let dual = (al.dual.len() == prob.m).then_some(al.dual.as_slice());
     let mut finish = sqp::solve(prob, &sqp_opts, &al.point.x, dual)?;
-    if !feasible(&finish.point) && prob.evals < sqp_opts.stop_evals {
+    if !feasible(&finish.point)
+        && finish.stop == StopReason::LineSearchFailed
+        && prob.evals < sqp_opts.stop_evals
+    {
         // From the augmented Lagrangian's point the SQP can stall at once (measured: a
         // skeleton's touch constraint whose linearization there the steps cannot follow,
         // four rejected steps); from the caller's start it takes its own route (27
