@@ -454,7 +454,9 @@ fn solve_augmented_lag_then_sqp(
         // From the augmented Lagrangian's point the SQP can stall at once (measured: a
         // skeleton's touch constraint whose linearization there the steps cannot follow,
         // four rejected steps); from the caller's start it takes its own route (27
-        // evaluations on that problem), within what is left of the same budget.
+        // evaluations on that problem), within what is left of the same budget. Not after
+        // a forced residual (a contact the SQP found it cannot remove): there the retry
+        // only spent evaluations (measured on the corpus's contact class).
         let retry = sqp::solve(prob, &sqp_opts, x0, dual0)?;
         if better(&retry.point, &finish.point) {
             finish = MethodOutcome {
