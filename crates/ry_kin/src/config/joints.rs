@@ -34,7 +34,7 @@ impl Config {
             Some(j) => j.q0.clone(),
             None => Vec::new(),
         };
-        self.frames[id.0].joint = joint;
+        self.frames_mut()[id.0].joint = joint;
         self.update_joint_rel(id.0);
         self.structure_changed();
         Ok(())
@@ -232,7 +232,7 @@ impl Config {
         for n in names {
             listed[self.get(n)?.0] = true;
         }
-        for (i, f) in self.frames.iter_mut().enumerate() {
+        for (i, f) in self.frames_mut().iter_mut().enumerate() {
             if let Some(j) = &mut f.joint {
                 j.active = listed[i] != not_those;
             }

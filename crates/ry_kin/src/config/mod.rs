@@ -2,7 +2,9 @@
 //!
 //! Topology (frames with their parents, joints, shapes) is kept apart from [`State`] (the
 //! relative poses, the joint coordinates and the cached world poses), so that an optimizer
-//! can hold many states of one tree. The joint vector q of RAI is the concatenation of the
+//! can hold many states of one tree: the frame records and the [`Layout`] sit behind
+//! `Arc`s, so a clone (KOMO's time slices) shares them and copies only the state; the
+//! first edit of a shared tree copies it (`Arc::make_mut`). The joint vector q of RAI is the concatenation of the
 //! coordinates of the *active, non-mimic* joint frames in frame-ID order ([`Layout`]).
 //!
 //! Prerequisites: world poses are computed lazily; every method that reads them through
@@ -29,6 +31,7 @@ use crate::{KinError, Result};
 use ry_graph::Graph;
 
 use std::sync::atomic::AtomicU64;
+use std::sync::Arc;
 
 /// Source of [`Frame::uid`]: unique across all configurations of the process, so a handle
 /// to a frame of one configuration never resolves to a frame of another.
@@ -212,9 +215,11 @@ pub struct Layout {
 /// A kinematic configuration (RAI's `Configuration`).
 #[derive(Debug, Clone, Default)]
 pub struct Config {
-    pub(crate) frames: Vec<Frame>,
+    /// Shared between clones until one of them edits the tree.
+    pub(crate) frames: Arc<Vec<Frame>>,
     pub(crate) state: State,
-    pub(crate) layout: Layout,
+    /// Shared between clones until one of them edits the tree.
+    pub(crate) layout: Arc<Layout>,
     /// Incremented each time world poses are recomputed (keys the collision proxies).
     kin_version: u64,
     /// Incremented on every structural change and every mutable access to a frame record
@@ -260,9 +265,14 @@ impl Config {
     pub fn frame_mut(&mut self, id: FrameId) -> Result<&mut Frame> {
         self.topology_version += 1;
         let n = self.frames.len();
-        self.frames
+        self.frames_mut()
             .get_mut(id.0)
             .ok_or_else(|| KinError::Unsupported(format!("frame index {} out of range (have {n})", id.0)))
+    }
+
+    /// The frame records for editing: copies them first if another clone shares them.
+    pub(crate) fn frames_mut(&mut self) -> &mut Vec<Frame> {
+        Arc::make_mut(&mut self.frames)
     }
 
     /// All frames in ID order.
@@ -306,12 +316,23 @@ impl Config {
             .ok_or(KinError::FrameDeleted { id: uid })
     }
 
-    /// An estimate of the memory one clone of this configuration takes (its own data;
-    /// meshes are shared between clones), for checks before many copies are made (KOMO
-    /// holds one per time slice). It counts frames, attributes, the state and the layout;
+    /// An estimate of the memory one clone of this configuration takes (its own data:
+    /// the frame records, the layout and meshes are shared between clones), for checks
+    /// before many copies are made (KOMO holds one per time slice). It counts the state;
     /// caches (collision proxies) are not counted, so a clone takes at least this much.
     #[must_use]
     pub fn approx_clone_bytes(&self) -> usize {
+        use std::mem::size_of;
+        let n = self.frames.len();
+        let q: usize = self.state.q.iter().map(Vec::len).sum();
+        let state = n * (2 * size_of::<Pose>() + size_of::<Vec<f64>>() + 8) + 8 * q;
+        size_of::<Config>() + state
+    }
+
+    /// An estimate of the memory the frame records and the layout take (shared between
+    /// clones).
+    #[must_use]
+    pub fn approx_tree_bytes(&self) -> usize {
         use std::mem::size_of;
         let frames: usize = self
             .frames
@@ -328,13 +349,11 @@ impl Config {
             })
             .sum();
         let n = self.frames.len();
-        let q: usize = self.state.q.iter().map(Vec::len).sum();
-        let state = n * (2 * size_of::<Pose>() + size_of::<Vec<f64>>() + 8) + 8 * q;
         // Per frame: the index vectors, the children lists and both hash maps.
         let layout = n * (12 * size_of::<u32>() + 6 * size_of::<usize>() + size_of::<Vec<usize>>() + 64)
             + self.frames.iter().map(|f| f.name.len()).sum::<usize>()
             + self.layout.paths.len() * size_of::<u32>();
-        size_of::<Config>() + frames + state + layout
+        frames + layout
     }
 
     /// Frame names in ID order.

@@ -7,6 +7,7 @@ use crate::transform::Pose;
 use crate::{KinError, Result};
 use ry_graph::Graph;
 use std::sync::atomic::Ordering;
+use std::sync::Arc;
 
 impl Config {
     /// Appends a frame with identity relative pose (so it sits at its parent).
@@ -27,7 +28,7 @@ impl Config {
     /// Appends without rebuilding the layout (callers batch and call `structure_changed`).
     pub(crate) fn push_frame_raw(&mut self, name: &str, parent: Option<FrameId>) -> FrameId {
         let uid = NEXT_UID.fetch_add(1, Ordering::Relaxed);
-        self.frames.push(Frame {
+        self.frames_mut().push(Frame {
             name: name.to_string(),
             uid,
             parent,
@@ -58,7 +59,7 @@ impl Config {
             layout.by_name.entry(f.name.clone()).or_insert(i);
             layout.by_uid.insert(f.uid, i);
         }
-        layout.fk_order = fk_order(&mut self.frames, &layout.children);
+        layout.fk_order = fk_order(self.frames_mut(), &layout.children);
         layout.fk_steps = layout
             .fk_order
             .iter()
@@ -77,7 +78,7 @@ impl Config {
             layout.paths = paths;
             layout.path_start = path_start;
         }
-        self.layout = layout;
+        self.layout = Arc::new(layout);
         self.state.invalidate();
     }
 
@@ -90,7 +91,7 @@ impl Config {
 
     /// Removes every frame.
     pub fn clear(&mut self) {
-        self.frames.clear();
+        self.frames_mut().clear();
         self.state = State::default();
         self.structure_changed();
     }
@@ -104,7 +105,7 @@ impl Config {
         let world = self.state.world.clone();
         for i in 0..self.frames.len() {
             if self.frames[i].parent == Some(id) {
-                self.frames[i].parent = parent;
+                self.frames_mut()[i].parent = parent;
                 self.state.rel[i] = match parent {
                     Some(p) => world[p.0].inv_mul(&world[i]),
                     None => world[i],
@@ -112,7 +113,7 @@ impl Config {
                 self.sync_joint_from_rel(i);
             }
         }
-        self.frames.remove(id.0);
+        self.frames_mut().remove(id.0);
         self.state.rel.remove(id.0);
         self.state.q.remove(id.0);
         self.state.world.remove(id.0);
@@ -122,7 +123,7 @@ impl Config {
             Some(FrameId(k)) if k == id.0 => None,
             other => other,
         };
-        for f in &mut self.frames {
+        for f in self.frames_mut().iter_mut() {
             f.parent = fix(f.parent);
             if let Some(j) = &mut f.joint {
                 if j.mimic.is_some() {
@@ -161,7 +162,7 @@ impl Config {
         let world = self.state.world[id.0];
         let parent_world = parent.map(|p| self.state.world[p.0]);
         let was_root = self.frames[id.0].parent.is_none();
-        self.frames[id.0].parent = parent;
+        self.frames_mut()[id.0].parent = parent;
         if keep_world {
             self.state.rel[id.0] = match parent_world {
                 Some(pw) => pw.inv_mul(&world),
@@ -187,7 +188,7 @@ impl Config {
         self.set_parent(b, Some(a), true)?;
         if let Some(j) = &self.frames[b.0].joint {
             if j.dim() > 0 {
-                self.frames[b.0].joint = Some(Joint::new(JointType::Rigid));
+                self.frames_mut()[b.0].joint = Some(Joint::new(JointType::Rigid));
                 self.state.q[b.0].clear();
                 self.structure_changed();
             }

@@ -64,7 +64,7 @@ pub(crate) fn interpret_frame<'a>(
     let has_joint = joint_kind.as_ref().is_some_and(|k| *k != JointType::None);
     insert_origin(config, i, &cx, has_joint, state)?;
     match joint_kind {
-        Some(JointType::None) => config.frames[i].joint = None,
+        Some(JointType::None) => config.frames_mut()[i].joint = None,
         Some(kind) => {
             if let Some(target) = read_joint(config, i, kind, &cx)? {
                 let target = target.strip_prefix(prefix).unwrap_or(&target).to_string();
@@ -84,12 +84,12 @@ pub(crate) fn interpret_frame<'a>(
         }
     }
     if let Some(shape) = read_shape(&cx)? {
-        config.frames[i].shape = Some(shape);
+        config.frames_mut()[i].shape = Some(shape);
     }
     if let Some(inertia) = read_inertia(&cx, config.frames[i].shape.as_ref())? {
-        config.frames[i].inertia = Some(inertia);
+        config.frames_mut()[i].inertia = Some(inertia);
     }
-    config.frames[i].attributes = kept;
+    config.frames_mut()[i].attributes = kept;
     config.state_changed();
     state.settle(config, i);
     Ok(())
@@ -162,7 +162,7 @@ fn insert_origin(
         let parent = config.frames[i].parent;
         let o = config.push_frame_raw(&format!("{}_origin", cx.name), parent);
         config.state.rel[o.0] = t;
-        config.frames[i].parent = Some(o);
+        config.frames_mut()[i].parent = Some(o);
         state.layout_stale = true;
         state.settle(config, o.0);
     }
@@ -198,7 +198,7 @@ fn read_joint(config: &mut Config, i: usize, kind: JointType, cx: &Ctx<'_>) -> R
     j.q0.clone_from(&q);
     config.state.q[i] = q;
     j.check().map_err(|m| cx.err(m))?;
-    config.frames[i].joint = Some(j);
+    config.frames_mut()[i].joint = Some(j);
     // A pose given without `q` stays as written (its coordinates were derived from it).
     if cx.has("q") || !pose_given {
         config.update_joint_rel(i);

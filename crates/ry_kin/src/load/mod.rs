@@ -243,7 +243,7 @@ fn link_parent(
             format!("the parents form a cycle (each frame → its parent): {p} → {p}"),
         )),
         Some(pid) => {
-            config.frames[id.0].parent = Some(FrameId(pid));
+            config.frames_mut()[id.0].parent = Some(FrameId(pid));
             Ok(())
         }
         None => {
@@ -283,7 +283,7 @@ fn resolve_mimic(
             format!("can't mimic joints of different type ('{target}')"),
         ));
     }
-    if let Some(j) = &mut config.frames[i].joint {
+    if let Some(j) = &mut config.frames_mut()[i].joint {
         j.mimic = Some(FrameId(src));
     }
     Ok(())
@@ -463,10 +463,10 @@ impl Config {
         let mut deferred = Deferred::default();
         let mut state = LoadState::default();
         interpret_frame(self, id.0, attrs, &node, "", &mut deferred, &mut state)?;
-        self.frames[id.0].attributes = merged;
+        self.frames_mut()[id.0].attributes = merged;
         for (i, target, _) in deferred.mimics {
             let src = self.get(&target)?;
-            if let Some(j) = &mut self.frames[i].joint {
+            if let Some(j) = &mut self.frames_mut()[i].joint {
                 j.mimic = Some(src);
             }
         }

@@ -34,7 +34,8 @@ type Result<T> = std::result::Result<T, KomoError>;
 /// The most memory the time slices of one KOMO problem may take (2 GiB): each of the
 /// `kOrder + T` slices is a copy of the configuration, so `KOMO(C, 1e9, 1, 2, False)`
 /// would ask for terabytes. [`Komo::new`] checks the estimate
-/// ([`Config::approx_clone_bytes`] per slice) before copying anything.
+/// ([`Config::approx_clone_bytes`] per slice: its own state, the frame tree being shared)
+/// before copying anything.
 pub const MAX_SLICE_BYTES: usize = 2 << 30;
 
 /// A KOMO path problem (see the crate doc).
