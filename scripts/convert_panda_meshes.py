@@ -226,20 +226,32 @@ def decimate(points: np.ndarray, faces: np.ndarray, ratio: float, keep_below: in
     return np.asarray(p, dtype=np.float64), np.asarray(f, dtype=np.int64)
 
 
-def ply_bytes(parts: list[tuple[tuple[int, int, int], np.ndarray, np.ndarray]]) -> bytes:
+PANDA_COMMENT = "Franka Emika Panda visual mesh (Apache-2.0), converted by scripts/convert_panda_meshes.py"
+
+
+def ply_bytes(
+    parts: list[tuple[tuple[int, int, int] | None, np.ndarray, np.ndarray]], comment: str = PANDA_COMMENT
+) -> bytes:
+    """Binary little-endian PLY: float32 positions, uchar RGB per vertex unless every part's color is None."""
     vertices = np.concatenate([p for _, p, _ in parts]).astype("<f4")
-    colors = np.concatenate([np.tile(np.array(c, dtype=np.uint8), (len(p), 1)) for c, p, _ in parts])
+    colored = any(c is not None for c, _, _ in parts)
     offsets = np.cumsum([0] + [len(p) for _, p, _ in parts[:-1]])
     faces = np.concatenate([f + o for (_, _, f), o in zip(parts, offsets, strict=True)]).astype("<i4")
+    color_props = "property uchar red\nproperty uchar green\nproperty uchar blue\n" if colored else ""
     header = (
-        "ply\nformat binary_little_endian 1.0\n"
-        "comment Franka Emika Panda visual mesh (Apache-2.0), converted by scripts/convert_panda_meshes.py\n"
+        f"ply\nformat binary_little_endian 1.0\ncomment {comment}\n"
         f"element vertex {len(vertices)}\nproperty float x\nproperty float y\nproperty float z\n"
-        "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+        f"{color_props}"
         f"element face {len(faces)}\nproperty list uchar int vertex_indices\nend_header\n"
     ).encode("ascii")
-    vrec = np.zeros(len(vertices), dtype=[("p", "<f4", 3), ("c", "u1", 3)])
-    vrec["p"], vrec["c"] = vertices, colors
+    if colored:
+        gray = (204, 204, 204)
+        colors = np.concatenate([np.tile(np.array(c or gray, dtype=np.uint8), (len(p), 1)) for c, p, _ in parts])
+        vrec = np.zeros(len(vertices), dtype=[("p", "<f4", 3), ("c", "u1", 3)])
+        vrec["p"], vrec["c"] = vertices, colors
+    else:
+        vrec = np.zeros(len(vertices), dtype=[("p", "<f4", 3)])
+        vrec["p"] = vertices
     frec = np.zeros(len(faces), dtype=[("n", "u1"), ("i", "<i4", 3)])
     frec["n"], frec["i"] = 3, faces
     buf = io.BytesIO()

@@ -510,6 +510,52 @@ fn round_trip_urdf_to_g_to_config() {
     let _ = Point3::<f64>::origin();
 }
 
+/// Mimic joints whose source turns about a negative axis (a `.g` joint with
+/// `joint_scale: -1`): every sign combination of source axis, mimic axis and multiplier,
+/// for hinges and slides, against the URDF composed directly.
+#[test]
+fn mimics_of_negative_axis_sources_follow_the_urdf() {
+    let mut joints = String::new();
+    let mut links = String::from("<link name=\"base\"/>");
+    let mut k = 0;
+    for kind in ["revolute", "prismatic"] {
+        for src_axis in ["0 1 0", "0 -1 0"] {
+            links += &format!("<link name=\"s{k}\"/>");
+            joints += &format!(
+                "<joint name=\"src{k}\" type=\"{kind}\"><parent link=\"base\"/><child link=\"s{k}\"/>\
+                 <origin xyz=\"{k} 0 0\"/><axis xyz=\"{src_axis}\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
+            );
+            for (m, (own_axis, multiplier, offset)) in [("0 1 0", 1.0, 0.0), ("0 -1 0", -1.0, 0.1), ("0 0 -1", 0.5, 0.0), ("1 0 1", -1.0, 0.0)]
+                .into_iter()
+                .enumerate()
+            {
+                links += &format!("<link name=\"m{k}_{m}\"/>");
+                joints += &format!(
+                    "<joint name=\"mim{k}_{m}\" type=\"{kind}\"><parent link=\"s{k}\"/><child link=\"m{k}_{m}\"/>\
+                     <origin xyz=\"0 {m} 0.2\" rpy=\"0.1 0 0.3\"/><axis xyz=\"{own_axis}\"/>\
+                     <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>\
+                     <mimic joint=\"src{k}\" multiplier=\"{multiplier}\" offset=\"{offset}\"/></joint>"
+                );
+            }
+            k += 1;
+        }
+    }
+    let text = format!("<robot name=\"mimics\">{links}{joints}</robot>");
+    let robot = urdf_rs::read_from_string(&text).unwrap();
+    let graph = read_urdf_str(&text, None, &UrdfOptions::default()).unwrap();
+    let mut c = Config::new();
+    c.add_str(&ry_graph::write_graph(&graph), None, "").unwrap();
+    let names: Vec<String> = c.layout().active.iter().map(|&i| c.frames()[i].name.clone()).collect();
+    assert_eq!(names, ["src0", "src1", "src2", "src3"], "only the sources are dofs");
+    for q in [[0.0, 0.0, 0.0, 0.0], [0.3, -0.7, 0.5, 0.9], [-1.0, 1.0, -0.4, 0.2]] {
+        c.set_joint_state(&q).unwrap();
+        let values: HashMap<String, Vec<f64>> = names.iter().cloned().zip(q.iter().map(|&v| vec![v])).collect();
+        for (link, x) in &urdf_fk(&robot, &values) {
+            assert_pose_close(&c.world(id(&c, link)).unwrap(), x, 1e-12, &format!("q {q:?}: link {link}"));
+        }
+    }
+}
+
 #[test]
 fn planar_joint_with_a_tilted_normal_moves_in_its_plane() {
     let text = "<robot name=\"p\"><link name=\"a\"/><link name=\"b\"/>\

@@ -21,6 +21,10 @@ struct JointSpec {
     /// The URDF axis, unit.
     unit_axis: Vector3<f64>,
     revolute_like: bool,
+    /// For a mimic joint: its source's `joint_scale`. The `.g` kinematics turn a mimic by
+    /// the source's scaled coordinate (`q · scale_source · scale_mimic`), so the mimic's
+    /// scale divides it out to give URDF's `multiplier · q_source` about the mimic's axis.
+    mimic_source_scale: f64,
 }
 
 /// The robot's links and joints indexed by name, with the tree they form.
@@ -162,26 +166,26 @@ impl<'a> Builder<'a> {
                     format!("mimic: cannot mimic '{src}', a joint of another kind"),
                 ));
             }
-            if own.kind == source.kind {
-                continue;
+            if own.kind != source.kind {
+                specs[j] = if source.kind == "hinge" {
+                    JointSpec {
+                        kind: "hinge",
+                        axis: Some(own.unit_axis),
+                        align: UnitQuaternion::identity(),
+                        scale: 1.0,
+                        ..own
+                    }
+                } else {
+                    JointSpec {
+                        kind: source.kind,
+                        axis: None,
+                        align: rotation_between(&principal(source.kind), &own.unit_axis),
+                        scale: 1.0,
+                        ..own
+                    }
+                };
             }
-            specs[j] = if source.kind == "hinge" {
-                JointSpec {
-                    kind: "hinge",
-                    axis: Some(own.unit_axis),
-                    align: UnitQuaternion::identity(),
-                    scale: 1.0,
-                    ..own
-                }
-            } else {
-                JointSpec {
-                    kind: source.kind,
-                    axis: None,
-                    align: rotation_between(&principal(source.kind), &own.unit_axis),
-                    scale: 1.0,
-                    ..own
-                }
-            };
+            specs[j].mimic_source_scale = source.scale;
         }
         Ok(())
     }
@@ -267,7 +271,7 @@ impl<'a> Builder<'a> {
         }
         let mut scale = spec.scale;
         if let Some(m) = &joint.mimic {
-            scale *= m.multiplier.unwrap_or(1.0);
+            scale *= m.multiplier.unwrap_or(1.0) / spec.mimic_source_scale;
             let offset = m.offset.unwrap_or(0.0);
             if offset != 0.0 {
                 // The offset along the joint's own axis (in the turned frame): x/y/z or `axis`.
@@ -484,6 +488,7 @@ fn joint_spec(joint: &urdf_rs::Joint) -> JointSpec {
         scale: 1.0,
         unit_axis,
         revolute_like: false,
+        mimic_source_scale: 1.0,
     };
     // ±x, ±y, ±z within AXIS_TOL, as (index, sign).
     let principal_axis = (0..3).find_map(|k| {

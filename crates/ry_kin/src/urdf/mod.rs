@@ -24,7 +24,8 @@
 //!   from its source's, turn `J_origin` so that the joint's own axis is the URDF axis;
 //!   `C` then gets the inverse turn, so link frames are exact.
 //! - `fixed` joint `J`: frame `J (P)` at the origin, no joint (its child moves with `P`).
-//! - `mimic`: `mimic: <source>`, `joint_scale` = multiplier (times the axis sign); the
+//! - `mimic`: `mimic: <source>`, `joint_scale` = multiplier times the axis sign, divided by
+//!   the source's `joint_scale` (a `.g` mimic turns by the source's scaled coordinate); the
 //!   offset is folded into `J_origin` (exact, since a joint transform composes along its axis).
 //! - limits: `revolute`/`prismatic` with finite `lower <= upper` give `limits: [lower, upper]`.
 //! - geometry: each `<visual>` k of `L` is a frame `L_vis<k> (L)`, each `<collision>` k a
