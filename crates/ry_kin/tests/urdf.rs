@@ -525,9 +525,14 @@ fn mimics_of_negative_axis_sources_follow_the_urdf() {
                 "<joint name=\"src{k}\" type=\"{kind}\"><parent link=\"base\"/><child link=\"s{k}\"/>\
                  <origin xyz=\"{k} 0 0\"/><axis xyz=\"{src_axis}\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
             );
-            for (m, (own_axis, multiplier, offset)) in [("0 1 0", 1.0, 0.0), ("0 -1 0", -1.0, 0.1), ("0 0 -1", 0.5, 0.0), ("1 0 1", -1.0, 0.0)]
-                .into_iter()
-                .enumerate()
+            for (m, (own_axis, multiplier, offset)) in [
+                ("0 1 0", 1.0, 0.0),
+                ("0 -1 0", -1.0, 0.1),
+                ("0 0 -1", 0.5, 0.0),
+                ("1 0 1", -1.0, 0.0),
+            ]
+            .into_iter()
+            .enumerate()
             {
                 links += &format!("<link name=\"m{k}_{m}\"/>");
                 joints += &format!(
@@ -545,13 +550,32 @@ fn mimics_of_negative_axis_sources_follow_the_urdf() {
     let graph = read_urdf_str(&text, None, &UrdfOptions::default()).unwrap();
     let mut c = Config::new();
     c.add_str(&ry_graph::write_graph(&graph), None, "").unwrap();
-    let names: Vec<String> = c.layout().active.iter().map(|&i| c.frames()[i].name.clone()).collect();
-    assert_eq!(names, ["src0", "src1", "src2", "src3"], "only the sources are dofs");
-    for q in [[0.0, 0.0, 0.0, 0.0], [0.3, -0.7, 0.5, 0.9], [-1.0, 1.0, -0.4, 0.2]] {
+    let names: Vec<String> = c
+        .layout()
+        .active
+        .iter()
+        .map(|&i| c.frames()[i].name.clone())
+        .collect();
+    assert_eq!(
+        names,
+        ["src0", "src1", "src2", "src3"],
+        "only the sources are dofs"
+    );
+    for q in [
+        [0.0, 0.0, 0.0, 0.0],
+        [0.3, -0.7, 0.5, 0.9],
+        [-1.0, 1.0, -0.4, 0.2],
+    ] {
         c.set_joint_state(&q).unwrap();
-        let values: HashMap<String, Vec<f64>> = names.iter().cloned().zip(q.iter().map(|&v| vec![v])).collect();
+        let values: HashMap<String, Vec<f64>> =
+            names.iter().cloned().zip(q.iter().map(|&v| vec![v])).collect();
         for (link, x) in &urdf_fk(&robot, &values) {
-            assert_pose_close(&c.world(id(&c, link)).unwrap(), x, 1e-12, &format!("q {q:?}: link {link}"));
+            assert_pose_close(
+                &c.world(id(&c, link)).unwrap(),
+                x,
+                1e-12,
+                &format!("q {q:?}: link {link}"),
+            );
         }
     }
 }
