@@ -28,6 +28,7 @@ CameraView = _native.CameraView
 NLP = _native.NLP
 NLP_Factory = _native.NLP_Factory
 NLP_Solver = _native.NLP_Solver
+Quaternion = _native.Quaternion
 SolverReturn = _native.SolverReturn
 from ._options import NLP_SolverOptions  # noqa: E402
 from ._skeleton import Skeleton  # noqa: E402

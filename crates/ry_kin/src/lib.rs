@@ -13,6 +13,7 @@
 //! - [`Joint`], [`JointType`] (`joint`): every RAI joint type with its transform, exact
 //!   local derivatives and the inverse map from a pose to coordinates.
 //! - [`Shape`], [`ShapeKind`], [`Inertia`] (`shape`): shapes with RAI's size conventions.
+//! - [`Quat`] (`quaternion`): RAI's quaternion value type behind `ry.Quaternion`.
 //! - `transform`: poses, RAI's 7-vector layout and the transformation-string grammar.
 //! - `load` / `write`: `.g` graphs to frames and back ([`Config::add_file`],
 //!   [`Config::write`]).
@@ -34,6 +35,7 @@ pub mod features;
 pub mod joint;
 mod load;
 pub mod mesh;
+mod quaternion;
 pub mod shape;
 pub mod transform;
 pub mod urdf;
@@ -46,5 +48,6 @@ pub use fast_map::{FastHasher, FastMap};
 pub use features::{Feature, FeatureSymbol, Scale};
 pub use joint::{Joint, JointType};
 pub use load::{add_graph, INTERPRETED_KEYS};
+pub use quaternion::Quat;
 pub use shape::{shell_inertia, Inertia, MeshData, Shape, ShapeKind, Shell};
 pub use transform::Pose;

@@ -15,6 +15,7 @@
 //! | `NLP_Factory` | `nlp_factory.rs` |
 //! | `NLP_Solver` | `nlp_solver.rs` |
 //! | `SolverReturn` | `solver_return.rs` |
+//! | `Quaternion` | `quaternion.rs` |
 //! | `rnd_seed`, `rnd_seed_random` | `rnd_seed.rs` |
 //! | `RRT_PathFinder` | `rrt_path_finder.rs` |
 //! | `solveKOMOsParallel` | `solve_komos_parallel.rs` |
@@ -44,6 +45,7 @@ mod nlp_factory;
 mod nlp_solver;
 mod pickle;
 mod python_types;
+mod quaternion;
 mod renderer;
 mod rnd_seed;
 mod rrt_path_finder;
@@ -66,6 +68,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<nlp_factory::PyNlpFactory>()?;
     m.add_class::<nlp_solver::PyNlpSolver>()?;
     m.add_class::<solver_return::PySolverReturn>()?;
+    m.add_class::<quaternion::PyQuaternion>()?;
     m.add_function(wrap_pyfunction!(rnd_seed::rnd_seed, m)?)?;
     m.add_function(wrap_pyfunction!(solve_komos_parallel::solveKOMOsParallel, m)?)?;
     m.add_function(wrap_pyfunction!(rnd_seed::rnd_seed_random, m)?)?;
