@@ -67,6 +67,9 @@ __all__ = [
 
 _PACKAGE_DIR = _os.path.dirname(_os.path.abspath(__file__))
 _rai_path = _os.path.join(_PACKAGE_DIR, "rai-robotModels") + _os.sep
+# robotic's module attribute: the model directory without the trailing separator.
+rai_path: str = _rai_path.rstrip(_os.sep)
+_native._set_rai_path(rai_path)
 
 
 def raiPath(rel: str = "") -> str:
@@ -77,7 +80,9 @@ def raiPath(rel: str = "") -> str:
 
 
 def setRaiPath(path: str) -> None:
-    """Redefines the model directory used by `raiPath`."""
+    """Redefines the model directory used by `raiPath`. As in robotic, `$RAI_PATH` in
+    file names and `.g` file tokens, and the `rai_path` attribute, keep naming the
+    package's model directory."""
     global _rai_path
     _rai_path = _os.path.join(_os.path.abspath(path), "")
 

@@ -72,7 +72,9 @@ def raiPath(rel: str = "") -> str:
     """The model directory (trailing separator) + `rel`, by plain concatenation."""
 
 def setRaiPath(path: str) -> None:
-    """Redefines the model directory used by `raiPath`."""
+    """Redefines the model directory used by `raiPath` (not `$RAI_PATH`, as in robotic)."""
+
+rai_path: str
 
 def params_add(params: dict[str, Any]) -> None: ...
 def params_get(key: str, default: Any = None) -> Any: ...

@@ -136,6 +136,43 @@ def test_set_rai_path(tmp_path: Path) -> None:
     assert ry.raiPath("") == old
 
 
+def test_rai_path_in_file_names_and_g_tokens(tmp_path: Path) -> None:
+    C = ry.Config()
+    C.addFile("$RAI_PATH/scenarios/pandaSingle.g")
+    D = ry.Config()
+    D.addFile(ry.raiPath("scenarios/pandaSingle.g"))
+    assert C.getFrameNames() == D.getFrameNames()
+    assert np.allclose(C.getFrameState(), D.getFrameState())
+    assert ry.rai_path == ry.raiPath("").rstrip("/")
+    # in .g files: Include and mesh tokens
+    scene = tmp_path / "scene.g"
+    scene.write_text("Include: <$RAI_PATH/panda/panda.g>\nbox: { shape: ssBox, size: [.1, .1, .1, .01] }\n")
+    E = ry.Config()
+    E.addFile(str(scene))
+    assert "panda_link0" in E.getFrameNames() and "box" in E.getFrameNames()
+    # a missing model names the expanded path
+    with pytest.raises(Exception, match="rai-robotModels/no/such.g"):
+        ry.Config().addFile("$RAI_PATH/no/such.g")
+
+
+def test_set_rai_path_moves_rai_path_only(tmp_path: Path) -> None:
+    # as robotic: setRaiPath redirects raiPath(), `$RAI_PATH` keeps the package's models
+    old = ry.raiPath("")
+    (tmp_path / "scenarios").mkdir()
+    (tmp_path / "scenarios" / "pandaSingle.g").write_text("only: { shape: marker, size: [.1] }\n")
+    try:
+        ry.setRaiPath(str(tmp_path))
+        C = ry.Config()
+        C.addFile("$RAI_PATH/scenarios/pandaSingle.g")
+        assert C.getFrameDimension() == 42
+        C2 = ry.Config()
+        C2.addFile(ry.raiPath("scenarios/pandaSingle.g"))
+        assert C2.getFrameNames() == ["only"]
+        assert ry.rai_path == old.rstrip("/")
+    finally:
+        ry.setRaiPath(old)
+
+
 def test_depth_image_to_point_cloud() -> None:
     # behaviour.md §A: fxycxy [2, 2, 2, 1.5], depth 1, pixel (0, 0) -> (-1, -0.75, 1)
     pts = ry.depthImage2PointCloud(np.ones((3, 4), dtype=np.float32), [2, 2, 2, 1.5])

@@ -22,6 +22,7 @@
 //! - [`write_graph`]: a graph back to `.g` text that re-parses to an equal graph;
 //!   [`check_name`], [`check_frame_name`], [`check_value`]: whether a name or value is
 //!   within what round-trips (callers that accept names and values check with these).
+//! - [`set_rai_path`], [`expand_rai_path`]: the directory `$RAI_PATH` names in file tokens.
 //! - [`GraphError`]: every failure, with file, line and column where it has one.
 //! - `yaml` (private): the flow-style YAML subset of RAI's `*_conv.yml` files, read by `Include`.
 //!
@@ -34,6 +35,7 @@ mod error;
 mod file;
 mod model;
 mod parse;
+mod rai_path;
 mod read;
 mod write;
 mod yaml;
@@ -42,5 +44,6 @@ pub use error::GraphError;
 pub use file::{read_scene_text, MAX_SCENE_FILE_BYTES};
 pub use model::{FileToken, Graph, Location, Node, Value};
 pub use parse::parse_str;
+pub use rai_path::{expand_rai_path, rai_path, set_rai_path, RAI_PATH_VARIABLE};
 pub use read::{read_file, read_str, MAX_FILE_READS, MAX_INCLUDE_DEPTH, MAX_TOTAL_BYTES};
 pub use write::{check_frame_name, check_name, check_value, write_graph};

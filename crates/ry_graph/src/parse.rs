@@ -64,12 +64,13 @@ pub fn parse_str(text: &str, file: Option<&Path>) -> Result<Graph, GraphError> {
     Parser::new(text, file).parse_file()
 }
 
-/// Resolves the text of a file token against the directory of the file it was written in.
+/// Resolves the text of a file token against the directory of the file it was written in
+/// (after expanding a leading `$RAI_PATH`).
 pub(crate) fn resolve_token(written: &str, base_dir: Option<&Path>) -> PathBuf {
-    let path = Path::new(written);
+    let path = crate::rai_path::expand_rai_path(written);
     match base_dir {
         Some(dir) if !path.is_absolute() => dir.join(path),
-        _ => path.to_path_buf(),
+        _ => path,
     }
 }
 

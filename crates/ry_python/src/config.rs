@@ -119,14 +119,16 @@ impl PyConfig {
         PyConfig::frame_obj(slf, id)
     }
 
-    /// Loads a `.g` file; `namePrefix` is prepended to every frame name. Returns the first
-    /// added frame (None if the file has none).
+    /// Loads a `.g` file (a leading `$RAI_PATH` names the model directory); `namePrefix`
+    /// is prepended to every frame name. Returns the first added frame (None if the file
+    /// has none).
     #[pyo3(signature = (filename, namePrefix = None))]
     fn addFile(
         slf: &Bound<'_, PyConfig>,
         filename: PathBuf,
         namePrefix: Option<&str>,
     ) -> PyResult<Option<Py<PyFrame>>> {
+        let filename = ry_graph::expand_rai_path(&filename.to_string_lossy());
         let first = {
             let mut c = write(slf, "the Config")?;
             let r = guard(|| Ok(c.inner.add_file(&filename, namePrefix.unwrap_or(""))?));
