@@ -87,29 +87,7 @@ def setRaiPath(path: str) -> None:
     _rai_path = _os.path.join(_os.path.abspath(path), "")
 
 
-_params: dict = {}
-
-
-def params_add(params: dict) -> None:
-    """Adds or overwrites global parameters (kept for scripts written for robotic; the
-    Rust core takes its options explicitly)."""
-    _params.update(params)
-
-
-def params_get(key: str, default=None):
-    """A global parameter."""
-    return _params.get(key, default)
-
-
-def params_print() -> None:
-    """Prints the global parameters."""
-    print(_params)
-
-
-def params_clear() -> None:
-    """Removes every global parameter."""
-    _params.clear()
-
+from ._params import params_add, params_clear, params_file, params_get, params_print, set_params  # noqa: E402
 
 get_params = params_get
 clear_params = params_clear

@@ -11,11 +11,18 @@ from __future__ import annotations
 import weakref
 from typing import Any
 
-from . import _animate, _native, _viewer
+from . import _animate, _native, _params, _viewer
 
 
 class Config(_native.Config):
     """A configuration: a tree of frames with joints and shapes (RAI's `Config`)."""
+
+    def addFile(self, filename: str | bytes | Any, namePrefix: str | None = None) -> _native.Frame | None:
+        """Loads a `.g`, `.yml` or `.urdf` file (a leading `$RAI_PATH` names the model
+        directory, `raiPath()`); `namePrefix` is prepended to every frame name. Returns the
+        first added frame (None if the file has none)."""
+        _params.query("cd_into_mesh_files", True)
+        return super().addFile(filename, namePrefix)
 
     def view(self, pause: bool = False, message: str | None = None, offscreen: bool = False) -> int:
         """Shows the configuration in the web viewer (a local page whose address is
@@ -23,6 +30,7 @@ class Config(_native.Config):
         viewer's 'Continue' button when someone can press it (a connected browser and an
         interactive session), else returns at once. `offscreen=True` only updates the
         handle whose `getRgb()`/`getDepth()` render the scene on the CPU."""
+        _params.defaults(_params.RENDER)
         return _viewer.view(self, pause, message, offscreen)
 
     def view_close(self) -> None:

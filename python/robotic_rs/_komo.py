@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from . import _native, _viewer
+from . import _native, _params, _viewer
 from ._camera import ConfigurationViewer
 
 
@@ -174,6 +174,17 @@ def _path_scene(server: _viewer._WebServer) -> PathScene:
 class KOMO(_native.KOMO):
     """A KOMO path problem (RAI's `KOMO`) with its display calls; see the module doc."""
 
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        # The native __new__ builds the problem; robotic reads its KOMO/... parameters
+        # when a configuration is given (here or in setConfig).
+        if args or kwargs:
+            _params.defaults(_params.KOMO)
+
+    def setConfig(self, config: Any, enableCollisions: bool = True) -> None:
+        """Sets the configuration (after `setTiming`, as robotic requires)."""
+        _params.defaults(_params.KOMO)
+        super().setConfig(config, enableCollisions)
+
     # -- what is displayed
     def _display(self) -> tuple[Any, np.ndarray, float]:
         """(the display configuration, the world poses S × F × 7 of all slices including
@@ -261,6 +272,7 @@ class KOMO(_native.KOMO):
         return f"{head}KOMO path: slice {min(t, S - 1)} of {S}"
 
     def _show(self, t: int, pause: bool, txt: str | None) -> int:
+        _params.defaults(_params.RENDER)
         try:
             D, X, _ = self._display()
             self._set_slice(D, X, t)

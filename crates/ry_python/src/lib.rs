@@ -16,6 +16,7 @@
 //! | `NLP_Solver` | `nlp_solver.rs` |
 //! | `SolverReturn` | `solver_return.rs` |
 //! | `Quaternion` | `quaternion.rs` |
+//! | `_read_params_file` | `params.rs` |
 //! | `_set_rai_path` | `rai_path.rs` |
 //! | `rnd_seed`, `rnd_seed_random` | `rnd_seed.rs` |
 //! | `RRT_PathFinder` | `rrt_path_finder.rs` |
@@ -44,6 +45,7 @@ mod komo;
 mod nlp;
 mod nlp_factory;
 mod nlp_solver;
+mod params;
 mod pickle;
 mod python_types;
 mod quaternion;
@@ -71,6 +73,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<nlp_solver::PyNlpSolver>()?;
     m.add_class::<solver_return::PySolverReturn>()?;
     m.add_class::<quaternion::PyQuaternion>()?;
+    m.add_function(wrap_pyfunction!(params::_read_params_file, m)?)?;
     m.add_function(wrap_pyfunction!(rai_path::_set_rai_path, m)?)?;
     m.add_function(wrap_pyfunction!(rnd_seed::rnd_seed, m)?)?;
     m.add_function(wrap_pyfunction!(solve_komos_parallel::solveKOMOsParallel, m)?)?;

@@ -67,6 +67,23 @@ pub(crate) fn default_options(verbose: i32) -> SolverOptions {
     o
 }
 
+/// [`default_options`] with the global `opt/...` parameters the user set (`ry.params_add`,
+/// `rai.cfg`) applied, as RAI's solver reads them when it is created; registers the
+/// defaults in the parameter list (`ry.params_print`). An explicit `verbose` wins.
+fn options_from_params(py: Python<'_>, verbose: i32, explicit_verbose: bool) -> PyResult<SolverOptions> {
+    let mut o = default_options(verbose);
+    let user = py.import("robotic_rs._params")?.call_method0("solver_params")?;
+    for (key, v) in user.cast::<PyDict>()?.iter() {
+        let key: String = key.extract()?;
+        set_option(&mut o, &key, &v)
+            .map_err(|e| pyo3::exceptions::PyValueError::new_err(format!("parameter opt/{key}: {e}")))?;
+    }
+    if explicit_verbose {
+        o.verbose = verbose;
+    }
+    Ok(o)
+}
+
 /// Solves an NLP.
 #[pyclass(module = "robotic_rs._native", name = "NLP_Solver")]
 #[derive(Debug)]
@@ -81,12 +98,13 @@ pub struct PyNlpSolver {
 impl PyNlpSolver {
     #[new]
     #[pyo3(signature = (problem = None, verbose = None))]
-    fn new(problem: Option<&Bound<'_, PyAny>>, verbose: Option<i32>) -> PyResult<Self> {
+    fn new(py: Python<'_>, problem: Option<&Bound<'_, PyAny>>, verbose: Option<i32>) -> PyResult<Self> {
+        let explicit = verbose.is_some();
         let verbose = verbose.unwrap_or(if problem.is_some() { 0 } else { 1 });
         let problem = problem.map(nlp_source).transpose()?;
         Ok(PyNlpSolver {
             problem,
-            solver: ry_optim::Solver::new(default_options(verbose)),
+            solver: ry_optim::Solver::new(options_from_params(py, verbose, explicit)?),
             x: None,
             dual: Vec::new(),
         })
@@ -113,7 +131,7 @@ impl PyNlpSolver {
         mut slf: PyRefMut<'py, Self>,
         kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<PyRefMut<'py, Self>> {
-        let mut o = default_options(1);
+        let mut o = options_from_params(slf.py(), 1, false)?;
         if let Some(k) = kwargs {
             for (key, v) in k.iter() {
                 set_option(&mut o, key.extract::<&str>()?, &v)?;
