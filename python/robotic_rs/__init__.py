@@ -16,7 +16,7 @@ from __future__ import annotations
 import os as _os
 
 from . import _native, _viewer, test
-from ._botop import BotOp, BSpline, Simulation, SimulationState
+from ._botop import BotOp, BSpline, Simulation, SimulationState, StepObservation
 from ._config import Config
 from ._enums import FS, JT, OT, ST, SY, ArgWord, ControlMode, OptMethod, SimulationEngine, _left, _right
 from ._native import FrameNotFoundError, ParseError, RyError, SolverError

@@ -13,6 +13,7 @@ from ._botop import BotOp as BotOp
 from ._botop import BSpline as BSpline
 from ._botop import Simulation as Simulation
 from ._botop import SimulationState as SimulationState
+from ._botop import StepObservation as StepObservation
 from ._config import Config as Config
 from ._enums import FS as FS
 from ._enums import JT as JT

@@ -21,7 +21,11 @@ Map of the module:
   never on thread timing. Moves append to the reference (the old end passed at rest) or
   overwrite it continuing position and velocity. `sync(C)` copies joints, fingers and
   objects into C and updates C's viewer if one is open. Camera images come from the CPU
-  renderer (`CameraView`) on a copy of the simulated configuration.
+  renderer (`CameraView`) on a copy of the simulated configuration. `useRealRobot=True`
+  says there is no robot driver and runs the simulation. The step interface:
+  `stepObservation()` returns a `StepObservation` (control time, position, velocity,
+  reference); `stepAction` replaces the reference by a rest-to-rest motion of 3·lmbda
+  seconds (robotic 0.4.2's end point and duration).
 * `Simulation` — RAI's stepped simulation on the user's `Config` in place
   (`_native._Simulation`): physics for `SimulationEngine.physx`/`bullet`, the kinematic
   engine for `kinematic`: `step(u_control, tau, u_mode)`, `setSplineRef`, the gripper,
@@ -42,13 +46,13 @@ from typing import Any
 
 import numpy as np
 
-from . import _native, _viewer
+from . import _native, _params, _viewer
 from ._native import BSpline, SimulationState
 
 # CameraView is not in the stub of _native
 _n: Any = _native
 
-__all__ = ["BSpline", "BotOp", "Simulation", "SimulationState"]
+__all__ = ["BSpline", "BotOp", "Simulation", "SimulationState", "StepObservation"]
 
 
 def _time_scale(explicit: float | None) -> float:
@@ -90,9 +94,19 @@ class BotOp:
     robot that follows the reference exactly); see the module doc for the time model."""
 
     def __init__(self, C: Any, useRealRobot: bool = False, auto_launch: bool = True, timeScale: float | None = None, engine: str | None = None) -> None:
-        if useRealRobot:
-            raise RuntimeError("BotOp: robotic_rs has no real-robot interface; use useRealRobot=False")
         del auto_launch
+        params = _params.defaults(_params.BOTSIM)
+        if useRealRobot and not params["bot/blockRealRobot"]:
+            # No robot driver exists here (robotic's pip build has none either and raises);
+            # the tutorials' pattern `if bot.get_t()==0: use a sim` then carries on.
+            print("-- robotic_rs BotOp: no real-robot interface (no Franka driver); running the robot in simulation")
+        if str(params["botsim/engine"]) == "physx":
+            _params.defaults(_params.PHYSX)
+        if float(params["botsim/verbose"]) > 1:
+            _params.query("sim/displayVisualsOnly", True)
+        _params.defaults(_params.BOT_AFTER_SIM)
+        if timeScale is None and not os.environ.get("RY_BOTOP_TIME_SCALE"):
+            timeScale = float(params["botsim/hyperSpeed"])
         self._scale = _time_scale(timeScale)
         self._bot = _native._BotSim(C, self._scale, _botsim_physics(engine), _physx_params())
         self._n = int(np.asarray(C.getJointState()).size)
@@ -116,6 +130,33 @@ class BotOp:
     def get_qHome(self) -> np.ndarray:
         """The joint state of the configuration at construction."""
         return self._bot.get_qHome()
+
+    def stepObservation(self) -> StepObservation:
+        """The observation the step interface acts on: control time, joint position and
+        velocity, and the reference position now (the kinematic robot is on it)."""
+        obs = StepObservation()
+        obs.ctrlTime = self.get_t()
+        obs.qpos = self.get_q()
+        obs.qvel = self.get_qDot()
+        obs.qref = obs.qpos.copy()
+        return obs
+
+    def stepAction(self, delta: Any, obs: StepObservation, lmbda: float, maxAccel: float = 5.0, xi: float = 1.0) -> None:
+        """Acts on an observation: replaces the reference (continuing the current motion)
+        by a spline that comes to rest after `3·lmbda` seconds at
+        `qref + 2·(delta + (1 − 2·xi)·lmbda·qvel)`, `delta` clipped to ±maxAccel·lmbda²
+        per joint: robotic 0.4.2's end point and duration (the path between them is our
+        cubic)."""
+        lmbda = float(lmbda)
+        if not (lmbda > 0 and math.isfinite(lmbda)):
+            raise ValueError(f"BotOp.stepAction: lmbda must be positive, given {lmbda}")
+        d = np.asarray(delta, dtype=np.float64).ravel()
+        if d.shape != (self._n,) or not np.all(np.isfinite(d)):
+            raise ValueError(f"BotOp.stepAction: delta must be {self._n} finite numbers, given shape {d.shape}")
+        bound = abs(float(maxAccel)) * lmbda * lmbda
+        d = np.clip(d, -bound, bound)
+        target = np.asarray(obs.qref, dtype=np.float64) + 2.0 * (d + (1.0 - 2.0 * float(xi)) * lmbda * np.asarray(obs.qvel, dtype=np.float64))
+        self._bot.move(target[None, :], [3.0 * lmbda], True, -1.0)
 
     def get_tauExternal(self) -> np.ndarray:
         """External torques (not simulated: 0)."""
@@ -141,8 +182,9 @@ class BotOp:
         self._bot.moveTo(q_target, float(timeCost), bool(overwrite))
 
     def moveAutoTimed(self, path: Any, maxVel: float = 1.0, maxAcc: float = 1.0) -> None:
-        """Appends the waypoints, each segment timed by the larger of |Δq|/maxVel and
-        sqrt(6·|Δq|/maxAcc)."""
+        """Appends a fine path (at least 16 waypoints, as robotic requires) with equal
+        time spacing, chosen so that its finite-difference velocities and accelerations
+        stay within maxVel and maxAcc (robotic's timing)."""
         self._bot.moveAutoTimed(path, float(maxVel), float(maxAcc))
 
     def hold(self, floating: bool = False, damping: bool = True) -> None:
@@ -171,6 +213,7 @@ class BotOp:
     # --- sync and wait --------------------------------------------------------------
 
     def _sync(self, C: Any, waitTime: float, viewMsg: str) -> tuple[float, float, bool]:
+        _params.query("bot/raiseWindow", False)
         self._bot.sleep(float(waitTime))
         state = self._bot.syncInto(C)
         # an open viewer shows C soon, from its display thread: the caller's loop never
@@ -302,13 +345,23 @@ class BotOp:
 _PHYSX_PARAMS = ("defaultFriction", "defaultRestitution", "angularDamping", "motorKp", "motorKd", "motorLimit", "gravity", "contactFrequency", "solverIterations")
 
 
-def _physx_params() -> list[tuple[str, float]]:
-    """The `physx/*` parameters set by `ry.params_add`, as (name, value)."""
-    from . import params_get
+class StepObservation:
+    """What `BotOp.stepObservation()` returns and `stepAction` acts on."""
 
+    def __init__(self) -> None:
+        self.ctrlTime: float = 0.0
+        self.qpos: np.ndarray = np.zeros(0)
+        self.qref: np.ndarray = np.zeros(0)
+        self.qvel: np.ndarray = np.zeros(0)
+
+
+def _physx_params() -> list[tuple[str, float]]:
+    """The `physx/*` parameters set by `ry.params_add` (not the defaults registered for
+    `params_print`), as (name, value)."""
+    user = _params.user_set("physx/")
     out = []
     for name in _PHYSX_PARAMS:
-        v = params_get("physx/" + name)
+        v = user.get(name)
         if isinstance(v, (int, float)) and not isinstance(v, bool):
             out.append(("physx/" + name, float(v)))
     return out
@@ -327,6 +380,8 @@ class Simulation:
         # robotic's simulation with verbose > 1 has a display thread showing C
         self._display = int(verbose) > 1
         self._engine_name = "kinematic" if _value(engine) == 3 else "physx"
+        if _value(engine) != 3:
+            _params.defaults(_params.PHYSX)
         self._C = C
         self._sim = _native._Simulation(C, _value(engine) != 3, _physx_params())
         self._camera_view: Any = None

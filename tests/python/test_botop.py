@@ -148,8 +148,6 @@ def test_time_scale_from_environment(monkeypatch):
     monkeypatch.setenv("RY_BOTOP_TIME_SCALE", "-1")
     with pytest.raises(ValueError):
         ry.BotOp(panda_single(), False)
-    with pytest.raises(RuntimeError):
-        ry.BotOp(panda_single(), True)
 
 
 def test_gripper_width_reaches_target():

@@ -130,7 +130,7 @@ def test_move_and_move_to_track_and_time_to_end_reaches_zero():
     t = bot.getTimeToEnd()
     bot.sync(C, 0.1)
     assert bot.getTimeToEnd() < t <= 0
-    bot.moveAutoTimed(np.array([q2, q0]), 1.0, 1.0)
+    bot.moveAutoTimed(q2 + np.linspace(0, 1, 20)[:, None] * (q0 - q2)[None, :], 1.0, 1.0)
     assert bot.getTimeToEnd() > 0
     bot.wait(C, forKeyPressed=False, forTimeToEnd=True)
     assert np.abs(C.getJointState() - q0).max() < 1e-3

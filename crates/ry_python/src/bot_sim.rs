@@ -116,7 +116,8 @@ impl PyBotSim {
         })
     }
 
-    /// Appends the waypoints, each segment timed by maxVel and maxAcc.
+    /// Appends a fine path (≥ 16 waypoints), equally spaced in time within maxVel and
+    /// maxAcc (`ry_sim::auto_timed_times`).
     fn moveAutoTimed(&self, path: &Bound<'_, PyAny>, maxVel: f64, maxAcc: f64) -> PyResult<()> {
         let path = path_arg(path, self.n, "BotOp.moveAutoTimed")?;
         self.send(Command::MoveAutoTimed {

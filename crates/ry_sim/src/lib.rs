@@ -12,7 +12,8 @@
 //!   `append` and `overwriteSmooth`, evaluation and the B-matrix.
 //! - [`Reference`] (`reference`): the cubic reference spline a robot tracks, in absolute
 //!   time: appending (the old end passed at rest) and overwriting (position and velocity
-//!   continuous), [`waypoint_times`] (robotic's spacing of a single total time).
+//!   continuous), [`waypoint_times`] (robotic's spacing of a single total time),
+//!   [`auto_timed_times`] (the timing of `moveAutoTimed`).
 //! - [`Gripper`] (`gripper`): a parallel gripper whose width moves linearly.
 //! - [`KinematicEngine`], [`Release`] (`engine`): what moves besides the joints: grasping
 //!   attaches the object between the fingers to the gripper, releasing re-parents it to
@@ -52,6 +53,6 @@ pub use control::{ClockMode, ControlLoop, CONTROL_STEP_SECS};
 pub use engine::{KinematicEngine, Release};
 pub use error::{Result, SimError};
 pub use gripper::Gripper;
-pub use reference::{waypoint_times, Reference};
+pub use reference::{auto_timed_times, waypoint_times, Reference, AUTO_TIMED_MIN_WAYPOINTS};
 pub use robot::{Command, Observer, SimRobot, BOTOP_GRIPPER_PREFIXES, GRIP_FORCE};
 pub use simulation::{ControlMode, Engine, Simulation, SimulationState};

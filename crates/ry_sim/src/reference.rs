@@ -181,6 +181,59 @@ pub fn waypoint_times(k: usize, times: &[f64], who: &str) -> Result<Vec<f64>> {
     Ok(t)
 }
 
+/// The fewest waypoints `moveAutoTimed` accepts (robotic 0.4.2 refuses shorter paths:
+/// its timing assumes a fine, smooth path).
+pub const AUTO_TIMED_MIN_WAYPOINTS: usize = 16;
+
+/// The times of `moveAutoTimed` for a row-major `K × n` path: equally spaced by
+/// `dt = K/(K−1) · max(v/max_vel, sqrt(a/max_acc))`, the first waypoint `dt` after the
+/// start, where `v` and `a` are the largest central first and second differences of the
+/// path over all joints, `|q[k+1] − q[k−1]|/2` and `|q[k+1] − 2q[k] + q[k−1]|`. So the
+/// path's finite-difference velocity and acceleration stay within the bounds; the rule
+/// reproduces robotic 0.4.2's durations (tests/reference/botop_steps.json).
+///
+/// # Errors
+/// Bounds that are not positive and finite, a path that is not `K × n` with
+/// `K ≥` [`AUTO_TIMED_MIN_WAYPOINTS`], non-finite entries.
+pub fn auto_timed_times(path: &[f64], n: usize, max_vel: f64, max_acc: f64) -> Result<Vec<f64>> {
+    const WHO: &str = "BotOp.moveAutoTimed";
+    if !(max_vel > 0.0 && max_acc > 0.0 && max_vel.is_finite() && max_acc.is_finite()) {
+        return Err(SimError::invalid(
+            WHO,
+            format!("maxVel and maxAcc must be positive and finite, given {max_vel}, {max_acc}"),
+        ));
+    }
+    if n == 0 || path.is_empty() || !path.len().is_multiple_of(n) {
+        return Err(SimError::invalid(
+            WHO,
+            format!("path must be K × {n}, given {} numbers", path.len()),
+        ));
+    }
+    let k = path.len() / n;
+    if k < AUTO_TIMED_MIN_WAYPOINTS {
+        return Err(SimError::invalid(
+            WHO,
+            format!(
+                "needs a fine path of at least {AUTO_TIMED_MIN_WAYPOINTS} waypoints, given {k} (use move or moveTo for a few waypoints)"
+            ),
+        ));
+    }
+    if !path.iter().all(|x| x.is_finite()) {
+        return Err(SimError::invalid(WHO, "the path has non-finite entries"));
+    }
+    let (mut vel, mut acc) = (0.0_f64, 0.0_f64);
+    for i in 1..k - 1 {
+        for j in 0..n {
+            let (a, b, c) = (path[(i - 1) * n + j], path[i * n + j], path[(i + 1) * n + j]);
+            vel = vel.max((c - a).abs() / 2.0);
+            acc = acc.max((c - 2.0 * b + a).abs());
+        }
+    }
+    // at least 1 ms per waypoint, so that a constant path is a valid (short) motion
+    let dt = (k as f64 / (k - 1) as f64) * (vel / max_vel).max((acc / max_acc).sqrt()).max(1e-3);
+    Ok((1..=k).map(|i| dt * i as f64).collect())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -221,5 +274,32 @@ mod tests {
         assert!(waypoint_times(2, &[1.0, 0.5], "move").is_err());
         assert!(waypoint_times(2, &[0.0, 0.5], "move").is_err());
         assert!(waypoint_times(3, &[1.0, 2.0], "move").is_err());
+    }
+
+    #[test]
+    fn auto_timed_times_bound_velocity_and_acceleration() {
+        // q = s² on 20 waypoints: central velocity is largest at the end, the second
+        // difference constant
+        let k = 20;
+        let path: Vec<f64> = (1..=k).map(|i| (i as f64 / k as f64).powi(2)).collect();
+        let h = 1.0 / k as f64;
+        let (v, a) = (2.0 * (1.0 - h) * h, 2.0 * h * h);
+        let t = auto_timed_times(&path, 1, 1.0, 1.0).unwrap();
+        let dt = k as f64 / (k - 1) as f64 * v.max(a.sqrt());
+        assert_eq!(t.len(), k);
+        assert!((t[0] - dt).abs() < 1e-12 && (t[k - 1] - k as f64 * dt).abs() < 1e-12);
+        let t = auto_timed_times(&path, 1, 10.0, 1e-4).unwrap();
+        let dt = k as f64 / (k - 1) as f64 * (v / 10.0).max((a / 1e-4).sqrt());
+        assert!((t[0] - dt).abs() < 1e-12);
+        assert!(auto_timed_times(&path[..15], 1, 1.0, 1.0).is_err());
+        assert!(auto_timed_times(&path, 1, 0.0, 1.0).is_err());
+        assert!(auto_timed_times(&path, 3, 1.0, 1.0).is_err());
+        let mut bad = path.clone();
+        bad[3] = f64::NAN;
+        assert!(auto_timed_times(&bad, 1, 1.0, 1.0).is_err());
+        assert_eq!(
+            auto_timed_times(&[0.5; 16], 1, 1.0, 1.0).unwrap()[0],
+            16.0 / 15.0 * 1e-3
+        );
     }
 }

@@ -18,7 +18,7 @@ use crate::control::{first_step_from, step_time, CONTROL_STEP_SECS};
 use crate::engine::{KinematicEngine, Release};
 use crate::error::{Result, SimError};
 use crate::physics::{PhysicsBackend, PhysicsParams};
-use crate::reference::{waypoint_times, Reference};
+use crate::reference::{auto_timed_times, waypoint_times, Reference};
 use ry_kin::transform::pose_from_7;
 use ry_kin::Config;
 
@@ -54,8 +54,8 @@ pub enum Command {
         /// Replace instead of append.
         overwrite: bool,
     },
-    /// Waypoints appended, each segment lasting the larger of `|Δq|/max_vel` and
-    /// `sqrt(6·|Δq|/max_acc)` (at least 1 ms).
+    /// A fine path appended, its waypoints equally spaced in time so that its velocity
+    /// and acceleration stay within the bounds ([`auto_timed_times`]).
     MoveAutoTimed {
         /// The waypoints (row-major `K × n`).
         path: Vec<f64>,
@@ -437,35 +437,10 @@ impl SimRobot {
         self.move_path(q, &[duration], overwrite, None)
     }
 
-    /// `moveAutoTimed`: each segment takes the longer of its velocity- and
-    /// acceleration-limited durations (at least 1 ms), appended to the reference.
+    /// `moveAutoTimed`: the fine path appended, its waypoints equally spaced in time so
+    /// that its velocity and acceleration stay within the bounds ([`auto_timed_times`]).
     fn move_auto_timed(&mut self, path: &[f64], max_vel: f64, max_acc: f64) -> Result<()> {
-        let n = self.dim();
-        if !(max_vel > 0.0 && max_acc > 0.0) {
-            return Err(SimError::invalid(
-                "BotOp.moveAutoTimed",
-                "maxVel and maxAcc must be positive",
-            ));
-        }
-        if path.is_empty() || !path.len().is_multiple_of(n) {
-            return Err(SimError::invalid(
-                "BotOp.moveAutoTimed",
-                format!("path must be K × {n}"),
-            ));
-        }
-        let mut prev = if self.time() < self.reference.end_time() {
-            self.reference.last_point()
-        } else {
-            self.q.clone()
-        };
-        let mut times = Vec::with_capacity(path.len() / n);
-        let mut total = 0.0;
-        for row in path.chunks(n) {
-            let d = norm_diff(row, &prev);
-            total += (d / max_vel).max((6.0 * d / max_acc).sqrt()).max(1e-3);
-            times.push(total);
-            prev = row.to_vec();
-        }
+        let times = auto_timed_times(path, self.dim(), max_vel, max_acc)?;
         self.move_path(path, &times, false, None)
     }
 
