@@ -243,6 +243,10 @@ def test_report_structure_matches_reference(ref: dict[str, Any]) -> None:
     rep = komo.report(True)
     objectives = sorted(k for k in want if k.startswith("o"))
     assert sorted(k for k in rep if k.startswith("o")) == objectives == [f"o{i}" for i in range(7)]
+    # before the first evaluation robotic lists the objectives in order, without errors
+    # and without totals
+    assert list(rep) == list(want)
+    assert all("err" not in rep[k] and "err" not in want[k] for k in objectives)
     for k in objectives:
         check_report_entry(rep[k], want[k], k)
     spec_want = want["specs"]

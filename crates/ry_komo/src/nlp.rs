@@ -49,7 +49,9 @@ impl Nlp for KomoNlp<'_> {
         jac: &mut SparseJacobian,
     ) -> Result<(), OptimError> {
         self.komo.set_x(x).map_err(to_optim)?;
-        self.komo.evaluate(phi, jac).map_err(to_optim)
+        self.komo.evaluate(phi, jac).map_err(to_optim)?;
+        self.komo.nlp_evaluated = true;
+        Ok(())
     }
     /// The current path plus Gaussian noise (σ = `init_noise`), clipped to the bounds.
     /// The noise comes from a stream of its own ([`rng::stream`]) keyed by the path, the

@@ -493,7 +493,9 @@ impl PyKomo {
         Ok(())
     }
 
-    /// A report dict: one entry `o<i>` per objective and the totals (and the specs).
+    /// A report dict: one entry `o<i>` per objective and the totals (and the specs). As
+    /// RAI's, before the problem was evaluated (solved) it lists the objectives in order,
+    /// without errors or totals.
     #[pyo3(signature = (specs = false, listObjectives = true, plotOverTime = false, sortByError = true))]
     fn report<'py>(
         &mut self,
@@ -505,6 +507,7 @@ impl PyKomo {
     ) -> PyResult<Bound<'py, PyDict>> {
         let _ = plotOverTime;
         let k = self.get()?;
+        let evaluated = k.nlp_evaluated();
         let mut rep = guard(|| k.report().map_err(CoreError::from))?;
         let d = PyDict::new(py);
         if specs {
@@ -538,7 +541,7 @@ impl PyKomo {
                 ObjectiveType::None => {}
             }
         }
-        if sortByError {
+        if sortByError && evaluated {
             indexed.sort_by(|a, b| a.1.err.total_cmp(&b.1.err));
         }
         if listObjectives {
@@ -547,7 +550,9 @@ impl PyKomo {
                 // RAI reports the feature's name without order suffix and frames.
                 o.set_item("name", r.name.split(['/', '[']).next().unwrap_or(&r.name))?;
                 o.set_item("frames", PyList::new(py, &r.frames)?)?;
-                o.set_item("err", r.err)?;
+                if evaluated {
+                    o.set_item("err", r.err)?;
+                }
                 o.set_item("order", r.order as f64)?;
                 o.set_item("type", ot_name(r.ot))?;
                 o.set_item("scale", PyList::new(py, &r.scale)?)?;
@@ -559,12 +564,14 @@ impl PyKomo {
                 d.set_item(format!("o{i}"), o)?;
             }
         }
-        let t = PyDict::new(py);
-        t.set_item("sos", totals[0])?;
-        t.set_item("ineq", totals[1])?;
-        t.set_item("eq", totals[2])?;
-        t.set_item("f", totals[3])?;
-        d.set_item("totals", t)?;
+        if evaluated {
+            let t = PyDict::new(py);
+            t.set_item("sos", totals[0])?;
+            t.set_item("ineq", totals[1])?;
+            t.set_item("eq", totals[2])?;
+            t.set_item("f", totals[3])?;
+            d.set_item("totals", t)?;
+        }
         Ok(d)
     }
 

@@ -61,6 +61,9 @@ pub struct Komo {
     /// How many initializations this problem has drawn: the key of its next noise stream
     /// includes it, so repeated solves draw new noise while staying reproducible.
     pub(crate) init_draws: u64,
+    /// Whether the problem was evaluated through its NLP (by a solver or the user): RAI's
+    /// report lists per-objective errors and totals only then.
+    pub(crate) nlp_evaluated: bool,
 }
 impl Komo {
     /// A path problem of `ceil(phases · slices_per_phase)` slices over a copy of `config`;
@@ -119,6 +122,7 @@ impl Komo {
             dofs,
             warnings: Vec::new(),
             init_draws: 0,
+            nlp_evaluated: false,
         })
     }
 

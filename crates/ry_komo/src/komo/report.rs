@@ -17,6 +17,13 @@ fn err_of(ot: ObjectiveType, phi: &[f64]) -> f64 {
 }
 
 impl Komo {
+    /// Whether the problem has been evaluated through its NLP ([`crate::KomoNlp`]), by a
+    /// solver or directly.
+    #[must_use]
+    pub fn nlp_evaluated(&self) -> bool {
+        self.nlp_evaluated
+    }
+
     /// Per-objective errors of the current path.
     ///
     /// # Errors
