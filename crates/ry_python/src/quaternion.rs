@@ -255,7 +255,11 @@ impl PyQuaternion {
                 arr.shape()
             )));
         }
-        let mut view = arr.try_readwrite().map_err(crate::errors::borrow_err)?;
+        let mut view = arr.try_readwrite().map_err(|e| {
+            pyo3::exceptions::PyValueError::new_err(format!(
+                "Quaternion.applyOnPointArray: the array cannot be written in place ({e})"
+            ))
+        })?;
         let q = self.q;
         for mut row in view.as_array_mut().rows_mut() {
             let p = q.rotate([row[0], row[1], row[2]]);
