@@ -34,8 +34,8 @@ from ._native import FrameNotFoundError as FrameNotFoundError
 from ._native import NLP_Factory as NLP_Factory
 from ._native import NLP_Solver as NLP_Solver
 from ._native import ParseError as ParseError
-from ._native import RRT_PathFinder as RRT_PathFinder
 from ._native import Quaternion as Quaternion
+from ._native import RRT_PathFinder as RRT_PathFinder
 from ._native import RyError as RyError
 from ._native import SolverError as SolverError
 from ._native import SolverReturn as SolverReturn
