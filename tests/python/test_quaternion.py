@@ -93,7 +93,10 @@ def test_set_diff_rotates_from_onto_to():
             check(q, c["out"], atol=1e-7)
         a = np.asarray(c["from"], float)
         b = np.asarray(c["to"], float)
-        np.testing.assert_allclose(q.getMatrix() @ (a / np.linalg.norm(a)), b / np.linalg.norm(b), atol=1e-12)
+        # Equal directions: the angle's rounding noise (above) turns `a` by up to ~3e-8.
+        same = np.allclose(a / np.linalg.norm(a), b / np.linalg.norm(b), atol=1e-15)
+        tol = 1e-7 if same else 1e-12
+        np.testing.assert_allclose(q.getMatrix() @ (a / np.linalg.norm(a)), b / np.linalg.norm(b), atol=tol, rtol=0)
 
 
 def test_interpolations():
