@@ -30,6 +30,22 @@ NLP_Factory = _native.NLP_Factory
 NLP_Solver = _native.NLP_Solver
 Quaternion = _native.Quaternion
 SolverReturn = _native.SolverReturn
+from ._camera import ConfigurationViewer  # noqa: E402
+from ._image_viewer import ImageViewer  # noqa: E402
+from ._not_implemented import (  # noqa: E402
+    CameraViewSensor,
+    DataGen,
+    KOMO_Objective,
+    LGP_TAMP_Abstraction,
+    LGP_Tool,
+    NLP_Sampler,
+    OptBench_Skeleton_Handover,
+    OptBench_Skeleton_Pick,
+    OptBench_Skeleton_StackAndBalance,
+    OptBenchmark_InvKin_Endeff,
+    default_LGP_TAMP_Abstraction,
+    getArucoImage,
+)
 from ._options import NLP_SolverOptions  # noqa: E402
 from ._skeleton import Skeleton  # noqa: E402
 from .manipulation import KOMO_ManipulationHelper  # noqa: E402

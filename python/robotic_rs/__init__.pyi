@@ -14,6 +14,7 @@ from ._botop import BSpline as BSpline
 from ._botop import Simulation as Simulation
 from ._botop import SimulationState as SimulationState
 from ._botop import StepObservation as StepObservation
+from ._camera import ConfigurationViewer as ConfigurationViewer
 from ._config import Config as Config
 from ._enums import FS as FS
 from ._enums import JT as JT
@@ -26,6 +27,7 @@ from ._enums import OptMethod as OptMethod
 from ._enums import SimulationEngine as SimulationEngine
 from ._enums import _left as _left
 from ._enums import _right as _right
+from ._image_viewer import ImageViewer as ImageViewer
 from ._komo import KOMO as KOMO
 from ._native import NLP as NLP
 from ._native import CameraView as CameraView
@@ -42,6 +44,19 @@ from ._native import SolverReturn as SolverReturn
 from ._native import rnd_seed as rnd_seed
 from ._native import rnd_seed_random as rnd_seed_random
 from ._native import solveKOMOsParallel as solveKOMOsParallel
+from ._not_implemented import CameraViewSensor as CameraViewSensor
+from ._not_implemented import DataGen as DataGen
+from ._not_implemented import KOMO_Objective as KOMO_Objective
+from ._not_implemented import LGP_TAMP_Abstraction as LGP_TAMP_Abstraction
+from ._not_implemented import LGP_Tool as LGP_Tool
+from ._not_implemented import NLP_Sampler as NLP_Sampler
+from ._not_implemented import OptBench_Skeleton_Handover as OptBench_Skeleton_Handover
+from ._not_implemented import OptBench_Skeleton_Pick as OptBench_Skeleton_Pick
+from ._not_implemented import OptBench_Skeleton_StackAndBalance as OptBench_Skeleton_StackAndBalance
+from ._not_implemented import OptBenchmark_InvKin_Endeff as OptBenchmark_InvKin_Endeff
+from ._not_implemented import default_LGP_TAMP_Abstraction as default_LGP_TAMP_Abstraction
+from ._not_implemented import getArucoImage as getArucoImage
+from ._options import NLP_SolverOptions as NLP_SolverOptions
 from ._skeleton import Skeleton as Skeleton
 from .manipulation import KOMO_ManipulationHelper as KOMO_ManipulationHelper
 

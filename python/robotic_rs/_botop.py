@@ -47,6 +47,7 @@ from typing import Any
 import numpy as np
 
 from . import _native, _params, _viewer
+from . import _not_implemented as _ni
 from ._native import BSpline, SimulationState
 
 # CameraView is not in the stub of _native
@@ -340,6 +341,17 @@ class BotOp:
             p = np.asarray(f.getPosition())
             pts = pts @ R.T + p
         return rgb, depth, pts
+
+    # Hardware launchers and extras of robotic's BotOp that need a real robot or devices.
+    launch_arucoObjTracker = _ni.method("BotOp.launch_arucoObjTracker")
+    launch_arucos = _ni.method("BotOp.launch_arucos")
+    launch_baslers = _ni.method("BotOp.launch_baslers")
+    launch_camera = _ni.method("BotOp.launch_camera")
+    launch_franka = _ni.method("BotOp.launch_franka")
+    launch_simulation = _ni.method("BotOp.launch_simulation")
+    launch_trossen = _ni.method("BotOp.launch_trossen")
+    setControllerWriteData = _ni.method("BotOp.setControllerWriteData")
+    sound = _ni.method("BotOp.sound")
 
 
 _PHYSX_PARAMS = ("defaultFriction", "defaultRestitution", "angularDamping", "motorKp", "motorKd", "motorLimit", "gravity", "contactFrequency", "solverIterations")

@@ -8,10 +8,19 @@ and need no display. See `robotic_rs._viewer`.
 
 from __future__ import annotations
 
+import os
+import tempfile
 import weakref
 from typing import Any
 
+import numpy as np
+
 from . import _animate, _native, _params, _viewer
+from . import _not_implemented as _ni
+from ._yaml import to_yaml
+
+# The standard deviation of `setRandom`'s (and KOMO.initRandom's) joint noise.
+SAMPLE_STD_DEV = 0.01
 
 
 class Config(_native.Config):
@@ -86,3 +95,83 @@ class Config(_native.Config):
     def animate(self) -> int:
         """Swings each degree of freedom through its range in the viewer; returns 0."""
         return _animate.animate(self)
+
+    # ---- structure and export helpers of robotic's Config
+
+    def asYaml(self, serial: bool = False) -> str:
+        """The configuration as YAML text: `asDict()`, one top-level key per frame
+        (`name(parent)`), short frames in flow style; `serial=True` gives the JSON-like
+        flow form of the whole dict."""
+        return to_yaml(self.asDict(), serial)
+
+    def addDict(self, dict: dict[str, Any]) -> None:
+        """Adds the frames a dict describes, in the form `asDict()` returns (keys
+        `name` or `name(parent)`, values the frames' attributes), e.g. one loaded from
+        YAML."""
+        if not isinstance(dict, type({})):
+            raise TypeError(f"addDict: expected a dict of frames, given {type(dict).__name__}")
+        fd, path = tempfile.mkstemp(suffix=".yml", prefix="ry-addDict-")
+        try:
+            with os.fdopen(fd, "w") as f:
+                f.write(to_yaml(dict, flow_only=True))
+            super().addFile(path)
+        finally:
+            os.unlink(path)
+
+    def selectJointsBySubtree(self, root: _native.Frame) -> None:
+        """Makes the joints of `root`'s subtree (itself included) the active ones."""
+        names = [f.name for f in root.getSubtree() if int(f.getJointType()) != 0]
+        self.selectJoints(names)
+
+    def setJointStateSlice(self, q: Any, t: int) -> None:
+        """Sets the joint state of time slice t; a configuration outside KOMO has the one
+        slice 0 (KOMO's slices: `komo.getConfig(t)`)."""
+        if t != 0:
+            raise ValueError(f"setJointStateSlice: this configuration has one time slice (0), given t={t}")
+        self.setJointState(q)
+
+    def setRandom(self, timeSlices_d1: int = 0, verbose: int = 0) -> None:
+        """Moves every active joint by Gaussian noise of standard deviation 0.01 (RAI's
+        default sample deviation; robotic's draws measure 0.0099 over 200 calls), kept
+        within the joint limits; numpy's random state (`np.random.seed`) draws it."""
+        if timeSlices_d1 != 0:
+            raise ValueError(f"setRandom: this configuration has one time slice, given timeSlices_d1={timeSlices_d1}")
+        q = self.getJointState() + SAMPLE_STD_DEV * np.random.randn(self.getJointDimension())
+        lim = self.getJointLimits()
+        if lim.size == 2 * q.size:
+            bounded = lim[0] < lim[1]
+            q[bounded] = np.clip(q[bounded], lim[0][bounded], lim[1][bounded])
+        if verbose > 0:
+            print(f"setRandom: q={q}")
+        self.setJointState(q)
+
+    def checkConsistency(self) -> bool:
+        """Checks the frame tree: every parent is a frame of this configuration, every
+        name resolves to a frame of that name, the joint state has the joint dimension. True if all
+        hold (raises RuntimeError naming the first that does not)."""
+        frames = self.getFrames()
+        ids = {f.ID for f in frames}
+        for f in frames:
+            p = f.getParent()
+            if p is not None and p.ID not in ids:
+                raise RuntimeError(f"checkConsistency: frame '{f.name}' has a parent outside the configuration")
+            g = self.getFrame(f.name, False)
+            if g is None or g.name != f.name:
+                raise RuntimeError(f"checkConsistency: frame name '{f.name}' does not resolve to a frame of that name")
+        if self.getJointState().size != self.getJointDimension():
+            raise RuntimeError("checkConsistency: the joint state does not have the joint dimension")
+        return True
+
+    addH5Object = _ni.method("Config.addH5Object")
+    dyn_F0 = _ni.method("Config.dyn_F0")
+    dyn_MF = _ni.method("Config.dyn_MF")
+    getForceArrays = _ni.method("Config.getForceArrays")
+    makeMeshesSSCvx = _ni.method("Config.makeMeshesSSCvx")
+    processInertias = _ni.method("Config.processInertias")
+    processStructure = _ni.method("Config.processStructure")
+    recalibrateJointsToZero = _ni.method("Config.recalibrateJointsToZero")
+    writeCollada = _ni.method("Config.writeCollada")
+    writeConvexStls = _ni.method("Config.writeConvexStls")
+    writeMesh = _ni.method("Config.writeMesh")
+    writeMeshes = _ni.method("Config.writeMeshes")
+    writeURDF = _ni.method("Config.writeURDF")

@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 
 from . import _native, _params, _viewer
+from . import _not_implemented as _ni
 from ._camera import ConfigurationViewer
 
 
@@ -361,3 +362,48 @@ class KOMO(_native.KOMO):
         if pause and server is not None:
             server.pause()
         return 0
+
+    # -- robotic's per-slice reports and initializations
+
+    def info_sliceErrors(self, t: int, errorTraces: Any) -> str:
+        """The objectives with an error in slice t (0 = first optimized slice), largest
+        first, one `t:<t> #<index><name> <type> <error>` line each; `errorTraces` is
+        `info_objectiveErrorTraces()`."""
+        tr = np.asarray(errorTraces, dtype=float)
+        if tr.ndim != 2 or not 0 <= t < tr.shape[0]:
+            raise ValueError(f"info_sliceErrors: t={t} outside the {tr.shape[0] if tr.ndim == 2 else 0} slices of errorTraces")
+        names = self.info_objectiveNames()
+        if tr.shape[1] != len(names):
+            raise ValueError(f"info_sliceErrors: errorTraces has {tr.shape[1]} columns for {len(names)} objectives")
+        types = [o["type"] for o in self._objective_specs()]
+        rows = sorted((i for i in range(len(names)) if tr[t, i] > 0), key=lambda i: -tr[t, i])
+        return "".join(f"t:{t} #{i}{names[i]} {types[i]} {tr[t, i]:g}\n" for i in rows)
+
+    def info_sliceCollisions(self, t: int, belowMargin: float) -> str:
+        """The collision pairs of slice t (0 = first optimized slice) closer than
+        `belowMargin`, one `A-B: <distance>` line each (negative: penetration)."""
+        C = self.getConfig(t)
+        return "".join(f"{a}-{b}: {d:g}\n" for a, b, d in C.getCollisions(belowMargin))
+
+    def initRandom(self, verbose: int = 0) -> None:
+        """Moves every optimized slice's joints by Gaussian noise of standard deviation
+        0.01 (as `Config.setRandom`), from numpy's random state."""
+        from ._config import SAMPLE_STD_DEV
+
+        path = np.asarray(self.getPath(), dtype=float)
+        path = path + SAMPLE_STD_DEV * np.random.randn(*path.shape)
+        if verbose > 0:
+            print(f"initRandom: {path.shape[0]} slices")
+        self.initWithPath(path)
+
+    def _objective_specs(self) -> list[dict[str, Any]]:
+        """The objectives as `report()` lists them (name, type, ...), in order."""
+        r = self.report()
+        return [v for k, v in r.items() if k.startswith("o") and k[1:].isdigit()]
+
+    addContactForceFrame = _ni.method("KOMO.addContactForceFrame")
+    addContact_WithPoaFrame = _ni.method("KOMO.addContact_WithPoaFrame")
+    addTimeOptimization = _ni.method("KOMO.addTimeOptimization")
+    getForceInteractions = _ni.method("KOMO.getForceInteractions")
+    initOrg = _ni.method("KOMO.initOrg")
+    initPhaseWithDofsPath = _ni.method("KOMO.initPhaseWithDofsPath")

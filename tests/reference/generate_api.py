@@ -13,6 +13,14 @@ exactly the recorded calls. Sections:
   getRad, getLog, getRollPitchYaw, getJacobian, setMatrix (incl. the ties of its branch
   choice), setRollPitchYaw (both orders), setEuler, setDiff (incl. opposite directions),
   setRad, setExp, both interpolations, products, inverse, append, multiply(f), sqrNorm.
+* `nlp`: the benchmark problems of `make_NLP_Problem` with closed forms (φ, J and the
+  f-Hessian at fixed points, types, bounds), the problem names, `NLP_SolverOptions()`'s
+  defaults, and `reportLagrangeGradients` of komo_2_reporting's IK and of a factory
+  problem (their keys, types and order; `err` of the factory problem at its solution).
+* `names`: `dir()` of the module and of every class (public names), which the coverage
+  test checks robotic_rs against.
+* `config_utils`: `asYaml` (both forms) and `asDict` of a small configuration,
+  `selectJointsBySubtree` on two subtrees.
 
 Deterministic (no random calls are recorded); no window is opened.
 """
@@ -160,7 +168,102 @@ def gen_quaternion():
     }
 
 
-SECTIONS = {"quaternion": gen_quaternion}
+CLOSED_FORM = ["Rastrigin", "Rosenbrock", "Ackley", "Himmelblau", "Box", "Wedge", "HalfCircle"]
+POINTS = [[0.0, 0.0], [1.0, 0.0], [-0.3, 0.4], [0.7, -1.1], [1.3, 0.25]]
+
+
+def lagrange_ik():
+    C = ry.Config()
+    C.addFile(ry.raiPath("scenarios/pandaSingle.g"))
+    C.addFrame("box").setPosition([-0.25, 0.1, 1.0]).setShape(ry.ST.ssBox, size=[0.06, 0.06, 0.06, 0.005])
+    komo = ry.KOMO(C, 1, 1, 0, False)
+    komo.addControlObjective([], 0, 1e-1)
+    komo.addObjective([], ry.FS.positionDiff, ["l_gripper", "box"], ry.OT.eq, [1e1])
+    solver = ry.NLP_Solver(komo.nlp(), verbose=0)
+    solver.solve()
+    r = solver.reportLagrangeGradients(komo.getFeatureNames())
+    return {"keys": list(r), "types": [v["type"] for v in r.values()], "values": r}
+
+
+def gen_nlp():
+    problems = {}
+    for name in CLOSED_FORM:
+        p = ry.make_NLP_Problem(name)
+        evals = []
+        for x in POINTS:
+            phi, J = p.evaluate(np.array(x))
+            fh = p.getFHessian(np.array(x))
+            evals.append({"x": x, "phi": phi.tolist(), "J": np.asarray(J).tolist(), "fhessian": np.asarray(fh).tolist()})
+        problems[name] = {
+            "types": [int(t) for t in p.getTypes()],
+            "bounds": p.getBounds().tolist(),
+            "dimension": p.getDimension(),
+            "evals": evals,
+        }
+
+    def sqr_pot(x):
+        y = np.array(x, dtype=float)
+        y[0] -= 1.0
+        return y, np.eye(y.size)
+
+    f = ry.NLP_Factory()
+    f.setDimension(3)
+    f.setBounds([-2, -2, -2], [2, 2, 2])
+    f.setTypes([ry.OT.sos] * 3)
+    f.setEvalCallback(sqr_pot)
+    x = [0.1, 0.2, 0.3]
+    factory = {
+        "x": x,
+        "eval_scalar": [v if isinstance(v, float) else np.asarray(v).tolist() for v in f.eval_scalar(np.array(x))],
+        "summarizeErrors": f.summarizeErrors(f.evaluate(np.array(x))[0]).tolist(),
+        "bounds": f.getBounds().tolist(),
+        "dimension": f.getDimension(),
+    }
+    s = ry.NLP_Solver(f, verbose=0)
+    s.solve()
+    factory["lagrange_default_names"] = list(s.reportLagrangeGradients())
+    return {
+        "description": "make_NLP_Problem's closed-form problems, NLP tooling outputs",
+        "names": list(ry.get_NLP_Problem_names()),
+        "options_defaults": ry.NLP_SolverOptions().dict(),
+        "problems": problems,
+        "factory": factory,
+        "lagrange_ik": lagrange_ik(),
+    }
+
+
+def gen_names():
+    out = {"": [n for n in dir(ry) if not n.startswith("_")]}
+    for n in out[""]:
+        o = getattr(ry, n)
+        if isinstance(o, type):
+            out[n] = [a for a in dir(o) if not a.startswith("_")]
+    return {"description": "public names of the module and its classes (dir())", "dir": out}
+
+
+def small_config():
+    C = ry.Config()
+    C.addFrame("a").setShape(ry.ST.box, [0.1, 0.2, 0.3]).setPosition([0, 0, 1]).setMass(1.0)
+    C.addFrame("b", "a").setShape(ry.ST.sphere, [0.1]).setRelativePosition([0.1, 0, 0]).setJoint(ry.JT.hingeX)
+    C.addFrame("c", "b").setShape(ry.ST.sphere, [0.1]).setRelativePosition([0.1, 0, 0]).setJoint(ry.JT.hingeY)
+    return C
+
+
+def gen_config_utils():
+    C = small_config()
+    out = {"asDict": C.asDict(), "asYaml": C.asYaml(), "asYaml_serial": C.asYaml(True)}
+    for root in ["a", "b", "c"]:
+        C.selectJointsBySubtree(C.getFrame(root))
+        out[f"subtree_{root}"] = C.getJointNames()
+    return out
+
+
+SECTIONS = {
+    "quaternion": gen_quaternion,
+    "nlp": gen_nlp,
+    "names": gen_names,
+    "config_utils": gen_config_utils,
+}
 
 
 def main(argv):
