@@ -510,6 +510,8 @@ pub(crate) struct KomoProblem {
     pub(crate) x: Vec<f64>,
     /// The count of initialization noise draws.
     pub(crate) draws: u64,
+    /// Whether the problem had been evaluated (its report then lists the errors).
+    pub(crate) evaluated: bool,
 }
 
 /// What a KOMO is made of, for [`komo_state`] and back.
@@ -544,6 +546,7 @@ pub(crate) fn komo_state<'py>(
         d.set_item("calls", list)?;
         d.set_item("x", k.x())?;
         d.set_item("initDraws", k.init_draws())?;
+        d.set_item("evaluated", k.nlp_evaluated())?;
     } else {
         d.set_item("build", py.None())?;
     }
@@ -580,6 +583,7 @@ pub(crate) fn komo_parts(state: &Bound<'_, PyAny>) -> PyResult<KomoParts> {
         .collect::<PyResult<Vec<_>>>()?;
     let x: Vec<f64> = extract(state, "x", WHAT)?;
     let draws: u64 = extract(state, "initDraws", WHAT)?;
+    let evaluated: bool = extract(state, "evaluated", WHAT)?;
     Ok(KomoParts {
         pending_timing,
         pending_config,
@@ -589,6 +593,7 @@ pub(crate) fn komo_parts(state: &Bound<'_, PyAny>) -> PyResult<KomoParts> {
             calls,
             x,
             draws,
+            evaluated,
         }),
     })
 }
@@ -605,6 +610,7 @@ pub(crate) fn rebuild_komo(p: &KomoProblem) -> PyResult<ry_komo::Komo> {
         k.warnings.clear();
         k.set_x(&p.x)?;
         k.set_init_draws(p.draws);
+        k.set_nlp_evaluated(p.evaluated);
         Ok(k)
     })
     .map_err(|e| bad_state("KOMO", e))

@@ -138,6 +138,12 @@ impl Komo {
         self.init_draws = draws;
     }
 
+    /// Sets whether the problem counts as evaluated ([`Komo::nlp_evaluated`]): a rebuilt
+    /// copy of an evaluated problem then reports its errors as the original does.
+    pub fn set_nlp_evaluated(&mut self, evaluated: bool) {
+        self.nlp_evaluated = evaluated;
+    }
+
     /// Number of optimized slices T.
     #[must_use]
     pub fn t(&self) -> usize {
