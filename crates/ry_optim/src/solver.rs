@@ -280,11 +280,7 @@ impl Solver {
             penalty::solve(&mut prob, &opts, &x0, dual0)?
         };
         let errs = outcome.point.errs;
-        let feasible = if opts.constraint_tolerance > 0.0 {
-            errs[2] <= opts.constraint_tolerance && errs[3] <= opts.constraint_tolerance
-        } else {
-            errs[2] < 0.1 && errs[3] < 0.1
-        };
+        let feasible = meets_tolerance(&opts, &errs);
         let ret = SolverReturn {
             x: outcome.point.x,
             dual: outcome.dual,
@@ -338,12 +334,7 @@ fn restart_while_stuck(
     mut best: MethodOutcome,
 ) -> Result<MethodOutcome, OptimError> {
     // The result's own feasibility rule decides whether a restart is needed.
-    let tol = if opts.constraint_tolerance > 0.0 {
-        opts.constraint_tolerance
-    } else {
-        0.1
-    };
-    let feasible = |p: &Point| p.errs[2] <= tol && p.errs[3] <= tol;
+    let feasible = |p: &Point| meets_tolerance(opts, &p.errs);
     let start_violation = best.start_violation;
     let budget_end = prob.evals + (RESTART_BUDGET * prob.evals as f64).ceil() as usize;
     let limited = SolverOptions {
@@ -421,12 +412,12 @@ fn solve_augmented_lag_then_sqp(
     x0: &[f64],
     dual0: Option<&[f64]>,
 ) -> Result<MethodOutcome, OptimError> {
+    let feasible = |p: &Point| meets_tolerance(opts, &p.errs);
     let tol = if opts.constraint_tolerance > 0.0 {
         opts.constraint_tolerance
     } else {
         0.1
     };
-    let feasible = |p: &Point| p.errs[2] <= tol && p.errs[3] <= tol;
     let al_opts = SolverOptions {
         method: Method::AugmentedLag,
         ..opts.clone()
@@ -565,4 +556,14 @@ fn check_options(o: &SolverOptions) -> Result<(), OptimError> {
         }
     }
     Ok(())
+}
+
+/// The result's `feasible` rule: eq and ineq errors (`errs[2]`, `errs[3]`) at most the
+/// constraint tolerance, or below RAI's 0.1 when none is set.
+fn meets_tolerance(opts: &SolverOptions, errs: &[f64; 4]) -> bool {
+    if opts.constraint_tolerance > 0.0 {
+        errs[2] <= opts.constraint_tolerance && errs[3] <= opts.constraint_tolerance
+    } else {
+        errs[2] < 0.1 && errs[3] < 0.1
+    }
 }
