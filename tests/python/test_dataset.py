@@ -99,16 +99,21 @@ from robotic_rs import dataset
 def killed_after_one(shard):
     os.kill(os.getpid(), signal.SIGKILL)
 
-dataset.generate({n}, sys.argv[1], base_seed=7, shard_size={shard}, backend=sys.argv[2], workers=2,
-                 progress=False, on_shard=killed_after_one)
+address = sys.argv[3] if len(sys.argv) > 3 else None
+dataset.generate({n}, sys.argv[1], base_seed=7, shard_size={shard}, backend=sys.argv[2],
+                 workers=None if address else 2, address=address, progress=False,
+                 on_shard=killed_after_one)
 """
 
 
-def run_killed(out: Path, backend: str) -> None:
+def run_killed(out: Path, backend: str, address: str | None = None) -> None:
     """Runs generate in a new session whose driver kills itself (SIGKILL) once one shard
-    is written, then ends what is left of that session (the pool's orphaned workers)."""
+    is written, then ends what is left of that session (the pool's orphaned workers).
+    With `address` the killed driver is a Ray driver connected to that cluster: the
+    cluster lives on, as a cluster does when a job's driver dies."""
     script = textwrap.dedent(KILLED_RUN.format(n=N, shard=SHARD))
-    p = subprocess.Popen([sys.executable, "-c", script, str(out), backend], start_new_session=True)
+    args = [sys.executable, "-c", script, str(out), backend] + ([address] if address else [])
+    p = subprocess.Popen(args, start_new_session=True)
     try:
         assert p.wait(timeout=120) == -signal.SIGKILL
     finally:
@@ -166,8 +171,23 @@ def test_ray_writes_the_serial_records(ray_cluster: Any, tmp_path: Path, serial:
     assert dataset.read(tmp_path) == serial
 
 
-def test_ray_resumes_a_killed_run(ray_cluster: Any, tmp_path: Path, serial: list[dict[str, Any]]) -> None:
+def test_ray_resumes_a_killed_process_pool_run(ray_cluster: Any, tmp_path: Path, serial: list[dict[str, Any]]) -> None:
     run_killed(tmp_path, "process")
+    done = {int(p.stem.split("-")[1]) for p in tmp_path.glob("shard-*.parquet")}
+    assert len(done) == 1
+    written: list[int] = []
+    dataset.generate(N, tmp_path, base_seed=7, shard_size=SHARD, backend="ray", progress=False, on_shard=written.append)
+    assert sorted(written) == sorted(set(range(N // SHARD)) - done)
+    assert dataset.read(tmp_path) == serial
+
+
+def test_a_killed_ray_run_resumes_without_loss_or_duplicates(
+    ray_cluster: Any, tmp_path: Path, serial: list[dict[str, Any]]
+) -> None:
+    """The killed driver ran its shards as Ray tasks on the shared cluster; shards still in
+    flight when it died are lost with it (their results had nowhere to go) and are solved
+    again by the resumed run, which is Ray too."""
+    run_killed(tmp_path, "ray", ray_cluster.get_runtime_context().gcs_address)
     done = {int(p.stem.split("-")[1]) for p in tmp_path.glob("shard-*.parquet")}
     assert len(done) == 1
     written: list[int] = []
