@@ -30,6 +30,7 @@ NLP_Factory = _native.NLP_Factory
 NLP_Solver = _native.NLP_Solver
 Quaternion = _native.Quaternion
 SolverReturn = _native.SolverReturn
+from . import _nlp_problems  # noqa: E402
 from ._camera import ConfigurationViewer  # noqa: E402
 from ._image_viewer import ImageViewer  # noqa: E402
 from ._not_implemented import (  # noqa: E402
@@ -123,6 +124,17 @@ def depthImage2PointCloud(depth, fxycxy):
     fx, fy, cx, cy = f
     v, u = np.indices(d.shape, dtype=np.float64)
     return np.stack([(u - cx) / fx * d, (v - cy) / fy * d, d], axis=-1)
+
+
+def get_NLP_Problem_names() -> list[str]:
+    """The names of the benchmark problems `make_NLP_Problem` knows (robotic's list)."""
+    return list(_nlp_problems.NAMES)
+
+
+def make_NLP_Problem(problem_name: str) -> NLP:
+    """A benchmark problem as an `NLP` (Rosenbrock, Rastrigin, ...; see
+    `robotic_rs._nlp_problems` for which exist and how they compare with robotic's)."""
+    return NLP._wrap(_nlp_problems.make(problem_name))
 
 
 def version() -> str:

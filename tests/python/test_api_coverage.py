@@ -5,14 +5,39 @@ robotic's recorded outputs (section `config_utils`)."""
 
 from __future__ import annotations
 
+import enum
 import json
 from pathlib import Path
 
 import numpy as np
 import pytest
 import robotic_rs as ry
+from robotic_rs._not_implemented import _Unimplemented
 
 API = json.loads((Path(__file__).parents[1] / "reference" / "api.json").read_text())
+NAMES = API["names"]["dir"]
+# The stdlib module robotic's namespace happens to import, and its two C++ submodules.
+NOT_API = {"os", "algo", "calib"}
+# Classes whose members exist on instances only: Frame's unimplemented ones come from its
+# __getattr__, StepObservation's fields are set by its constructor.
+INSTANCES = {"Frame": lambda: ry.Config().addFrame("probe"), "StepObservation": lambda: ry.StepObservation()}
+
+
+def test_every_public_name_of_robotic_exists() -> None:
+    missing = [n for n in NAMES[""] if n not in NOT_API and not hasattr(ry, n)]
+    for cls, members in NAMES.items():
+        if not cls or cls in NOT_API:
+            continue
+        ours = getattr(ry, cls)
+        if isinstance(ours, type) and issubclass(ours, _Unimplemented):
+            continue  # constructing it raises NotImplementedError: no members to reach
+        if cls in INSTANCES:
+            ours = INSTANCES[cls]()
+        member = next(iter(ours), None) if isinstance(ours, type) and issubclass(ours, enum.Enum) else None
+        missing += [
+            f"{cls}.{m}" for m in members if not hasattr(ours, m) and not (member is not None and hasattr(member, m))
+        ]
+    assert not missing, missing
 
 
 @pytest.mark.parametrize(
@@ -20,14 +45,24 @@ API = json.loads((Path(__file__).parents[1] / "reference" / "api.json").read_tex
     [
         lambda: ry.Config().writeURDF(),
         lambda: ry.Config().processStructure(),
+        lambda: ry.Config().addFrame("f").makeRoot(False),
+        lambda: ry.Config().addFrame("f").setTensorShape(np.zeros((2, 2, 2)), [1, 1, 1]),
         lambda: ry.KOMO().addTimeOptimization(),
         lambda: ry.LGP_Tool(None, None),
         lambda: ry.getArucoImage(3),
+        lambda: ry.make_NLP_Problem("SpherePacking"),
     ],
 )
 def test_unimplemented_calls_name_themselves(call) -> None:
     with pytest.raises(NotImplementedError, match="not implemented in robotic_rs"):
         call()
+
+
+def test_unknown_frame_attributes_stay_attribute_errors() -> None:
+    f = ry.Config().addFrame("f")
+    with pytest.raises(AttributeError, match="no attribute 'nonsense'"):
+        f.nonsense  # noqa: B018
+    assert hasattr(f, "setLines") and not hasattr(f, "nonsense")
 
 
 def small_config():

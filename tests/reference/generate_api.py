@@ -17,6 +17,12 @@ exactly the recorded calls. Sections:
   f-Hessian at fixed points, types, bounds), the problem names, `NLP_SolverOptions()`'s
   defaults, and `reportLagrangeGradients` of komo_2_reporting's IK and of a factory
   problem (their keys, types and order; `err` of the factory problem at its solution).
+* `nlp_tools`: `report()` texts (factory and Wedge, verbose 0 and 2), robotic's Newton
+  solve of Rosenbrock from a fixed start (x, f, evals), the trace shapes of a traced
+  factory solve, `getMesh()`'s colors of primitive shapes, and komo_2_reporting's IK
+  `reportLagrangeGradients` over several solves, and of its
+  four-waypoint path (robotic starts each from a noisy
+  initialization, so its numbers spread: the test checks ours within that spread).
 * `names`: `dir()` of the module and of every class (public names), which the coverage
   test checks robotic_rs against.
 * `config_utils`: `asYaml` (both forms) and `asDict` of a small configuration,
@@ -232,6 +238,78 @@ def gen_nlp():
     }
 
 
+def sqr_factory():
+    def sqr_pot(x):
+        y = np.array(x, dtype=float)
+        y[0] -= 1.0
+        return y, np.eye(y.size)
+
+    f = ry.NLP_Factory()
+    f.setDimension(3)
+    f.setBounds([-2, -2, -2], [2, 2, 2])
+    f.setTypes([ry.OT.sos] * 3)
+    f.setEvalCallback(sqr_pot)
+    return f
+
+
+LAGRANGE_RUNS = 12
+
+
+def lagrange_path():
+    """komo_2_reporting's four-waypoint path (its cells 10, 11 and 13)."""
+    C = ry.Config()
+    C.addFile(ry.raiPath("scenarios/pandaSingle.g"))
+    for name, pos in [("way1", [0.4, 0.2, 1.0]), ("way2", [0.4, 0.2, 1.4]), ("way3", [-0.4, 0.2, 1.0]), ("way4", [-0.4, 0.2, 1.4])]:
+        C.addFrame(name).setShape(ry.ST.marker, [0.1]).setPosition(pos)
+    komo = ry.KOMO(C, 4, 10, 2, False)
+    komo.addControlObjective([], 0, 1e-1)
+    komo.addControlObjective([], 2, 1e0)
+    for k in range(1, 5):
+        komo.addObjective([k], ry.FS.positionDiff, ["l_gripper", f"way{k}"], ry.OT.eq, [1e1])
+    komo.addObjective([4], ry.FS.jointState, [], ry.OT.eq, [1e1], [], order=1)
+    solver = ry.NLP_Solver(komo.nlp(), verbose=0)
+    solver.solve()
+    return solver.reportLagrangeGradients(komo.getFeatureNames())
+
+
+def gen_nlp_tools():
+    f = sqr_factory()
+    reports = {"factory": {v: f.report(v) for v in (0, 1, 2)}}
+    wedge = ry.make_NLP_Problem("Wedge")
+    reports["Wedge"] = {v: wedge.report(v) for v in (0, 2)}
+    reports["types"] = {n: ry.make_NLP_Problem(n).report(0) for n in CLOSED_FORM + ["square", "LinearProgram"]}
+    s = ry.NLP_Solver(ry.make_NLP_Problem("Rosenbrock"), verbose=0)
+    s.setInitialization(np.array([-1.0, 1.5]))
+    r = s.solve()
+    rosenbrock = {"x0": [-1.0, 1.5], "x": r.x.tolist(), "f": r.f, "evals": r.evals}
+    s = ry.NLP_Solver(sqr_factory(), verbose=0)
+    s.setTracing(True, True, True, True)
+    r = s.solve()
+    traces = {
+        "evals": r.evals,
+        "shapes": {n: list(np.asarray(getattr(s, n)()).shape) for n in
+                   ["getTrace_x", "getTrace_errs", "getTrace_phi", "getTrace_J", "getTrace_best"]},
+    }
+    runs = [lagrange_ik()["values"] for _ in range(LAGRANGE_RUNS)]
+    path_runs = [lagrange_path() for _ in range(4)]
+    C = ry.Config()
+    C.addFrame("box").setShape(ry.ST.box, [0.1, 0.2, 0.3]).setColor([0.3, 0.6, 0.9])
+    C.addFrame("capsule").setShape(ry.ST.capsule, [0.2, 0.05]).setColor([1.0, 0.5, 0.0, 0.4])
+    C.addFrame("nocolor").setShape(ry.ST.sphere, [0.1])
+    C.addFrame("marker").setShape(ry.ST.marker, [0.1])
+    mesh_colors = {n: np.asarray(C.getFrame(n).getMesh()[2]).tolist() for n in ["box", "capsule", "nocolor", "marker"]}
+    return {
+        "description": "NLP report texts, a Rosenbrock solve, trace shapes, getMesh colors, "
+        f"reportLagrangeGradients of the IK over {LAGRANGE_RUNS} solves",
+        "reports": reports,
+        "rosenbrock": rosenbrock,
+        "traces": traces,
+        "lagrange_ik_runs": runs,
+        "lagrange_path_runs": path_runs,
+        "mesh_colors": mesh_colors,
+    }
+
+
 def gen_names():
     out = {"": [n for n in dir(ry) if not n.startswith("_")]}
     for n in out[""]:
@@ -261,6 +339,7 @@ def gen_config_utils():
 SECTIONS = {
     "quaternion": gen_quaternion,
     "nlp": gen_nlp,
+    "nlp_tools": gen_nlp_tools,
     "names": gen_names,
     "config_utils": gen_config_utils,
 }

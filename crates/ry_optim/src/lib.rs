@@ -13,6 +13,9 @@
 //!
 //! Map of the crate:
 //! - [`nlp`](Nlp): the problem interface, [`summarize_errors`], [`check_jacobian`].
+//! - [`analysis`]: inspecting a problem or a solution: [`analysis::eval_scalar`],
+//!   [`analysis::check_hessian`], [`analysis::lagrange_gradients`], and
+//!   [`analysis::Traced`], which records every evaluation a solve makes.
 //! - [`SolverOptions`], [`Method`], [`QpBackend`]: RAI's `NLP_SolverOptions` and
 //!   `OptMethod`, plus our additions (`constraint_tolerance`, `qp_backend`, `Method::Sqp`).
 //! - [`Solver`], [`SolverReturn`], [`StopReason`]: running a method, traces, results.
@@ -42,6 +45,7 @@
 
 #![warn(missing_docs)]
 
+pub mod analysis;
 mod error;
 mod eval;
 mod fmt;

@@ -465,6 +465,30 @@ impl PyFrame {
         arr2(py, v.len(), 3, &flat)
     }
 
+    /// `(vertices V × 3, triangles T × 3, colors)`: the shape's mesh (empty for
+    /// primitives, whose surfaces robotic_rs computes without a mesh) and, as robotic
+    /// gives for shapes without per-vertex colors, the shape's color as 3 or 4 bytes
+    /// (`⌊255 c⌋`; empty without a color).
+    fn getMesh<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+        let color = self.with(py, |c, id| {
+            Ok(c.frame(id)?
+                .shape
+                .as_ref()
+                .and_then(|s| s.color.clone())
+                .unwrap_or_default())
+        })?;
+        // Truncated as robotic's byte colors are (0.3 → 76); the cast saturates.
+        let bytes: Vec<u8> = color.iter().map(|c| (c * 255.0) as u8).collect();
+        let colors = numpy::PyArray1::<u8>::from_vec(py, bytes);
+        (self.getMeshPoints(py)?, self.getMeshTriangles(py)?, colors).into_pyobject(py)
+    }
+
+    /// robotic's Frame members robotic_rs does not implement: calling one raises
+    /// `NotImplementedError` naming it (crate::not_implemented).
+    fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<Py<PyAny>> {
+        crate::not_implemented::missing_attr(py, "Frame", name)
+    }
+
     /// Mesh triangles (T × 3 vertex indices).
     fn getMeshTriangles<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, numpy::PyArray2<u32>>> {
         let t = self.with(py, |c, id| {

@@ -14,6 +14,8 @@
 //! | `NLP` | `nlp.rs` |
 //! | `NLP_Factory` | `nlp_factory.rs` |
 //! | `NLP_Solver` | `nlp_solver.rs` |
+//! | the calls `NLP` and `NLP_Factory` share (`report`, `eval_scalar`, ...) | `nlp_tools.rs` |
+//! | `NotImplementedError` for robotic's members not implemented (`Frame.__getattr__`) | `not_implemented.rs` |
 //! | `SolverReturn` | `solver_return.rs` |
 //! | `Quaternion` | `quaternion.rs` |
 //! | `_read_params_file` | `params.rs` |
@@ -45,6 +47,8 @@ mod komo;
 mod nlp;
 mod nlp_factory;
 mod nlp_solver;
+mod nlp_tools;
+mod not_implemented;
 mod params;
 mod pickle;
 mod python_types;

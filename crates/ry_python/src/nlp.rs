@@ -47,6 +47,9 @@ pub(crate) struct PyProblem {
     /// The exception of the last failed call into the Python object, to be raised as it
     /// is once the solver has returned (the solver only sees an evaluation error).
     error: Option<PyErr>,
+    /// An `NLP_Factory`: its `getFHessian` and `getInitializationSample` are the NLP
+    /// calls built on this problem, not hooks of the user's (asking them would recurse).
+    factory: bool,
 }
 
 impl PyProblem {
@@ -60,28 +63,31 @@ impl PyProblem {
                 Ok(a)
             }
         };
-        let dim: usize = get(if o.hasattr("getDimension")? {
-            "getDimension"
-        } else {
-            "dimension"
-        })?
-        .extract()?;
+        // A factory's get* calls are NLP calls built on this very reading: read its
+        // properties. Other objects may name them either way (robotic's examples use
+        // `dimension`, `bounds` and `featureTypes`, or `getDimension()` & co.).
+        let factory = o.cast::<PyNlpFactory>().is_ok();
+        let pick = |names: &[&'static str]| -> PyResult<&'static str> {
+            let names = if factory { &names[1..] } else { names };
+            for &n in names {
+                if o.hasattr(n)? {
+                    return Ok(n);
+                }
+            }
+            Err(pyo3::exceptions::PyAttributeError::new_err(format!(
+                "the problem object has none of {}",
+                names.join(", ")
+            )))
+        };
+        let dim: usize = get(pick(&["getDimension", "dimension"])?)?.extract()?;
         if dim > MAX_PYTHON_DIMENSION {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
                 "the problem's dimension {dim} is above the {MAX_PYTHON_DIMENSION} variables a Python problem may have"
             )));
         }
-        let b = get(if o.hasattr("getBounds")? {
-            "getBounds"
-        } else {
-            "bounds"
-        })?;
+        let b = get(pick(&["getBounds", "bounds"])?)?;
         let bounds = problem_bounds(&b, dim)?;
-        let types_obj = get(if o.hasattr("getTypes")? {
-            "getTypes"
-        } else {
-            "types"
-        })?;
+        let types_obj = get(pick(&["getTypes", "types", "featureTypes"])?)?;
         let types = types_obj
             .try_iter()?
             .map(|t| {
@@ -97,6 +103,7 @@ impl PyProblem {
             bounds,
             types,
             error: None,
+            factory,
         })
     }
 
@@ -193,10 +200,39 @@ impl Nlp for PyProblem {
             })
         })
     }
+    fn f_hessian(&mut self, x: &[f64]) -> Option<ry_optim::SparseMatrix> {
+        // A Python problem may give the Hessian of its f terms (`getFHessian(x)`, n × n).
+        Python::attach(|py| {
+            let o = self.obj.bind(py);
+            if self.factory || !o.hasattr("getFHessian").unwrap_or(false) {
+                return None;
+            }
+            let r = o
+                .call_method1("getFHessian", (arr1(py, x),))
+                .and_then(|h| crate::conv::mat_f64(&h, "getFHessian"));
+            match r {
+                Ok((rows, cols, values)) if rows == self.dim && cols == self.dim => {
+                    ry_optim::SparseMatrix::from_dense(rows, cols, &values).ok()
+                }
+                Ok((0, _, _)) | Ok((_, 0, _)) => None,
+                Ok((rows, cols, _)) => {
+                    self.error = Some(pyo3::exceptions::PyValueError::new_err(format!(
+                        "getFHessian: must be {0} × {0}, given {rows} × {cols}",
+                        self.dim
+                    )));
+                    None
+                }
+                Err(e) => {
+                    self.error = Some(e);
+                    None
+                }
+            }
+        })
+    }
     fn initialization(&mut self) -> Vec<f64> {
         Python::attach(|py| {
             let o = self.obj.bind(py);
-            if o.hasattr("getInitializationSample").unwrap_or(false) {
+            if !self.factory && o.hasattr("getInitializationSample").unwrap_or(false) {
                 if let Ok(v) = o
                     .call_method0("getInitializationSample")
                     .and_then(|v| vec_f64(&v, "init"))
@@ -219,7 +255,13 @@ impl Nlp for PyProblem {
     }
 }
 
-fn with_nlp<T>(py: Python<'_>, src: &NlpSource, f: impl FnOnce(&mut dyn Nlp) -> PyResult<T>) -> PyResult<T> {
+/// Runs `f` on the problem behind `src`: a KOMO's NLP, or a Python problem read afresh
+/// (its dimension, bounds and types may have changed since the last call).
+pub(crate) fn with_nlp<T>(
+    py: Python<'_>,
+    src: &NlpSource,
+    f: impl FnOnce(&mut dyn Nlp) -> PyResult<T>,
+) -> PyResult<T> {
     match src {
         NlpSource::Komo(k) => {
             let mut k = crate::errors::write(k.bind(py), "the KOMO of this NLP")?;
@@ -263,7 +305,7 @@ impl PyNlp {
         self.getBounds(py)
     }
     /// The type of every φ entry (as `ry.OT` integers).
-    fn getTypes(&self, py: Python<'_>) -> PyResult<Vec<Py<PyAny>>> {
+    pub(crate) fn getTypes(&self, py: Python<'_>) -> PyResult<Vec<Py<PyAny>>> {
         let types = with_nlp(py, &self.source, |n| Ok(n.feature_types()))?;
         types
             .into_iter()
@@ -311,12 +353,15 @@ impl PyNlp {
         Ok((arr1(py, &phi), arr2(py, m, n, &dense)?))
     }
     /// The start point with initialization noise.
-    fn getInitializationSample<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    pub(crate) fn getInitializationSample<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let x = with_nlp(py, &self.source, |n| Ok(n.initialization()))?;
         Ok(arr1(py, &x))
     }
     /// [f, sos, ineq, eq] of a φ vector.
-    fn summarizeErrors<'py>(
+    pub(crate) fn summarizeErrors<'py>(
         &self,
         py: Python<'py>,
         phi: &Bound<'_, PyAny>,
@@ -327,7 +372,7 @@ impl PyNlp {
     }
     /// Max finite-difference error of the Jacobian at x.
     #[pyo3(signature = (x, tolerance = 1e-4, featureNames = None))]
-    fn checkJacobian(
+    pub(crate) fn checkJacobian(
         &self,
         py: Python<'_>,
         x: &Bound<'_, PyAny>,
@@ -340,6 +385,51 @@ impl PyNlp {
             let r = ry_optim::check_jacobian(n, &x, tolerance).map_err(CoreError::from)?;
             Ok(r.max_error <= tolerance)
         })
+    }
+    /// A description of the problem: kind, dimension, entry types, bounds.
+    #[pyo3(signature = (verbose = 0))]
+    fn report(&self, py: Python<'_>, verbose: i32) -> PyResult<String> {
+        crate::nlp_tools::report(py, &self.source, verbose)
+    }
+    /// A point uniform within the bounds (not necessarily feasible).
+    fn getUniformSample<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        crate::nlp_tools::uniform_sample(py, &self.source)
+    }
+    /// `(cost, gradient, Hessian)` of a problem with only f and sos entries (else an error).
+    fn eval_scalar<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'_, PyAny>,
+    ) -> PyResult<(f64, Vec1<'py>, Vec2<'py>)> {
+        crate::nlp_tools::eval_scalar(py, &self.source, vec_f64(x, "eval_scalar: x")?)
+    }
+    /// The Hessian of the sum of the f entries at x (empty without f entries).
+    fn getFHessian<'py>(&self, py: Python<'py>, x: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        crate::nlp_tools::f_hessian(py, &self.source, vec_f64(x, "getFHessian: x")?)
+    }
+    /// Whether the f-Hessian agrees with finite differences of the f-gradient.
+    fn checkHessian(&self, py: Python<'_>, x: &Bound<'_, PyAny>, tolerance: f64) -> PyResult<bool> {
+        crate::nlp_tools::check_hessian(py, &self.source, vec_f64(x, "checkHessian: x")?, tolerance)
+    }
+    /// The KOMO of a `komo.nlp()`; None for other problems.
+    fn as_KOMO(&self, py: Python<'_>) -> Option<Py<PyKomo>> {
+        match &self.source {
+            NlpSource::Komo(k) => Some(k.clone_ref(py)),
+            NlpSource::Python(_) => None,
+        }
+    }
+    /// The augmented Lagrangian as a problem of its own: not implemented.
+    #[pyo3(signature = (muSquaredPenalty = -1.0, muLogBarrier = -1.0))]
+    fn aug_lag(&self, muSquaredPenalty: f64, muLogBarrier: f64) -> PyResult<()> {
+        let _ = (muSquaredPenalty, muLogBarrier);
+        Err(crate::not_implemented::error("NLP.aug_lag"))
+    }
+    /// An `NLP` around a Python problem object (`make_NLP_Problem`).
+    #[staticmethod]
+    fn _wrap(problem: Py<PyAny>) -> PyNlp {
+        PyNlp {
+            source: NlpSource::Python(problem),
+        }
     }
 }
 

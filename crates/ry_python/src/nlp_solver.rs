@@ -7,11 +7,12 @@ use crate::nlp::NlpSource;
 use crate::nlp::{nlp_source, PyProblem};
 use crate::signals::SignalWatch;
 use crate::solver_return::PySolverReturn;
-use numpy::{PyArray1, PyArray2};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use ry_komo::KomoNlp;
-use ry_optim::{Method, Nlp, SolverOptions};
+use ry_optim::analysis::Traced;
+use ry_optim::{Method, Nlp, SolverOptions, SparseJacobian};
 
 /// Option names of `setOptions`, in RAI's spelling, mapped onto the Rust options.
 fn set_option(o: &mut SolverOptions, key: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
@@ -92,6 +93,10 @@ pub struct PyNlpSolver {
     solver: ry_optim::Solver,
     x: Option<Vec<f64>>,
     dual: Vec<f64>,
+    /// `setTracing`'s trace_phi and trace_J (x and the errors are traced in the solver).
+    tracing: (bool, bool),
+    trace_phi: Vec<Vec<f64>>,
+    trace_jac: Vec<SparseJacobian>,
 }
 
 #[pymethods]
@@ -107,6 +112,9 @@ impl PyNlpSolver {
             solver: ry_optim::Solver::new(options_from_params(py, verbose, explicit)?),
             x: None,
             dual: Vec::new(),
+            tracing: (false, false),
+            trace_phi: Vec::new(),
+            trace_jac: Vec::new(),
         })
     }
 
@@ -190,6 +198,8 @@ impl PyNlpSolver {
                 (!resample).then(|| me.x.clone()).flatten(),
             )
         };
+        let (trace_phi, trace_jac) = read(slf, "the NLP_Solver")?.tracing;
+        let mut traces = (Vec::new(), Vec::new());
         let saved_verbose = solver.options().verbose;
         if verbose > -100 {
             solver.options_mut().verbose = verbose;
@@ -207,7 +217,9 @@ impl PyNlpSolver {
                             Some(x) => x,
                             None => nlp.initialization(),
                         };
-                        let r = solver.solve(&mut nlp, Some(&start));
+                        let mut traced = Traced::new(&mut nlp, trace_phi, trace_jac);
+                        let r = solver.solve(&mut traced, Some(&start));
+                        traces = (traced.phi, traced.jac);
                         if let Ok(ret) = &r {
                             // Leave the path at the solution (getPath reads it).
                             let _ = nlp.komo.set_x(&ret.x);
@@ -225,7 +237,10 @@ impl PyNlpSolver {
                         Some(x) => x,
                         None => p.initialization(),
                     };
-                    Ok(solver.solve(&mut p, Some(&start)))
+                    let mut traced = Traced::new(&mut p, trace_phi, trace_jac);
+                    let r = solver.solve(&mut traced, Some(&start));
+                    traces = (traced.phi, traced.jac);
+                    Ok(r)
                 })?;
                 // The exception of the Python code itself (a KeyboardInterrupt in
                 // `evaluate`, an error of the user's), rather than a SolverError about it.
@@ -245,6 +260,8 @@ impl PyNlpSolver {
         me.solver = solver;
         me.x = Some(ret.x.clone());
         me.dual.clone_from(&ret.dual);
+        me.trace_phi.extend(traces.0);
+        me.trace_jac.extend(traces.1);
         Ok(PySolverReturn::new(ret))
     }
 
@@ -273,16 +290,96 @@ impl PyNlpSolver {
         rows_2d(py, &t, 4)
     }
 
+    /// φ of every evaluation (evals × m; empty unless `setTracing(trace_phi=True)`).
+    fn getTrace_phi<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let m = self.trace_phi.first().map_or(0, Vec::len);
+        if self.trace_phi.is_empty() {
+            return Ok(arr1(py, &[]).into_any());
+        }
+        Ok(rows_2d(py, &self.trace_phi, m)?.into_any())
+    }
+
+    /// The Jacobian of every evaluation (evals × m × n, dense; empty unless
+    /// `setTracing(trace_J=True)`).
+    fn getTrace_J<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let Some(first) = self.trace_jac.first() else {
+            return Ok(arr1(py, &[]).into_any());
+        };
+        let (m, n) = (first.rows, first.cols);
+        let mut flat = Vec::with_capacity(self.trace_jac.len() * m * n);
+        for j in &self.trace_jac {
+            flat.extend(j.to_dense().map_err(CoreError::from)?);
+        }
+        let a = numpy::PyArray1::from_vec(py, flat);
+        Ok(a.reshape([self.trace_jac.len(), m, n])?.into_any())
+    }
+
+    /// The running best of f + sos + ineq + eq per evaluation (evals × 1).
+    fn getTrace_best<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let mut best = f64::INFINITY;
+        let rows: Vec<Vec<f64>> = self
+            .solver
+            .trace_errs()
+            .iter()
+            .map(|e| {
+                best = best.min(e.iter().sum());
+                vec![best]
+            })
+            .collect();
+        rows_2d(py, &rows, 1)
+    }
+
+    /// The problem being solved: the `NLP` (for `komo.nlp()` and Python objects) or the
+    /// `NLP_Factory` given.
+    fn getProblem(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        let src = self.problem.clone().ok_or_else(|| {
+            crate::errors::RyError::new_err("NLP_Solver has no problem: call setProblem(komo.nlp())")
+        })?;
+        if let NlpSource::Python(obj) = &src {
+            if obj.bind(py).cast::<crate::nlp_factory::PyNlpFactory>().is_ok() {
+                return Ok(obj.clone_ref(py));
+            }
+        }
+        Ok(Py::new(py, crate::nlp::PyNlp { source: src })?.into_any())
+    }
+
+    /// Per objective (entries grouped by `featureNames`, e.g. `komo.getFeatureNames()`;
+    /// without them `phi<i>_<type>` per entry): `{'err', 'grad', 'type'}` at the last
+    /// solution, where `grad` = Σ ‖wᵢ ∇φᵢ‖ over its entries with wᵢ = 2φᵢ (sos), the
+    /// multiplier (eq, ineq) or 1 (f); largest first.
+    #[pyo3(signature = (featureNames = Vec::new()))]
+    fn reportLagrangeGradients<'py>(
+        &self,
+        py: Python<'py>,
+        featureNames: Vec<String>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let src = self.problem.as_ref().ok_or_else(|| {
+            crate::errors::RyError::new_err("NLP_Solver has no problem: call setProblem(komo.nlp())")
+        })?;
+        let x = self.x.as_deref().unwrap_or(&[]);
+        crate::nlp_tools::lagrange_gradients(py, src, x, &self.dual, featureNames)
+    }
+
     /// Empties the traces.
-    fn clearTracing(&mut self) {
-        self.solver.clear_tracing();
+    fn clearTracing(mut slf: PyRefMut<'_, Self>) -> PyRefMut<'_, Self> {
+        slf.solver.clear_tracing();
+        slf.trace_phi.clear();
+        slf.trace_jac.clear();
+        slf
     }
 
     /// Turns tracing on or off.
     #[pyo3(signature = (trace_x = true, trace_errs = true, trace_phi = false, trace_J = false))]
-    fn setTracing(&mut self, trace_x: bool, trace_errs: bool, trace_phi: bool, trace_J: bool) {
-        let _ = (trace_phi, trace_J);
-        self.solver.set_tracing(trace_x, trace_errs);
+    fn setTracing(
+        mut slf: PyRefMut<'_, Self>,
+        trace_x: bool,
+        trace_errs: bool,
+        trace_phi: bool,
+        trace_J: bool,
+    ) -> PyRefMut<'_, Self> {
+        slf.solver.set_tracing(trace_x, trace_errs);
+        slf.tracing = (trace_phi, trace_J);
+        slf
     }
 }
 
