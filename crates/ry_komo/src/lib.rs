@@ -35,7 +35,7 @@ pub mod rng;
 mod switch;
 
 pub use error::KomoError;
-pub use komo::{Komo, Objective, ObjectiveKind, ObjectiveReport, MAX_SLICE_BYTES};
+pub use komo::{ControlRow, Komo, Objective, ObjectiveKind, ObjectiveReport, MAX_SLICE_BYTES};
 pub use nlp::KomoNlp;
 pub use parallel::solve_parallel;
 pub use switch::SwitchMode;

@@ -27,10 +27,12 @@ pub struct PyKomo {
     /// A configuration given before the timing (`setConfig` then `setTiming`, the order
     /// of the ext_rrt tutorial): the problem is built when the timing arrives.
     pending: Option<(ry_kin::Config, bool)>,
-    /// How the problem was built, from which configuration (a copy: frame dofs add
-    /// frames to the problem's own), and the calls that shaped it since, in order: what
-    /// a pickled KOMO is rebuilt from (see `pickle`).
-    build: Option<(KomoBuild, ry_kin::Config)>,
+    /// How the problem was built, from which configuration, and the calls that shaped it
+    /// since, in order: what a pickled KOMO is rebuilt from (see `pickle`). The
+    /// configuration is `None` while the problem's own copy of it ([`ry_komo::Komo::original`])
+    /// is still the one given, i.e. until the first frame dof adds frames to it: copying
+    /// it at construction would cost a third of building a one-slice KOMO.
+    build: Option<(KomoBuild, Option<ry_kin::Config>)>,
     calls: Vec<KomoCall>,
 }
 
@@ -70,6 +72,9 @@ impl PyKomo {
     /// Makes a call on the problem and records it for pickling (only once it succeeded:
     /// a failed call leaves the problem as it was).
     fn apply(&mut self, py: Python<'_>, call: KomoCall) -> PyResult<()> {
+        if matches!(call, KomoCall::FrameDof { .. }) {
+            self.keep_given_config();
+        }
         let k = self.get()?;
         guard(|| crate::pickle::apply_call(k, &call))?;
         for w in k.warnings.drain(..) {
@@ -77,6 +82,14 @@ impl PyKomo {
         }
         self.calls.push(call);
         Ok(())
+    }
+
+    /// Copies the configuration the problem was built from before a frame dof adds
+    /// frames to the problem's own copy (see `build`).
+    fn keep_given_config(&mut self) {
+        if let (Some((_, given @ None)), Some(k)) = (self.build.as_mut(), self.inner.as_ref()) {
+            *given = Some(k.original().clone());
+        }
     }
 
     /// Puts back what [`PyKomo::take_for`] took.
@@ -114,7 +127,7 @@ impl PyKomo {
                 let inner = guard(|| ry_komo::Komo::new(&c.inner, p, s, k, e, 1.0).map_err(CoreError::from))?;
                 Ok(PyKomo {
                     inner: Some(inner),
-                    build: Some(((p, s, 1.0, k, e), c.inner.clone())),
+                    build: Some(((p, s, 1.0, k, e), None)),
                     ..PyKomo::default()
                 })
             }
@@ -138,7 +151,7 @@ impl PyKomo {
                 ry_komo::Komo::new(&c, phases, slicesPerPhase, kOrder, e, durationPerPhase)
                     .map_err(CoreError::from)
             })?);
-            self.build = Some(((phases, slicesPerPhase, durationPerPhase, kOrder, e), c));
+            self.build = Some(((phases, slicesPerPhase, durationPerPhase, kOrder, e), None));
             self.calls.clear();
         }
         Ok(())
@@ -160,7 +173,7 @@ impl PyKomo {
         self.inner = Some(guard(|| {
             ry_komo::Komo::new(&c.inner, p, s, k, enableCollisions, d).map_err(CoreError::from)
         })?);
-        self.build = Some(((p, s, d, k, enableCollisions), c.inner.clone()));
+        self.build = Some(((p, s, d, k, enableCollisions), None));
         self.calls.clear();
         Ok(())
     }
@@ -584,6 +597,7 @@ impl PyKomo {
         let pending = me.pending.as_ref().map(|(c, e)| (c, *e));
         let state = match (&me.build, me.inner.as_ref()) {
             (Some((build, config)), Some(k)) => {
+                let config = config.as_ref().unwrap_or_else(|| k.original());
                 crate::pickle::komo_state(py, me.timing, pending, Some((*build, config, k, &me.calls)))?
             }
             _ => crate::pickle::komo_state(py, me.timing, pending, None)?,
@@ -601,7 +615,7 @@ impl PyKomo {
         match parts.problem {
             Some(problem) => {
                 self.inner = Some(crate::pickle::rebuild_komo(&problem)?);
-                self.build = Some((problem.build, problem.config));
+                self.build = Some((problem.build, Some(problem.config)));
                 self.calls = problem.calls;
             }
             None => {
@@ -661,6 +675,7 @@ impl PyKomo {
             }
             (None, None) => None,
         };
+        self.keep_given_config();
         let k = self.get()?;
         let id = guard(|| {
             k.add_frame_dof(name, parent, Some(kind), stable, origin)

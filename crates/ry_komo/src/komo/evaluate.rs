@@ -1,6 +1,6 @@
 //! Evaluating φ and its sparse Jacobian over the slices.
 
-use super::{Komo, Objective, ObjectiveKind, Result};
+use super::{ControlRow, Komo, Objective, ObjectiveKind, Result};
 use crate::KomoError;
 use nalgebra::DMatrix;
 use ry_kin::features::{apply_target_scale, Feature, Scale};
@@ -344,7 +344,7 @@ impl Komo {
     fn eval_control(
         &self,
         o: &Objective,
-        dofs: &[(usize, f64, f64)],
+        dofs: &[ControlRow],
         t: usize,
         out: &mut [f64],
         jac: &mut SparseJacobian,
@@ -372,7 +372,15 @@ impl Komo {
             )));
         }
         if ord == 0 {
-            for (r, &(col, h, q0)) in dofs.iter().enumerate() {
+            for (
+                r,
+                &ControlRow {
+                    column: col,
+                    weight: h,
+                    q0,
+                },
+            ) in dofs.iter().enumerate()
+            {
                 let target = match o.target.len() {
                     0 => q0,
                     1 => o.target[0],
@@ -386,7 +394,15 @@ impl Komo {
         } else {
             let coeffs = binomial_coeffs(ord);
             let f = self.tau.powi(-(ord as i32)) * self.tau.sqrt();
-            for (r, &(col, h, _)) in dofs.iter().enumerate() {
+            for (
+                r,
+                &ControlRow {
+                    column: col,
+                    weight: h,
+                    ..
+                },
+            ) in dofs.iter().enumerate()
+            {
                 let mut y = 0.0;
                 for (i, q) in qs.iter().enumerate() {
                     let c = coeffs[ord - i] * f * s * h;

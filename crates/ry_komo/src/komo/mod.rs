@@ -23,7 +23,7 @@ mod report;
 mod timing;
 
 pub(crate) use dofs::{DofMap, SwitchJoint};
-pub use objective::{Objective, ObjectiveKind, ObjectiveReport};
+pub use objective::{ControlRow, Objective, ObjectiveKind, ObjectiveReport};
 pub(crate) use timing::check_times;
 
 use crate::KomoError;

@@ -15,12 +15,23 @@ pub enum ObjectiveKind {
     /// A control cost on the joint vector: rows for the dofs with `ctrl_H > 0`, each
     /// `(column, H, q0)`; `integral` adds RAI's √τ factor for order ≥ 1.
     Control {
-        /// `(column in q, weight H, default coordinate q0)` per row.
-        dofs: Vec<(usize, f64, f64)>,
+        /// One per row: which coordinate, its weight and its default.
+        dofs: Vec<ControlRow>,
         /// The frames RAI reports: each controlled joint frame and its parent, or `#N`
         /// when there are more than three.
         frames: Vec<String>,
     },
+}
+
+/// A row of a control cost: one joint coordinate with `ctrl_H > 0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControlRow {
+    /// Its column in the joint vector q.
+    pub column: usize,
+    /// The joint's weight `ctrl_H`.
+    pub weight: f64,
+    /// Its default coordinate `q0` (the target of an order-0 cost without one).
+    pub q0: f64,
 }
 
 /// One grounded objective.
@@ -83,9 +94,9 @@ pub struct ObjectiveReport {
 }
 /// RAI's objective name: the order suffix sits between the feature name and its frame
 /// list (`F_Position/vel[e]`, `F_qItself/acc[#14]`).
-fn with_order_suffix(name: &str, order: usize) -> String {
+fn with_order_suffix(name: String, order: usize) -> String {
     let suffix = match order {
-        0 => String::new(),
+        0 => return name,
         1 => "/vel".to_string(),
         2 => "/acc".to_string(),
         o => format!("/order{o}"),
@@ -182,14 +193,19 @@ impl Komo {
                 .iter()
                 .map(|&i| FrameId(i))
                 .collect();
-            let mut names = Vec::new();
-            for j in &joints {
-                names.push(base.frames()[j.0].name.clone());
-                if let Some(p) = base.frames()[j.0].parent {
-                    names.push(base.frames()[p.0].name.clone());
-                }
-            }
-            let tag = frame_tag(&names);
+            // The joint frames and their parents; their names only when at most three
+            // (RAI's tag is `#N` beyond that, and a robot has more).
+            let named = |j: &FrameId| std::iter::once(j.0).chain(base.frames()[j.0].parent.map(|p| p.0));
+            let count: usize = joints.iter().map(|j| named(j).count()).sum();
+            let tag = if count <= 3 {
+                joints
+                    .iter()
+                    .flat_map(named)
+                    .map(|f| base.frames()[f].name.clone())
+                    .collect()
+            } else {
+                vec![format!("#{count}")]
+            };
             frame_tag_of = Some(tag.clone());
             joint_list = Some(joints.clone());
             Box::new(OriginalJointState {
@@ -201,7 +217,7 @@ impl Komo {
         };
         let base = &self.original;
         let order = order.unwrap_or_else(|| feature.min_order());
-        let name = with_order_suffix(&feature.name(base), order);
+        let name = with_order_suffix(feature.name(base), order);
         if order > self.k_order {
             return Err(KomoError::Order {
                 name,
@@ -347,12 +363,16 @@ impl Komo {
             }
             for k in 0..j.dim() {
                 if j.ctrl_h > 0.0 {
-                    dofs.push((col + k, j.ctrl_h, j.q0.get(k).copied().unwrap_or(0.0)));
+                    dofs.push(ControlRow {
+                        column: col + k,
+                        weight: j.ctrl_h,
+                        q0: j.q0.get(k).copied().unwrap_or(0.0),
+                    });
                 }
             }
         }
         let frames = frame_tag(&frame_names);
-        let name = with_order_suffix(&format!("F_qItself[{}]", frames.join(",")), order);
+        let name = with_order_suffix(format!("F_qItself[{}]", frames.join(",")), order);
         if order > self.k_order {
             return Err(KomoError::Order {
                 name,

@@ -50,7 +50,7 @@ impl Komo {
             let scale = match (&o.kind, &o.scale) {
                 // RAI reports a control cost's scale per dof, H included.
                 (ObjectiveKind::Control { dofs, .. }, Scale::Scalar(s)) => {
-                    dofs.iter().map(|&(_, h, _)| s * h).collect()
+                    dofs.iter().map(|d| s * d.weight).collect()
                 }
                 (_, Scale::None) => Vec::new(),
                 (_, Scale::Scalar(s)) => vec![*s],
