@@ -31,10 +31,9 @@ NLP_Solver = _native.NLP_Solver
 Quaternion = _native.Quaternion
 SolverReturn = _native.SolverReturn
 from . import _nlp_problems  # noqa: E402
-from ._camera import ConfigurationViewer  # noqa: E402
+from ._camera import CameraViewSensor, ConfigurationViewer  # noqa: E402
 from ._image_viewer import ImageViewer  # noqa: E402
 from ._not_implemented import (  # noqa: E402
-    CameraViewSensor,
     DataGen,
     KOMO_Objective,
     LGP_TAMP_Abstraction,

@@ -14,6 +14,7 @@ from ._botop import BSpline as BSpline
 from ._botop import Simulation as Simulation
 from ._botop import SimulationState as SimulationState
 from ._botop import StepObservation as StepObservation
+from ._camera import CameraViewSensor as CameraViewSensor
 from ._camera import ConfigurationViewer as ConfigurationViewer
 from ._config import Config as Config
 from ._enums import FS as FS
@@ -44,7 +45,6 @@ from ._native import SolverReturn as SolverReturn
 from ._native import rnd_seed as rnd_seed
 from ._native import rnd_seed_random as rnd_seed_random
 from ._native import solveKOMOsParallel as solveKOMOsParallel
-from ._not_implemented import CameraViewSensor as CameraViewSensor
 from ._not_implemented import DataGen as DataGen
 from ._not_implemented import KOMO_Objective as KOMO_Objective
 from ._not_implemented import LGP_TAMP_Abstraction as LGP_TAMP_Abstraction

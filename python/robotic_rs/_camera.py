@@ -76,6 +76,15 @@ class Snapshot:
         return f'<iframe srcdoc="{_html.escape(self.html, quote=True)}" style="width:100%;height:500px;border:none"></iframe>'
 
 
+class CameraViewSensor:
+    """robotic's `CameraViewSensor`: a type robotic binds without a constructor or any
+    method (its sensors are set up and read through `CameraView`). As there, it cannot be
+    constructed: that raises TypeError."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        raise TypeError("robotic_rs.CameraViewSensor: No constructor defined!")
+
+
 def viewer_of(C: Any) -> ConfigurationViewer:
     """The configuration's viewer handle (created on first use)."""
     v = C.__dict__.get("_ry_viewer")

@@ -73,10 +73,6 @@ class OptBenchmark_InvKin_Endeff(_Unimplemented):
     """robotic's `OptBenchmark_InvKin_Endeff`: not implemented."""
 
 
-class CameraViewSensor(_Unimplemented):
-    """robotic's `CameraViewSensor`: not implemented (`CameraView` renders sensors)."""
-
-
 def getArucoImage(id: int) -> NoReturn:
     """robotic's `getArucoImage`: not implemented."""
     raise error("getArucoImage")

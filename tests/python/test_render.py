@@ -203,3 +203,10 @@ def test_bad_camera_attributes_raise():
         cam.computeImageAndDepth(C)
     with pytest.raises(RuntimeError):
         CameraView(C).computeSegmentationID()
+
+
+def test_camera_view_sensor_has_no_constructor_as_in_robotic() -> None:
+    # robotic binds the type without a constructor or methods: constructing it is a TypeError.
+    with pytest.raises(TypeError, match="No constructor defined"):
+        ry.CameraViewSensor()
+    assert [m for m in dir(ry.CameraViewSensor) if not m.startswith("_")] == []
