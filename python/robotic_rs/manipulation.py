@@ -39,6 +39,10 @@ from ._komo import KOMO
 # robotic_rs's SQP as a solver method value (not a member of robotic's OptMethod).
 _SQP_METHOD = 100
 
+# robotic's feasibility rule (eq and ineq below 0.1): an augmented-Lagrangian result
+# inside it but outside our tolerance gets the SQP rescue; one outside it does not.
+_RESCUE_WITHIN = 0.1
+
 _AXIS = {"x": 0, "y": 1, "z": 2}
 
 # scalarProduct<A><B>(f1, f2) = e_A(f1) · e_B(f2); FS has no ZX or ZY, which are YX/XY...
@@ -389,21 +393,29 @@ class KOMO_ManipulationHelper:
 
         As robotic's helper: RAI's augmented Lagrangian with its options (damping 0.1,
         stopTolerance 1e-3, lambdaMax 100, 20 inner and 200 evaluations). When that ends
-        infeasible, the SQP solves from the same start (200 evaluations for waypoints, 50
-        for a motion); when a waypoint problem ends feasible with errors above 1e-3, a few
+        infeasible but within robotic's rule (eq, ineq < 0.1), the SQP solves from the same
+        start (200 evaluations for waypoints, 50 for a motion); when a waypoint problem ends feasible with errors above 1e-3, a few
         SQP steps polish its solution; the better result is kept."""
         nlp = self.komo.nlp()
         x0 = nlp.getInitializationSample()
         solver = _native.NLP_Solver(nlp, verbose=verbose - 1)
-        solver.setOptions(method=OptMethod.AugmentedLag, damping=1e-1, stopTolerance=1e-3, lambdaMax=100.0, stopInners=20, stopEvals=200)
+        # setOptions starts from the defaults (verbose 1 included, as in robotic): the
+        # helper's verbosity is passed again.
+        solver.setOptions(
+            verbose=verbose - 1, method=OptMethod.AugmentedLag, damping=1e-1, stopTolerance=1e-3, lambdaMax=100.0, stopInners=20, stopEvals=200
+        )
         solver.setInitialization(x0)
         ret = solver.solve(0)
         if not ret.feasible:
-            # The augmented Lagrangian can settle in a basin (a self-collision, a wrong
-            # side of an object) that the SQP, from the same start, avoids.
-            # On a motion (hundreds of variables, a QP per step costing tens of ms) that
-            # rescue either works within a few dozen steps or not at all, so it gets fewer.
-            ret = self._better(nlp, ret, x0, verbose, 50 if self._motion else 200)
+            if ret.eq < _RESCUE_WITHIN and ret.ineq < _RESCUE_WITHIN:
+                # The augmented Lagrangian can settle just outside the tolerance in a basin (a
+                # self-collision, a wrong side of an object) that the SQP, from the same start,
+                # avoids. Far outside (robotic's helper reports that as infeasible too) the
+                # rescue costs tens of QPs and, on the benchmark's helper problems and 96
+                # endless-box placements, never found a feasible point: it is not run.
+                # On a motion (hundreds of variables, a QP per step costing tens of ms) that
+                # rescue either works within a few dozen steps or not at all, so it gets fewer.
+                ret = self._better(nlp, ret, x0, verbose, 50 if self._motion else 200)
         elif not self._motion and (ret.eq > 1e-3 or ret.ineq > 1e-3):
             # It stops with errors up to 1e-2 (millimetres of penetration in a grasp): a
             # few SQP steps from there polish them to the SQP's precision. A motion's
@@ -429,7 +441,7 @@ class KOMO_ManipulationHelper:
         sqp.setInitialization(x)
         # The SQP itself: the binding's default method is RAI's augmented Lagrangian with
         # an SQP finish, which is what failed before this rescue.
-        sqp.setOptions(method=_SQP_METHOD, stopEvals=evals)
+        sqp.setOptions(verbose=verbose - 1, method=_SQP_METHOD, stopEvals=evals)
         other = sqp.solve(0)
         better = (other.feasible and not ret.feasible) or (other.feasible == ret.feasible and other.eq + other.ineq < ret.eq + ret.ineq)
         if better:

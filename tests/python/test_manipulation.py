@@ -335,3 +335,22 @@ def test_bad_input_raises_clearly() -> None:
     assert not M.feasible
     with pytest.raises(ValueError, match="q1"):
         ry.KOMO_ManipulationHelper().setup_point_to_point_motion(C, [0.0, 1.0])
+
+
+def test_an_impossible_placement_ends_infeasible_quietly(capfd: pytest.CaptureFixture[str]) -> None:
+    # The endless-box demo's long box grasped along y cannot stand on its y axis there:
+    # robotic's augmented Lagrangian ends far outside its 0.1 rule (eq about 1.1), which
+    # gets no SQP rescue; at verbose=0 neither solver prints.
+    C = P.endless(ry)
+    M = ry.KOMO_ManipulationHelper()
+    M.setup_pick_and_place_waypoints(C, P.GRIPPER, "box", homing_scale=1e-1)
+    M.grasp_box(1.0, P.GRIPPER, "box", P.PALM, "y")
+    M.place_box(2.0, "box", P.TABLE, P.PALM, "y")
+    M.no_collisions([], [P.PALM, P.TABLE])
+    M.target_relative_xy_position(2.0, "box", P.TABLE, [0.2, 0.3])
+    ret = M.solve(verbose=0)
+    assert not ret.feasible and not M.feasible and M.path is None
+    assert ret.eq > 0.1
+    assert ret.evals <= 200  # the augmented Lagrangian's budget, no rescue on top
+    out = capfd.readouterr()
+    assert out.out == "" and out.err == ""
