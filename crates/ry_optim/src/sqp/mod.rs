@@ -71,9 +71,11 @@
 //!
 //! Map: `state` (the working state [`Sqp`](state::Sqp), the step, the tuning constants),
 //! `model` (gradient, Gauss-Newton Hessian plus secant estimate, convexification),
-//! `secant` (the block-diagonal secant estimate), `equality_step` (the working-set KKT
-//! shortcut), `elastic_qp` (the elastic QP for the QP engine, the `ν` steering, the
-//! feasibility QP), `driver` (the iteration: acceptance, trust radius, stopping).
+//! `secant` (the block-diagonal secant estimate), `equality_step` (the working-set
+//! shortcut and its active-set iterations), `working_set_kkt` (the shortcut's KKT system:
+//! ordering, inertia-corrected factorization, refinement, tangential extension),
+//! `elastic_qp` (the elastic QP for the QP engine, the `ν` steering, the feasibility QP),
+//! `driver` (the iteration: acceptance, trust radius, stopping).
 
 mod driver;
 mod elastic_qp;
@@ -81,5 +83,6 @@ mod equality_step;
 mod model;
 mod secant;
 mod state;
+mod working_set_kkt;
 
 pub(crate) use driver::solve;
