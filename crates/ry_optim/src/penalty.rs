@@ -212,34 +212,26 @@ impl Newton {
         lag: &Lagrangian,
         opts: &SolverOptions,
     ) -> Result<NewtonStop, OptimError> {
-        let n = prob.n;
         self.inner_iters += 1;
+        let max_delta = self.direction(prob, opts);
+        if max_delta < 0.1 * self.stop_tolerance {
+            return Ok(NewtonStop::DeltaConverge);
+        }
+        let line_steps = self.line_search(prob, lag, opts)?;
+        if opts.verbose > 1 {
+            println!(
+                "--newton-- it: {:4}  |Delta|: {:.4e}  alpha: {:.4e}  evals: {:4}  f(x): {:.6e}",
+                self.inner_iters, max_delta, self.alpha, prob.evals, self.fx
+            );
+        }
+        Ok(self.stop_criterion(prob, opts, max_delta, line_steps))
+    }
 
-        // Decouple bound-active coordinates and add the damping.
-        self.sky.assign_sym_upper(&self.h);
-        if self.use_bounds {
-            for i in 0..n {
-                self.active[i] = prob.bounded[i]
-                    && prob.hi[i] > prob.lo[i]
-                    && (self.pt.x[i] >= prob.hi[i] - 1e-10 || self.pt.x[i] <= prob.lo[i] + 1e-10);
-            }
-            if self.active.iter().any(|&a| a) {
-                let mut hh = self.h.clone();
-                for j in 0..n {
-                    for p in hh.colptr[j]..hh.colptr[j + 1] {
-                        let i = hh.rowidx[p];
-                        if i != j && (self.active[i] || self.active[j]) {
-                            hh.val[p] = 0.0;
-                        }
-                    }
-                }
-                self.sky.assign_sym_upper(&hh);
-            }
-        }
-        if self.beta != 0.0 {
-            self.sky.add_diag(self.beta);
-        }
-        let mut ok = self.sky.factor();
+    /// The Newton direction `Δ = -(H + βI)⁻¹ g` into `self.delta` (the gradient
+    /// direction of length `step_max` where that fails or does not descend), capped at
+    /// `step_max`; its `max |Δ|`.
+    fn direction(&mut self, prob: &Problem, opts: &SolverOptions) -> f64 {
+        let mut ok = self.factor_hessian(prob);
         if ok {
             for (d, g) in self.delta.iter_mut().zip(&self.g) {
                 *d = -g;
@@ -263,10 +255,49 @@ impl Newton {
             self.delta.iter_mut().for_each(|d| *d *= s);
             max_delta = opts.step_max;
         }
-        if max_delta < 0.1 * self.stop_tolerance {
-            return Ok(NewtonStop::DeltaConverge);
-        }
+        max_delta
+    }
 
+    /// Factors the Hessian with the damping on its diagonal, the coordinates at an active
+    /// bound decoupled from the others; whether the factorization succeeded.
+    fn factor_hessian(&mut self, prob: &Problem) -> bool {
+        let n = prob.n;
+        self.sky.assign_sym_upper(&self.h);
+        if self.use_bounds {
+            for i in 0..n {
+                self.active[i] = prob.bounded[i]
+                    && prob.hi[i] > prob.lo[i]
+                    && (self.pt.x[i] >= prob.hi[i] - 1e-10 || self.pt.x[i] <= prob.lo[i] + 1e-10);
+            }
+            if self.active.iter().any(|&a| a) {
+                let mut hh = self.h.clone();
+                for j in 0..n {
+                    for p in hh.colptr[j]..hh.colptr[j + 1] {
+                        let i = hh.rowidx[p];
+                        if i != j && (self.active[i] || self.active[j]) {
+                            hh.val[p] = 0.0;
+                        }
+                    }
+                }
+                self.sky.assign_sym_upper(&hh);
+            }
+        }
+        if self.beta != 0.0 {
+            self.sky.add_diag(self.beta);
+        }
+        self.sky.factor()
+    }
+
+    /// The backtracking line search along `self.delta` from the persistent step size:
+    /// the first point meeting the Wolfe (Armijo) condition becomes the iterate. The
+    /// number of step-size decreases.
+    fn line_search(
+        &mut self,
+        prob: &mut Problem,
+        lag: &Lagrangian,
+        opts: &SolverOptions,
+    ) -> Result<usize, OptimError> {
+        let n = prob.n;
         let mut line_steps = 0;
         loop {
             if self.alpha > 1.0 {
@@ -296,28 +327,7 @@ impl Newton {
                 );
             }
             if !fy.is_nan() && wolfe {
-                // The relative test (not RAI's) ends inner loops that crawl on a huge
-                // penalty value, as for infeasible problems.
-                let tiny_f = (opts.stop_f_tolerance > 0.0 && self.fx - fy < self.stop_f_tolerance)
-                    || self.fx - fy < 1e-9 * self.fx.abs();
-                if tiny_f {
-                    self.num_tiny_f += 1;
-                } else {
-                    self.num_tiny_f = 0;
-                }
-                let moved = self
-                    .y
-                    .iter()
-                    .zip(&self.pt.x)
-                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-                if moved < 1e-2 * self.stop_tolerance {
-                    self.num_tiny_x += 1;
-                } else {
-                    self.num_tiny_x = 0;
-                }
-                std::mem::swap(&mut self.pt, &mut self.trial);
-                self.refresh(prob, lag);
-                self.alpha *= opts.step_inc;
+                self.take_trial(prob, lag, opts, fy);
                 break;
             }
             if prob.evals >= opts.stop_evals || line_steps > opts.stop_line_steps {
@@ -327,14 +337,45 @@ impl Newton {
             self.alpha *= opts.step_dec;
             line_steps += 1;
         }
-        if opts.verbose > 1 {
-            println!(
-                "--newton-- it: {:4}  |Delta|: {:.4e}  alpha: {:.4e}  evals: {:4}  f(x): {:.6e}",
-                self.inner_iters, max_delta, self.alpha, prob.evals, self.fx
-            );
-        }
+        Ok(line_steps)
+    }
 
-        let stop = if max_delta < self.stop_tolerance {
+    /// The trial point (of value `fy`) becomes the iterate: the tiny-step counters, the
+    /// refreshed model, a larger step size.
+    fn take_trial(&mut self, prob: &Problem, lag: &Lagrangian, opts: &SolverOptions, fy: f64) {
+        // The relative test (not RAI's) ends inner loops that crawl on a huge
+        // penalty value, as for infeasible problems.
+        let tiny_f = (opts.stop_f_tolerance > 0.0 && self.fx - fy < self.stop_f_tolerance)
+            || self.fx - fy < 1e-9 * self.fx.abs();
+        if tiny_f {
+            self.num_tiny_f += 1;
+        } else {
+            self.num_tiny_f = 0;
+        }
+        let moved = self
+            .y
+            .iter()
+            .zip(&self.pt.x)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        if moved < 1e-2 * self.stop_tolerance {
+            self.num_tiny_x += 1;
+        } else {
+            self.num_tiny_x = 0;
+        }
+        std::mem::swap(&mut self.pt, &mut self.trial);
+        self.refresh(prob, lag);
+        self.alpha *= opts.step_inc;
+    }
+
+    /// Why the run ends after this step, if it does (RAI's stop criteria, in RAI's order).
+    fn stop_criterion(
+        &mut self,
+        prob: &Problem,
+        opts: &SolverOptions,
+        max_delta: f64,
+        line_steps: usize,
+    ) -> NewtonStop {
+        if max_delta < self.stop_tolerance {
             NewtonStop::DeltaConverge
         } else if self.num_tiny_f > opts.stop_tiny_steps {
             self.num_tiny_f = 0;
@@ -348,8 +389,7 @@ impl Newton {
             NewtonStop::LineSearchSteps
         } else {
             NewtonStop::None
-        };
-        Ok(stop)
+        }
     }
 }
 
@@ -360,6 +400,60 @@ pub(crate) fn solve(
     x0: &[f64],
     dual0: Option<&[f64]>,
 ) -> Result<MethodOutcome, OptimError> {
+    let m = prob.m;
+    let (method, mut lag) = method_and_lagrangian(prob, opts, dual0)?;
+    let single = matches!(method, Method::Newton | Method::SingleSquaredPenalty);
+    let mut newton = start(prob, opts, x0, &lag)?;
+    if !single {
+        newton.stop_tolerance = 3.0 * opts.stop_tolerance;
+        let f = 3.0 * opts.stop_f_tolerance;
+        newton.stop_f_tolerance = if f > 0.0 { f } else { 1e-3 };
+    }
+
+    let mut outer = OuterLoop {
+        x_before: newton.pt.x.clone(),
+        count: 0,
+        num_bad: 0,
+        single,
+    };
+    let stop = loop {
+        let crit = newton.step(prob, &lag, opts)?;
+        if crit == NewtonStop::None {
+            continue;
+        }
+        if let Some(stop) = outer.end_of_run(&mut newton, prob, opts, crit) {
+            break stop;
+        }
+        outer.count += 1;
+        update_multipliers(&mut lag, prob, &newton.pt.phi, opts, method);
+        newton.refresh(prob, &lag);
+        outer.x_before.clone_from(&newton.pt.x);
+        newton.alpha = newton.alpha.clamp(0.01, 1.0);
+        newton.stop_tolerance = opts.stop_tolerance;
+        newton.stop_f_tolerance = opts.stop_f_tolerance;
+    };
+    let dual = if method == Method::AugmentedLag {
+        lag.lambda
+    } else {
+        vec![0.0; m]
+    };
+    Ok(MethodOutcome {
+        point: newton.pt,
+        dual,
+        done: !matches!(stop, StopReason::MaxEvals | StopReason::MaxOuters),
+        stop,
+        iterations: outer.count + 1,
+        start_violation: f64::NAN,
+    })
+}
+
+/// The method that runs (a penalty method without hard constraints is a single squared
+/// penalty run) and its surrogate's first parameters (multipliers from `dual0`).
+fn method_and_lagrangian(
+    prob: &Problem,
+    opts: &SolverOptions,
+    dual0: Option<&[f64]>,
+) -> Result<(Method, Lagrangian), OptimError> {
     let m = prob.m;
     let n_constraints = prob.count(ObjectiveType::is_constraint);
     let mut method = opts.method;
@@ -386,8 +480,17 @@ pub(crate) fn solve(
     if method != Method::Newton && !has_hard {
         method = Method::SingleSquaredPenalty;
     }
-    let single = matches!(method, Method::Newton | Method::SingleSquaredPenalty);
+    Ok((method, lag))
+}
 
+/// The Newton loop at `x0` (clipped to the bounds for the bounded variant), after
+/// checking that the start is finite and inside every barrier.
+fn start(
+    prob: &mut Problem,
+    opts: &SolverOptions,
+    x0: &[f64],
+    lag: &Lagrangian,
+) -> Result<Newton, OptimError> {
     let mut start = Point::default();
     let mut x = x0.to_vec();
     let use_bounds = opts.bounded_newton;
@@ -399,35 +502,46 @@ pub(crate) fn solve(
     }
     let l0 = lag.value(&prob.types, &start.phi);
     if l0.is_nan() || l0 == f64::INFINITY {
-        if let Some((index, value)) = barrier_violation(&prob.types, &start.phi, use_lb) {
+        if let Some((index, value)) = barrier_violation(&prob.types, &start.phi, lag.use_lb) {
             return Err(OptimError::InfeasibleStart { index, value });
         }
     }
     let mut newton = Newton::new(start, opts, use_bounds);
-    newton.refresh(prob, &lag);
-    if !single {
-        newton.stop_tolerance = 3.0 * opts.stop_tolerance;
-        let f = 3.0 * opts.stop_f_tolerance;
-        newton.stop_f_tolerance = if f > 0.0 { f } else { 1e-3 };
-    }
+    newton.refresh(prob, lag);
+    Ok(newton)
+}
 
-    let mut x_before = newton.pt.x.clone();
-    let mut outer = 0usize;
-    let mut num_bad = 0usize;
-    let stop = loop {
-        let crit = newton.step(prob, &lag, opts)?;
-        if crit == NewtonStop::None {
-            continue;
-        }
+/// The outer loop's state: runs of the Newton loop between multiplier updates.
+struct OuterLoop {
+    /// The iterate at the start of the current run.
+    x_before: Vec<f64>,
+    /// Completed outer iterations.
+    count: usize,
+    /// Consecutive runs that ended other than by a converged step.
+    num_bad: usize,
+    /// One run only (Newton, single squared penalty).
+    single: bool,
+}
+
+impl OuterLoop {
+    /// After a run of the Newton loop that ended with `crit`: the reason to stop, if any.
+    fn end_of_run(
+        &mut self,
+        newton: &mut Newton,
+        prob: &Problem,
+        opts: &SolverOptions,
+        crit: NewtonStop,
+    ) -> Option<StopReason> {
+        let outer = self.count;
         let errs = newton.pt.errs;
         let step = newton
             .pt
             .x
             .iter()
-            .zip(&x_before)
+            .zip(&self.x_before)
             .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-        num_bad = if crit > NewtonStop::DeltaConverge {
-            num_bad + 1
+        self.num_bad = if crit > NewtonStop::DeltaConverge {
+            self.num_bad + 1
         } else {
             0
         };
@@ -442,51 +556,32 @@ pub(crate) fn solve(
                 step
             );
         }
-        if single {
-            break if crit == NewtonStop::CritEvals {
+        if self.single {
+            return Some(if crit == NewtonStop::CritEvals {
                 StopReason::MaxEvals
             } else {
                 StopReason::Converged
-            };
+            });
         }
         if outer >= 1 && step < opts.stop_tolerance {
             let g_ok = opts.stop_g_tolerance < 0.0 || errs[2] + errs[3] < opts.stop_g_tolerance;
             if g_ok {
-                break StopReason::Converged;
-            } else if num_bad > 6 {
-                break StopReason::Stalled;
+                return Some(StopReason::Converged);
+            } else if self.num_bad > 6 {
+                return Some(StopReason::Stalled);
             }
         }
         if opts.stop_evals > 0 && prob.evals >= opts.stop_evals {
-            break StopReason::MaxEvals;
+            return Some(StopReason::MaxEvals);
         }
         if opts.stop_inners > 0 && newton.inner_iters >= opts.stop_inners {
             newton.inner_iters = 0;
         }
         if opts.stop_outers > 0 && outer >= opts.stop_outers {
-            break StopReason::MaxOuters;
+            return Some(StopReason::MaxOuters);
         }
-        outer += 1;
-        update_multipliers(&mut lag, prob, &newton.pt.phi, opts, method);
-        newton.refresh(prob, &lag);
-        x_before.clone_from(&newton.pt.x);
-        newton.alpha = newton.alpha.clamp(0.01, 1.0);
-        newton.stop_tolerance = opts.stop_tolerance;
-        newton.stop_f_tolerance = opts.stop_f_tolerance;
-    };
-    let dual = if method == Method::AugmentedLag {
-        lag.lambda
-    } else {
-        vec![0.0; m]
-    };
-    Ok(MethodOutcome {
-        point: newton.pt,
-        dual,
-        done: !matches!(stop, StopReason::MaxEvals | StopReason::MaxOuters),
-        stop,
-        iterations: outer + 1,
-        start_violation: f64::NAN,
-    })
+        None
+    }
 }
 
 /// RAI's `aulaUpdate`: multipliers (augmented Lagrangian only), then the penalty weights.
