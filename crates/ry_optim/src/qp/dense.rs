@@ -47,7 +47,31 @@ impl DenseIpm {
         status
     }
 
+    /// Solves the QP scaled by `self.c` (set here): the unconstrained case directly,
+    /// otherwise from CVXOPT's start by predictor-corrector iterations; the best iterate
+    /// ends in `sol`.
     fn solve_scaled(&mut self, qp: &Qp, sol: &mut QpSolution) -> QpStatus {
+        self.prepare(qp, sol);
+        if qp.m() == 0 {
+            return self.solve_unconstrained(qp, sol);
+        }
+        if !self.start(qp, sol) {
+            return QpStatus::Failed;
+        }
+        let best = self.iterate(qp, sol);
+        sol.z.clone_from(&self.best_z);
+        sol.lambda.clone_from(&self.best_l);
+        if best <= TOLERANCE {
+            QpStatus::Solved
+        } else if best <= 1e-6 {
+            QpStatus::Inaccurate
+        } else {
+            QpStatus::Failed
+        }
+    }
+
+    /// Sizes the workspace and `sol` for `qp` (all zero) and sets the objective scale.
+    fn prepare(&mut self, qp: &Qp, sol: &mut QpSolution) {
         let n = qp.n();
         let m = qp.m();
         reset(&mut sol.z, n);
@@ -70,27 +94,31 @@ impl DenseIpm {
         }
         let pmax = qp.p.val.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         self.c = 1.0 / abs_max(&qp.q).max(pmax).max(1.0);
-        if m == 0 {
-            // Unconstrained: P z = -q.
-            if !self.factor(qp, 0.0) {
-                return QpStatus::Failed;
-            }
-            for (z, q) in sol.z.iter_mut().zip(&qp.q) {
-                *z = -self.c * q;
-            }
-            self.kkt.solve(&mut sol.z);
-            return if sol.z.iter().all(|v| v.is_finite()) {
-                QpStatus::Solved
-            } else {
-                QpStatus::Failed
-            };
-        }
+    }
 
-        // Start (as CVXOPT): the solution of the KKT system with unit weights,
-        // (P + GᵀG) z = -q + Gᵀh, then s = h - Gz and λ = -s shifted to be positive.
-        self.w.iter_mut().for_each(|w| *w = 1.0);
+    /// Without inequality rows: `P z = -q`.
+    fn solve_unconstrained(&mut self, qp: &Qp, sol: &mut QpSolution) -> QpStatus {
         if !self.factor(qp, 0.0) {
             return QpStatus::Failed;
+        }
+        for (z, q) in sol.z.iter_mut().zip(&qp.q) {
+            *z = -self.c * q;
+        }
+        self.kkt.solve(&mut sol.z);
+        if sol.z.iter().all(|v| v.is_finite()) {
+            QpStatus::Solved
+        } else {
+            QpStatus::Failed
+        }
+    }
+
+    /// The start (as CVXOPT): the solution of the KKT system with unit weights,
+    /// `(P + GᵀG) z = -q + Gᵀh`, then `s = h - Gz` and `λ = -s` shifted to be positive.
+    /// `false` if that system cannot be factored.
+    fn start(&mut self, qp: &Qp, sol: &mut QpSolution) -> bool {
+        self.w.iter_mut().for_each(|w| *w = 1.0);
+        if !self.factor(qp, 0.0) {
+            return false;
         }
         for (t, q) in self.tmp.iter_mut().zip(&qp.q) {
             *t = -self.c * q;
@@ -98,16 +126,21 @@ impl DenseIpm {
         qp.g.add_transpose_times(&qp.h, &mut self.tmp);
         sol.z.copy_from_slice(&self.tmp);
         self.kkt.solve(&mut sol.z);
-        for i in 0..m {
+        for i in 0..qp.m() {
             self.s[i] = qp.h[i] - qp.g.row_dot(i, &sol.z);
             sol.lambda[i] = -self.s[i];
         }
         shift_positive(&mut self.s);
         shift_positive(&mut sol.lambda);
+        true
+    }
 
+    /// The interior-point iterations from the start in `sol`, keeping the iterate of
+    /// least error in `best_z`, `best_l`; that error.
+    fn iterate(&mut self, qp: &Qp, sol: &mut QpSolution) -> f64 {
         let scale_q = 1.0 + self.c * abs_max(&qp.q);
         let scale_h = 1.0 + abs_max(&qp.h);
-        let m_f = m as f64;
+        let m_f = qp.m() as f64;
         let mut best = f64::INFINITY;
         self.best_z.clone_from(&sol.z);
         self.best_l.clone_from(&sol.lambda);
@@ -132,62 +165,63 @@ impl DenseIpm {
             if err <= TOLERANCE || gap <= 1e-14 * (1.0 + pobj.abs()) {
                 break;
             }
-
-            for i in 0..m {
-                self.w[i] = sol.lambda[i] / self.s[i];
-            }
-            if !(self.factor(qp, 1e-14) || self.factor(qp, 1e-9)) {
+            if !self.predictor_corrector(qp, sol, mu) {
                 break;
             }
+        }
+        best
+    }
 
-            // Predictor (affine scaling).
-            for i in 0..m {
-                self.rc[i] = self.s[i] * sol.lambda[i];
-            }
-            let (mut dz, mut ds, mut dl) = (
-                std::mem::take(&mut self.dz_aff),
-                std::mem::take(&mut self.ds_aff),
-                std::mem::take(&mut self.dl_aff),
-            );
-            self.direction(qp, sol, &mut dz, &mut ds, &mut dl);
-            let a_aff = max_step(&self.s, &ds).min(max_step(&sol.lambda, &dl)).min(1.0);
-            let mut mu_aff = 0.0;
-            for i in 0..m {
-                mu_aff += (self.s[i] + a_aff * ds[i]) * (sol.lambda[i] + a_aff * dl[i]);
-            }
-            mu_aff /= m_f;
-            let sigma = (mu_aff / mu).clamp(0.0, 1.0).powi(3);
-            // Corrector.
-            for i in 0..m {
-                self.rc[i] = self.s[i] * sol.lambda[i] + ds[i] * dl[i] - sigma * mu;
-            }
-            (self.dz_aff, self.ds_aff, self.dl_aff) = (dz, ds, dl);
-            let (mut dz, mut ds, mut dl) = (
-                std::mem::take(&mut self.dz),
-                std::mem::take(&mut self.ds),
-                std::mem::take(&mut self.dl),
-            );
-            self.direction(qp, sol, &mut dz, &mut ds, &mut dl);
-            let a_max = max_step(&self.s, &ds).min(max_step(&sol.lambda, &dl));
-            let alpha = (0.99 * a_max).min(1.0);
-            for (z, d) in sol.z.iter_mut().zip(&dz) {
-                *z += alpha * d;
-            }
-            for i in 0..m {
-                self.s[i] += alpha * ds[i];
-                sol.lambda[i] += alpha * dl[i];
-            }
-            (self.dz, self.ds, self.dl) = (dz, ds, dl);
+    /// One Mehrotra predictor-corrector step at complementarity `mu` (the residuals are
+    /// current); `false` if the scaled system cannot be factored.
+    fn predictor_corrector(&mut self, qp: &Qp, sol: &mut QpSolution, mu: f64) -> bool {
+        let m = qp.m();
+        for i in 0..m {
+            self.w[i] = sol.lambda[i] / self.s[i];
         }
-        sol.z.clone_from(&self.best_z);
-        sol.lambda.clone_from(&self.best_l);
-        if best <= TOLERANCE {
-            QpStatus::Solved
-        } else if best <= 1e-6 {
-            QpStatus::Inaccurate
-        } else {
-            QpStatus::Failed
+        if !(self.factor(qp, 1e-14) || self.factor(qp, 1e-9)) {
+            return false;
         }
+
+        // Predictor (affine scaling).
+        for i in 0..m {
+            self.rc[i] = self.s[i] * sol.lambda[i];
+        }
+        let (mut dz, mut ds, mut dl) = (
+            std::mem::take(&mut self.dz_aff),
+            std::mem::take(&mut self.ds_aff),
+            std::mem::take(&mut self.dl_aff),
+        );
+        self.direction(qp, sol, &mut dz, &mut ds, &mut dl);
+        let a_aff = max_step(&self.s, &ds).min(max_step(&sol.lambda, &dl)).min(1.0);
+        let mut mu_aff = 0.0;
+        for i in 0..m {
+            mu_aff += (self.s[i] + a_aff * ds[i]) * (sol.lambda[i] + a_aff * dl[i]);
+        }
+        mu_aff /= m as f64;
+        let sigma = (mu_aff / mu).clamp(0.0, 1.0).powi(3);
+        // Corrector.
+        for i in 0..m {
+            self.rc[i] = self.s[i] * sol.lambda[i] + ds[i] * dl[i] - sigma * mu;
+        }
+        (self.dz_aff, self.ds_aff, self.dl_aff) = (dz, ds, dl);
+        let (mut dz, mut ds, mut dl) = (
+            std::mem::take(&mut self.dz),
+            std::mem::take(&mut self.ds),
+            std::mem::take(&mut self.dl),
+        );
+        self.direction(qp, sol, &mut dz, &mut ds, &mut dl);
+        let a_max = max_step(&self.s, &ds).min(max_step(&sol.lambda, &dl));
+        let alpha = (0.99 * a_max).min(1.0);
+        for (z, d) in sol.z.iter_mut().zip(&dz) {
+            *z += alpha * d;
+        }
+        for i in 0..m {
+            self.s[i] += alpha * ds[i];
+            sol.lambda[i] += alpha * dl[i];
+        }
+        (self.dz, self.ds, self.dl) = (dz, ds, dl);
+        true
     }
 
     /// `rd = c(Pz + q) + Gᵀλ`, `rp = Gz + s - h`.
