@@ -36,6 +36,10 @@ HONOURED = (
 _registry: dict[str, Any] = {}
 _user_set: set[str] = set()
 _cfg_read = False
+# What `solver_params` returns, kept until a parameter is set or the list cleared: every
+# NLP_Solver asks, and registering its twenty defaults each time cost more than building
+# a one-slice KOMO.
+_solver_cache: dict[str, Any] | None = None
 
 
 def _read_cfg() -> None:
@@ -49,6 +53,8 @@ def _read_cfg() -> None:
 
 
 def _add(params: Mapping[str, Any]) -> None:
+    global _solver_cache
+    _solver_cache = None
     for key, value in params.items():
         _registry[str(key)] = value
         _user_set.add(str(key))
@@ -85,7 +91,9 @@ def params_get(key: str | None = None, default: Any = None) -> Any:
 
 def params_clear() -> None:
     """Removes every parameter (`rai.cfg` is not read again)."""
+    global _solver_cache
     _read_cfg()
+    _solver_cache = None
     _registry.clear()
     _user_set.clear()
 
@@ -233,6 +241,9 @@ def solver_params() -> dict[str, Any]:
     """Registers the solver's parameters and returns those the user set (without `opt/`),
     with a method name as its `OptMethod` value; the solver applies them over its own
     defaults."""
+    global _solver_cache
+    if _solver_cache is not None:
+        return dict(_solver_cache)
     defaults(OPT)
     user = user_set("opt/")
     method = user.pop("method", "")
@@ -245,4 +256,5 @@ def solver_params() -> dict[str, Any]:
             user["method"] = int(OptMethod[method])
         else:
             user["method"] = int(method)
+    _solver_cache = dict(user)
     return user
