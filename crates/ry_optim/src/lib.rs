@@ -32,7 +32,7 @@
 //! the optimizer corpus (`benches/corpus/`: grasps in contact, IK, paths, pick-and-place,
 //! pushes, infeasible targets) it needs as many evaluations as RAI (it runs RAI's
 //! algorithm, whose evaluations are cheap here) and reaches the 1e-2 tolerance on the
-//! problems where RAI stops between 1e-2 and 0.1. [`Method::Sqp`] reaches tight errors
+//! problems where RAI stops between 1e-2 and 0.2. [`Method::Sqp`] reaches tight errors
 //! (typically 1e-6) and reports infeasible problems in fewer evaluations, but its
 //! iterations cost a QP each, which makes it slower than the augmented Lagrangian on
 //! grasps and long paths. [`Method::AugmentedLag`] stays the default of

@@ -398,7 +398,11 @@ const FINISH_MIN_EVALS: usize = 3;
 /// constraints by at most this multiple of the tolerance: near feasibility, where its
 /// steps converge fast. Farther out the augmented Lagrangian stopped at a residual it
 /// could not reduce, which the SQP (costlier per iteration on long paths) rarely removes.
-const FINISH_NEAR: f64 = 10.0;
+/// On the optimizer corpus 20 (0.2 at the default tolerance) makes more problems
+/// feasible than 10 (contact 47 -> 53 %, paths 93 -> 100 %, infeasible targets ending
+/// within robotic's 0.1 5 -> 8 %, as often as robotic) at the same median times; 50
+/// gains nothing more.
+const FINISH_NEAR: f64 = 20.0;
 
 /// [`Method::AugmentedLagSqp`]: RAI's augmented Lagrangian, then, only if its point misses
 /// the constraint tolerance, SQP from that point and its multipliers. The augmented
