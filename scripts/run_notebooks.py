@@ -18,10 +18,13 @@ interpreter runs the kernel with the robotic interpreter's site-packages appende
 
 A cell is
   same     both ran, and their text output (streams and results; rich displays are not
-           compared) is equal once run-dependent text is masked (timings, memory
-           addresses, temporary and package paths, the viewers' own notices) and RAI's
-           C++ log lines are dropped (`-- file.cpp:function:line(level) ...`, its
-           `== ERROR:` lines and stack dumps: traces of its implementation);
+           compared) is equal once run-dependent text is masked (timings, build times, memory
+           addresses, temporary and package paths, the extension modules' names in
+           reprs (`robotic._robotic.X`, `robotic_rs._native.X`), the viewers' and the
+           physics engines' own notices) and RAI's C++ log entries are dropped
+           (`-- file.cpp:function:line(level) ...` with the lines an array in it
+           continues on, its `== ERROR:` lines and stack dumps: traces of its
+           implementation);
   close    both ran, the text agrees and every number is within the tolerance below;
   differs  both ran, the text or a number differs;
   fails    robotic ran it, robotic_rs raised (or timed out, or did not get to it);
@@ -65,10 +68,18 @@ TIMING = re.compile(
     r"(\b(?:time|sec|ctrlTime|timeElapsed|elapsed|fps|duration|timing)\b['\"]?\s*[:=]\s*)"
     r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 )
+# `ry.compiled()`: when the native module was built.
+BUILD_TIME = re.compile(r"compile time: [A-Z][a-z]{2} [ \d]\d \d{4} \d{2}:\d{2}:\d{2}")
 SOLVER_FREE = re.compile(r"\b(evals|time)\b['\"]?\s*:\s*$")
 SOLVER_RESIDUALS = re.compile(r"\b(eq|ineq|sos|err)\b['\"]?\s*:\s*$")
-# Lines about the display itself: robotic's font warning without fonts, our viewer's address.
-DISPLAY_NOISE = re.compile(r"^(-- WARNING:RenderData\.cpp.*FreeType.*|-- robotic_rs viewer: .*)$", re.MULTILINE)
+# Lines about the display itself: robotic's font warning without fonts, our viewer's
+# address; and our physics engine's description of its scene (robotic's engine logs its
+# own, in RAI_LOG form).
+DISPLAY_NOISE = re.compile(
+    r"^(-- WARNING:RenderData\.cpp.*FreeType.*|-- robotic_rs viewer: .*|-- robotic_rs physics: .*)$", re.MULTILINE
+)
+# The extension module in reprs: `<robotic._robotic.Frame object at ...>`.
+EXTENSION_MODULE = re.compile(r"\brobotic(?:_rs\._native|\._robotic)\.")
 # RAI's C++ log: `-- file.cpp:function:line(level) ...`, `== ERROR:file.cpp:...`, its
 # stack dumps. They trace RAI's implementation (its source files and line numbers), not
 # results; robotic_rs does not imitate them.
@@ -235,13 +246,31 @@ def run_notebook(path: Path, package: str, kernel: str, timeout: int, env: dict)
 def normalize(text: str, roots: list[str]) -> str:
     text = ANSI.sub("", text)
     text = DISPLAY_NOISE.sub("", text)
-    text = RAI_LOG.sub("", text)
+    text = drop_rai_log(text)
+    text = EXTENSION_MODULE.sub("ry.", text)
     for root in roots:
         text = text.replace(root, "<dir>")
     text = re.sub(r"\S*/rai-robotModels/", "<raiPath>/", text)
     text = ADDRESS.sub("0x…", text)
     text = TIMING.sub(r"\1<t>", text)
+    text = BUILD_TIME.sub("compile time: <t>", text)
     return "\n".join(line.rstrip() for line in text.strip().splitlines() if line.strip())
+
+
+def drop_rai_log(text: str) -> str:
+    """Drops RAI's log entries; an entry whose array breaks over lines (`limits: [-2.8,`
+    then ` 2.8] and mass 0.58`) takes its continuation lines with it, up to the line that
+    closes its brackets."""
+    out, open_brackets = [], 0
+    for line in text.split("\n"):
+        if open_brackets > 0:
+            open_brackets += line.count("[") - line.count("]")
+            continue
+        if RAI_LOG.fullmatch(line):
+            open_brackets = max(0, line.count("[") - line.count("]"))
+            continue
+        out.append(line)
+    return "\n".join(out)
 
 
 def split_numbers(text: str) -> tuple[list[str], list[float]]:

@@ -142,8 +142,14 @@ def version() -> str:
 
 
 def compiled() -> str:
-    """Version and build information of the native module."""
-    return f"robotic_rs {__version__} (Rust core, abi3 extension {_native.__file__})"
+    """`compile time: Mmm dd yyyy hh:mm:ss`, as robotic prints it (C's __DATE__ and
+    __TIME__): when the native module was built, read from its file (a build stamp
+    compiled in would force a rebuild of the extension on every build)."""
+    import datetime
+    import os
+
+    t = datetime.datetime.fromtimestamp(os.path.getmtime(_native.__file__))
+    return f"compile time: {t:%b} {t.day:2d} {t:%Y} {t:%H:%M:%S}"
 
 
 # What native calls return or call (KOMO.getConfig, NLP_Solver.getOptions, the enum

@@ -109,6 +109,9 @@ class BotOp:
         if timeScale is None and not os.environ.get("RY_BOTOP_TIME_SCALE"):
             timeScale = float(params["botsim/hyperSpeed"])
         self._scale = _time_scale(timeScale)
+        if float(params["botsim/verbose"]) >= 1 and _botsim_physics(engine):
+            # robotic's physx engine logs how it builds its scene at this level
+            print(_native._describe_physics(C), end="")
         self._bot = _native._BotSim(C, self._scale, _botsim_physics(engine), _physx_params())
         self._n = int(np.asarray(C.getJointState()).size)
         self._camera_config: Any = None
@@ -395,6 +398,9 @@ class Simulation:
         if _value(engine) != 3:
             _params.defaults(_params.PHYSX)
         self._C = C
+        if int(verbose) >= 1 and _value(engine) != 3:
+            # robotic's physx engine logs how it builds its scene from verbose 1 on
+            print(_native._describe_physics(C), end="")
         self._sim = _native._Simulation(C, _value(engine) != 3, _physx_params())
         self._camera_view: Any = None
         self._camera_name: str | None = None
@@ -533,5 +539,6 @@ class Simulation:
         del on
 
     def setVerbose(self, verbose: int) -> None:
-        """The simulation prints nothing; verbose > 1 shows C in an open viewer as it steps."""
+        """verbose > 1 shows C in an open viewer as it steps (the scene is printed, from
+        verbose 1 on, only when the simulation starts)."""
         self._display = int(verbose) > 1

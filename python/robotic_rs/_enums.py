@@ -50,10 +50,11 @@ class JT(_RaiEnum):
     hingeX = 1
     hingeY = 2
     hingeZ = 3
+    # Listed where robotic lists it (its __members__ order), ahead of the trans* values.
+    hinge = 7
     transX = 4
     transY = 5
     transZ = 6
-    hinge = 7
     transXY = 9
     trans3 = 10
     transXYPhi = 11

@@ -45,6 +45,7 @@ __all__ = [
     "BSpline",
     "SimulationState",
     "_Simulation",
+    "_describe_physics",
     "_BotSim",
     "_register_python_types",
     "RyError",
@@ -475,6 +476,8 @@ class Quaternion:
 
 def _read_params_file(path: str) -> dict[str, Any]: ...
 def _set_rai_path(path: str) -> None: ...
+def _describe_physics(config: Config) -> str:
+    """The physics scene the engine builds from config, one `-- robotic_rs physics:` line per link."""
 def rnd_seed(s: int) -> None: ...
 def rnd_seed_random() -> None: ...
 def solveKOMOsParallel(komos: Sequence[KOMO], threads: int = 0, stopTolerance: float | None = None) -> list[SolverReturn]: ...

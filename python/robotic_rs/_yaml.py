@@ -1,9 +1,9 @@
 """YAML text of a configuration's dict (`Config.asYaml`, and the file `Config.addDict`
 reads back), in the layout robotic prints.
 
-One top-level entry per frame. A frame whose entry fits in 80 columns is written in flow
-style (`b(a): {joint: hingeX, size: [0.1]}`), a longer one as a block of `  key: value`
-lines; `flow_only` writes every frame in flow style with floats at full precision (what
+One top-level entry per frame. A frame with at most three attributes is written in flow
+style (`b(a): {joint: hingeX, size: [0.1]}`, however long), one with more as a block of
+`  key: value` lines (robotic's rule, measured on frames of 3 long and 4 short entries); `flow_only` writes every frame in flow style with floats at full precision (what
 the `.yml` reader of `Config.addFile` accepts, read back exactly). Numbers print with up to 8 significant digits, integral floats
 with a trailing point (`1.`), as RAI's writer does; booleans as `True`/`False`.
 """
@@ -15,8 +15,10 @@ import math
 import re
 from typing import Any
 
-WIDTH = 80
+FLOW_ENTRIES = 3
 _PLAIN = re.compile(r"^[A-Za-z_][\w./<>$-]*$")
+# A `.g` file token as asDict gives it (`'<…/link1.ply>'`): written bare, as robotic does.
+_FILE = re.compile(r"^<[^<>\"\n]+>$")
 
 
 def scalar(v: Any, exact: bool = False) -> str:
@@ -36,7 +38,7 @@ def scalar(v: Any, exact: bool = False) -> str:
     if hasattr(v, "tolist"):
         return scalar(v.tolist(), exact)
     s = str(v)
-    return s if _PLAIN.match(s) else json.dumps(s)
+    return s if _PLAIN.match(s) or _FILE.match(s) else json.dumps(s)
 
 
 def to_yaml(d: dict[str, Any], serial: bool = False, flow_only: bool = False) -> str:
@@ -47,7 +49,7 @@ def to_yaml(d: dict[str, Any], serial: bool = False, flow_only: bool = False) ->
     lines = []
     for key, value in d.items():
         flow = f"{key}: {scalar(value, exact=flow_only)}"
-        if flow_only or not isinstance(value, dict) or not value or len(flow) <= WIDTH:
+        if flow_only or not isinstance(value, dict) or len(value) <= FLOW_ENTRIES:
             lines.append(flow)
         else:
             lines.append(f"{key}:")

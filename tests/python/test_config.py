@@ -123,7 +123,7 @@ def test_raipath_is_plain_concatenation() -> None:
 
 def test_module_info_functions() -> None:
     assert ry.version() == ry.__version__
-    assert ry.__version__ in ry.compiled()
+    assert ry.compiled().startswith("compile time: ")  # robotic's form (test_output_formats)
 
 
 def test_set_rai_path(tmp_path: Path) -> None:

@@ -6,6 +6,7 @@ Expected numbers are behaviour.md §K verified values (robotic 0.4.2) or closed-
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 
 import numpy as np
@@ -47,7 +48,9 @@ def test_name_id_repr_equality() -> None:
     a = C.addFrame("a")
     b = C.addFrame("b", "a")
     assert a.name == "a" and b.ID == 1
-    assert "b" in repr(b)
+    # Python's default repr, as robotic's (`<robotic._robotic.Frame object at 0x…>`)
+    assert re.fullmatch(r"<robotic_rs\._native\.Frame object at 0x[0-9a-f]+>", repr(b)), repr(b)
+    assert str(b) == repr(b)
     b.name = "renamed"
     assert C.getFrameNames() == ["a", "renamed"]
     assert C.getFrame("renamed") == b

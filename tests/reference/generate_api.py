@@ -23,6 +23,11 @@ exactly the recorded calls. Sections:
   `reportLagrangeGradients` over several solves, and of its
   four-waypoint path (robotic starts each from a noisy
   initialization, so its numbers spread: the test checks ours within that spread).
+* `formats`: how robotic prints a configuration's frames: `getAttributes()` and
+  `asDict()` of every frame of a small `.g` scene of our own (recorded with it: poses
+  with and without rotation or translation, joints at zero and away from it, a mimic, diagonal and full inertia,
+  a mesh file, contact, friction), of frames built by calls, `JT.__members__`' order and
+  the form of `compiled()`.
 * `names`: `dir()` of the module and of every class (public names), which the coverage
   test checks robotic_rs against.
 * `config_utils`: `asYaml` (both forms) and `asDict` of a small configuration,
@@ -310,6 +315,97 @@ def gen_nlp_tools():
     }
 
 
+FORMATS_G = """world {}
+table (world) { Q: [0 0 .6], shape: ssBox, size: [2 2 .1 .02], color: [.3 .3 .3], contact: 1, friction: .1 }
+tilted (world) { Q: [.1 .2 .3 0.8 0 0 0.6], shape: box, size: [.1 .2 .3] }
+base (table) { Q: "t(0 -.2 .05) d(90 0 0 1)", joint: rigid, multibody: true }
+j1 (base) { joint: hingeZ, limits: [-2 2], q: 0, shape: capsule, size: [.2 .05], mass: 1 }
+j2 (j1) { Q: [0 0 .2], joint: hingeY, limits: [-1 1], q: -.5, mass: .5, inertia: [.01 .001 0 .02 0 .03] }
+finger (j2) { joint: transX, limits: [0 .04], q: .04, joint_active: false, mesh: <tetra.ply>, color: [1 1 1 1] }
+obj (world) { X: [.5 .5 1], shape: sphere, size: [.05], mass: .2, contact: -2, logical: { object: true } }
+spun (world) { Q: [0 0 0 0.6 0 0.8 0], shape: marker, size: [.1] }
+finger2 (j2) { joint: transX, joint_scale: -1, limits: [0 .04], mimic: finger, shape: box, size: [.01 .02 .03] }
+"""
+
+TETRA_PLY = """ply
+format ascii 1.0
+element vertex 4
+property float x
+property float y
+property float z
+element face 4
+property list uchar int vertex_indices
+end_header
+0 0 0
+.02 0 0
+0 .02 0
+0 0 .02
+3 0 2 1
+3 0 1 3
+3 0 3 2
+3 1 2 3
+"""
+
+
+PHYSICS_SCENE = """import robotic as ry
+C = ry.Config()
+C.addFile(ry.raiPath("scenarios/pandaSingle.g"))
+C.addFrame("box").setShape(ry.ST.box, [.1, .1, .1]).setPosition([.3, .3, .8]).setMass(.2).setContact(1)
+S = ry.Simulation(C, ry.SimulationEngine.physx, verbose=VERBOSE)
+"""
+
+
+def physics_log(verbose):
+    """What robotic's physx engine reports building pandaSingle plus a box: its static
+    and dynamic links (with their shapes), the multibody bases and the articulation
+    joints, parsed from its log (printed by the C++ code to stdout, so in a child)."""
+    import re
+    import subprocess
+
+    out = subprocess.run([sys.executable, "-c", PHYSICS_SCENE.replace("VERBOSE", str(verbose))],
+                         capture_output=True, text=True, timeout=120).stdout
+    links = {m[0]: {"kind": m[1], "shapes": m[2].split()}
+             for m in re.findall(r"adding link '(\w+)' as (static|dynamic) with \d+ shapes \(([^)]*)\)", out)}
+    return {
+        "lines": len(out.splitlines()),
+        "links": links,
+        "bases": re.findall(r"adding multibody with base '(\w+)'", out),
+        "articulation_joints": re.findall(r"list of articulation joints: \[([^]]*)\]", out)[0].split(", ") if verbose else [],
+    }
+
+
+def gen_formats():
+    with open("formats.g", "w") as f:
+        f.write(FORMATS_G)
+    with open("tetra.ply", "w") as f:
+        f.write(TETRA_PLY)
+    C = ry.Config()
+    C.addFile(os.path.abspath("formats.g"))
+    frames = {}
+    for name in C.getFrameNames():
+        fr = C.getFrame(name)
+        frames[name] = {"getAttributes": fr.getAttributes(), "asDict": fr.asDict()}
+    D = ry.Config()
+    D.addFrame("plain").setPosition([1, 2, 3])
+    D.addFrame("turned").setPosition([1, 2, 3]).setQuaternion([0.8, 0.6, 0, 0])
+    D.addFrame("massive").setShape(ry.ST.box, [0.1, 0.2, 0.3]).setMass(2.0)
+    D.addFrame("hinge", "plain").setJoint(ry.JT.hingeX).setShape(ry.ST.sphere, [0.1]).setContact(1)
+    built = {name: {"getAttributes": D.getFrame(name).getAttributes(), "asDict": D.getFrame(name).asDict()}
+             for name in D.getFrameNames()}
+    return {
+        "description": "getAttributes/asDict of the frames of g_text (with tetra.ply next to it) and of "
+        "frames built by calls; JT's member order; compiled()",
+        "g_text": FORMATS_G,
+        "tetra_ply": TETRA_PLY,
+        "frames": frames,
+        "asYaml": C.asYaml(),
+        "built": built,
+        "jt_members": list(ry.JT.__members__),
+        "physics_log": {"verbose0": physics_log(0), "verbose1": physics_log(1)},
+        "compiled": ry.compiled(),
+    }
+
+
 def gen_names():
     out = {"": [n for n in dir(ry) if not n.startswith("_")]}
     for n in out[""]:
@@ -340,6 +436,7 @@ SECTIONS = {
     "quaternion": gen_quaternion,
     "nlp": gen_nlp,
     "nlp_tools": gen_nlp_tools,
+    "formats": gen_formats,
     "names": gen_names,
     "config_utils": gen_config_utils,
 }

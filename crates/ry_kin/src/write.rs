@@ -2,8 +2,10 @@
 //!
 //! Each frame becomes `name (parent): { ... }` with its current state: the relative pose
 //! as `pose` (world pose for roots), the joint with its current `q`, the shape, inertia,
-//! and every attribute the frame carried that the loader does not interpret. Reading the
-//! text back gives the same frames, poses and joint vector (tested on every model).
+//! and every attribute the frame carried that the loader does not interpret, in robotic's
+//! order and short forms (a 3-number pose without rotation, 4 without translation, `q` left out at zero, a mesh
+//! file standing for its shape type, a diagonal inertia as 3 numbers). Reading the text
+//! back gives the same frames, poses and joint vector (tested on every model).
 
 use crate::config::Config;
 use crate::load::INTERPRETED_KEYS;
@@ -18,11 +20,18 @@ impl Config {
         let Some(f) = self.frames.get(i) else { return g };
         let rel = self.state.rel[i];
         let has_joint = f.joint.as_ref().is_some_and(|j| j.dim() > 0);
-        // A joint frame's pose is its joint transform; writing `q` is enough and exact.
-        if !has_joint || f.joint.as_ref().is_some_and(|j| j.mimic.is_some()) {
+        // A joint frame's pose is its joint transform; writing `q` is enough and exact (a
+        // mimic's follows from its source's `q`).
+        if !has_joint {
             let p = pose_to_7(&rel);
-            if p != [0., 0., 0., 1., 0., 0., 0.] {
-                g.push("pose", Value::Numbers(p.to_vec()));
+            // As robotic writes it: the position alone without rotation, the quaternion
+            // alone without translation.
+            let (no_translation, no_rotation) = (p[..3] == [0., 0., 0.], p[3..] == [1., 0., 0., 0.]);
+            match (no_translation, no_rotation) {
+                (true, true) => {}
+                (false, true) => g.push("pose", Value::Numbers(p[..3].to_vec())),
+                (true, false) => g.push("pose", Value::Numbers(p[3..].to_vec())),
+                (false, false) => g.push("pose", Value::Numbers(p.to_vec())),
             }
         }
         if let Some(j) = &f.joint {
@@ -39,34 +48,27 @@ impl Config {
             if j.ctrl_h != 1.0 {
                 g.push("ctrl_H", Value::Number(j.ctrl_h));
             }
-            if !j.active {
-                g.push("joint_active", Value::Bool(false));
-            }
             match j.mimic {
                 Some(src) => {
                     if let Some(s) = self.frames.get(src.0) {
                         g.push("mimic", Value::String(s.name.clone()));
                     }
                 }
-                None if j.dim() > 0 => {
+                // Zero is every such joint's default (robotic leaves it out too).
+                None if j.dim() > 0 && self.state.q[i].iter().any(|v| *v != 0.0) => {
                     g.push("q", Value::Numbers(self.state.q[i].clone()));
                 }
                 None => {}
             }
         }
         if let Some(s) = &f.shape {
-            g.push("shape", Value::String(s.kind.name().to_string()));
+            // robotic's order: a mesh file stands for its shape type and precedes the color.
+            let mesh_file = s.mesh_file.as_ref().filter(|_| s.kind == crate::ShapeKind::Mesh);
+            if mesh_file.is_none() {
+                g.push("shape", Value::String(s.kind.name().to_string()));
+            }
             if !s.size.is_empty() {
                 g.push("size", Value::Numbers(s.size.clone()));
-            }
-            if let Some(c) = &s.color {
-                g.push("color", Value::Numbers(c.clone()));
-            }
-            if s.contact != 0 {
-                g.push("contact", Value::Number(f64::from(s.contact)));
-            }
-            if let Some(core) = &s.core {
-                g.push("core", Value::Numbers(core.iter().flatten().copied().collect()));
             }
             if let Some((path, scale)) = &s.mesh_file {
                 let written = path.to_string_lossy().into_owned();
@@ -81,17 +83,33 @@ impl Config {
                     g.push("meshscale", Value::Numbers(scale.to_vec()));
                 }
             }
+            if let Some(c) = &s.color {
+                g.push("color", Value::Numbers(c.clone()));
+            }
+            if s.contact != 0 {
+                g.push("contact", Value::Number(f64::from(s.contact)));
+            }
+            if let Some(core) = &s.core {
+                g.push("core", Value::Numbers(core.iter().flatten().copied().collect()));
+            }
         }
         if let Some(m) = &f.inertia {
             g.push("mass", Value::Number(m.mass));
             let t = m.tensor;
-            g.push(
-                "inertia",
-                Value::Numbers(vec![t[0][0], t[0][1], t[0][2], t[1][1], t[1][2], t[2][2]]),
-            );
+            // Diagonal tensors as their 3 diagonal numbers (robotic's), else the upper triangle.
+            let inertia = if t[0][1] == 0.0 && t[0][2] == 0.0 && t[1][2] == 0.0 {
+                vec![t[0][0], t[1][1], t[2][2]]
+            } else {
+                vec![t[0][0], t[0][1], t[0][2], t[1][1], t[1][2], t[2][2]]
+            };
+            g.push("inertia", Value::Numbers(inertia));
             if m.com != [0.0; 3] {
                 g.push("com", Value::Numbers(m.com.to_vec()));
             }
+        }
+        // robotic lists it with the attributes it does not interpret, after the inertia.
+        if f.joint.as_ref().is_some_and(|j| !j.active) {
+            g.push("joint_active", Value::Bool(false));
         }
         for n in &f.attributes.nodes {
             if !INTERPRETED_KEYS.contains(&n.key.as_str()) {

@@ -1,7 +1,7 @@
 //! `Config`: the Python face of `ry_kin::Config`. No algorithms here; each method checks
 //! its arguments, calls the core and converts the result.
 
-use crate::conv::{arr1, arr2, arr2_with, graph_to_dict, scale_arg, target_arg, vec_f64, vec_n};
+use crate::conv::{arr1, arr2, arr2_with, scale_arg, target_arg, vec_f64, vec_n};
 use crate::errors::{guard, read, write, CoreError};
 use crate::frame::PyFrame;
 use numpy::{PyArray1, PyArray2};
@@ -421,7 +421,7 @@ impl PyConfig {
                 None => n.key.clone(),
             };
             if let ry_graph::Value::Graph(attrs) = &n.value {
-                d.set_item(key, graph_to_dict(py, attrs)?)?;
+                d.set_item(key, crate::conv::frame_dict(py, attrs)?)?;
             }
         }
         Ok(d)

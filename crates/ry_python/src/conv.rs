@@ -150,7 +150,9 @@ pub(crate) fn value_to_py<'py>(py: Python<'py>, v: &Value) -> PyResult<Bound<'py
         Value::Bool(b) => PyBool::new(py, *b).to_owned().into_any(),
         Value::Number(x) => PyFloat::new(py, *x).into_any(),
         Value::String(s) => PyString::new(py, s).into_any(),
-        Value::File(f) => PyString::new(py, &f.resolved.to_string_lossy()).into_any(),
+        // In angle brackets, as robotic gives a `.g` file token (`'<…/link1.ply>'`);
+        // py_to_value reads that form back as a file.
+        Value::File(f) => PyString::new(py, &format!("<{}>", f.resolved.to_string_lossy())).into_any(),
         Value::Numbers(xs) => PyList::new(py, xs)?.into_any(),
         Value::Strings(xs) | Value::Refs(xs) => PyList::new(py, xs)?.into_any(),
         Value::Arrays(a) => PyList::new(py, a)?.into_any(),
@@ -166,6 +168,20 @@ pub(crate) fn graph_to_dict<'py>(py: Python<'py>, g: &Graph) -> PyResult<Bound<'
     Ok(d)
 }
 
+/// A frame's attributes as written ([`ry_kin::Config::frame_graph`]) as robotic's
+/// `asDict` gives them: `contact` is the shape's integer flag (`1`, `-2`), not a float.
+pub(crate) fn frame_dict<'py>(py: Python<'py>, g: &Graph) -> PyResult<Bound<'py, PyDict>> {
+    let d = graph_to_dict(py, g)?;
+    for n in &g.nodes {
+        if let (true, Value::Number(x)) = (n.key == "contact", &n.value) {
+            if x.fract() == 0.0 && x.abs() < 1e9 {
+                d.set_item(&n.key, *x as i64)?;
+            }
+        }
+    }
+    Ok(d)
+}
+
 /// A Python object as a `.g` value.
 pub(crate) fn py_to_value(obj: &Bound<'_, PyAny>) -> PyResult<Value> {
     if obj.is_instance_of::<PyBool>() {
@@ -175,7 +191,14 @@ pub(crate) fn py_to_value(obj: &Bound<'_, PyAny>) -> PyResult<Value> {
         return Ok(Value::Number(obj.extract()?));
     }
     if let Ok(s) = obj.cast::<PyString>() {
-        return Ok(Value::String(s.to_str()?.to_string()));
+        let s = s.to_str()?;
+        if let Some(path) = s.strip_prefix('<').and_then(|r| r.strip_suffix('>')) {
+            return Ok(Value::File(ry_graph::FileToken {
+                written: path.to_string(),
+                resolved: std::path::PathBuf::from(path),
+            }));
+        }
+        return Ok(Value::String(s.to_string()));
     }
     if let Ok(d) = obj.cast::<PyDict>() {
         return Ok(Value::Graph(dict_to_graph(d)?));

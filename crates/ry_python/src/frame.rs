@@ -116,15 +116,8 @@ impl PyFrame {
         self.with(py, |_, id| Ok(id.0))
     }
 
-    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
-        self.with(py, |c, id| {
-            Ok(format!(
-                "<robotic_rs.Frame '{}' (ID {})>",
-                c.frame(id)?.name,
-                id.0
-            ))
-        })
-    }
+    // No __repr__: robotic's is Python's default (`<robotic._robotic.Frame object at
+    // 0x…>`, which IPython shows as `<robotic._robotic.Frame at 0x…>`), and so is ours.
 
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         other.cast::<PyFrame>().is_ok_and(|o| {
@@ -733,7 +726,7 @@ impl PyFrame {
     /// All attributes including derived ones (pose, joint, q, shape), as `write()` emits.
     fn asDict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let g = self.with(py, |c, id| Ok(c.frame_graph(id.0)))?;
-        graph_to_dict(py, &g)
+        crate::conv::frame_dict(py, &g)
     }
 
     /// The frame's `.g` line.

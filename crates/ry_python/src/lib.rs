@@ -80,6 +80,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(params::_read_params_file, m)?)?;
     m.add_function(wrap_pyfunction!(rai_path::_set_rai_path, m)?)?;
     m.add_function(wrap_pyfunction!(rnd_seed::rnd_seed, m)?)?;
+    m.add_function(wrap_pyfunction!(simulation::_describe_physics, m)?)?;
     m.add_function(wrap_pyfunction!(solve_komos_parallel::solveKOMOsParallel, m)?)?;
     m.add_function(wrap_pyfunction!(rnd_seed::rnd_seed_random, m)?)?;
     m.add_class::<camera_view::PyCameraView>()?;

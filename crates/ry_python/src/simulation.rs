@@ -216,3 +216,15 @@ impl PySimulation {
         self.with(py, |s, c| s.push_config(c, &jv, &fv))
     }
 }
+
+/// The physics scene the engine builds from `config`, as text (`ry_sim`'s
+/// `Scene::describe`): what `Simulation(C, physx, verbose=1)` and a simulated `BotOp` with
+/// `botsim/verbose` ≥ 1 print. Analyses a copy; `config` is not touched.
+#[pyfunction]
+pub(crate) fn _describe_physics(config: &Bound<'_, PyConfig>) -> PyResult<String> {
+    let mut c = read(config, "the Config")?.inner.clone();
+    guard_sim(|| {
+        let scene = ry_sim::physics::Scene::new(&mut c)?;
+        Ok(scene.describe(&c))
+    })
+}

@@ -11,6 +11,7 @@
 //!   configuration's joint coordinates, stepping, and writing the simulated state back.
 //! - [`PhysicsBackend`] (`backend`): the world plus the grippers' finger drives, one
 //!   step of both, copying the simulated state into another configuration.
+//! - `describe`: [`Scene::describe`], the scene as text (what `verbose` prints).
 //! - [`FingerDrive`] (`finger`): a gripper's finger joint driven to a width and squeezing
 //!   what it closes on (robotic's position reference with a capped step).
 //!
@@ -19,6 +20,7 @@
 //! 0.32 and later moved to parry 0.26 and glam types (see `docs/physics.md`).
 
 mod backend;
+mod describe;
 mod finger;
 mod params;
 mod scene;
@@ -26,6 +28,7 @@ mod shapes;
 mod world;
 
 pub use backend::PhysicsBackend;
+pub use describe::PREFIX as DESCRIBE_PREFIX;
 pub use finger::FingerDrive;
 pub use params::PhysicsParams;
 pub use scene::{
