@@ -117,6 +117,12 @@ def defaults(values: Mapping[str, Any]) -> dict[str, Any]:
     return {k: query(k, v) for k, v in values.items()}
 
 
+def inertia_defaults() -> None:
+    """Registers INERTIA (called by the native `Frame.setMass` when it computes a default
+    inertia from the shape)."""
+    defaults(INERTIA)
+
+
 def user_set(prefix: str) -> dict[str, Any]:
     """The parameters under `prefix` that the user set (not only registered defaults),
     without the prefix: what a component overrides its own defaults with."""
@@ -228,6 +234,12 @@ PHYSX = {
     "physx/motorKp": 1000.0,
     "physx/motorKd": 100.0,
     "physx/motorLimit": 100000000.0,
+    "defaultMassDensity": 5.0,
+    "minInertiaDiagonal": 1e-06,
+}
+# What a default inertia (a mass set without a tensor, on a shape) queries, as robotic's
+# `setMass` does: registered then, so they print before later groups (ext_physx_simulation).
+INERTIA = {
     "defaultMassDensity": 5.0,
     "minInertiaDiagonal": 1e-06,
 }

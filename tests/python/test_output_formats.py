@@ -179,3 +179,31 @@ def test_botsim_verbose_prints_the_physics_scene(capsys) -> None:
         assert f"{PHYSICS_PREFIX} link 'world' static, shapes [table]" in out, out
     finally:
         ry.params_add({"botsim/verbose": 1})
+
+
+def test_set_mass_registers_the_inertia_parameters_as_robotics(capsys) -> None:
+    # robotic's default inertia queries defaultMassDensity and minInertiaDiagonal, so they
+    # print from then on, ahead of later groups (ext_physx_simulation's params_print).
+    ref = REF["setmass_params"]
+    ry.params_clear()
+    try:
+        C = ry.Config()
+        C.addFrame("a").setShape(ry.ST.box, [0.1, 0.1, 0.1]).setMass(1, [1, 0, 0, 0, 1, 0, 0, 0, 1])
+        capsys.readouterr()
+        ry.params_print()
+        assert capsys.readouterr().out.splitlines() == ref["explicit"]
+        C.addFrame("ball").setShape(ry.ST.sphere, [0.2]).setMass(0.1)
+        ry.params_print()
+        assert capsys.readouterr().out.splitlines() == ref["default"]
+    finally:
+        ry.params_clear()
+
+
+def test_neg_distance_of_a_shape_with_itself_has_a_zero_jacobian() -> None:
+    # config_1_intro: robotic prints (array([0.14]), array([[-0., ..., -0.]])): the capsule's
+    # penetration with itself is its diameter, and it does not move with q.
+    C = ry.Config()
+    C.addFile(ry.raiPath("panda/panda.g"))
+    y, J = C.eval(ry.FS.negDistance, ["panda_coll7", "panda_coll7"])
+    assert y == pytest.approx([2 * C.getFrame("panda_coll7").getSize()[1]], abs=1e-12)
+    assert J.shape == (1, C.getJointDimension()) and not np.any(J)

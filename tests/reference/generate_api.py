@@ -27,7 +27,8 @@ exactly the recorded calls. Sections:
   `asDict()` of every frame of a small `.g` scene of our own (recorded with it: poses
   with and without rotation or translation, joints at zero and away from it, a mimic, diagonal and full inertia,
   a mesh file, contact, friction), of frames built by calls, `JT.__members__`' order and
-  the form of `compiled()`.
+  the form of `compiled()`, what the physics engine reports building pandaSingle with a
+  box, and `params_print()` after `setMass` with and without an inertia tensor.
 * `names`: `dir()` of the module and of every class (public names), which the coverage
   test checks robotic_rs against.
 * `config_utils`: `asYaml` (both forms) and `asDict` of a small configuration,
@@ -374,6 +375,27 @@ def physics_log(verbose):
     }
 
 
+SETMASS_PARAMS = """import robotic as ry
+C = ry.Config()
+C.addFrame("a").setShape(ry.ST.box, [.1, .1, .1]).setMass(1, [1, 0, 0, 0, 1, 0, 0, 0, 1])
+print("== explicit inertia", flush=True)
+ry.params_print()
+C.addFrame("ball").setShape(ry.ST.sphere, [.2]).setMass(.1)
+print("== default inertia", flush=True)
+ry.params_print()
+"""
+
+
+def setmass_params():
+    """robotic's params_print after setMass with an explicit tensor, then with a default
+    inertia from the shape (printed by C++ to stdout, so in a child)."""
+    import subprocess
+
+    out = subprocess.run([sys.executable, "-c", SETMASS_PARAMS], capture_output=True, text=True, timeout=120).stdout
+    explicit, default = out.split("== default inertia\n")
+    return {"explicit": explicit.split("== explicit inertia\n")[1].splitlines(), "default": default.splitlines()}
+
+
 def gen_formats():
     with open("formats.g", "w") as f:
         f.write(FORMATS_G)
@@ -402,6 +424,7 @@ def gen_formats():
         "built": built,
         "jt_members": list(ry.JT.__members__),
         "physics_log": {"verbose0": physics_log(0), "verbose1": physics_log(1)},
+        "setmass_params": setmass_params(),
         "compiled": ry.compiled(),
     }
 

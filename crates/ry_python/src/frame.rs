@@ -422,7 +422,14 @@ impl PyFrame {
                 ))),
             })
             .transpose()?;
+        let from_shape = tensor.is_none() && slf.with(slf.py(), |c, id| Ok(c.frame(id)?.shape.is_some()))?;
         slf.with(slf.py(), |c, id| Ok(c.set_mass(id, mass, tensor)?))?;
+        if from_shape {
+            // robotic's default inertia queries these parameters (params_print lists them).
+            slf.py()
+                .import("robotic_rs._params")?
+                .call_method0("inertia_defaults")?;
+        }
         Ok(slf)
     }
 

@@ -34,8 +34,13 @@ impl Feature for PairFeature {
             FeatureSymbol::NegDistance | FeatureSymbol::PairCollisionNegScalar => {
                 y[0] = -q.distance;
                 let mut row = vec![0.0; j.ncols()];
-                c.jacobian_dot_into(a, &q.p1.coords, &n, -1.0, &mut row);
-                c.jacobian_dot_into(b, &q.p2.coords, &n, 1.0, &mut row);
+                // A shape's distance to itself does not depend on q: its Jacobian is zero
+                // (the general expression leaves rounding noise, ~1e-17, where robotic
+                // prints zeros).
+                if a != b {
+                    c.jacobian_dot_into(a, &q.p1.coords, &n, -1.0, &mut row);
+                    c.jacobian_dot_into(b, &q.p2.coords, &n, 1.0, &mut row);
+                }
                 for (k, v) in row.iter().enumerate() {
                     j[(0, k)] = *v;
                 }
