@@ -8,7 +8,8 @@
 //! - [`PhysicsParams`] (`params`): gravity, default materials, drive gains (robotic's
 //!   `physx/*` parameters and defaults).
 //! - [`PhysicsWorld`] (`world`): the rapier world of a configuration: drive targets from the
-//!   configuration's joint coordinates, stepping, and writing the simulated state back.
+//!   configuration's joint coordinates, stepping, and writing the simulated state back;
+//!   `assembly` builds it (bodies, colliders, articulation joints and their drives).
 //! - [`PhysicsBackend`] (`backend`): the world plus the grippers' finger drives, one
 //!   step of both, copying the simulated state into another configuration.
 //! - `describe`: [`Scene::describe`], the scene as text (what `verbose` prints).
@@ -19,6 +20,7 @@
 //! 0.34, the versions `ry_geo` uses, so the workspace has one geometry stack; rapier
 //! 0.32 and later moved to parry 0.26 and glam types (see `docs/physics.md`).
 
+mod assembly;
 mod backend;
 mod describe;
 mod finger;

@@ -188,51 +188,10 @@ impl Scene {
     /// A joint type articulations cannot carry.
     pub fn new(config: &mut Config) -> Result<Scene> {
         config.ensure_kinematics();
+        let topology = Topology::new(config)?;
         let n = config.frame_count();
-        // link_of[i]: the link frame i belongs to
-        let mut link_of = vec![0usize; n];
-        for &i in &config.layout().fk_order.clone() {
-            link_of[i] = if is_link(config, i) {
-                i
-            } else {
-                config.frames()[i].parent.map_or(i, |p| link_of[p.0])
-            };
-        }
-        let mut dofs: Vec<Option<JointDofs>> = vec![None; n];
-        for (i, slot) in dofs.iter_mut().enumerate() {
-            if let Some(j) = &config.frames()[i].joint {
-                *slot = joint_dofs(j, &config.frames()[i].name)?;
-                // a mimic moves by its own scale times its source's
-                let src_scale = j
-                    .mimic
-                    .and_then(|m| config.frames().get(m.0))
-                    .and_then(|f| f.joint.as_ref())
-                    .map_or(1.0, |sj| sj.scale);
-                if let Some(d) = slot.as_mut() {
-                    d.scale *= src_scale;
-                    for l in d.limits.iter_mut().flatten() {
-                        let (a, b) = (l.0 * src_scale, l.1 * src_scale);
-                        *l = (a.min(b), a.max(b));
-                    }
-                }
-            }
-        }
-        // the base of every articulated link: up through articulated links
-        let parent_link = |i: usize| config.frames()[i].parent.map(|p| link_of[p.0]);
-        let mut base_of: Vec<Option<usize>> = vec![None; n];
-        for &i in &config.layout().fk_order.clone() {
-            if dofs[i].is_some() {
-                base_of[i] = match parent_link(i) {
-                    Some(p) if dofs[p].is_some() => base_of[p],
-                    Some(p) => Some(p),
-                    None => None,
-                };
-            }
-        }
-        let is_base: Vec<bool> = (0..n).map(|i| base_of.contains(&Some(i))).collect();
-
         let order: Vec<usize> = {
-            let mut o: Vec<usize> = (0..n).filter(|&i| link_of[i] == i).collect();
+            let mut o: Vec<usize> = (0..n).filter(|&i| topology.link_of[i] == i).collect();
             // frame order is not always parent-first: sort by depth-first FK order
             let rank: Vec<usize> = {
                 let mut r = vec![0; n];
@@ -247,62 +206,141 @@ impl Scene {
         let mut index_of = vec![usize::MAX; n];
         let mut links = Vec::with_capacity(order.len());
         for &l in &order {
-            let link_pose = config.world(FrameId(l))?;
-            let members: Vec<usize> = (0..n).filter(|&i| link_of[i] == l).collect();
-            let mut shapes = Vec::new();
-            for &i in &members {
-                if simulated_shape(config, i) {
-                    let rel = link_pose.inverse() * config.world(FrameId(i))?;
-                    shapes.push(LinkShape {
-                        frame: FrameId(i),
-                        rel,
-                    });
-                }
-            }
-            let given = compound_mass(config, &members, &link_pose)?;
-            let kind = if dofs[l].is_some() && base_of[l].is_some() {
-                LinkKind::Articulated
-            } else if is_base[l] {
-                LinkKind::Base
-            } else if given.is_some() && !shapes.is_empty() {
-                LinkKind::Dynamic
-            } else {
-                LinkKind::Static
-            };
-            let mass = match kind {
-                LinkKind::Dynamic => given,
-                LinkKind::Articulated => Some(match given {
-                    Some(m) => m,
-                    None => shell_mass(config, &shapes)?,
-                }),
-                _ => None,
-            };
-            let parent = match kind {
-                LinkKind::Articulated => {
-                    let jp = config.frames()[l].parent.map_or(l, |p| p.0);
-                    let pl = link_of[jp];
-                    let rel = config.world(FrameId(pl))?.inverse() * config.world(FrameId(jp))?;
-                    Some((index_of[pl], rel))
-                }
-                _ => None,
-            };
+            let link = topology.link(config, l, &index_of)?;
             index_of[l] = links.len();
-            links.push(Link {
-                frame: FrameId(l),
-                name: config.frames()[l].name.clone(),
-                kind,
-                shapes,
-                mass,
-                parent,
-                dofs: if kind == LinkKind::Articulated {
-                    dofs[l].clone()
-                } else {
-                    None
-                },
-            });
+            links.push(link);
         }
         Ok(Scene { links })
     }
+}
+
+/// Which link each frame belongs to, the articulation joints and their bases.
+struct Topology {
+    /// `link_of[i]`: the link frame `i` belongs to.
+    link_of: Vec<usize>,
+    /// The articulation dofs of each frame's joint, if it has any.
+    dofs: Vec<Option<JointDofs>>,
+    /// The base of every articulated link.
+    base_of: Vec<Option<usize>>,
+    /// Whether a link is the base of an articulation.
+    is_base: Vec<bool>,
+}
+
+impl Topology {
+    fn new(config: &Config) -> Result<Topology> {
+        let n = config.frame_count();
+        let mut link_of = vec![0usize; n];
+        for &i in &config.layout().fk_order.clone() {
+            link_of[i] = if is_link(config, i) {
+                i
+            } else {
+                config.frames()[i].parent.map_or(i, |p| link_of[p.0])
+            };
+        }
+        let dofs = articulation_dofs(config)?;
+        // the base of every articulated link: up through articulated links
+        let parent_link = |i: usize| config.frames()[i].parent.map(|p| link_of[p.0]);
+        let mut base_of: Vec<Option<usize>> = vec![None; n];
+        for &i in &config.layout().fk_order.clone() {
+            if dofs[i].is_some() {
+                base_of[i] = match parent_link(i) {
+                    Some(p) if dofs[p].is_some() => base_of[p],
+                    Some(p) => Some(p),
+                    None => None,
+                };
+            }
+        }
+        let is_base: Vec<bool> = (0..n).map(|i| base_of.contains(&Some(i))).collect();
+        Ok(Topology {
+            link_of,
+            dofs,
+            base_of,
+            is_base,
+        })
+    }
+
+    /// The link of link frame `l`: its simulated shapes, kind, mass and (articulated)
+    /// joint; `index_of` maps the link frames before it to their indices in the scene.
+    fn link(&self, config: &mut Config, l: usize, index_of: &[usize]) -> Result<Link> {
+        let n = config.frame_count();
+        let link_pose = config.world(FrameId(l))?;
+        let members: Vec<usize> = (0..n).filter(|&i| self.link_of[i] == l).collect();
+        let mut shapes = Vec::new();
+        for &i in &members {
+            if simulated_shape(config, i) {
+                let rel = link_pose.inverse() * config.world(FrameId(i))?;
+                shapes.push(LinkShape {
+                    frame: FrameId(i),
+                    rel,
+                });
+            }
+        }
+        let given = compound_mass(config, &members, &link_pose)?;
+        let kind = if self.dofs[l].is_some() && self.base_of[l].is_some() {
+            LinkKind::Articulated
+        } else if self.is_base[l] {
+            LinkKind::Base
+        } else if given.is_some() && !shapes.is_empty() {
+            LinkKind::Dynamic
+        } else {
+            LinkKind::Static
+        };
+        let mass = match kind {
+            LinkKind::Dynamic => given,
+            LinkKind::Articulated => Some(match given {
+                Some(m) => m,
+                None => shell_mass(config, &shapes)?,
+            }),
+            _ => None,
+        };
+        let parent = match kind {
+            LinkKind::Articulated => {
+                let jp = config.frames()[l].parent.map_or(l, |p| p.0);
+                let pl = self.link_of[jp];
+                let rel = config.world(FrameId(pl))?.inverse() * config.world(FrameId(jp))?;
+                Some((index_of[pl], rel))
+            }
+            _ => None,
+        };
+        Ok(Link {
+            frame: FrameId(l),
+            name: config.frames()[l].name.clone(),
+            kind,
+            shapes,
+            mass,
+            parent,
+            dofs: if kind == LinkKind::Articulated {
+                self.dofs[l].clone()
+            } else {
+                None
+            },
+        })
+    }
+}
+
+/// The articulation dofs of every frame's joint (a mimic's scaled by its source's).
+fn articulation_dofs(config: &Config) -> Result<Vec<Option<JointDofs>>> {
+    let n = config.frame_count();
+    let mut dofs: Vec<Option<JointDofs>> = vec![None; n];
+    for (i, slot) in dofs.iter_mut().enumerate() {
+        if let Some(j) = &config.frames()[i].joint {
+            *slot = joint_dofs(j, &config.frames()[i].name)?;
+            // a mimic moves by its own scale times its source's
+            let src_scale = j
+                .mimic
+                .and_then(|m| config.frames().get(m.0))
+                .and_then(|f| f.joint.as_ref())
+                .map_or(1.0, |sj| sj.scale);
+            if let Some(d) = slot.as_mut() {
+                d.scale *= src_scale;
+                for l in d.limits.iter_mut().flatten() {
+                    let (a, b) = (l.0 * src_scale, l.1 * src_scale);
+                    *l = (a.min(b), a.max(b));
+                }
+            }
+        }
+    }
+    Ok(dofs)
 }
 
 /// The combined inertia of the frames that carry one, in the link frame; `None` without

@@ -17,17 +17,15 @@
 //! configuration bound the coordinates. Joint coordinates are read from the links' poses relative
 //! to their parents (hinge angles unwrapped to the branch nearest the previous value).
 
+use super::assembly::{axis, integration_parameters, BodyLink, DriveJoint, WorldBuilder};
 use super::params::PhysicsParams;
-use super::scene::{attr_f64, JointDofs, LinkKind, Scene};
-use super::shapes::{collider, ALLOWED_PENETRATION, CONTACT_SKIN};
-use crate::engine::FrameRef;
+use super::scene::{JointDofs, Scene};
 use crate::error::{Result, SimError};
 use nalgebra::Vector3;
 use rapier3d_f64::prelude::{
-    BroadPhaseBvh, CCDSolver, CoefficientCombineRule, ColliderBuilder, ColliderSet, FixedJointBuilder,
-    GenericJointBuilder, ImpulseJointHandle, ImpulseJointSet, IntegrationParameters, IslandManager,
-    JointAxesMask, JointAxis, MassProperties, MotorModel, MultibodyJointHandle, MultibodyJointSet,
-    NarrowPhase, PhysicsPipeline, RigidBodyBuilder, RigidBodyHandle, RigidBodySet,
+    BroadPhaseBvh, CCDSolver, ColliderSet, FixedJointBuilder, ImpulseJointHandle, ImpulseJointSet,
+    IntegrationParameters, IslandManager, MultibodyJointSet, NarrowPhase, PhysicsPipeline, RigidBodyHandle,
+    RigidBodySet,
 };
 use ry_kin::transform::pose_to_7;
 use ry_kin::{Config, FrameId, Pose};
@@ -36,34 +34,6 @@ use std::collections::BTreeMap;
 /// The longest substep (s) of a step: a step of up to this length is integrated once,
 /// longer ones are split (a 10 ms step into 4).
 const MAX_SUBSTEP: f64 = 2.5e-3;
-
-/// A simulated link.
-#[derive(Debug, Clone)]
-struct BodyLink {
-    frame: FrameRef,
-    body: Option<RigidBodyHandle>,
-}
-
-/// A driven articulation joint.
-#[derive(Debug, Clone)]
-struct DriveJoint {
-    frame: FrameRef,
-    handle: MultibodyJointHandle,
-    dofs: JointDofs,
-    /// The joint's parent frame in its parent link (rapier's `local_frame1`).
-    frame1: Pose,
-    /// The last coordinates read (physics coordinates: scale × joint coordinates).
-    coords: Vec<f64>,
-    /// Where its velocities start in its multibody's generalized velocity.
-    vel_offset: usize,
-    /// Whether the joint copies another (its state is its source's).
-    mimic: bool,
-    kp: f64,
-    kd: f64,
-    limit: f64,
-    /// The joint's own `motorLimit`, if it has one.
-    default_limit: Option<f64>,
-}
 
 /// Two bodies glued by [`PhysicsWorld::attach`].
 #[derive(Debug, Clone)]
@@ -105,17 +75,6 @@ impl std::fmt::Debug for PhysicsWorld {
     }
 }
 
-fn axis(k: usize) -> JointAxis {
-    match k {
-        0 => JointAxis::LinX,
-        1 => JointAxis::LinY,
-        2 => JointAxis::LinZ,
-        3 => JointAxis::AngX,
-        4 => JointAxis::AngY,
-        _ => JointAxis::AngZ,
-    }
-}
-
 fn unwrap_angle(angle: f64, near: f64) -> f64 {
     let tau = std::f64::consts::TAU;
     angle + tau * ((near - angle) / tau).round()
@@ -140,17 +99,6 @@ fn read_coords(body_to_parent: &Pose, frame1: &Pose, dofs: &JointDofs, previous:
         .collect()
 }
 
-/// The ground: a half-space below z = 0 with the default material.
-fn ground_plane(params: &PhysicsParams) -> rapier3d_f64::prelude::Collider {
-    ColliderBuilder::halfspace(Vector3::z_axis())
-        .friction(params.default_friction)
-        .restitution(params.default_restitution)
-        .friction_combine_rule(CoefficientCombineRule::Average)
-        .restitution_combine_rule(CoefficientCombineRule::Average)
-        .contact_skin(CONTACT_SKIN)
-        .build()
-}
-
 impl PhysicsWorld {
     /// The world of a configuration at its current state (see [`Scene`] for what becomes
     /// what). Joint velocities start at 0.
@@ -159,122 +107,21 @@ impl PhysicsWorld {
     /// A joint type articulations cannot carry.
     pub fn new(config: &mut Config, params: &PhysicsParams) -> Result<PhysicsWorld> {
         let scene = Scene::new(config)?;
-        let mut bodies = RigidBodySet::new();
-        let mut colliders = ColliderSet::new();
-        let mut multibody_joints = MultibodyJointSet::new();
-        // robotic's physx scene always has a ground plane at z = 0
-        let ground = bodies.insert(RigidBodyBuilder::fixed().build());
-        colliders.insert_with_parent(ground_plane(params), ground, &mut bodies);
-        let mut links = Vec::with_capacity(scene.links.len());
-        let mut joints = Vec::new();
-        let mut free = Vec::new();
+        let mut builder = WorldBuilder::with_ground(params, scene.links.len());
         for (li, link) in scene.links.iter().enumerate() {
-            let pose = config.world(link.frame)?;
-            let damping = attr_f64(config, link.frame, "angularDamping").unwrap_or(params.angular_damping);
-            let builder = match link.kind {
-                LinkKind::Static | LinkKind::Base => RigidBodyBuilder::fixed(),
-                LinkKind::Dynamic => RigidBodyBuilder::dynamic().angular_damping(damping),
-                LinkKind::Articulated => RigidBodyBuilder::dynamic()
-                    .angular_damping(damping)
-                    .gravity_scale(0.0)
-                    // drives must act on every step, also when the robot stands still
-                    .can_sleep(false),
-            };
-            let needs_body = link.kind != LinkKind::Static || !link.shapes.is_empty();
-            let body = needs_body.then(|| {
-                let mut b = builder.pose(pose);
-                if let Some(m) = &link.mass {
-                    b = b.additional_mass_properties(MassProperties::with_inertia_matrix(
-                        m.com, m.mass, m.tensor,
-                    ));
-                }
-                bodies.insert(b.build())
-            });
-            if let Some(handle) = body {
-                for s in &link.shapes {
-                    if let Some(c) = collider(config, s.frame, &s.rel, params) {
-                        colliders.insert_with_parent(c, handle, &mut bodies);
-                    }
-                }
-            }
-            if link.kind == LinkKind::Dynamic {
-                free.push(li);
-            }
-            if let (LinkKind::Articulated, Some((parent, rel)), Some(dofs), Some(child)) =
-                (link.kind, &link.parent, &link.dofs, body)
-            {
-                let Some(parent_body) = links.get(*parent).and_then(|l: &BodyLink| l.body) else {
-                    return Err(SimError::invalid(
-                        "physics",
-                        format!("link '{}' has no parent body", link.name),
-                    ));
-                };
-                let frame = FrameRef::new(config, link.frame)?;
-                let joint_frame = config.frame(link.frame)?;
-                let mimic = joint_frame.joint.as_ref().is_some_and(|j| j.mimic.is_some());
-                // a mimic joint takes its drive parameters from its source
-                let ats_frame = joint_frame
-                    .joint
-                    .as_ref()
-                    .and_then(|j| j.mimic)
-                    .unwrap_or(link.frame);
-                let kp = attr_f64(config, ats_frame, "motorKp").unwrap_or(params.motor_kp);
-                let kd = attr_f64(config, ats_frame, "motorKd").unwrap_or(params.motor_kd);
-                let default_limit = attr_f64(config, ats_frame, "motorLimit");
-                let limit = default_limit.unwrap_or(params.motor_limit);
-                let mut unlocked = 0u8;
-                for &a in &dofs.axes {
-                    unlocked |= 1 << a;
-                }
-                let mut jb =
-                    GenericJointBuilder::new(JointAxesMask::from_bits_truncate(!unlocked & 0b11_1111))
-                        .local_frame1(*rel)
-                        .local_frame2(Pose::identity())
-                        .contacts_enabled(false);
-                for (k, &a) in dofs.axes.iter().enumerate() {
-                    if let Some((lo, hi)) = dofs.limits[k] {
-                        jb = jb.limits(axis(a), [lo, hi]);
-                    }
-                    jb = jb
-                        .motor_model(axis(a), MotorModel::AccelerationBased)
-                        .set_motor(axis(a), 0.0, 0.0, kp, kd)
-                        .motor_max_force(axis(a), limit);
-                }
-                let handle = multibody_joints
-                    .insert(parent_body, child, jb.build(), true)
-                    .ok_or_else(|| {
-                        SimError::invalid("physics", format!("joint '{}' closes a loop", link.name))
-                    })?;
-                joints.push(DriveJoint {
-                    frame,
-                    handle,
-                    dofs: dofs.clone(),
-                    frame1: *rel,
-                    coords: vec![0.0; dofs.axes.len()],
-                    vel_offset: 0,
-                    mimic,
-                    kp,
-                    kd,
-                    limit,
-                    default_limit,
-                });
-            }
-            links.push(BodyLink {
-                frame: FrameRef::new(config, link.frame)?,
-                body,
-            });
+            builder.add_link(config, li, link, params)?;
         }
-        let mut integration = IntegrationParameters {
-            num_solver_iterations: params.solver_iterations.max(1),
-            normalized_allowed_linear_error: ALLOWED_PENETRATION,
-            ..IntegrationParameters::default()
-        };
-        if params.contact_frequency > 0.0 && params.contact_frequency.is_finite() {
-            integration.contact_softness.natural_frequency = params.contact_frequency;
-        }
+        let WorldBuilder {
+            bodies,
+            colliders,
+            multibody_joints,
+            links,
+            joints,
+            free,
+        } = builder;
         let mut world = PhysicsWorld {
             params: params.clone(),
-            integration,
+            integration: integration_parameters(params),
             pipeline: PhysicsPipeline::new(),
             islands: IslandManager::new(),
             broad_phase: BroadPhaseBvh::new(),
