@@ -2,8 +2,13 @@
 message says where (file:line:column, frame) and what (sizes, values), quickly and without
 allocating what the input claims; or, where there is one, the right result.
 
-The cases of issue 14 and their neighbours. The mesh readers and the .g reader are fuzzed
-in the Rust tests (crates/ry_geo/tests/mesh_fuzz.rs, crates/ry_graph/tests/fuzz.rs).
+Five kinds: sizes a file claims that would exhaust memory (mesh counts, KOMO sizes),
+inputs that would hang (include and instance fan-out, named pipes, /dev/zero, long
+chains), values that would give silently wrong results (non-finite poses and scales,
+matrices that are no rotation, parent cycles, out-of-range Jacobian triplets), data lost
+on the way back through `write`, and counts from callers. The mesh readers and the .g
+reader are fuzzed in the Rust tests (crates/ry_geo/tests/mesh_fuzz.rs,
+crates/ry_graph/tests/fuzz.rs).
 """
 
 from __future__ import annotations
