@@ -11,14 +11,8 @@
 use nalgebra::{Translation3, UnitQuaternion, Vector3};
 use ry_kin::features::{eval, make_feature, Evaluation, FeatureSymbol, Scale};
 use ry_kin::{Config, FrameId, KinError, Pose};
+use ry_testutil::model;
 use std::collections::BTreeSet;
-use std::path::PathBuf;
-
-fn model(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../models")
-        .join(rel)
-}
 
 fn load(text: &str) -> Config {
     let mut c = Config::new();

@@ -20,8 +20,9 @@ use nalgebra::{DMatrix, Quaternion, UnitQuaternion, Vector3};
 use ry_kin::features::{eval, make_feature, Evaluation, Feature, FeatureSymbol, Scale};
 use ry_kin::{Config, FrameId, JointType, KinError, Pose};
 use ry_rand::SplitMix64;
+use ry_testutil::central_difference_jacobian;
+use ry_testutil::model;
 use std::collections::BTreeSet;
-use std::path::PathBuf;
 
 /// Finite-difference step. Central differences: truncation O(h²) ≈ 1e-12, round-off
 /// ≈ ε·|y|/h ≈ 1e-10, so 1e-6 relative leaves ample margin.
@@ -29,12 +30,6 @@ const H: f64 = 1e-6;
 /// Relative Jacobian error accepted where the feature is smooth. This holds for the pairs
 /// whose distance comes from GJK (box cores against segments or boxes) too.
 const TOL: f64 = 1e-6;
-
-fn model(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../models")
-        .join(rel)
-}
 
 fn ev(c: &mut Config, f: &dyn Feature) -> Evaluation {
     eval(c, f, &[], &Scale::None).unwrap_or_else(|e| panic!("{}: {e}", f.name(c)))
@@ -45,32 +40,30 @@ fn ev(c: &mut Config, f: &dyn Feature) -> Evaluation {
 fn jacobians(c: &mut Config, fs: &[&dyn Feature]) -> (Vec<Evaluation>, Vec<DMatrix<f64>>) {
     let q0 = c.joint_state();
     let analytic: Vec<Evaluation> = fs.iter().map(|f| ev(c, *f)).collect();
-    let mut fd: Vec<DMatrix<f64>> = analytic
-        .iter()
-        .map(|e| DMatrix::zeros(e.y.len(), q0.len()))
-        .collect();
-    for i in 0..q0.len() {
-        let mut q = q0.clone();
-        q[i] = q0[i] + H;
-        c.set_joint_state(&q).unwrap();
-        let yp: Vec<Vec<f64>> = fs.iter().map(|f| ev(c, *f).y).collect();
-        q[i] = q0[i] - H;
-        c.set_joint_state(&q).unwrap();
-        let ym: Vec<Vec<f64>> = fs.iter().map(|f| ev(c, *f).y).collect();
-        for (k, j) in fd.iter_mut().enumerate() {
-            let d = j.nrows();
+    let dims: Vec<usize> = analytic.iter().map(|e| e.y.len()).collect();
+    let stacked = central_difference_jacobian(&q0, H, |q| {
+        c.set_joint_state(q).unwrap();
+        let ys: Vec<Vec<f64>> = fs.iter().map(|f| ev(c, *f).y).collect();
+        for (k, y) in ys.iter().enumerate() {
             assert_eq!(
-                (yp[k].len(), ym[k].len()),
-                (d, d),
+                y.len(),
+                dims[k],
                 "{}: dimension changed under perturbation",
                 fs[k].name(c)
             );
-            for r in 0..d {
-                j[(r, i)] = (yp[k][r] - ym[k][r]) / (2.0 * H);
-            }
         }
-    }
+        ys.concat()
+    });
     c.set_joint_state(&q0).unwrap();
+    let mut row = 0;
+    let fd = dims
+        .iter()
+        .map(|&d| {
+            let j = stacked.rows(row, d).into_owned();
+            row += d;
+            j
+        })
+        .collect();
     (analytic, fd)
 }
 

@@ -1,13 +1,7 @@
 //! The shipped models load with RAI's frame order, joint layout and home pose.
 
 use ry_kin::{Config, FrameId};
-use std::path::PathBuf;
-
-fn model(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../models")
-        .join(rel)
-}
+use ry_testutil::model;
 
 #[test]
 fn panda_home_pose_matches_reference() {

@@ -41,7 +41,6 @@ use ry_kin::features::{eval, make_feature, Evaluation, Feature, FeatureSymbol};
 use ry_kin::{Config, FrameId};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use std::path::PathBuf;
 
 /// A 64-bit LCG (Knuth's MMIX constants): deterministic, no dependency.
 struct Lcg(u64);
@@ -80,8 +79,7 @@ impl Lcg {
 }
 
 fn mesh_file(name: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../models/panda/meshes")
+    ry_testutil::model("panda/meshes")
         .join(name)
         .display()
         .to_string()

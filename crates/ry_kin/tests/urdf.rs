@@ -16,7 +16,7 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 fn fixtures() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/urdf")
+    ry_testutil::fixture("urdf")
 }
 
 fn all_joints() -> PathBuf {
@@ -610,11 +610,7 @@ fn planar_joint_with_a_tilted_normal_moves_in_its_plane() {
 #[test]
 fn shipped_panda_meshes_have_vertex_colors() {
     let mut c = Config::new();
-    c.add_file(
-        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../models/panda/panda.g"),
-        "",
-    )
-    .unwrap();
+    c.add_file(&ry_testutil::model("panda/panda.g"), "").unwrap();
     let meshes: Vec<_> = c
         .frames()
         .iter()

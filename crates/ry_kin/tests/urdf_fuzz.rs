@@ -16,7 +16,7 @@ use ry_kin::Config;
 use std::path::PathBuf;
 
 fn fixture() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/urdf/all_joints.urdf")
+    ry_testutil::fixture("urdf/all_joints.urdf")
 }
 
 fn check(text: &str) {

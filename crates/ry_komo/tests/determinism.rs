@@ -14,15 +14,11 @@ use ry_kin::features::{FeatureSymbol as FS, Scale};
 use ry_kin::Config;
 use ry_komo::{rng, Komo, KomoNlp};
 use ry_optim::{Method, Nlp, ObjectiveType as OT, Solver, SolverOptions, SolverReturn};
-use std::path::PathBuf;
 
 fn problem() -> Komo {
     let mut c = Config::new();
-    c.add_file(
-        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../models/panda/panda.g"),
-        "",
-    )
-    .expect("panda");
+    c.add_file(&ry_testutil::model("panda/panda.g"), "")
+        .expect("panda");
     let mut k = Komo::new(&c, 1.0, 4, 2, false, 1.0).expect("komo");
     k.add_control_objective(&[], 2, 1.0, vec![], 0, 0).expect("acc");
     k.add_objective(

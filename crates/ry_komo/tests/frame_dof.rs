@@ -14,7 +14,6 @@ use ry_kin::features::{FeatureSymbol as FS, Scale};
 use ry_kin::{Config, JointType, Pose};
 use ry_komo::{Komo, KomoNlp, SwitchMode};
 use ry_optim::{check_jacobian, ObjectiveType as OT, Solver, SolverOptions};
-use std::path::PathBuf;
 
 const SCENE: &str = "
 box: { X: [-.25, .1, .68], shape: ssBox, size: [.06, .06, .06, .005], contact: 1 }
@@ -22,7 +21,7 @@ box: { X: [-.25, .1, .68], shape: ssBox, size: [.06, .06, .06, .005], contact: 1
 
 fn scene() -> Config {
     let mut c = Config::new();
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../models/scenarios/pandaSingle.g");
+    let path = ry_testutil::model("scenarios/pandaSingle.g");
     c.add_file(&path, "").expect("pandaSingle loads");
     c.add_str(SCENE, None, "").expect("box");
     c

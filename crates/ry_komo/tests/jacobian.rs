@@ -18,7 +18,7 @@ use ry_kin::Config;
 use ry_komo::{Komo, KomoNlp};
 use ry_optim::{check_jacobian, Nlp, ObjectiveType as OT, SparseJacobian};
 use ry_rand::SplitMix64;
-use std::path::PathBuf;
+use ry_testutil::model;
 
 /// Absolute FD tolerance: central differences with h = 1e-6 have truncation error
 /// ~h²·|φ'''| ≈ 1e-12·(1/τ^order) and round-off ~1e-16·|φ|/h; velocities and
@@ -37,12 +37,6 @@ tip (l2): { Q: [0, .05, .1], shape: sphere, size: [.03] }
 obj (base): { joint: free }
 objTip (obj): { Q: [.1, -.2, .05], shape: box, size: [.1, .1, .1] }
 ";
-
-fn model(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../models")
-        .join(rel)
-}
 
 fn panda() -> Config {
     let mut c = Config::new();

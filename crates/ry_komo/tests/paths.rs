@@ -20,7 +20,7 @@ use ry_kin::transform::pose_from_7;
 use ry_kin::Config;
 use ry_komo::{Komo, KomoNlp};
 use ry_optim::{Method, Nlp, ObjectiveType as OT, Solver, SolverOptions, SparseJacobian};
-use std::path::PathBuf;
+use ry_testutil::model;
 
 const TOL: f64 = 1e-12;
 const TRANSX: &str = "base: {}\nslider (base): { joint: transX, limits: [-10, 10] }\ne (slider): { shape: sphere, size: [.05] }\n";
@@ -30,12 +30,6 @@ fn transx() -> Config {
     c.add_str(TRANSX, None, "").expect("scene");
     c.set_joint_state(&[0.5]).expect("q");
     c
-}
-
-fn model(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../models")
-        .join(rel)
 }
 
 fn names(v: &[&str]) -> Vec<String> {

@@ -15,7 +15,7 @@ use ry_kin::features::{FeatureSymbol as FS, Scale};
 use ry_kin::Config;
 use ry_komo::{Komo, KomoError, KomoNlp};
 use ry_optim::{Nlp, ObjectiveType as OT, SparseJacobian};
-use std::path::PathBuf;
+use ry_testutil::model;
 
 const TOL: f64 = 1e-9;
 /// 2·√2 = 1/τ²·√τ with τ = 0.5 (order-2 control) and 1/τ·√τ·2 (order-1, scale 2).
@@ -463,12 +463,6 @@ fn panda_bounds_are_reference_limits() {
         assert_vec(&l[7 * t..7 * t + 7], &lo, "lower");
         assert_vec(&h[7 * t..7 * t + 7], &hi, "upper");
     }
-}
-
-fn model(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../models")
-        .join(rel)
 }
 
 /// The problem is banded: φ dimension and Jacobian non-zeros grow linearly with T.

@@ -15,7 +15,6 @@ use ry_kin::{Config, FrameId, Pose};
 use ry_komo::{Komo, KomoNlp, SwitchMode};
 use ry_optim::{check_jacobian, Nlp, ObjectiveType as OT, Solver, SolverOptions};
 use ry_rand::SplitMix64;
-use std::path::PathBuf;
 
 /// Central differences with h = 1e-6 (see jacobian.rs): order-2 terms scale with 1/τ²
 /// (τ = 1/4 here), still far below a wrong block.
@@ -30,7 +29,7 @@ target: { X: [.25, .2, .68], shape: marker, size: [.1] }
 
 fn scene() -> Config {
     let mut c = Config::new();
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../models/scenarios/pandaSingle.g");
+    let path = ry_testutil::model("scenarios/pandaSingle.g");
     c.add_file(&path, "").expect("pandaSingle loads");
     c.add_str(SCENE, None, "").expect("box and target");
     c

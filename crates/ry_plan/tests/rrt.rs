@@ -12,7 +12,6 @@
 use ry_kin::Config;
 use ry_plan::path::{distance, length};
 use ry_plan::{solve, PathProblem, RrtOptions};
-use std::path::PathBuf;
 
 fn load(text: &str) -> Config {
     let mut c = Config::new();
@@ -33,7 +32,7 @@ fn toy() -> Config {
 
 fn pandas_table() -> Config {
     let mut c = Config::new();
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../models/scenarios/pandasTable.g");
+    let p = ry_testutil::model("scenarios/pandasTable.g");
     c.add_file(&p, "").unwrap();
     c
 }

@@ -5,11 +5,10 @@
 
 use ry_kin::Config;
 use ry_sim::physics::{PhysicsParams, PhysicsWorld};
-use std::path::PathBuf;
 
 fn panda_with_box(z: f64) -> Config {
     let mut c = Config::new();
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../models/scenarios/pandaSingle.g");
+    let path = ry_testutil::model("scenarios/pandaSingle.g");
     c.add_file(&path, "").unwrap();
     c.add_str(
         &format!("box: {{ X: \"t(.3 .2 {z})\", shape: ssBox, size: [.06 .06 .06 .005], mass: .1 }}"),

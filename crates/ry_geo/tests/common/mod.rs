@@ -1,55 +1,17 @@
-//! Helpers shared by the integration tests: a seeded generator and tolerance checks.
+//! Helpers shared by the integration tests of ry_geo: the workspace's seeded generator
+//! (`ry_testutil::Rng`) and tolerance checks.
 
-#![allow(dead_code)]
+#![allow(
+    dead_code,
+    unused_imports,
+    reason = "each test binary uses a different subset"
+)]
 
-use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Point3, Vector3};
 use ry_geo::PairDistance;
-use ry_rand::SplitMix64;
 
-/// The workspace's SplitMix64 with the geometric draws these tests need: deterministic
-/// and dependency-free, so every run checks the same cases.
-pub(crate) struct Rng(SplitMix64);
-
-impl Rng {
-    pub(crate) fn new(seed: u64) -> Self {
-        Self(SplitMix64::new(seed))
-    }
-
-    pub(crate) fn next_u64(&mut self) -> u64 {
-        self.0.next_u64()
-    }
-
-    /// Uniform in [lo, hi).
-    pub(crate) fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0.uniform(lo, hi)
-    }
-
-    pub(crate) fn vector(&mut self, half_range: f64) -> Vector3<f64> {
-        Vector3::new(
-            self.uniform(-half_range, half_range),
-            self.uniform(-half_range, half_range),
-            self.uniform(-half_range, half_range),
-        )
-    }
-
-    pub(crate) fn rotation(&mut self) -> UnitQuaternion<f64> {
-        loop {
-            let q = nalgebra::Quaternion::new(
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-            );
-            if q.norm() > 0.1 {
-                return UnitQuaternion::from_quaternion(q);
-            }
-        }
-    }
-
-    pub(crate) fn pose(&mut self, half_range: f64) -> Isometry3<f64> {
-        Isometry3::from_parts(Translation3::from(self.vector(half_range)), self.rotation())
-    }
-}
+/// The seeded generator with the geometric draws of the workspace's tests.
+pub(crate) use ry_testutil::Rng;
 
 pub(crate) fn assert_close(actual: f64, expected: f64, tol: f64, what: &str) {
     assert!(
