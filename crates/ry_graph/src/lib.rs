@@ -26,7 +26,7 @@
 //! - [`GraphError`]: every failure, with file, line and column where it has one.
 //! - `yaml` (private): the flow-style YAML subset of RAI's `*_conv.yml` files, read by `Include`.
 //!
-//! The format is RAI's; `resources/valid/format_by_example.g` shows every construct, and the
+//! The format is RAI's; `tests/fixtures/valid/format_by_example.g` shows every construct, and the
 //! fixtures beside it with their snapshots pin down the behaviour.
 
 #![warn(missing_docs)]

@@ -63,6 +63,7 @@ fn check(text: &str) {
 fn fixture_texts() -> Vec<String> {
     common::fixtures("valid")
         .into_iter()
+        .chain(common::fixtures("graph"))
         .chain(common::fixtures("invalid"))
         .map(|path| std::fs::read_to_string(path).unwrap())
         .collect()

@@ -19,7 +19,10 @@ fn forget_resolution(graph: &mut Graph) {
 
 #[test]
 fn raw_parse_round_trips() {
-    for fixture in common::fixtures("valid") {
+    for fixture in common::fixtures("valid")
+        .into_iter()
+        .chain(common::fixtures("graph"))
+    {
         let text = std::fs::read_to_string(&fixture).unwrap();
         let graph = parse_str(&text, Some(&fixture)).unwrap();
         let written = write_graph(&graph);
@@ -37,7 +40,10 @@ fn raw_parse_round_trips() {
 
 #[test]
 fn read_graph_round_trips() {
-    for fixture in common::fixtures("valid") {
+    for fixture in common::fixtures("valid")
+        .into_iter()
+        .chain(common::fixtures("graph"))
+    {
         let mut graph = read_file(&fixture).unwrap();
         let written = write_graph(&graph);
         let mut again = parse_str(&written, Some(&fixture))

@@ -8,13 +8,13 @@ use ry_graph::{Graph, Node, Value};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-/// `crates/ry_graph/resources`.
+/// The repository's `.g` fixtures, `tests/fixtures` (shared with the Python tests).
 pub(crate) fn resources() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("resources")
+    ry_testutil::repository_root().join("tests/fixtures")
 }
 
-/// The `.g` files directly in `resources/<kind>` (files in sub-directories are included by
-/// them), sorted by name.
+/// The `.g` files directly in `tests/fixtures/<kind>` (files in sub-directories are
+/// included by them), sorted by name.
 pub(crate) fn fixtures(kind: &str) -> Vec<PathBuf> {
     let dir = resources().join(kind);
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
@@ -27,7 +27,12 @@ pub(crate) fn fixtures(kind: &str) -> Vec<PathBuf> {
     files
 }
 
-/// Replaces the absolute resources directory by nothing, so snapshots do not depend on where
+/// The snapshot next to a fixture (`x.g` → `x.snap`).
+pub(crate) fn snapshot_of(fixture: &Path) -> PathBuf {
+    fixture.with_extension("snap")
+}
+
+/// Replaces the absolute fixtures directory by nothing, so snapshots do not depend on where
 /// the repository lives.
 pub(crate) fn relativize(text: &str, root: &Path) -> String {
     let mut prefix = root.display().to_string();

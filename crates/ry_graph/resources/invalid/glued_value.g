@@ -1,1 +1,0 @@
-a: { size: [1 2]shape: box }

@@ -1,2 +1,0 @@
-a: {}
-Include: <parts/does_not_exist.g>

@@ -1,1 +1,0 @@
-Include: <include_self.g>

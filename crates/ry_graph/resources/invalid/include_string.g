@@ -1,1 +1,0 @@
-Include: "parts/x.g"

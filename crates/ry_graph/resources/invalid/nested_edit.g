@@ -1,1 +1,0 @@
-a: { logical: { Edit b: {} } }

@@ -1,1 +1,0 @@
-a: { mesh: <m.obj }

@@ -1,1 +1,0 @@
-Include: <parts/stray.yml>
