@@ -48,6 +48,7 @@ __all__ = [
     "_describe_physics",
     "_BotSim",
     "_register_python_types",
+    "_enum_tables",
     "RyError",
     "FrameNotFoundError",
     "ParseError",
@@ -634,6 +635,9 @@ def _view_mesh(config: Config, index: int) -> tuple[Any, Any, Any] | None: ...
 
 # The package's classes that native calls return (robotic_rs/__init__.py registers them).
 def _register_python_types(classes: dict[str, type]) -> None: ...
+
+# The members of the enums the core crates define: [(enum name, [(member, value)])].
+def _enum_tables() -> list[tuple[str, list[tuple[str, int]]]]: ...
 @final
 class _Renderer:
     """The CPU renderer with its tessellation cache."""

@@ -38,4 +38,4 @@ pub use error::KomoError;
 pub use komo::{ControlRow, Komo, Objective, ObjectiveKind, ObjectiveReport, MAX_SLICE_BYTES};
 pub use nlp::KomoNlp;
 pub use parallel::solve_parallel;
-pub use switch::SwitchMode;
+pub use switch::{SwitchMode, SY_NAMES};

@@ -52,7 +52,7 @@ const RAI_2PI: f64 = 6.283_195_307_179_587;
 type Result<T> = std::result::Result<T, KomoError>;
 
 /// RAI's skeleton symbols `ry.SY` by value (17 and 45 are unused).
-const SY_NAMES: [(i32, &str); 45] = [
+pub const SY_NAMES: [(i32, &str); 45] = [
     (0, "touch"),
     (1, "above"),
     (2, "inside"),

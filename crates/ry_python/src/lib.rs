@@ -33,6 +33,7 @@
 //! | pickling of `Config`, `KOMO`, `SolverReturn`, `BSpline` (`__reduce__` states) | `pickle.rs` |
 //! | `RyError`, `FrameNotFoundError`, `ParseError`, `SolverError` | `errors.rs` |
 //! | `_register_python_types` | `python_types.rs` |
+//! | `_enum_tables` (the members of `ST`, `JT`, `FS`, `OT`, `OptMethod`, `SY`, `ControlMode`) | `enums.rs` |
 
 #![allow(non_snake_case, reason = "Python names are robotic's camelCase exactly")]
 
@@ -41,6 +42,7 @@ mod bspline;
 mod camera_view;
 mod config;
 mod conv;
+mod enums;
 mod errors;
 mod frame;
 mod komo;
@@ -96,6 +98,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<bot_sim::PyBotSim>()?;
     m.add_class::<rrt_path_finder::PyRrtPathFinder>()?;
     m.add_function(wrap_pyfunction!(python_types::_register_python_types, m)?)?;
+    m.add_function(wrap_pyfunction!(enums::_enum_tables, m)?)?;
     errors::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -46,6 +46,28 @@ pub enum ControlMode {
 }
 
 impl ControlMode {
+    /// Every mode, in value order.
+    pub const ALL: [ControlMode; 5] = [
+        ControlMode::None,
+        ControlMode::Position,
+        ControlMode::Velocity,
+        ControlMode::Acceleration,
+        ControlMode::Spline,
+    ];
+
+    /// RAI's name (`ry.ControlMode`): `"none"`, `"position"`, `"velocity"`,
+    /// `"acceleration"`, `"spline"`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            ControlMode::None => "none",
+            ControlMode::Position => "position",
+            ControlMode::Velocity => "velocity",
+            ControlMode::Acceleration => "acceleration",
+            ControlMode::Spline => "spline",
+        }
+    }
+
     /// RAI's integer value (`none` 0, `position` 1, `velocity` 2, `acceleration` 3,
     /// `spline` 5).
     #[must_use]

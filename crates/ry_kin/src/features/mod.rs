@@ -35,7 +35,7 @@ pub use collisions::{AccumulatedCollisionsFeature, OpposeFeature, PairFeature};
 pub use evaluate::{apply_target_scale, eval, Evaluation, Scale};
 pub use joints::{JointLimitsFeature, JointStateFeature, QuaternionNormsFeature};
 pub use pose::PoseFeature;
-pub use symbol::FeatureSymbol;
+pub use symbol::{FeatureSymbol, FS_NAMES};
 pub use velocity::VelocityFeature;
 
 use crate::config::{Config, FrameId};

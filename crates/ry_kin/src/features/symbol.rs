@@ -61,66 +61,85 @@ pub enum FeatureSymbol {
     AlignYWithDiff = 52,
 }
 
+/// RAI's names of the symbols with their symbol, in value order (the names of `ry.FS`;
+/// `negDistance` and `jointState` are aliases, listed after the name a value prints as).
+pub const FS_NAMES: [(&str, FeatureSymbol); 54] = {
+    use FeatureSymbol as F;
+    [
+        ("position", F::Position),
+        ("positionDiff", F::PositionDiff),
+        ("positionRel", F::PositionRel),
+        ("quaternion", F::Quaternion),
+        ("quaternionDiff", F::QuaternionDiff),
+        ("quaternionRel", F::QuaternionRel),
+        ("pose", F::Pose),
+        ("poseDiff", F::PoseDiff),
+        ("poseRel", F::PoseRel),
+        ("vectorX", F::VectorX),
+        ("vectorXDiff", F::VectorXDiff),
+        ("vectorXRel", F::VectorXRel),
+        ("vectorY", F::VectorY),
+        ("vectorYDiff", F::VectorYDiff),
+        ("vectorYRel", F::VectorYRel),
+        ("vectorZ", F::VectorZ),
+        ("vectorZDiff", F::VectorZDiff),
+        ("vectorZRel", F::VectorZRel),
+        ("scalarProductXX", F::ScalarProductXX),
+        ("scalarProductXY", F::ScalarProductXY),
+        ("scalarProductXZ", F::ScalarProductXZ),
+        ("scalarProductYX", F::ScalarProductYX),
+        ("scalarProductYY", F::ScalarProductYY),
+        ("scalarProductYZ", F::ScalarProductYZ),
+        ("scalarProductZZ", F::ScalarProductZZ),
+        ("gazeAt", F::GazeAt),
+        ("angularVel", F::AngularVel),
+        ("accumulatedCollisions", F::AccumulatedCollisions),
+        ("jointLimits", F::JointLimits),
+        ("distance", F::NegDistance),
+        ("negDistance", F::NegDistance),
+        ("oppose", F::Oppose),
+        ("qItself", F::QItself),
+        ("jointState", F::QItself),
+        ("aboveBox", F::AboveBox),
+        ("insideBox", F::InsideBox),
+        ("pairCollision_negScalar", F::PairCollisionNegScalar),
+        ("pairCollision_vector", F::PairCollisionVector),
+        ("pairCollision_normal", F::PairCollisionNormal),
+        ("pairCollision_p1", F::PairCollisionP1),
+        ("pairCollision_p2", F::PairCollisionP2),
+        ("standingAbove", F::StandingAbove),
+        ("totalForce", F::TotalForce),
+        ("physics", F::Physics),
+        ("contactConstraints", F::ContactConstraints),
+        ("energy", F::Energy),
+        ("EqCenterOfMass", F::EqCenterOfMass),
+        ("transAccelerations", F::TransAccelerations),
+        ("transVelocities", F::TransVelocities),
+        ("qQuaternionNorms", F::QQuaternionNorms),
+        ("opposeCentral", F::OpposeCentral),
+        ("linangVel", F::LinAngVel),
+        ("AlignXWithDiff", F::AlignXWithDiff),
+        ("AlignYWithDiff", F::AlignYWithDiff),
+    ]
+};
+
+impl FeatureSymbol {
+    /// RAI's name of the symbol (`"position"`, `"pairCollision_negScalar"`; `"distance"`
+    /// for [`FeatureSymbol::NegDistance`], `"qItself"` for [`FeatureSymbol::QItself`]).
+    #[must_use]
+    pub fn rai_name(self) -> &'static str {
+        FS_NAMES
+            .iter()
+            .find(|(_, s)| *s == self)
+            .map_or("", |(name, _)| name)
+    }
+}
+
 /// The symbol of an `ry.FS` integer; the value itself when it names none.
 impl TryFrom<i32> for FeatureSymbol {
     type Error = i32;
 
     fn try_from(v: i32) -> Result<FeatureSymbol, i32> {
-        use FeatureSymbol as F;
-        const ALL: [FeatureSymbol; 52] = [
-            F::Position,
-            F::PositionDiff,
-            F::PositionRel,
-            F::Quaternion,
-            F::QuaternionDiff,
-            F::QuaternionRel,
-            F::Pose,
-            F::PoseDiff,
-            F::PoseRel,
-            F::VectorX,
-            F::VectorXDiff,
-            F::VectorXRel,
-            F::VectorY,
-            F::VectorYDiff,
-            F::VectorYRel,
-            F::VectorZ,
-            F::VectorZDiff,
-            F::VectorZRel,
-            F::ScalarProductXX,
-            F::ScalarProductXY,
-            F::ScalarProductXZ,
-            F::ScalarProductYX,
-            F::ScalarProductYY,
-            F::ScalarProductYZ,
-            F::ScalarProductZZ,
-            F::GazeAt,
-            F::AngularVel,
-            F::AccumulatedCollisions,
-            F::JointLimits,
-            F::NegDistance,
-            F::Oppose,
-            F::QItself,
-            F::AboveBox,
-            F::InsideBox,
-            F::PairCollisionNegScalar,
-            F::PairCollisionVector,
-            F::PairCollisionNormal,
-            F::PairCollisionP1,
-            F::PairCollisionP2,
-            F::StandingAbove,
-            F::TotalForce,
-            F::Physics,
-            F::ContactConstraints,
-            F::Energy,
-            F::EqCenterOfMass,
-            F::TransAccelerations,
-            F::TransVelocities,
-            F::QQuaternionNorms,
-            F::OpposeCentral,
-            F::LinAngVel,
-            F::AlignXWithDiff,
-            F::AlignYWithDiff,
-        ];
-        ALL.into_iter().find(|s| *s as i32 == v).ok_or(v)
+        FS_NAMES.iter().map(|&(_, s)| s).find(|s| *s as i32 == v).ok_or(v)
     }
 }
