@@ -61,7 +61,7 @@ _SERVER_FAILED = False
 _LOCK = threading.RLock()
 
 # ry.ST values
-_ST_MARKER, _ST_POINTCLOUD, _ST_QUAD, _ST_CAMERA, _ST_SDF = 5, 6, 11, 12, 13
+_ST_MARKER, _ST_POINTCLOUD, _ST_QUAD, _ST_CAMERA, _ST_SDF, _ST_TENSOR, _ST_LINES = 5, 6, 11, 12, 13, 14, 15
 
 ROOT = "/ry"  # the configuration's scene
 PATH_ROOT = "/ry_path"  # a KOMO path's scene
@@ -135,8 +135,9 @@ def _interactive() -> bool:
 def shape_geometry(C: Any, index: int, shape: tuple) -> tuple | None:
     """What the viewer draws for frame `index` whose `_view_frames` shape tuple is
     `shape`: ``("axes", length)``, ``("frustum", fov, aspect, scale, rgb)``,
-    ``("points", positions, colors)``, ``("mesh", positions, triangles, rgb, opacity,
-    side, rgba_per_vertex or None)``, or None (nothing to draw)."""
+    ``("points", positions, colors)``, ``("lines", segments, colors)``, ``("mesh",
+    positions, triangles, rgb, opacity, side, rgba_per_vertex or None)``, or None (nothing
+    to draw: sdf and tensor shapes)."""
     kind, size, rgba, _sig, camera, has_color = shape
     rgb = tuple(int(round(255 * min(max(c, 0.0), 1.0))) for c in rgba[:3])
     alpha = float(rgba[3])
@@ -147,7 +148,7 @@ def shape_geometry(C: Any, index: int, shape: tuple) -> tuple | None:
         focal, width, height = camera if camera is not None else (1.0, 4.0, 3.0)
         fov = 2.0 * math.atan(0.5 / max(focal, 1e-6))
         return ("frustum", fov, max(width, 1.0) / max(height, 1.0), max(s0, 0.02), rgb)
-    if kind == _ST_SDF:
+    if kind in (_ST_SDF, _ST_TENSOR):
         return None
     mesh = _native._view_mesh(C, index)
     if mesh is None:
@@ -155,6 +156,14 @@ def shape_geometry(C: Any, index: int, shape: tuple) -> tuple | None:
     positions, triangles, colors = mesh
     if kind == _ST_POINTCLOUD:
         return ("points", positions, colors if colors is not None else rgb)
+    if kind == _ST_LINES:
+        # vertex pairs (2i, 2i+1) are the segments
+        n = len(positions) // 2 * 2
+        if n == 0:
+            return None
+        segments = np.asarray(positions[:n]).reshape(-1, 2, 3)
+        seg_colors = np.asarray(colors[:n]).reshape(-1, 2, 3) if colors is not None else rgb
+        return ("lines", segments, seg_colors)
     side = "double" if kind == _ST_QUAD else "front"
     opacity = alpha if alpha < 1.0 else None
     # An explicit color wins over the mesh's own vertex colors (as in the renderer).
@@ -175,6 +184,8 @@ def add_shape(scene: Any, path: str, geometry: tuple) -> Any:
         return scene.add_camera_frustum(path, fov=fov, aspect=aspect, scale=scale, color=rgb)
     if kind == "points":
         return scene.add_point_cloud(path, points=geometry[1], colors=geometry[2], point_size=0.005)
+    if kind == "lines":
+        return scene.add_line_segments(path, points=geometry[1], colors=geometry[2], thickness=2.0, thickness_units="screen")
     _, positions, triangles, rgb, opacity, side, vertex_rgba = geometry
     if vertex_rgba is not None:
         import trimesh

@@ -43,10 +43,9 @@ def test_every_public_name_of_robotic_exists() -> None:
 @pytest.mark.parametrize(
     "call",
     [
-        lambda: ry.Config().writeURDF(),
-        lambda: ry.Config().processStructure(),
-        lambda: ry.Config().addFrame("f").makeRoot(False),
-        lambda: ry.Config().addFrame("f").setTensorShape(np.zeros((2, 2, 2)), [1, 1, 1]),
+        lambda: ry.Config().writeCollada("x.dae"),
+        lambda: ry.Config().makeMeshesSSCvx(),
+        lambda: ry.Config().addFrame("f").setTextureFile("x.png"),
         lambda: ry.KOMO().addTimeOptimization(),
         lambda: ry.LGP_Tool(None, None),
         lambda: ry.getArucoImage(3),

@@ -278,7 +278,9 @@ impl Collider {
             ShapeKind::Marker | ShapeKind::Camera => (Core::Point, 0.0),
             ShapeKind::Mesh | ShapeKind::PointCloud => (hull_core(kind, mesh)?, 0.0),
             ShapeKind::SsCvx => (hull_core(kind, mesh)?, at(0)),
-            ShapeKind::Sdf => return Err(GeoError::UnsupportedShape { kind }),
+            ShapeKind::Sdf | ShapeKind::Tensor | ShapeKind::Lines => {
+                return Err(GeoError::UnsupportedShape { kind })
+            }
         };
         Ok(Self::from_core(kind, core, radius))
     }

@@ -15,7 +15,9 @@
 //!   triangle meshes and the STL (binary, ASCII), OBJ (+ `.mtl`), PLY (ASCII, binary
 //!   LE/BE) and COLLADA (`.dae`) readers: STL through `mesh-loader`, OBJ through `tobj`,
 //!   COLLADA's XML through `roxmltree`, PLY our own; the module `io` says why each. All
-//!   pure Rust, so the Python wheel needs no system library.
+//!   pure Rust, so the Python wheel needs no system library. [`ply_bytes`] writes PLY.
+//! - [`Grid`]: values on a lattice over a box; its zero level set as a mesh (marching
+//!   tetrahedra), box smoothing and resampling (implicit-surface and tensor shapes).
 //! - [`Collider`]: a shape's convex core ⊕ radius, built once per shape.
 //! - [`pair_distance`] → [`PairDistance`]: signed distance, witness points and normal of
 //!   two colliders at given poses (RAI's `pairCollision` semantics).
@@ -35,6 +37,7 @@ mod collider;
 mod distance;
 mod error;
 mod io;
+mod isosurface;
 mod mesh;
 mod penetration;
 mod shape;
@@ -43,7 +46,8 @@ pub use broadphase::Broadphase;
 pub use collider::Collider;
 pub use distance::{pair_distance, PairDistance};
 pub use error::{GeoError, MeshLocation};
-pub use io::{load_mesh, parse_mesh, MeshFormat, MAX_MESH_FILE_BYTES};
+pub use io::{load_mesh, parse_mesh, ply_bytes, MeshFormat, MAX_MESH_FILE_BYTES};
+pub use isosurface::Grid;
 pub use mesh::Mesh;
 pub use penetration::penetration_depth;
 pub use shape::{check_size, ShapeKind};

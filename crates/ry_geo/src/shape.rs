@@ -36,11 +36,16 @@ pub enum ShapeKind {
     Camera,
     /// `sdf` (13): a signed distance field read from a file; no collision core here.
     Sdf,
+    /// `tensor` (14): a 3-D grid of values shown as a density volume in the box
+    /// `size = [sx, sy, sz]`; display only (no collision core).
+    Tensor,
+    /// `lines` (15): line segments, vertex pairs (2i, 2i+1) of the mesh; display only.
+    Lines,
 }
 
 impl ShapeKind {
     /// Every variant in the order of their integer values.
-    pub const ALL: [ShapeKind; 14] = [
+    pub const ALL: [ShapeKind; 16] = [
         Self::Box,
         Self::Sphere,
         Self::Capsule,
@@ -55,9 +60,12 @@ impl ShapeKind {
         Self::Quad,
         Self::Camera,
         Self::Sdf,
+        Self::Tensor,
+        Self::Lines,
     ];
 
-    /// RAI's integer value of the type (`ry.ST.box` = 0, …, `ry.ST.sdf` = 13).
+    /// RAI's integer value of the type (`ry.ST.box` = 0, …, `ry.ST.sdf` = 13; tensor 14 and
+    /// lines 15, which `ry.ST` does not name).
     #[must_use]
     pub fn value(self) -> i32 {
         match self {
@@ -75,6 +83,8 @@ impl ShapeKind {
             Self::Quad => 11,
             Self::Camera => 12,
             Self::Sdf => 13,
+            Self::Tensor => 14,
+            Self::Lines => 15,
         }
     }
 
@@ -96,6 +106,8 @@ impl ShapeKind {
             Self::Quad => "quad",
             Self::Camera => "camera",
             Self::Sdf => "sdf",
+            Self::Tensor => "tensor",
+            Self::Lines => "lines",
         }
     }
 
@@ -114,7 +126,13 @@ impl ShapeKind {
             Self::Box | Self::SsCylinder => Some(3),
             Self::SsBox => Some(4),
             Self::SsBoxElip => Some(7),
-            Self::Mesh | Self::Marker | Self::PointCloud | Self::Camera | Self::Sdf => None,
+            Self::Mesh
+            | Self::Marker
+            | Self::PointCloud
+            | Self::Camera
+            | Self::Sdf
+            | Self::Tensor
+            | Self::Lines => None,
         }
     }
 }

@@ -20,6 +20,8 @@ fn values_and_names_follow_ry_st() {
         ("quad", 11),
         ("camera", 12),
         ("sdf", 13),
+        ("tensor", 14),
+        ("lines", 15),
     ];
     for (name, value) in expected {
         let kind = ShapeKind::from_name(name).unwrap();
@@ -28,7 +30,7 @@ fn values_and_names_follow_ry_st() {
         assert_eq!(kind.to_string(), name);
     }
     assert_eq!(ShapeKind::try_from(-1), Err(-1));
-    assert_eq!(ShapeKind::try_from(14), Err(14));
+    assert_eq!(ShapeKind::try_from(16), Err(16));
 }
 
 #[test]

@@ -322,12 +322,12 @@ impl Joint {
         self.kind.dim()
     }
 
-    /// Lower and upper limit of coordinate `i`, or `None` when the joint has none (RAI then
-    /// reports lo = 0, hi = −1).
+    /// Lower and upper limit of coordinate `i`, or `None` when the joint has none or no
+    /// coordinate `i` (RAI then reports lo = 0, hi = −1).
     #[must_use]
     pub fn limit(&self, i: usize) -> Option<(f64, f64)> {
         let d = self.dim();
-        if self.limits.len() >= 2 * d {
+        if i < d && self.limits.len() >= 2 * d {
             Some((self.limits[i], self.limits[d + i]))
         } else {
             None

@@ -42,7 +42,10 @@ pub mod urdf;
 mod write;
 
 pub use collision::Proxy;
-pub use config::{check_frame_name, check_vector, Config, FkStep, Frame, FrameId, FrameLink, Layout, State};
+pub use config::{
+    check_frame_name, check_vector, Config, FkStep, Frame, FrameId, FrameLink, Layout, State,
+    StructureOptions, SURFACE_DENSITY,
+};
 pub use error::{KinError, Result};
 pub use fast_map::{FastHasher, FastMap};
 pub use features::{Feature, FeatureSymbol, Scale};

@@ -25,6 +25,8 @@ pub struct Shape {
     pub mesh_file: Option<(PathBuf, [f64; 3])>,
     /// Convex core points for `ssCvx`.
     pub core: Option<Vec<[f64; 3]>>,
+    /// The value grid of a `tensor` shape.
+    pub tensor: Option<std::sync::Arc<ry_geo::Grid>>,
 }
 
 impl Shape {
@@ -39,6 +41,7 @@ impl Shape {
             mesh: None,
             mesh_file: None,
             core: None,
+            tensor: None,
         }
     }
 

@@ -439,6 +439,57 @@ impl PyConfig {
         })
     }
 
+    /// Simplifies the tree, keeping every world pose (see `ry_kin::StructureOptions`).
+    #[pyo3(signature = (pruneRigidJoints = false, reconnectToLinks = true, pruneNonContactShapes = false, pruneTransparent = false))]
+    fn processStructure(
+        &mut self,
+        pruneRigidJoints: bool,
+        reconnectToLinks: bool,
+        pruneNonContactShapes: bool,
+        pruneTransparent: bool,
+    ) -> PyResult<()> {
+        let options = ry_kin::StructureOptions {
+            prune_rigid_joints: pruneRigidJoints,
+            reconnect_to_links: reconnectToLinks,
+            prune_non_contact_shapes: pruneNonContactShapes,
+            prune_transparent: pruneTransparent,
+        };
+        guard(|| Ok(self.inner.process_structure(options)?))
+    }
+
+    /// Collects each link's mass onto its link frame (re-estimated from the shapes at
+    /// 5 kg/m² with `recomputeInertias`; link frames moved onto their principal axes with
+    /// `transformToDiagInertia`).
+    #[pyo3(signature = (recomputeInertias = true, transformToDiagInertia = false))]
+    fn processInertias(&mut self, recomputeInertias: bool, transformToDiagInertia: bool) -> PyResult<()> {
+        guard(|| {
+            Ok(self
+                .inner
+                .process_inertias(recomputeInertias, transformToDiagInertia)?)
+        })
+    }
+
+    /// The configuration as URDF text (the URDF import gives the same link poses).
+    fn writeURDF(&mut self) -> PyResult<String> {
+        guard(|| Ok(self.inner.write_urdf("myrobot")?))
+    }
+
+    /// Writes all shapes' surfaces in world coordinates as one binary PLY file.
+    fn writeMesh(&mut self, filename: PathBuf) -> PyResult<()> {
+        guard(|| Ok(ry_render::write_world_ply(&mut self.inner, &filename)?))
+    }
+
+    /// Writes every mesh read from a file as `<pathPrefix><name>.ply` and points its
+    /// frames there (`copyTextures` has no effect: textures are not loaded).
+    #[pyo3(signature = (pathPrefix, copyTextures = true, enumerateAssets = false))]
+    fn writeMeshes(&mut self, pathPrefix: &str, copyTextures: bool, enumerateAssets: bool) -> PyResult<()> {
+        let _ = copyTextures;
+        guard(|| {
+            self.inner.write_meshes(pathPrefix, enumerateAssets)?;
+            Ok(())
+        })
+    }
+
     /// One summary line.
     fn report(&self) -> String {
         self.inner.report()

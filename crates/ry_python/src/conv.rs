@@ -476,3 +476,87 @@ pub(crate) fn seg_image<'py>(py: Python<'py>, img: &Images) -> PyResult<Bound<'p
         .collect();
     PyArray1::from_vec(py, rgb).reshape([img.height, img.width, 3])
 }
+
+/// A mesh from `vertices` (V × 3) and optional `triangles` (T × 3 vertex indices), for
+/// `what` (e.g. `setMesh`). Indices past the vertices are the core's to refuse; here only
+/// what does not convert to vertex indices.
+pub(crate) fn mesh_arrays(
+    vertices: &Bound<'_, PyAny>,
+    triangles: Option<&Bound<'_, PyAny>>,
+    what: &str,
+) -> PyResult<ry_kin::MeshData> {
+    let v = vec_f64(vertices, &format!("{what}: vertices"))?;
+    if v.len() % 3 != 0 {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: vertices must be V × 3, given {} numbers",
+            v.len()
+        )));
+    }
+    let nv = v.len() / 3;
+    let t = triangles
+        .map(|t| vec_f64(t, &format!("{what}: triangles")))
+        .transpose()?
+        .unwrap_or_default();
+    if t.len() % 3 != 0
+        || t.iter()
+            .any(|&i| !(0.0..=f64::from(u32::MAX)).contains(&i) || i.fract() != 0.0)
+    {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: triangles must be T × 3 indices below {nv}"
+        )));
+    }
+    Ok(ry_kin::MeshData {
+        vertices: v
+            .chunks_exact(3)
+            .map(|p| nalgebra::Point3::new(p[0], p[1], p[2]))
+            .collect(),
+        triangles: t
+            .chunks_exact(3)
+            .map(|p| [p[0] as u32, p[1] as u32, p[2] as u32])
+            .collect(),
+        colors: None,
+    })
+}
+
+/// A 3-D array of numbers as its dimensions and float32 values in C order.
+pub(crate) fn grid3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<([usize; 3], Vec<f32>)> {
+    let np = obj.py().import("numpy")?;
+    let arr = np
+        .call_method1("ascontiguousarray", (obj, "float32"))
+        .map_err(|_| {
+            pyo3::exceptions::PyTypeError::new_err(format!(
+                "{what}: expected a 3-D array of numbers, given {}",
+                type_name(obj)
+            ))
+        })?;
+    let shape: Vec<usize> = arr.getattr("shape")?.extract()?;
+    let [d0, d1, d2] = shape[..] else {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{what}: expected a 3-D array, given shape {shape:?}"
+        )));
+    };
+    let flat = arr.call_method0("ravel")?;
+    let a: numpy::PyReadonlyArray1<'_, f32> = flat.extract()?;
+    Ok(([d0, d1, d2], a.as_array().to_vec()))
+}
+
+/// Optional color bytes (0–255, any numeric array; empty when not given).
+pub(crate) fn color_bytes(obj: Option<&Bound<'_, PyAny>>, what: &str) -> PyResult<Vec<f64>> {
+    match obj {
+        Some(o) if !o.is_none() => vec_f64(o, what),
+        _ => Ok(Vec::new()),
+    }
+}
+
+/// Colors as a uint8 numpy array: `rows × 3` per vertex, or 1-D for one color.
+pub(crate) fn u8_array<'py>(
+    py: Python<'py>,
+    rows: Option<usize>,
+    bytes: Vec<u8>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let a = PyArray1::from_vec(py, bytes);
+    Ok(match rows {
+        Some(r) => a.reshape([r, 3])?.into_any(),
+        None => a.into_any(),
+    })
+}

@@ -52,12 +52,15 @@ pub(crate) fn _enum_tables() -> Vec<(&'static str, Members)> {
     ]
 }
 
-/// `ST`: `none` (−1, a frame without a shape) and every [`ShapeKind`].
+/// `ST`: `none` (−1, a frame without a shape) and every [`ShapeKind`] but `tensor` (14)
+/// and `lines` (15), which robotic's `ST` does not name (`getShapeType` returns those as
+/// integers, as robotic's prints them as `ST.???`).
 fn shape_types() -> Members {
     std::iter::once(("none".to_owned(), -1))
         .chain(
             ShapeKind::ALL
                 .iter()
+                .filter(|k| !matches!(k, ShapeKind::Tensor | ShapeKind::Lines))
                 .map(|k| (k.name().to_owned(), i64::from(k.value()))),
         )
         .collect()

@@ -3,6 +3,7 @@
 //! frame is gone. Every setter returns the frame so calls chain.
 
 use crate::config::{frame_id, PyConfig};
+use crate::conv;
 use crate::conv::{
     arr1, arr2, dict_to_graph, graph_to_dict, pose7, quat4, rot3, rot_rows, transform_rows, vec_f64,
     vec_finite, vec_n, Vec1, Vec2,
@@ -454,33 +455,8 @@ impl PyFrame {
 
     /// Mesh vertices (V × 3) of a mesh-backed shape.
     fn getMeshPoints<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let v = self.with(py, |c, id| {
-            Ok(c.frame(id)?
-                .shape
-                .as_ref()
-                .and_then(|s| s.mesh.as_ref().map(|m| m.vertices.clone()))
-                .unwrap_or_default())
-        })?;
-        let flat: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
-        arr2(py, v.len(), 3, &flat)
-    }
-
-    /// `(vertices V × 3, triangles T × 3, colors)`: the shape's mesh (empty for
-    /// primitives, whose surfaces robotic_rs computes without a mesh) and, as robotic
-    /// gives for shapes without per-vertex colors, the shape's color as 3 or 4 bytes
-    /// (`⌊255 c⌋`; empty without a color).
-    fn getMesh<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
-        let color = self.with(py, |c, id| {
-            Ok(c.frame(id)?
-                .shape
-                .as_ref()
-                .and_then(|s| s.color.clone())
-                .unwrap_or_default())
-        })?;
-        // Truncated as robotic's byte colors are (0.3 → 76); the cast saturates.
-        let bytes: Vec<u8> = color.iter().map(|c| (c * 255.0) as u8).collect();
-        let colors = numpy::PyArray1::<u8>::from_vec(py, bytes);
-        (self.getMeshPoints(py)?, self.getMeshTriangles(py)?, colors).into_pyobject(py)
+        let flat = self.with(py, |c, id| Ok(c.mesh_vertex_rows(id)?))?;
+        arr2(py, flat.len() / 3, 3, &flat)
     }
 
     /// robotic's Frame members robotic_rs does not implement: calling one raises
@@ -489,20 +465,15 @@ impl PyFrame {
         crate::not_implemented::missing_attr(py, "Frame", name)
     }
 
-    /// Mesh triangles (T × 3 vertex indices).
+    /// Mesh triangles (T × 3 vertex indices); for a `lines` shape its segments (S × 2).
     fn getMeshTriangles<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, numpy::PyArray2<u32>>> {
-        let t = self.with(py, |c, id| {
-            Ok(c.frame(id)?
-                .shape
-                .as_ref()
-                .and_then(|s| s.mesh.as_ref().map(|m| m.triangles.clone()))
-                .unwrap_or_default())
-        })?;
-        let flat: Vec<u32> = t.iter().flatten().copied().collect();
-        numpy::PyArray1::from_vec(py, flat).reshape([t.len(), 3])
+        let (cols, flat) = self.with(py, |c, id| Ok(c.mesh_index_rows(id)?))?;
+        let rows = flat.len() / cols;
+        numpy::PyArray1::from_vec(py, flat).reshape([rows, cols])
     }
 
-    /// Sets a mesh shape from vertices (V × 3) and triangles (T × 3).
+    /// Sets a mesh shape from vertices (V × 3) and triangles (T × 3), with colors (bytes:
+    /// one color, or one RGB per vertex).
     #[pyo3(signature = (vertices, triangles = None, colors = None, cvxParts = None))]
     fn setMesh<'py>(
         slf: Slf<'py>,
@@ -511,41 +482,13 @@ impl PyFrame {
         colors: Option<&Bound<'_, PyAny>>,
         cvxParts: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Slf<'py>> {
-        let _ = (colors, cvxParts);
-        let v = vec_f64(vertices, "setMesh: vertices")?;
-        if v.len() % 3 != 0 {
-            return Err(PyValueError::new_err(format!(
-                "setMesh: vertices must be V × 3, given {} numbers",
-                v.len()
-            )));
-        }
-        let nv = v.len() / 3;
-        let t = triangles
-            .map(|t| vec_f64(t, "setMesh: triangles"))
-            .transpose()?
-            .unwrap_or_default();
-        // Indices past the vertices are the core's to refuse; here only what does not
-        // convert to vertex indices.
-        if t.len() % 3 != 0
-            || t.iter()
-                .any(|&i| !(0.0..=f64::from(u32::MAX)).contains(&i) || i.fract() != 0.0)
-        {
-            return Err(PyValueError::new_err(format!(
-                "setMesh: triangles must be T × 3 indices below {nv}"
-            )));
-        }
-        let mesh = ry_kin::MeshData {
-            vertices: v
-                .chunks_exact(3)
-                .map(|p| nalgebra::Point3::new(p[0], p[1], p[2]))
-                .collect(),
-            triangles: t
-                .chunks_exact(3)
-                .map(|p| [p[0] as u32, p[1] as u32, p[2] as u32])
-                .collect(),
-            colors: None,
-        };
-        slf.with(slf.py(), |c, id| Ok(c.set_mesh(id, mesh)?))?;
+        let _ = cvxParts;
+        let mesh = conv::mesh_arrays(vertices, triangles, "setMesh")?;
+        let colors = conv::color_bytes(colors, "setMesh: colors")?;
+        slf.with(slf.py(), |c, id| {
+            c.set_mesh(id, mesh)?;
+            Ok(c.set_mesh_colors(id, &colors)?)
+        })?;
         Ok(slf)
     }
 
@@ -558,8 +501,8 @@ impl PyFrame {
         colors: Option<&Bound<'_, PyAny>>,
         normals: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Slf<'py>> {
-        let _ = (colors, normals, py);
-        let slf = PyFrame::setMesh(slf, points, None, None, None)?;
+        let _ = (normals, py);
+        let slf = PyFrame::setMesh(slf, points, None, colors, None)?;
         Ok(slf)
     }
 
@@ -568,6 +511,108 @@ impl PyFrame {
     fn setMeshFile<'py>(slf: Slf<'py>, filename: std::path::PathBuf, scale: f64) -> PyResult<Slf<'py>> {
         slf.with(slf.py(), |c, id| Ok(c.set_mesh_file(id, &filename, scale)?))?;
         Ok(slf)
+    }
+
+    /// Sets line segments (vertex pairs; with `singleConnectedLine` a polyline).
+    #[pyo3(signature = (verts, colors = None, singleConnectedLine = false))]
+    fn setLines<'py>(
+        slf: Slf<'py>,
+        verts: &Bound<'_, PyAny>,
+        colors: Option<&Bound<'_, PyAny>>,
+        singleConnectedLine: bool,
+    ) -> PyResult<Slf<'py>> {
+        let v = vec_f64(verts, "setLines: verts")?;
+        let col = conv::color_bytes(colors, "setLines: colors")?;
+        slf.with(slf.py(), |c, id| {
+            Ok(c.set_lines(id, &v, &col, singleConnectedLine)?)
+        })?;
+        Ok(slf)
+    }
+
+    /// Sets the convex hull of the points as the shape (an ssCvx when `radius` > 0).
+    #[pyo3(signature = (points, colors = None, radius = 0.0))]
+    fn setConvexMesh<'py>(
+        slf: Slf<'py>,
+        points: &Bound<'_, PyAny>,
+        colors: Option<&Bound<'_, PyAny>>,
+        radius: f64,
+    ) -> PyResult<Slf<'py>> {
+        let p = vec_f64(points, "setConvexMesh: points")?;
+        let col = conv::color_bytes(colors, "setConvexMesh: colors")?;
+        slf.with(slf.py(), |c, id| Ok(c.set_convex_mesh(id, &p, &col, radius)?))?;
+        Ok(slf)
+    }
+
+    /// Sets a 3-D grid of values as a density shape (`tensor`) over the box `size`.
+    fn setTensorShape<'py>(
+        slf: Slf<'py>,
+        data: &Bound<'_, PyAny>,
+        size: &Bound<'_, PyAny>,
+    ) -> PyResult<Slf<'py>> {
+        let (dims, values) = conv::grid3(data, "setTensorShape: data")?;
+        let size = vec_f64(size, "setTensorShape: size")?;
+        slf.with(slf.py(), |c, id| Ok(c.set_tensor_shape(id, dims, values, &size)?))?;
+        Ok(slf)
+    }
+
+    /// Sets the zero level set of a 3-D grid over the box `size` as a mesh, after `blur`
+    /// box smoothings (and a resampling to spacing `resample` when > 0).
+    #[pyo3(signature = (data, size, blur, resample = -1.0), text_signature = "(self, data, size, blur, resample=-1.0)")]
+    fn setImplicitSurface<'py>(
+        slf: Slf<'py>,
+        data: &Bound<'_, PyAny>,
+        size: &Bound<'_, PyAny>,
+        blur: usize,
+        resample: f64,
+    ) -> PyResult<Slf<'py>> {
+        let (dims, values) = conv::grid3(data, "setImplicitSurface: data")?;
+        let size = vec_f64(size, "setImplicitSurface: size")?;
+        slf.with(slf.py(), |c, id| {
+            Ok(c.set_implicit_surface(id, dims, values, &size, blur, resample)?)
+        })?;
+        Ok(slf)
+    }
+
+    /// The mesh colors as bytes: one RGB per vertex (V × 3), else the shape's color.
+    fn getMeshColors<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let (rows, bytes) = self.with(py, |c, id| Ok(c.mesh_color_bytes(id)?))?;
+        conv::u8_array(py, rows, bytes)
+    }
+
+    /// `(vertices V × 3, triangles T × 3, colors as getMeshColors)`: the shape's mesh
+    /// (empty for primitives, whose surfaces robotic_rs computes without a mesh).
+    fn getMesh<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Vec2<'py>, Bound<'py, numpy::PyArray2<u32>>, Bound<'py, PyAny>)> {
+        Ok((
+            self.getMeshPoints(py)?,
+            self.getMeshTriangles(py)?,
+            self.getMeshColors(py)?,
+        ))
+    }
+
+    /// Replaces a mesh shape by line segments through the flat vertex list (pairs).
+    fn setMeshAsLines(&self, py: Python<'_>, arg0: Vec<f64>) -> PyResult<()> {
+        self.with(py, |c, id| {
+            c.require_mesh(id, "setMeshAsLines")?;
+            Ok(c.set_lines(id, &arg0, &[], false)?)
+        })
+    }
+
+    // ------------------------------------------------------------- mass
+
+    /// Collects the mass of the rigidly attached sub-frames into this frame.
+    fn computeCompoundInertia<'py>(slf: Slf<'py>) -> PyResult<Slf<'py>> {
+        slf.with(slf.py(), |c, id| Ok(c.compute_compound_inertia(id)?))?;
+        Ok(slf)
+    }
+
+    /// Moves the frame onto its centre of mass and principal axes; returns the applied
+    /// transform as a 7-vector (robotic cannot return it).
+    fn transformToDiagInertia<'py>(&self, py: Python<'py>, arg0: bool) -> PyResult<Vec1<'py>> {
+        let t = self.with(py, |c, id| Ok(c.transform_to_diag_inertia(id, arg0)?))?;
+        Ok(arr1(py, &pose_to_7(&t)))
     }
 
     // ------------------------------------------------------------- joint
@@ -677,6 +722,12 @@ impl PyFrame {
     fn unLink<'py>(slf: Slf<'py>) -> PyResult<Slf<'py>> {
         slf.with(slf.py(), |c, id| Ok(c.set_parent(id, None, true)?))?;
         Ok(slf)
+    }
+
+    /// Makes this frame the root of its tree (up to the next part break with
+    /// `untilPartBreak`), keeping every world pose.
+    fn makeRoot(&self, py: Python<'_>, untilPartBreak: bool) -> PyResult<()> {
+        self.with(py, |c, id| Ok(c.make_root(id, untilPartBreak)?))
     }
 
     /// The parent frame (None for a root).

@@ -12,18 +12,9 @@ use pyo3::types::{PyCFunction, PyDict, PyTuple};
 const MISSING: &[(&str, &[&str])] = &[(
     "Frame",
     &[
-        "computeCompoundInertia",
         "convertDecomposedShapeToChildFrames",
-        "getMeshColors",
-        "makeRoot",
-        "setConvexMesh",
-        "setImplicitSurface",
         "setJointSampleStdDev",
-        "setLines",
-        "setMeshAsLines",
-        "setTensorShape",
         "setTextureFile",
-        "transformToDiagInertia",
     ],
 )];
 

@@ -119,7 +119,11 @@ pub(crate) fn _view_mesh<'py>(
     let Some(shape) = &frame.shape else {
         return Ok(None);
     };
-    let mesh = if shape.kind == ry_kin::ShapeKind::PointCloud {
+    // Points and line segments: the vertices (with their colors), no triangles.
+    let mesh = if matches!(
+        shape.kind,
+        ry_kin::ShapeKind::PointCloud | ry_kin::ShapeKind::Lines
+    ) {
         shape.mesh.as_deref().map(|m| ry_render::TriMesh {
             positions: m
                 .vertices

@@ -18,6 +18,7 @@
 //! - [`tessellate`] (module): [`TriMesh`]es of shapes and marker axes; [`geometry_key`]
 //!   tells when a shape's mesh must be rebuilt.
 //! - [`segmentation_color`], [`SEG_BACKGROUND`]: the segmentation palette.
+//! - [`world_mesh`], [`write_world_ply`] (`export`): the scene as one mesh (`writeMesh`).
 //! - [`RenderError`]: the crate's error type.
 //!
 //! No graphics library: triangles are rasterized with a depth buffer in `f32`, in bands
@@ -29,12 +30,14 @@
 
 pub mod camera;
 mod error;
+mod export;
 mod raster;
 mod renderer;
 pub mod tessellate;
 
 pub use camera::Camera;
 pub use error::{RenderError, Result};
+pub use export::{world_mesh, write_world_ply};
 pub use raster::{segmentation_color, Images, SEG_BACKGROUND};
 pub use renderer::{geometry_key, PreparedRender, RenderOptions, Renderer, Transparent};
 pub use tessellate::TriMesh;

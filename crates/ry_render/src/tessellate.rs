@@ -380,7 +380,12 @@ pub fn tessellate(shape: &Shape, segments: usize) -> Option<TriMesh> {
             }
             (None, None) => return None,
         },
-        ShapeKind::Marker | ShapeKind::Camera | ShapeKind::PointCloud | ShapeKind::Sdf => return None,
+        ShapeKind::Marker
+        | ShapeKind::Camera
+        | ShapeKind::PointCloud
+        | ShapeKind::Sdf
+        | ShapeKind::Tensor
+        | ShapeKind::Lines => return None,
     };
     (!mesh.triangles.is_empty()).then_some(mesh)
 }

@@ -3,6 +3,7 @@
 //!
 //! - [`load_mesh`]: a file, format chosen by its extension (case-insensitive).
 //! - [`parse_mesh`]: bytes already in memory, format given explicitly.
+//! - [`ply_bytes`]: the one writer, a mesh as binary PLY (`Config.writeMesh(es)`).
 //!
 //! Who reads what, and why:
 //!
@@ -28,9 +29,11 @@ mod dae;
 mod file;
 mod obj;
 mod ply;
+mod ply_write;
 mod stl;
 
 pub use file::MAX_MESH_FILE_BYTES;
+pub use ply_write::ply_bytes;
 
 use crate::error::{GeoError, MeshLocation};
 use crate::mesh::Mesh;

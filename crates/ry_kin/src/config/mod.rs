@@ -14,14 +14,22 @@
 //!
 //! Files: this one holds the types and lookups; `topology` edits the tree and rebuilds
 //! the [`Layout`], `joints` reads and writes q, `shapes` sets names, shapes, colors,
-//! contacts and masses (checked), `kinematics` computes world poses, and `jacobian` the
-//! Jacobians.
+//! contacts and masses (checked), `data_shapes` the shapes made from caller data (lines,
+//! convex hulls, grids), `kinematics` computes world poses, `jacobian` the
+//! Jacobians, `restructure` re-roots trees and moves inertias between frames, and `process` cleans
+//! up whole configurations (`processInertias`, `processStructure`).
 
+mod data_shapes;
 mod jacobian;
 mod joints;
 mod kinematics;
+mod process;
+mod restructure;
 mod shapes;
 mod topology;
+
+pub use process::{StructureOptions, SURFACE_DENSITY};
+pub(crate) use restructure::add_inertia;
 
 use crate::fast_map::FastMap;
 use crate::joint::Joint;

@@ -8,6 +8,8 @@
 //! - [`read_urdf_file`], [`read_urdf_str`]: URDF → [`ry_graph::Graph`].
 //! - [`urdf_to_g`]: URDF → `.g` text (the `ry-urdf2g` console script).
 //! - [`Config::add_urdf_file`]: loads a URDF; [`Config::add_file`] calls it for `.urdf`.
+//! - [`Config::write_urdf`]: the configuration as URDF (`Config.writeURDF`; its module
+//!   `write` says what is written).
 //! - [`resolve_uri`]: a mesh `filename` (`package://`, `file://`, relative, absolute) → a path.
 //!
 //! # Frames
@@ -46,6 +48,7 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 mod build;
+mod write;
 use build::Builder;
 
 /// RAI's color of collision shapes in its robot models: white, nearly transparent.

@@ -132,7 +132,13 @@ pub fn simulated_shape(config: &Config, i: usize) -> bool {
     };
     if matches!(
         shape.kind,
-        ShapeKind::Marker | ShapeKind::Camera | ShapeKind::Quad | ShapeKind::PointCloud | ShapeKind::Sdf
+        ShapeKind::Marker
+            | ShapeKind::Camera
+            | ShapeKind::Quad
+            | ShapeKind::PointCloud
+            | ShapeKind::Sdf
+            | ShapeKind::Tensor
+            | ShapeKind::Lines
     ) {
         return false;
     }
