@@ -131,12 +131,13 @@ class Config(_native.Config):
         self.setJointState(q)
 
     def setRandom(self, timeSlices_d1: int = 0, verbose: int = 0) -> None:
-        """Moves every active joint by Gaussian noise of standard deviation 0.01 (RAI's
-        default sample deviation; robotic's draws measure 0.0099 over 200 calls), kept
-        within the joint limits; numpy's random state (`np.random.seed`) draws it."""
+        """Moves every active joint by Gaussian noise of its sample standard deviation
+        (`Frame.setJointSampleStdDev`, `sampleSdv` in files; RAI's default 0.01: robotic's
+        draws measure 0.0099 over 200 calls), kept within the joint limits; numpy's random
+        state (`np.random.seed`) draws it."""
         if timeSlices_d1 != 0:
             raise ValueError(f"setRandom: this configuration has one time slice, given timeSlices_d1={timeSlices_d1}")
-        q = self.getJointState() + SAMPLE_STD_DEV * np.random.randn(self.getJointDimension())
+        q = self.getJointState() + self._jointSampleStdDevs() * np.random.randn(self.getJointDimension())
         lim = self.getJointLimits()
         if lim.size == 2 * q.size:
             bounded = lim[0] < lim[1]

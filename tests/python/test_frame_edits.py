@@ -339,3 +339,28 @@ def test_the_viewer_draws_lines_as_segments_and_skips_tensors() -> None:
     assert np.asarray(colors).shape == (2, 2, 3) and np.all(np.asarray(colors) == 200)
     assert geo[1][0] == "lines" and tuple(geo[1][2]) == (255, 0, 0)
     assert geo[2] is None
+
+
+def test_joint_sample_std_dev_scales_set_random() -> None:
+    C = ry.Config()
+    C.addFile(ry.raiPath("scenarios/pandaSingle.g"))
+    C.getFrame("l_panda_joint2").setJointSampleStdDev(0.1)
+    q0 = C.getJointState()
+    np.random.seed(5)
+    D = []
+    for _ in range(400):
+        C.setJointState(q0)
+        C.setRandom()
+        D.append(C.getJointState() - q0)
+    std = np.std(D, axis=0)
+    # robotic over 300 draws: 0.0878 for this joint, 0.0097-0.0103 for the others
+    assert abs(std[1] - 0.1) < 0.012 and np.all(np.abs(np.delete(std, 1) - 0.01) < 0.0015), std
+    # kept by write() and read back
+    text = C.write()
+    assert "sampleSdv: 0.1" in text
+    E = ry.Config()
+    E.addFile(ry.raiPath("scenarios/pandaSingle.g"))
+    with pytest.raises(RuntimeError, match="needs a joint"):
+        E.getFrame("l_gripper").setJointSampleStdDev(0.1)
+    with pytest.raises(ValueError, match=">= 0"):
+        E.getFrame("l_panda_joint2").setJointSampleStdDev(-1.0)

@@ -226,6 +226,9 @@ impl TryFrom<i32> for JointType {
     }
 }
 
+/// RAI's standard deviation of a joint's `setRandom` noise.
+pub const DEFAULT_SAMPLE_SDV: f64 = 0.01;
+
 /// A joint on a frame. The coordinates themselves live in the configuration's state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Joint {
@@ -245,6 +248,8 @@ pub struct Joint {
     pub mimic: Option<crate::FrameId>,
     /// `ctrl_H`: weight in control costs.
     pub ctrl_h: f64,
+    /// `sampleSdv`: the standard deviation of `setRandom`'s Gaussian noise (RAI's 0.01).
+    pub sample_sdv: f64,
 }
 
 impl Joint {
@@ -281,6 +286,12 @@ impl Joint {
         if let Some(v) = self.q0.iter().find(|v| !v.is_finite()) {
             return Err(format!("the joint coordinates must be finite, given {v}"));
         }
+        if !(self.sample_sdv.is_finite() && self.sample_sdv >= 0.0) {
+            return Err(format!(
+                "the sample standard deviation must be finite and >= 0, given {}",
+                self.sample_sdv
+            ));
+        }
         if !self.ctrl_h.is_finite() {
             return Err(format!("ctrl_H must be finite, given {}", self.ctrl_h));
         }
@@ -313,6 +324,7 @@ impl Joint {
             active: true,
             mimic: None,
             ctrl_h: 1.0,
+            sample_sdv: DEFAULT_SAMPLE_SDV,
         }
     }
 

@@ -64,6 +64,9 @@ impl Config {
         if j.ctrl_h != 1.0 {
             g.push("ctrl_H", Value::Number(j.ctrl_h));
         }
+        if j.sample_sdv != crate::joint::DEFAULT_SAMPLE_SDV {
+            g.push("sampleSdv", Value::Number(j.sample_sdv));
+        }
         match j.mimic {
             Some(src) => {
                 if let Some(s) = self.frames.get(src.0) {

@@ -370,6 +370,11 @@ impl PyConfig {
         arr2(py, 2, n, &lo)
     }
 
+    /// The `setRandom` standard deviation of each entry of q (for `setRandom`).
+    fn _jointSampleStdDevs<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        arr1(py, &self.inner.joint_sample_sdvs())
+    }
+
     /// Redefines the active joints (exactly these, or with `notThose` all others).
     #[pyo3(signature = (jointNames, notThose = false))]
     fn selectJoints(&mut self, jointNames: Vec<String>, notThose: bool) -> PyResult<()> {

@@ -700,6 +700,12 @@ impl PyFrame {
         })
     }
 
+    /// Sets the standard deviation of `Config.setRandom`'s noise on this joint.
+    fn setJointSampleStdDev<'py>(slf: Slf<'py>, arg0: f64) -> PyResult<Slf<'py>> {
+        slf.with(slf.py(), |c, id| Ok(c.set_joint_sample_sdv(id, arg0)?))?;
+        Ok(slf)
+    }
+
     // ------------------------------------------------------------- tree
 
     /// Re-parents the frame (keeping its relative pose, or its world pose with the flag).

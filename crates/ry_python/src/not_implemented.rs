@@ -11,11 +11,7 @@ use pyo3::types::{PyCFunction, PyDict, PyTuple};
 /// robotic's members per native class that robotic_rs does not implement.
 const MISSING: &[(&str, &[&str])] = &[(
     "Frame",
-    &[
-        "convertDecomposedShapeToChildFrames",
-        "setJointSampleStdDev",
-        "setTextureFile",
-    ],
+    &["convertDecomposedShapeToChildFrames", "setTextureFile"],
 )];
 
 /// The error a call of the unimplemented `call` (`Class.method`) raises.

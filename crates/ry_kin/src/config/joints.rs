@@ -222,6 +222,43 @@ impl Config {
         (lo, hi)
     }
 
+    /// Sets the standard deviation of `setRandom`'s noise on this frame's joint.
+    ///
+    /// # Errors
+    /// [`KinError::Invalid`] without a joint; [`KinError::InvalidArgument`] for a negative
+    /// or non-finite value.
+    pub fn set_joint_sample_sdv(&mut self, id: FrameId, sdv: f64) -> Result<()> {
+        let f = self.frame(id)?;
+        if f.joint.as_ref().is_none_or(|j| j.dim() == 0) {
+            return Err(KinError::Invalid {
+                frame: f.name.clone(),
+                message: "setJointSampleStdDev needs a joint (with coordinates)".into(),
+            });
+        }
+        if !(sdv.is_finite() && sdv >= 0.0) {
+            return Err(KinError::InvalidArgument {
+                frame: f.name.clone(),
+                message: format!("the sample standard deviation must be finite and >= 0, given {sdv}"),
+            });
+        }
+        if let Some(j) = self.frames_mut()[id.0].joint.as_mut() {
+            j.sample_sdv = sdv;
+        }
+        Ok(())
+    }
+
+    /// The `setRandom` standard deviation of each entry of q.
+    #[must_use]
+    pub fn joint_sample_sdvs(&self) -> Vec<f64> {
+        let mut out = Vec::with_capacity(self.layout.n);
+        for &i in &self.layout.active {
+            if let Some(j) = &self.frames[i].joint {
+                out.extend(std::iter::repeat_n(j.sample_sdv, j.dim()));
+            }
+        }
+        out
+    }
+
     /// Redefines the active joints: exactly the listed ones, or with `not_those` all but
     /// the listed ones.
     ///

@@ -206,7 +206,8 @@ fn read_joint(config: &mut Config, i: usize, kind: JointType, cx: &Ctx<'_>) -> R
     Ok(mimic)
 }
 
-/// A joint of this kind with `joint_scale`, `axis`, `limits`, `ctrl_H`, `joint_active`.
+/// A joint of this kind with `joint_scale`, `axis`, `limits`, `ctrl_H`, `sampleSdv`,
+/// `joint_active`.
 fn joint_from_attrs(kind: JointType, cx: &Ctx<'_>) -> Result<Joint> {
     let mut j = Joint::new(kind);
     if let Some(v) = cx.attrs.get("joint_scale") {
@@ -249,6 +250,11 @@ fn joint_from_attrs(kind: JointType, cx: &Ctx<'_>) -> Result<Joint> {
         j.ctrl_h = numbers(v)
             .and_then(|n| n.first().copied())
             .ok_or_else(|| cx.err("attribute 'ctrl_H' must be a number"))?;
+    }
+    if let Some(v) = cx.attrs.get("sampleSdv") {
+        j.sample_sdv = numbers(v)
+            .and_then(|n| n.first().copied())
+            .ok_or_else(|| cx.err("attribute 'sampleSdv' must be a number"))?;
     }
     if let Some(v) = cx.attrs.get("joint_active") {
         j.active = !matches!(v, Value::Bool(false));

@@ -37,6 +37,7 @@ pub const INTERPRETED_KEYS: &[&str] = &[
     "mimic",
     "joint_active",
     "ctrl_H",
+    "sampleSdv",
     "shape",
     "type",
     "size",
