@@ -396,6 +396,18 @@ def setmass_params():
     return {"explicit": explicit.split("== explicit inertia\n")[1].splitlines(), "default": default.splitlines()}
 
 
+def _mask_dir(obj, d):
+    """`obj` with the recording's temporary directory `d` written as `<dir>` (the mesh
+    file tokens robotic prints are absolute): no path of the recording machine is kept."""
+    if isinstance(obj, str):
+        return obj.replace(d, "<dir>")
+    if isinstance(obj, list):
+        return [_mask_dir(v, d) for v in obj]
+    if isinstance(obj, dict):
+        return {k: _mask_dir(v, d) for k, v in obj.items()}
+    return obj
+
+
 def gen_formats():
     with open("formats.g", "w") as f:
         f.write(FORMATS_G)
@@ -414,9 +426,9 @@ def gen_formats():
     D.addFrame("hinge", "plain").setJoint(ry.JT.hingeX).setShape(ry.ST.sphere, [0.1]).setContact(1)
     built = {name: {"getAttributes": D.getFrame(name).getAttributes(), "asDict": D.getFrame(name).asDict()}
              for name in D.getFrameNames()}
-    return {
+    return _mask_dir({
         "description": "getAttributes/asDict of the frames of g_text (with tetra.ply next to it) and of "
-        "frames built by calls; JT's member order; compiled()",
+        "frames built by calls; JT's member order; compiled(); the directory of the files as <dir>",
         "g_text": FORMATS_G,
         "tetra_ply": TETRA_PLY,
         "frames": frames,
@@ -426,7 +438,7 @@ def gen_formats():
         "physics_log": {"verbose0": physics_log(0), "verbose1": physics_log(1)},
         "setmass_params": setmass_params(),
         "compiled": ry.compiled(),
-    }
+    }, os.getcwd())
 
 
 def gen_names():
