@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import gc
 import os
+import time
 
 import numpy as np
 import pytest
@@ -116,8 +117,10 @@ def test_move_and_move_to_track_and_time_to_end_reaches_zero():
     bot.move(path, [0.4, 0.8, 1.2])
     q2 = q0 + np.array([-0.2, 0.1, 0.0, 0.1, 0.2, 0.0, 0.0])
     bot.moveTo(q2, 1.0)  # appended
-    ends = []
-    while bot.getTimeToEnd() > 0:
+    # One reading per step: the loop ends on the value it recorded (reading the clock-driven
+    # time to end twice let the last recorded value be a moment before the end).
+    ends = [bot.getTimeToEnd()]
+    while ends[-1] > 0:
         bot.sync(C, 0.05)
         ends.append(bot.getTimeToEnd())
     assert all(b < a for a, b in zip(ends, ends[1:]))
@@ -189,14 +192,29 @@ def test_reactive_move_to_overwrite_blends_velocity_continuously():
 
 @pytest.mark.skipif(not os.path.isdir("/proc/self/task"), reason="counts threads in /proc")
 def test_control_threads_end_with_their_botop():
-    before = len(os.listdir("/proc/self/task"))
+    def threads() -> int:
+        return len(os.listdir("/proc/self/task"))
+
+    def settled() -> int:
+        # Threads of earlier tests (the viewer's, BotOps collected late) may still be
+        # ending: count once the number has held for 0.2 s (5 s at most).
+        n, since, t_end = threads(), time.monotonic(), time.monotonic() + 5.0
+        while time.monotonic() < t_end and time.monotonic() - since < 0.2:
+            time.sleep(0.01)
+            if threads() != n:
+                n, since = threads(), time.monotonic()
+        return n
+
+    before = settled()
     bots = [ry.BotOp(panda_single(), useRealRobot=False, timeScale=FAST, engine="kinematic") for _ in range(4)]
-    assert len(os.listdir("/proc/self/task")) == before + 4
+    assert threads() == before + 4
     for b in bots:
         b.moveTo(b.get_qHome() + 0.1)
     del bots, b
     gc.collect()
-    assert len(os.listdir("/proc/self/task")) == before
+    # <=: a thread of an earlier test may still end meanwhile; the four control threads
+    # ending is what keeps the count from staying at before + 4.
+    assert settled() <= before
 
 
 def test_bspline_operations_match_robotic():
