@@ -108,12 +108,20 @@ fn with_order_suffix(name: String, order: usize) -> String {
 }
 
 /// RAI's short frame tag: the names of up to three frames, else `#N`.
-fn frame_tag(frames: &[String]) -> Vec<String> {
-    if frames.len() <= 3 {
-        frames.to_vec()
+/// Takes the names lazily: a robot's joints give more than three, and then no name is
+/// copied.
+fn frame_tag<'a>(frames: impl Iterator<Item = &'a str> + Clone) -> Vec<String> {
+    let count = frames.clone().count();
+    if count <= 3 {
+        frames.map(str::to_string).collect()
     } else {
-        vec![format!("#{}", frames.len())]
+        vec![format!("#{count}")]
     }
+}
+
+/// A joint frame and its parent (what RAI's tags list for a joint).
+fn with_parent(c: &Config, f: usize) -> impl Iterator<Item = usize> + Clone + '_ {
+    std::iter::once(f).chain(c.frames()[f].parent.map(|p| p.0))
 }
 /// `qItself` on an empty frame list inside KOMO: the joints of the configuration as
 /// given, not those a mode switch adds to a slice (RAI grounds it on the original joints).
@@ -193,19 +201,12 @@ impl Komo {
                 .iter()
                 .map(|&i| FrameId(i))
                 .collect();
-            // The joint frames and their parents; their names only when at most three
-            // (RAI's tag is `#N` beyond that, and a robot has more).
-            let named = |j: &FrameId| std::iter::once(j.0).chain(base.frames()[j.0].parent.map(|p| p.0));
-            let count: usize = joints.iter().map(|j| named(j).count()).sum();
-            let tag = if count <= 3 {
+            let tag = frame_tag(
                 joints
                     .iter()
-                    .flat_map(named)
-                    .map(|f| base.frames()[f].name.clone())
-                    .collect()
-            } else {
-                vec![format!("#{count}")]
-            };
+                    .flat_map(|j| with_parent(base, j.0))
+                    .map(|f| base.frames()[f].name.as_str()),
+            );
             frame_tag_of = Some(tag.clone());
             joint_list = Some(joints.clone());
             Box::new(OriginalJointState {
@@ -349,17 +350,14 @@ impl Komo {
         }
         let base = &self.original;
         let mut dofs = Vec::new();
-        let mut frame_names = Vec::new();
+        let mut controlled = Vec::new();
         for &i in &base.layout().active {
             let Some(j) = &base.frames()[i].joint else {
                 continue;
             };
             let col = base.layout().q_index[i].unwrap_or(0);
             if j.ctrl_h > 0.0 && j.dim() > 0 {
-                frame_names.push(base.frames()[i].name.clone());
-                if let Some(p) = base.frames()[i].parent {
-                    frame_names.push(base.frames()[p.0].name.clone());
-                }
+                controlled.push(i);
             }
             for k in 0..j.dim() {
                 if j.ctrl_h > 0.0 {
@@ -371,7 +369,12 @@ impl Komo {
                 }
             }
         }
-        let frames = frame_tag(&frame_names);
+        let frames = frame_tag(
+            controlled
+                .iter()
+                .flat_map(|&i| with_parent(base, i))
+                .map(|f| base.frames()[f].name.as_str()),
+        );
         let name = with_order_suffix(format!("F_qItself[{}]", frames.join(",")), order);
         if order > self.k_order {
             return Err(KomoError::Order {
