@@ -46,10 +46,13 @@ def targets(np: Any, ry: Any, n: int, seed: int) -> tuple[Any, Any, list[Any]]:
     return C, q_home, out
 
 
-def build(ry: Any, C: Any, q_home: Any, target: Any) -> Any:
+def build(ry: Any, C: Any, q_home: Any, target: Any, collisions: bool = True) -> Any:
+    """The seed tutorial's IK to `target` (without the collision objective if not
+    `collisions`)."""
     C.getFrame("target").setPosition(target)
-    komo = ry.KOMO(C, 1, 1, 0, True)
-    komo.addObjective([], ry.FS.accumulatedCollisions, [], ry.OT.eq)
+    komo = ry.KOMO(C, 1, 1, 0, collisions)
+    if collisions:
+        komo.addObjective([], ry.FS.accumulatedCollisions, [], ry.OT.eq)
     komo.addObjective([], ry.FS.jointState, [], ry.OT.sos, [1e-1], q_home)
     komo.addObjective([], ry.FS.jointState, [], ry.OT.sos, [1e-1], q_home)
     komo.addObjective([], ry.FS.positionDiff, ["l_gripper", "target"], ry.OT.eq, [1e1])

@@ -20,6 +20,8 @@ mode for meaningful numbers.
 from __future__ import annotations
 
 import argparse
+import os
+import sys
 import sysconfig
 import time
 from pathlib import Path
@@ -27,30 +29,20 @@ from typing import Any
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # bench_batch_ik
+
 PANDA_URDF = "cmeel.prefix/share/example-robot-data/robots/panda_description/urdf/panda.urdf"
 
 
 def robotic_rs_ik(n: int) -> tuple[float, float, float]:
     import robotic_rs as ry
+    from bench_batch_ik import build, targets
 
-    C = ry.Config()
-    C.addFile(ry.raiPath("scenarios/pandaSingle.g"))
-    C.addFrame("target").setPosition([0.3, 0.3, 1.0])
-    q_home = C.getJointState()
-    rng = np.random.default_rng(0)
-    goals = []
-    for _ in range(n):
-        C.setJointState(q_home + rng.uniform(-0.5, 0.5, q_home.size))
-        goals.append(np.array(C.getFrame("l_gripper").getPosition()))
-    C.setJointState(q_home)
+    C, q_home, goals = targets(np, ry, n, seed=0)
     total, ok, errs = 0.0, 0, []
     for g in goals:
-        C.getFrame("target").setPosition(g)
         t0 = time.perf_counter()
-        komo = ry.KOMO(C, 1, 1, 0, False)
-        komo.addObjective([], ry.FS.jointState, [], ry.OT.sos, [1e-1], q_home)
-        komo.addObjective([], ry.FS.jointState, [], ry.OT.sos, [1e-1], q_home)
-        komo.addObjective([], ry.FS.positionDiff, ["l_gripper", "target"], ry.OT.eq, [1e1])
+        komo = build(ry, C, q_home, g, collisions=False)
         ret = ry.NLP_Solver(komo.nlp(), verbose=0).solve()
         total += time.perf_counter() - t0
         ok += bool(ret.feasible)
